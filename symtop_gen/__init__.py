@@ -1,0 +1,1 @@
+"""symtop-gen runtime (placeholder while the backbone is assembled)."""
