@@ -89,3 +89,10 @@ C_A, C_B = sp.symbols("A_1 B_1c", real=True)
 # solar-wind quantities (eq 36 and section 3.2.3)
 V_orb, V_wind = sp.symbols("V_orb V_wind", positive=True)
 m_p, N_wind = sp.symbols("m_p N_wind", positive=True)
+
+# pressure direction in body components (p_body = R p_ref)
+p_bx, p_by, p_bz = sp.symbols("p_x p_y p_z", real=True)
+# Lambertian diffuse reflection fractions (issue 4; the memo's model has them zero)
+D_C, D_T, D = sp.symbols("D_C D_T D", nonnegative=True)
+# polar radius on the flat top
+r_top = sp.Symbol("r_top", nonnegative=True)
