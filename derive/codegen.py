@@ -1,0 +1,186 @@
+"""What ``python -m derive`` emits into ``generated/`` -- every function from a derivation.
+
+Parameter layouts (also written into the generated modules as constants):
+
+* ``geom``    = (a, b, h, alpha, A_C, A_T, D_C, D_T)  shield geometry and optics
+* ``inertia`` = (I_xy, I_z)
+* ``p``       = inertia + (p_X, p_Y, p_Z, P, k1, k0)   the fused right-hand side's parameters,
+  with K = P (k1 p_z + k0) (z_hat x p_body) the fully lit torque (k1, k0 from
+  ``torque_coefficients(geom)``)
+* ``y``       = (phi, theta, psi, phi', theta', psi')
+"""
+from pathlib import Path
+
+import sympy as sp
+
+from derive import symbols as S
+
+ROOT = Path(__file__).resolve().parent.parent
+GEOM = (S.a, S.b, S.h, S.alpha, S.A_C, S.A_T, S.D_C, S.D_T)
+GEOM_NAMES = ("a", "b", "h", "alpha", "A_C", "A_T", "D_C", "D_T")
+INERTIA = (S.I_xy, S.I_z)
+P_REF = (S.p_X, S.p_Y, S.p_Z)
+P_BODY = (S.p_bx, S.p_by, S.p_bz)
+# the fused right-hand side's parameters: the fully lit torque is exactly
+# K = P (k1 p_z + k0) (z_hat x p_body), k1, k0 functions of geom only (torque_coefficients)
+KC1, KC0 = sp.symbols("k_1 k_0", real=True)
+PARAMS = INERTIA + P_REF + (S.P, KC1, KC0)
+PARAM_NAMES = ("I_xy", "I_z", "p_X", "p_Y", "p_Z", "P", "k1", "k0")
+STATE = S.ANGLES + S.RATES
+BETA = {S.beta: (S.I_xy - S.I_z) / S.I_xy}
+
+LAYOUT = {"GEOM": GEOM_NAMES, "INERTIA": ("I_xy", "I_z"), "PARAMS": PARAM_NAMES,
+          "STATE": ("phi", "theta", "psi", "dphi", "dtheta", "dpsi")}
+
+
+def _src(*mods):
+    return [ROOT / "derive" / (m + ".py") for m in mods] + [ROOT / "symtop_gen" / "emitter.py"]
+
+
+def torque_coefficients():
+    """(k1, k0): the fully lit cone + top torque per unit pressure is (k1 p_z + k0)(z x p_body),
+    exactly; k0 comes from diffuse reflection only."""
+    from derive.cone_torque import cone_torque_full, torque_scalar
+    from derive.flattop_torque import top_torque
+    k = sp.expand(torque_scalar(cone_torque_full(S.A_C, S.D_C) + top_torque(S.A_T, S.D_T)) / S.P)
+    k1 = k.coeff(S.p_bz, 1)
+    k0 = k.coeff(S.p_bz, 0)
+    assert sp.expand(k - k1 * S.p_bz - k0) == 0 and not (k1.free_symbols | k0.free_symbols) & set(P_BODY)
+    return sp.factor(k1), sp.factor(k0)
+
+
+def module_shield_torque():
+    from derive.cone_torque import cone_torque_full, lit_margin
+    from derive.equations_of_motion import G_parts
+    from derive.flattop_torque import top_torque
+    from derive.rotations import R_body
+    from symtop_gen.emitter import Function
+    Kc = cone_torque_full(S.A_C, S.D_C)
+    Kt = top_torque(S.A_T, S.D_T)
+    pb = R_body() * sp.Matrix(P_REF)
+    GC, GT = G_parts()
+    fns = [
+        Function("body_direction", "memo eq. (37): p_body = R(phi, theta, psi) p_ref.",
+                 [("angles", S.ANGLES), ("p_ref", P_REF)], list(pb)),
+        Function("torque_cone", "memo eq. (47): torque on the fully lit cone frustum, body "
+                 "frame, N m (specular A_C and Lambertian D_C; memo: D_C = 0).",
+                 [("pb", P_BODY), ("geom", GEOM), ("P", S.P)], list(Kc)),
+        Function("torque_top", "memo eq. (49): torque on the lit flat top, body frame, N m.",
+                 [("pb", P_BODY), ("geom", GEOM), ("P", S.P)], list(Kt)),
+        Function("torque_total", "memo eqs. (47) + (49): cone + flat top, body frame, N m.",
+                 [("pb", P_BODY), ("geom", GEOM), ("P", S.P)], list(Kc + Kt)),
+        Function("lit_margins", "memo eq. (33): out[0] = min over the cone of cos(chi) "
+                 "(> 0 iff fully lit), out[1] = cos(chi) of the flat top (> 0 iff lit).",
+                 [("pb", P_BODY), ("geom", GEOM)], [lit_margin(), -S.p_bz]),
+        Function("torque_coefficients", "out = (k1, k0) with the fully lit torque "
+                 "K = P (k1 p_z + k0) (z_hat x p_body), m^3 (memo eqs. 47-50; k0 = 0 if D = 0).",
+                 [("geom", GEOM)], list(torque_coefficients())),
+        Function("G_parts", "memo eq. (54): out = (G_C, G_T), 1/s^2 (specular model, D = 0).",
+                 [("geom", GEOM), ("inertia", INERTIA), ("P", S.P)], [GC, GT]),
+    ]
+    return ("Shield torques, memo eqs. (37)-(54), body frame.", fns,
+            _src("rotations", "cone_geometry", "surface_force", "cone_torque", "flattop_torque",
+                 "equations_of_motion", "codegen"))
+
+
+def module_symtop_rhs():
+    from derive.cone_torque import to_ref
+    from derive.rigid_body import symmetric_top_accelerations
+    from symtop_gen.emitter import Function
+    acc = symmetric_top_accelerations().subs(BETA)
+    zxp = sp.Matrix([-S.p_by, S.p_bx, 0])
+    K = to_ref(S.P * (KC1 * S.p_bz + KC0) * zxp)
+    acc_K = acc.subs({S.K_x: K[0], S.K_y: K[1], S.K_z: K[2]})
+    Ks = (S.K_x, S.K_y, S.K_z)
+    fns = [
+        Function("rhs_symtop", "memo eqs. (18), (51)-(54): dy/dt of the symmetric top with the "
+                 "fully lit shield and top, y = (phi, theta, psi, phi', theta', psi'), "
+                 "p = PARAMS.", [("t", sp.Symbol("t_unused")), ("y", STATE), ("p", PARAMS)],
+                 list(S.RATES) + list(acc_K)),
+        Function("accel_symtop", "memo eq. (18): (phi'', theta'', psi'') of the symmetric top "
+                 "for a given body-frame torque K (N m).",
+                 [("y", STATE), ("K", Ks), ("inertia", INERTIA)], list(acc)),
+    ]
+    return ("Symmetric-top right-hand sides, memo eqs. (18) and (51)-(54).", fns,
+            _src("rotations", "kinematics", "rigid_body", "cone_geometry", "surface_force",
+                 "cone_torque", "flattop_torque", "codegen"))
+
+
+def module_invariants():
+    from derive.kinematics import omega_body
+    from derive.rotations import R_body
+    from symtop_gen.emitter import Function
+    w = omega_body()
+    I = sp.diag(S.I_xy, S.I_xy, S.I_z)
+    Lb = I * w
+    Lr = R_body().T * Lb
+    T = (w.T * I * w)[0] / 2
+    fns = [Function("invariants", "memo eqs. (14), (20): out = (Omega_z = psi' + phi' cos(theta),"
+                    " kinetic energy (J), |L| (kg m^2/s), L_ref x, y, z).",
+                    [("y", STATE), ("inertia", INERTIA)],
+                    [w[2], T, sp.sqrt(Lb.dot(Lb)), Lr[0], Lr[1], Lr[2]])]
+    return ("Conserved and monitored quantities, memo eqs. (14) and (19)-(22).", fns,
+            _src("rotations", "kinematics", "codegen"))
+
+
+def module_precession():
+    from derive.precession import nulling_residual_scaled, precession_rate_explicit
+    from symtop_gen.emitter import Function
+    w = precession_rate_explicit().subs(BETA)
+    res = nulling_residual_scaled()
+    fns = [
+        Function("precession_rate", "memo eq. (57): fast-top precession rate Omega_phi (rad/s) "
+                 "for spin rate Omega_psi = psi' (rad/s); specular model.",
+                 [("theta", S.theta), ("phi", S.phi), ("spin_rate", S.dpsi), ("geom", GEOM),
+                  ("inertia", INERTIA), ("p_ref", P_REF), ("P", S.P)], [w], scalar=True),
+        Function("nulling_residual", "memo eq. (61): out = (G I_xy sin(alpha)/(pi P), its "
+                 "derivative in alpha); geom[3] (alpha) is ignored in favour of the argument.",
+                 [("alpha", S.alpha), ("geom", (S.a, S.b, S.h, None, S.A_C, S.A_T))],
+                 [res, sp.diff(res, S.alpha)]),
+    ]
+    return ("Fast-top precession and its nulling, memo eqs. (55)-(61).", fns,
+            _src("rigid_body", "cone_torque", "flattop_torque", "equations_of_motion",
+                 "precession", "codegen"))
+
+
+def module_constants():
+    from derive import surface_force as F
+    consts = {
+        "SOLAR_FLUX_1AU": float(F.SOLAR_FLUX_1AU),
+        "SPEED_OF_LIGHT": float(F.SPEED_OF_LIGHT),
+        "RADIATION_PRESSURE_1AU": float(F.radiation_pressure_1au()),
+        "PROTON_MASS": float(F.PROTON_MASS),
+        "WIND_DENSITY_MEMO": float(F.WIND_DENSITY_MEMO),
+        "WIND_SPEED_MEMO": float(F.WIND_SPEED_MEMO),
+        "WIND_PRESSURE_MEMO": float(F.wind_pressure()),
+        "WIND_ABERRATION_MEMO": float(F.wind_aberration_angle()),
+        "ORBITAL_SPEED": float(F.ORBITAL_SPEED),
+        "ASTRONOMICAL_UNIT": float(F.ASTRONOMICAL_UNIT),
+        "SIDEREAL_YEAR": float(F.SIDEREAL_YEAR),
+    }
+    for k, v in LAYOUT.items():
+        consts[k] = v
+    return ("Physical constants and parameter layouts (memo sections 3.2.2-3.2.3, eq. 36).",
+            [], _src("surface_force", "codegen"), consts)
+
+
+MODULES = {
+    "constants": module_constants,
+    "shield_torque": module_shield_torque,
+    "symtop_rhs": module_symtop_rhs,
+    "invariants": module_invariants,
+    "precession": module_precession,
+}
+
+
+def render_all():
+    """{file name: text} for every generated module."""
+    from symtop_gen.emitter import render_module
+    out = {}
+    for name, build in MODULES.items():
+        spec = build()
+        doc, fns, sources = spec[:3]
+        consts = spec[3] if len(spec) > 3 else None
+        out[name + ".py"] = render_module(doc, fns, sources, ROOT, consts)
+    out["__init__.py"] = ('"""Generated by `make derive` -- DO NOT EDIT.  See derive/codegen.py."""\n')
+    return out
