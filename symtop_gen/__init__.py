@@ -1,1 +1,11 @@
-"""symtop-gen runtime (placeholder while the backbone is assembled)."""
+"""symtop-gen: the spin dynamics of a conically shielded spinning spacecraft (Murison 1999).
+
+Everything numerical comes from generated/ (``make derive``); this package is the thin runtime.
+"""
+from symtop_gen.spacecraft import FAME, FAME_SPIN_PERIOD, FAME_SUN_ANGLE, Spacecraft
+from symtop_gen.dynamics import (SimulationResult, body_direction, invariants, nulling_angle,
+                                 precession_rate, rhs, simulate, torque)
+
+__all__ = ["FAME", "FAME_SPIN_PERIOD", "FAME_SUN_ANGLE", "Spacecraft", "SimulationResult",
+           "body_direction", "invariants", "nulling_angle", "precession_rate", "rhs", "simulate",
+           "torque"]

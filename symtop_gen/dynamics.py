@@ -1,0 +1,274 @@
+"""Thin runtime over generated/: torques, right-hand sides, simulation.
+
+No physics is written here: every formula is a generated function (generated/*.py, produced by
+``make derive`` from derive/).  This module validates inputs, packs parameter vectors, detects
+states outside the formulas' validity, and drives the integrators.
+
+Frames: ``p_hat`` is the unit direction of momentum flow (away from the Sun) in reference-frame
+components; torques are in body components; y = (phi, theta, psi, phi', theta', psi').
+"""
+import math
+from dataclasses import dataclass, field
+from typing import Optional
+
+import numba
+import numpy as np
+
+from generated import constants as C
+from generated import invariants as GI
+from generated import precession as GP
+from generated import shield_torque as GS
+from generated import symtop_rhs as GR
+from symtop_gen.spacecraft import (THETA_MIN, Spacecraft, check_pressure, check_state,
+                                   check_theta, check_unit_vector, _finite)
+
+PARTS = ("cone", "top", "total")
+N_P = len(C.PARAMS)          # the fused RHS's own parameters; geom follows them
+EVENT_NAMES = ("shield_partly_lit", "top_unlit", "theta_singular")
+
+
+def _check_sc(sc):
+    if not isinstance(sc, Spacecraft):
+        raise ValueError(f"sc must be a symtop_gen.Spacecraft, got {type(sc).__name__}")
+    return sc
+
+
+def body_direction(phi, theta, psi, p_hat):
+    """memo eq. (37): p_hat in body components."""
+    out = np.empty(3)
+    GS.body_direction(np.array([phi, theta, psi], dtype=np.float64), p_hat, out)
+    return out
+
+
+def lit_margins(sc, pb):
+    """(min cos chi over the cone, cos chi of the top), memo eq. (33)."""
+    out = np.empty(2)
+    GS.lit_margins(pb, sc.geom, out)
+    return out
+
+
+def sun_angle(pb):
+    """Angle between the body z axis and the Sun (-p_hat), rad."""
+    return math.acos(max(-1.0, min(1.0, -float(pb[2]))))
+
+
+def check_lit(sc, pb, part="total"):
+    """Raise ValueError if the closed forms of memo eqs. (47), (49) do not hold at this state."""
+    m = lit_margins(sc, pb)
+    xi = sun_angle(pb)
+    if m[1] <= 0.0:
+        raise ValueError(
+            f"p_hat: the flat top is unlit (Sun angle {math.degrees(xi):.3f} deg >= 90 deg); the "
+            "model assumes the body is shielded, valid range: Sun angle in [0, 90) deg")
+    if part != "top" and m[0] <= 0.0:
+        raise ValueError(
+            f"p_hat: the shield is not fully lit (Sun angle {math.degrees(xi):.4f} deg >= cone "
+            f"angle alpha = {math.degrees(sc.alpha):.4f} deg); the fully lit closed form (memo "
+            "eqs. 33, 47) is valid for Sun angle < alpha")
+
+
+def torque(sc, phi, theta, psi, p_hat, P, part="total"):
+    """Body-frame torque (N m, shape (3,)) of pressure P (N/m^2) flowing along p_hat (ref frame).
+
+    part: "cone" (memo eq. 47), "top" (eq. 49) or "total".  Raises ValueError where the closed
+    form is invalid (shield partly lit, top unlit)."""
+    _check_sc(sc)
+    if part not in PARTS:
+        raise ValueError(f"part must be one of {PARTS}, got {part!r}")
+    phi, theta, psi = (_finite(n, v) for n, v in (("phi", phi), ("theta", theta), ("psi", psi)))
+    p_hat = check_unit_vector("p_hat", p_hat)
+    P = check_pressure(P)
+    pb = body_direction(phi, theta, psi, p_hat)
+    check_lit(sc, pb, part)
+    out = np.empty(3)
+    fn = {"cone": GS.torque_cone, "top": GS.torque_top, "total": GS.torque_total}[part]
+    fn(pb, sc.geom, P, out)
+    return out
+
+
+def params_vector(sc, p_hat, P):
+    """Parameters of generated rhs_symtop (constants.PARAMS) followed by geom (for events)."""
+    k = np.empty(2)
+    GS.torque_coefficients(sc.geom, k)
+    head = np.array([sc.I_xy, sc.I_z, p_hat[0], p_hat[1], p_hat[2], P, k[0], k[1]])
+    return np.concatenate([head, sc.geom])
+
+
+def rhs(t, y, sc, p_hat, P):
+    """dy/dt, shape (6,): memo eqs. (18), (51)-(54) with the fully lit shield and top."""
+    _check_sc(sc)
+    _finite("t", t)
+    y = check_state(y)
+    p_hat = check_unit_vector("p_hat", p_hat)
+    P = check_pressure(P)
+    if P > 0:
+        check_lit(sc, body_direction(y[0], y[1], y[2], p_hat))
+    out = np.empty(6)
+    GR.rhs_symtop(float(t), y, params_vector(sc, p_hat, P), out)
+    return out
+
+
+@numba.njit(cache=True)
+def symtop_events(t, y, p, out):
+    """Validity events of the fully lit Euler-angle model (> 0 while valid)."""
+    if p[5] > 0.0:
+        pb = np.empty(3)
+        GS.body_direction(y[:3], p[2:5], pb)
+        m = np.empty(2)
+        GS.lit_margins(pb, p[N_P:], m)
+        out[0] = m[0]
+        out[1] = m[1]
+    else:
+        out[0] = 1.0
+        out[1] = 1.0
+    out[2] = abs(math.sin(y[1])) - THETA_MIN
+
+
+def nulling_angle(sc, tol=1e-13):
+    """memo eqs. (60)-(61): the cone angle alpha (rad) nulling the precession, the root of
+    G(alpha) = 0 nearest below pi/2.  Raises ValueError when there is none in (0, pi/2]."""
+    _check_sc(sc)
+    g = sc.geom[[0, 1, 2, 3, 4, 5]]
+    out = np.empty(2)
+
+    def f(al):
+        GP.nulling_residual(al, g, out)
+        return out[0], out[1]
+
+    grid = np.linspace(math.pi / 2, 1e-6, 4001)
+    prev = f(grid[0])[0]
+    if prev == 0.0:
+        return math.pi / 2
+    for lo, hi in zip(grid[1:], grid[:-1]):
+        cur = f(lo)[0]
+        if cur == 0.0 or (cur > 0) != (prev > 0):
+            from scipy.optimize import brentq
+            root = brentq(lambda al: f(al)[0], lo, hi, xtol=tol, rtol=4 * np.finfo(float).eps)
+            return float(root)
+        prev = cur
+    raise ValueError("sc: no cone angle alpha in (0, pi/2] nulls the precession for this "
+                     "geometry (G(alpha) of memo eq. 61 has no root there)")
+
+
+def precession_rate(sc, theta, spin_rate, p_hat, P, phi=0.0):
+    """memo eq. (57): the fast-top precession rate Omega_phi (rad/s) at inclination theta,
+    node phi, spin rate Omega_psi = psi' (rad/s), for the fully lit shield (specular model)."""
+    _check_sc(sc)
+    theta = check_theta(theta)
+    spin_rate = _finite("spin_rate", spin_rate)
+    if spin_rate == 0.0:
+        raise ValueError("spin_rate must be nonzero (the fast-top result, memo eq. 57, divides by it)")
+    p_hat = check_unit_vector("p_hat", p_hat)
+    P = check_pressure(P)
+    phi = _finite("phi", phi)
+    pb = body_direction(phi, theta, 0.0, p_hat)
+    check_lit(sc, pb)
+    if sc.diffuse_cone or sc.diffuse_top:
+        raise ValueError("sc: precession_rate (memo eq. 57) is derived for the specular model; "
+                         "diffuse_cone and diffuse_top must be 0")
+    return float(GP.precession_rate(theta, phi, spin_rate, sc.geom, sc.inertia, p_hat, P))
+
+
+def invariants(sc, y):
+    """(Omega_z, kinetic energy, |L|, L_ref x, y, z) at state y (memo eqs. 14, 20)."""
+    out = np.empty(6)
+    GI.invariants(np.asarray(y, dtype=np.float64), sc.inertia, out)
+    return out
+
+
+@dataclass
+class SimulationResult:
+    """t (s), y (6, len(t)), final state, status and reason, counters, conserved-quantity drift."""
+    t: np.ndarray
+    y: np.ndarray
+    t_final: float
+    y_final: np.ndarray
+    status: int
+    message: str
+    stop_reason: Optional[str]
+    n_steps: int
+    n_rhs: int
+    method: str
+    drift: dict = field(default_factory=dict)
+
+    @property
+    def success(self):
+        return self.status >= 0
+
+
+def _drift(sc, y0, y1, P):
+    i0, i1 = invariants(sc, y0), invariants(sc, y1)
+    rel = lambda a, b: abs(b - a) / max(abs(a), 1e-300)  # noqa: E731
+    d = {"axial_rate": rel(i0[0], i1[0])}          # K_z = 0 for the shield torques (eq. 20)
+    if P == 0.0:
+        d["energy"] = rel(i0[1], i1[1])
+        d["angular_momentum"] = rel(i0[2], i1[2])
+    return d
+
+
+def simulate(sc, y0, t_end, p_hat, P, rtol=1e-10, atol=1e-12, t_eval=None, method="compiled",
+             max_steps=10 ** 8):
+    """Integrate memo eqs. (18), (51)-(54) from t = 0 to t_end (s).
+
+    method "compiled" (default) is symtop_gen.integrator's numba DOP853; "scipy" is
+    scipy.integrate.solve_ivp(method="DOP853") on the same generated RHS.  The run stops with
+    a clear reason (result.stop_reason, result.message) where the model stops being valid:
+    the shield not fully lit, the top unlit, theta reaching 0 or pi."""
+    _check_sc(sc)
+    y0 = check_state(y0)
+    t_end = _finite("t_end", t_end)
+    if not t_end > 0:
+        raise ValueError(f"t_end must be > 0 s, got {t_end}")
+    p_hat = check_unit_vector("p_hat", p_hat)
+    P = check_pressure(P)
+    if method not in ("compiled", "scipy"):
+        raise ValueError(f"method must be 'compiled' or 'scipy', got {method!r}")
+    if P > 0:
+        check_lit(sc, body_direction(y0[0], y0[1], y0[2], p_hat))
+    p = params_vector(sc, p_hat, P)
+    if t_eval is not None:
+        t_eval = np.asarray(t_eval, dtype=np.float64)
+        if t_eval.ndim != 1 or np.any(np.diff(t_eval) <= 0) or t_eval[0] < 0 or t_eval[-1] > t_end:
+            raise ValueError("t_eval must be a strictly increasing 1-D array within [0, t_end]")
+    if method == "compiled":
+        from symtop_gen.integrator import integrate
+        r = integrate(GR.rhs_symtop, y0, (0.0, t_end), p, rtol=rtol, atol=atol, t_eval=t_eval,
+                      events=symtop_events, n_events=3, event_names=EVENT_NAMES,
+                      max_steps=max_steps)
+        res = SimulationResult(r.t, r.y, r.t_final, r.y_final, r.status, r.message,
+                               r.event_name, r.n_steps, r.n_rhs, method)
+    else:
+        res = _simulate_scipy(y0, t_end, p, rtol, atol, t_eval)
+    res.drift = _drift(sc, y0, res.y_final, P)
+    return res
+
+
+def _simulate_scipy(y0, t_end, p, rtol, atol, t_eval):
+    from scipy.integrate import solve_ivp
+    buf = np.empty(6)
+    ev = np.empty(3)
+
+    def f(t, y):
+        GR.rhs_symtop(t, y, p, buf)
+        return buf.copy()
+
+    def make_event(k):
+        def e(t, y):
+            symtop_events(t, y, p, ev)
+            return ev[k]
+        e.terminal = True
+        e.direction = -1
+        return e
+
+    sol = solve_ivp(f, (0.0, t_end), y0, method="DOP853", rtol=rtol, atol=atol, t_eval=t_eval,
+                    events=[make_event(k) for k in range(3)])
+    reason = None
+    if sol.status == 1:
+        for k, te in enumerate(sol.t_events):
+            if len(te):
+                reason = EVENT_NAMES[k]
+    y_final = sol.y[:, -1] if t_eval is None else (sol.y_events[[len(e) > 0 for e in sol.y_events].index(True)][0] if reason else sol.sol(t_end) if sol.sol else sol.y[:, -1])
+    return SimulationResult(sol.t, sol.y, float(sol.t[-1]) if reason is None else float(
+        [e[0] for e in sol.t_events if len(e)][0]), np.asarray(y_final), sol.status,
+        sol.message if reason is None else f"stopped: {reason}", reason, int(len(sol.t)),
+        int(sol.nfev), "scipy")

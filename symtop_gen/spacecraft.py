@@ -1,0 +1,162 @@
+"""The spacecraft description and the validation every entry point applies.
+
+Validation follows Basilisk's SRP module: every path into the numerics (constructor, torque,
+rhs, simulate, the CLI) checks its inputs and raises ValueError naming the parameter and its
+valid range.  Nothing is extrapolated: a state outside a formula's validity is an error.
+"""
+import math
+from dataclasses import dataclass, fields
+
+import numpy as np
+
+
+def _finite(name, v):
+    try:
+        v = float(v)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a real number, got {v!r}") from None
+    if not math.isfinite(v):
+        raise ValueError(f"{name} must be finite, got {v}")
+    return v
+
+
+def check_positive(name, v):
+    v = _finite(name, v)
+    if not v > 0:
+        raise ValueError(f"{name} must be > 0 (valid range (0, inf)), got {v}")
+    return v
+
+
+def check_fraction(name, v):
+    v = _finite(name, v)
+    if not 0.0 <= v <= 1.0:
+        raise ValueError(f"{name} must be in [0, 1], got {v}")
+    return v
+
+
+@dataclass(frozen=True)
+class Spacecraft:
+    """A symmetric top with a cone-frustum sun shield (memo section 3, Figure 2).  SI units.
+
+    a            radius of the flat top and inner radius of the shield, m, > 0
+    b            outer radius of the shield, m, > a
+    h            height of the flat top above the centre of mass, m (any finite value)
+    alpha        cone angle, rad, in (0, pi/2]; pi/2 is a flat annulus
+    albedo_cone  specular reflectance A_C of the shield's lit side, [0, 1]
+    albedo_top   specular reflectance A_T of the flat top, [0, 1]
+    I_xy         transverse principal moment, kg m^2, > 0
+    I_z          axial principal moment, kg m^2, in (0, 2 I_xy] (triangle inequality)
+    diffuse_cone Lambertian fraction D_C of the shield (issue 4; memo: 0); A_C + D_C <= 1
+    diffuse_top  Lambertian fraction D_T of the top; A_T + D_T <= 1
+    """
+    a: float
+    b: float
+    h: float
+    alpha: float
+    albedo_cone: float
+    albedo_top: float
+    I_xy: float
+    I_z: float
+    diffuse_cone: float = 0.0
+    diffuse_top: float = 0.0
+
+    def __post_init__(self):
+        set_ = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731 (frozen dataclass)
+        set_("a", check_positive("a", self.a))
+        set_("b", check_positive("b", self.b))
+        if not self.b > self.a:
+            raise ValueError(f"b must be > a (outer radius beyond the top's radius a={self.a}), got {self.b}")
+        set_("h", _finite("h", self.h))
+        al = _finite("alpha", self.alpha)
+        if not 0.0 < al <= math.pi / 2:
+            raise ValueError(f"alpha must be in (0, pi/2] rad, got {al}")
+        set_("alpha", al)
+        for k in ("albedo_cone", "albedo_top", "diffuse_cone", "diffuse_top"):
+            set_(k, check_fraction(k, getattr(self, k)))
+        if self.albedo_cone + self.diffuse_cone > 1.0:
+            raise ValueError("albedo_cone + diffuse_cone must be <= 1, got "
+                             f"{self.albedo_cone + self.diffuse_cone}")
+        if self.albedo_top + self.diffuse_top > 1.0:
+            raise ValueError("albedo_top + diffuse_top must be <= 1, got "
+                             f"{self.albedo_top + self.diffuse_top}")
+        set_("I_xy", check_positive("I_xy", self.I_xy))
+        set_("I_z", check_positive("I_z", self.I_z))
+        if self.I_z > 2 * self.I_xy:
+            raise ValueError(f"I_z must be <= 2 I_xy = {2 * self.I_xy} (triangle inequality of a "
+                             f"rigid body's moments), got {self.I_z}")
+
+    @property
+    def geom(self):
+        """The generated code's GEOM layout (a, b, h, alpha, A_C, A_T, D_C, D_T)."""
+        return np.array([self.a, self.b, self.h, self.alpha, self.albedo_cone, self.albedo_top,
+                         self.diffuse_cone, self.diffuse_top], dtype=np.float64)
+
+    @property
+    def inertia(self):
+        return np.array([self.I_xy, self.I_z], dtype=np.float64)
+
+    @property
+    def beta(self):
+        """memo eq. (16): (I_xy - I_z)/I_xy."""
+        return (self.I_xy - self.I_z) / self.I_xy
+
+    def replace(self, **changes):
+        d = {f.name: getattr(self, f.name) for f in fields(self)}
+        d.update(changes)
+        return Spacecraft(**d)
+
+    def as_dict(self):
+        return {f.name: getattr(self, f.name) for f in fields(self)}
+
+
+# FAME-like default.  Published (FAME mission descriptions, 1999): spin period 20 minutes, Sun
+# angle 35 degrees (spin axis to Sun line), precession about the Sun line in about 10 days.
+# Assumed, chosen to reproduce those (the memo gives no dimensions): a 0.8 m flat top, a shield
+# out to 1.6 m at a cone angle of 80 degrees, the top 0.5 m above the centre of mass, solar-cell
+# top albedo 0.1, shield albedo 0.3 (specular, no diffuse part), and moments of inertia making
+# the precession period 10.0 days at the 35 degree Sun angle under 1 AU radiation pressure
+# (I_z/I_xy = 4/3, an oblate spinner: stable about its major axis).
+FAME_SPIN_PERIOD = 20 * 60.0
+FAME_SUN_ANGLE = math.radians(35.0)
+FAME = Spacecraft(a=0.8, b=1.6, h=0.5, alpha=math.radians(80.0), albedo_cone=0.3,
+                  albedo_top=0.1, I_xy=109.1, I_z=145.5)
+
+
+def check_unit_vector(name, p, tol=1e-9):
+    p = np.asarray(p, dtype=np.float64)
+    if p.shape != (3,):
+        raise ValueError(f"{name} must be a 3-vector, got shape {p.shape}")
+    if not np.all(np.isfinite(p)):
+        raise ValueError(f"{name} must be finite, got {p}")
+    n = float(np.linalg.norm(p))
+    if abs(n - 1.0) > tol:
+        raise ValueError(f"{name} must be a unit vector (|{name}| = 1 within {tol}), got |{name}| = {n}")
+    return p
+
+
+def check_pressure(P):
+    P = _finite("P", P)
+    if P < 0:
+        raise ValueError(f"P must be >= 0 N/m^2, got {P}")
+    return P
+
+
+THETA_MIN = 1e-6   # rad: the Euler form (memo eq. 18) divides by sin(theta)
+
+
+def check_state(y):
+    y = np.asarray(y, dtype=np.float64)
+    if y.shape != (6,):
+        raise ValueError(f"y must have shape (6,) = (phi, theta, psi, phi', theta', psi'), got {y.shape}")
+    if not np.all(np.isfinite(y)):
+        raise ValueError(f"y must be finite (no NaN/inf), got {y}")
+    check_theta(y[1])
+    return y
+
+
+def check_theta(theta, name="theta"):
+    theta = _finite(name, theta)
+    if abs(math.sin(theta)) < THETA_MIN:
+        raise ValueError(f"{name} must keep |sin(theta)| >= {THETA_MIN} (the Euler-angle equations, "
+                         f"memo eq. 18, are singular at theta = 0 and pi), got {theta}")
+    return theta
