@@ -635,4 +635,13 @@ def printed() -> dict[str, dict[str, dict[str, object]]]:
         ),
     }
 
+    # ------------------------------------------------------------------ eq 22
+    # md (22): δΩ_ψ + δΩ_φ cosθ − δθ Ω_φ sinθ  (left-hand side; δ's as their own symbols)
+    d_psi, d_phi, d_theta = S.delta_Om_psi, S.delta_Om_phi, S.delta_theta
+    out["22"] = {"variation": _one(d_psi + d_phi * cth - d_theta * S.dphi * sth)}
+
+    # ------------------------------------------------------------------ section 3.2.2
+    # md: P = f_Sun/c = 4.5e-5 dyne cm^-2 = 4.5e-6 N m^-2
+    out["3.2.2"] = {"P_rad": _one(sp.Rational(45, 10) * sp.Rational(1, 10**6))}
+
     return out

@@ -137,7 +137,7 @@ def axial_rate_derivative(accels=None):
 
 def axial_rate_variation():
     """memo eq. (22): first variation of psi' + phi' cos theta in (psi', phi', theta)."""
-    d_psi, d_phi, d_theta = sp.symbols("delta_Omega_psi delta_Omega_phi delta_theta", real=True)
+    d_psi, d_phi, d_theta = S.delta_Om_psi, S.delta_Om_phi, S.delta_theta
     w = axial_rate()
     var = (sp.diff(w, S.dpsi) * d_psi + sp.diff(w, S.dphi) * d_phi + sp.diff(w, S.theta) * d_theta)
     return sp.expand(var), (d_psi, d_phi, d_theta)

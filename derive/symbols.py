@@ -96,3 +96,5 @@ p_bx, p_by, p_bz = sp.symbols("p_x p_y p_z", real=True)
 D_C, D_T, D = sp.symbols("D_C D_T D", nonnegative=True)
 # polar radius on the flat top
 r_top = sp.Symbol("r_top", nonnegative=True)
+# variations of eq. 22
+delta_Om_psi, delta_Om_phi, delta_theta = sp.symbols("delta_Omega_psi delta_Omega_phi delta_theta", real=True)

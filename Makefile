@@ -1,0 +1,37 @@
+# symtop-gen: `make check` (set-up, derive, verify, report) and `make test`.
+PYTHON ?= python3
+VENV   := .venv
+VPY    := $(VENV)/bin/python
+STAMP  := $(VENV)/.installed
+export PYTHONHASHSEED := 0
+
+.PHONY: all env derive check test bench results clean
+
+all: check
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(VPY) -m pip install -q --upgrade pip
+	$(VPY) -m pip install -q -e ".[test,results]"
+	touch $(STAMP)
+
+env: $(STAMP)
+
+## regenerate generated/ from derive/ (commit the result)
+derive: $(STAMP)
+	$(VPY) -m derive
+
+## is generated/ current, every memo equation vs the derivation, numerical checks
+check: $(STAMP)
+	$(VPY) -m symtop_gen.check
+
+## the test suite
+test: $(STAMP)
+	$(VPY) -m pytest -q -p no:cacheprovider
+
+## benchmarks (not tests): ratios against baselines run in the same process
+bench: $(STAMP)
+	$(VPY) scripts/bench.py
+
+clean:
+	rm -rf build .pytest_cache
