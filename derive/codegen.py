@@ -164,21 +164,19 @@ def module_constants():
             [], _src("surface_force", "codegen"), consts)
 
 
-MODULES = {
-    "constants": module_constants,
-    "shield_torque": module_shield_torque,
-    "symtop_rhs": module_symtop_rhs,
-    "invariants": module_invariants,
-    "precession": module_precession,
-}
+def _resolve(ref):
+    import importlib
+    mod, fn = ref.split(":")
+    return getattr(importlib.import_module(mod), fn)
 
 
 def render_all():
-    """{file name: text} for every generated module."""
+    """{file name: text} for every generated module listed in derive/registry.py."""
+    from derive.registry import GENERATED
     from symtop_gen.emitter import render_module
     out = {}
-    for name, build in MODULES.items():
-        spec = build()
+    for name, ref in GENERATED.items():
+        spec = _resolve(ref)()
         doc, fns, sources = spec[:3]
         consts = spec[3] if len(spec) > 3 else None
         out[name + ".py"] = render_module(doc, fns, sources, ROOT, consts)

@@ -134,7 +134,7 @@ def check_dynamics(days=30.0):
     y0f = y0.copy()
     y0f[3] = 1e-4
     y0f[4] = 2e-5
-    rf = st.simulate(sc, y0f, T, p, 0.0)
+    rf = st.simulate(sc, y0f, T, p, 0.0, rtol=1e-12, atol=1e-14)
     out["energy_drift_free"] = rf.drift["energy"]
     out["L_drift_free"] = rf.drift["angular_momentum"]
     mean = (r.y_final[0] - y0[0]) / T
@@ -175,6 +175,16 @@ def main(argv=None):
     n = {k: sum(r.verdict == k for r in rs) for k in ("agrees", "erratum", "not comparable")}
     lines += ["## Memo equations", "", f"{len(rs)} rows: {n['agrees']} agree, {n['erratum']} "
               f"errata, {n['not comparable']} not comparable.", "", table]
+    from derive.registry import CHECK_ROWS, NUMERIC_CHECKS, resolve
+    if CHECK_ROWS:
+        print("== beyond the memo: derived extensions")
+        ext = [r for ref in CHECK_ROWS for r in resolve(ref)()]
+        t2 = table_markdown(ext)
+        print(t2)
+        lines += ["## Beyond the memo", "", t2]
+        for r in ext:
+            if r.verdict != "agrees":
+                failures.append(f"extension check {r.eq} {r.quantity}: {r.verdict} {r.detail}")
     print("== numerical checks")
     num = []
 
@@ -192,13 +202,16 @@ def main(argv=None):
     dyn = check_dynamics()
     record("FAME 30 d: relative drift of psi' + phi' cos(theta) (eq 20)", dyn["axial_drift_30d"], 1e-10,
            dyn["axial_drift_30d"] <= 1e-10)
-    record("torque-free 30 d: relative energy drift", dyn["energy_drift_free"], 1e-10, dyn["energy_drift_free"] <= 1e-10)
-    record("torque-free 30 d: relative |L| drift", dyn["L_drift_free"], 1e-10, dyn["L_drift_free"] <= 1e-10)
+    record("torque-free 30 d (rtol 1e-12): relative energy drift", dyn["energy_drift_free"], 1e-10, dyn["energy_drift_free"] <= 1e-10)
+    record("torque-free 30 d (rtol 1e-12): relative |L| drift", dyn["L_drift_free"], 1e-10, dyn["L_drift_free"] <= 1e-10)
     record(f"FAME 30 d: mean precession {dyn['precession_integrated']:.6e} rad/s vs eq 57 "
            f"{dyn['precession_eq57']:.6e}: rel diff", dyn["precession_rel_diff"], dyn["precession_bound"],
            dyn["precession_rel_diff"] <= dyn["precession_bound"])
     record(f"nulling alpha = {dyn['nulling_alpha_deg']:.4f} deg: precession / flat-shield precession",
            dyn["nulled_over_flat"], 1e-3, dyn["nulled_over_flat"] <= 1e-3)
+    for ref in NUMERIC_CHECKS:
+        for name, value, limit, ok in resolve(ref)():
+            record(name, value, limit, ok)
     lines += ["## Numerical checks", ""] + num + ["", "The precession bound is 3 |Omega_phi / ((1 - beta) "
               "Omega_psi)|: the fast-top result (eq 57) drops terms of relative order "
               "Omega_phi/Omega_psi.", "", f"Elapsed: {time.time() - t0:.0f} s."]

@@ -1,0 +1,31 @@
+"""What the project emits and checks, in one list each.
+
+GENERATED      generated/<name>.py  <-  "module:function" returning
+               (doc, [symtop_gen.emitter.Function], [source files], optional constants)
+CHECK_ROWS     "module:function" returning [derive.verify.Row]: symbolic checks beyond the memo,
+               printed by `make check` in the table "Beyond the memo"
+NUMERIC_CHECKS "module:function" returning [(name, value, limit, ok)]: numerical checks printed
+               by `make check` (a failing one fails the check)
+
+This file is not among any generated module's hashed sources, so adding an entry does not
+touch the others.
+"""
+GENERATED = {
+    "constants": "derive.codegen:module_constants",
+    "shield_torque": "derive.codegen:module_shield_torque",
+    "symtop_rhs": "derive.codegen:module_symtop_rhs",
+    "invariants": "derive.codegen:module_invariants",
+    "precession": "derive.codegen:module_precession",
+}
+
+CHECK_ROWS = [
+]
+
+NUMERIC_CHECKS = [
+]
+
+
+def resolve(ref):
+    import importlib
+    mod, fn = ref.split(":")
+    return getattr(importlib.import_module(mod), fn)
