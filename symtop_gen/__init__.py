@@ -9,3 +9,6 @@ from symtop_gen.dynamics import (SimulationResult, body_direction, invariants, n
 __all__ = ["FAME", "FAME_SPIN_PERIOD", "FAME_SUN_ANGLE", "Spacecraft", "SimulationResult",
            "body_direction", "invariants", "nulling_angle", "precession_rate", "rhs", "simulate",
            "torque"]
+
+from symtop_gen.ensembles import EnsembleSimulation, simulate_many  # issue 3
+__all__ += ["EnsembleSimulation", "simulate_many"]
