@@ -19,6 +19,7 @@ GENERATED = {
 }
 
 CHECK_ROWS = [
+    "derive.diffuse:check_rows",
 ]
 
 NUMERIC_CHECKS = [

@@ -3,11 +3,12 @@
 Everything numerical comes from generated/ (``make derive``); this package is the thin runtime.
 """
 from symtop_gen.spacecraft import FAME, FAME_SPIN_PERIOD, FAME_SUN_ANGLE, Spacecraft
-from symtop_gen.dynamics import (SimulationResult, body_direction, invariants, nulling_angle,
+from symtop_gen.dynamics import (SimulationResult, body_direction, cone_angle_for, invariants,
+                                 nulling_angle,
                                  precession_rate, rhs, simulate, torque)
 
 __all__ = ["FAME", "FAME_SPIN_PERIOD", "FAME_SUN_ANGLE", "Spacecraft", "SimulationResult",
-           "body_direction", "invariants", "nulling_angle", "precession_rate", "rhs", "simulate",
+           "body_direction", "cone_angle_for", "invariants", "nulling_angle", "precession_rate", "rhs", "simulate",
            "torque"]
 
 from symtop_gen.ensembles import EnsembleSimulation, simulate_many  # issue 3

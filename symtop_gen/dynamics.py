@@ -272,3 +272,54 @@ def _simulate_scipy(y0, t_end, p, rtol, atol, t_eval):
         [e[0] for e in sol.t_events if len(e)][0]), np.asarray(y_final), sol.status,
         sol.message if reason is None else f"stopped: {reason}", reason, int(len(sol.t)),
         int(sol.nfev), "scipy")
+
+
+def cone_angle_for(sc, precession_period, theta, spin_rate, p_hat, P, phi=0.0):
+    """The cone angle alpha (rad) giving a wanted precession period (s) by memo eq. (57)
+    (beyond the memo, issue 4): the inverse of precession_rate in alpha.
+
+    precession_period is signed: > 0 for precession in the sense of the flat shield's
+    (alpha = pi/2), < 0 for the opposite sense; the nulling angle is the infinite-period case.
+    Only shields fully lit at this Sun angle are considered (alpha above the Sun angle); of
+    several solutions the one nearest pi/2 is returned.  ValueError when none exists."""
+    _check_sc(sc)
+    T = _finite("precession_period", precession_period)
+    if T == 0.0:
+        raise ValueError("precession_period must be nonzero (s); use nulling_angle for an "
+                         "infinite period")
+    theta = check_theta(theta)
+    spin_rate = _finite("spin_rate", spin_rate)
+    if spin_rate == 0.0:
+        raise ValueError("spin_rate must be nonzero")
+    p_hat = check_unit_vector("p_hat", p_hat)
+    P = check_pressure(P)
+    pb = body_direction(phi, theta, 0.0, p_hat)
+    xi = sun_angle(pb)
+    if xi >= math.pi / 2:
+        raise ValueError("theta/p_hat: the flat top is unlit at this Sun angle "
+                         f"({math.degrees(xi):.3f} deg >= 90 deg)")
+    flat_sense = math.copysign(1.0, precession_rate(sc.replace(alpha=math.pi / 2), theta,
+                                                   spin_rate, p_hat, P, phi))
+    want = flat_sense * 2 * math.pi / T
+    g = sc.geom.copy()
+
+    def f(al):
+        g[3] = al
+        return GP.precession_rate(theta, phi, spin_rate, g, sc.inertia, p_hat, P) - want
+
+    lo_lim = xi + 1e-9
+    grid = np.linspace(math.pi / 2, lo_lim, 2001)
+    prev = f(grid[0])
+    if prev == 0.0:
+        return math.pi / 2
+    from scipy.optimize import brentq
+    for lo, hi in zip(grid[1:], grid[:-1]):
+        cur = f(lo)
+        if (cur > 0) != (prev > 0):
+            return float(brentq(f, lo, hi, xtol=1e-14, rtol=4 * np.finfo(float).eps))
+        prev = cur
+    raise ValueError(
+        f"precession_period: no cone angle alpha in ({math.degrees(xi):.3f}, 90] deg (fully lit at "
+        f"this Sun angle) gives a precession period of {T:.6g} s; reachable rates span "
+        f"[{min(f(a) + want for a in grid):.4g}, {max(f(a) + want for a in grid):.4g}] rad/s "
+        "(signed, flat-shield sense positive)")
