@@ -128,6 +128,9 @@ def nulling_angle(sc, tol=1e-13):
     """memo eqs. (60)-(61): the cone angle alpha (rad) nulling the precession, the root of
     G(alpha) = 0 nearest below pi/2.  Raises ValueError when there is none in (0, pi/2]."""
     _check_sc(sc)
+    if sc.diffuse_cone or sc.diffuse_top:
+        raise ValueError("sc: nulling_angle (memo eq. 61) is derived for the specular model; "
+                         "diffuse_cone and diffuse_top must be 0")
     g = sc.geom[[0, 1, 2, 3, 4, 5]]
     out = np.empty(2)
 
