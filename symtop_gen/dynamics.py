@@ -264,17 +264,15 @@ def _simulate_scipy(y0, t_end, p, rtol, atol, t_eval):
         return e
 
     sol = solve_ivp(f, (0.0, t_end), y0, method="DOP853", rtol=rtol, atol=atol, t_eval=t_eval,
-                    events=[make_event(k) for k in range(3)])
-    reason = None
+                    events=[make_event(k) for k in range(3)], dense_output=True)
+    reason, t_final = None, float(t_end)
     if sol.status == 1:
-        for k, te in enumerate(sol.t_events):
-            if len(te):
-                reason = EVENT_NAMES[k]
-    y_final = sol.y[:, -1] if t_eval is None else (sol.y_events[[len(e) > 0 for e in sol.y_events].index(True)][0] if reason else sol.sol(t_end) if sol.sol else sol.y[:, -1])
-    return SimulationResult(sol.t, sol.y, float(sol.t[-1]) if reason is None else float(
-        [e[0] for e in sol.t_events if len(e)][0]), np.asarray(y_final), sol.status,
-        sol.message if reason is None else f"stopped: {reason}", reason, int(len(sol.t)),
-        int(sol.nfev), "scipy")
+        k = next(i for i, te in enumerate(sol.t_events) if len(te))
+        reason, t_final = EVENT_NAMES[k], float(sol.t_events[k][0])
+    y_final = np.asarray(sol.sol(t_final))
+    msg = sol.message if reason is None else f"terminated by event '{reason}' at t={t_final}"
+    return SimulationResult(sol.t, sol.y, t_final, y_final, int(sol.status), msg, reason,
+                            int(len(sol.t)), int(sol.nfev), "scipy")
 
 
 def cone_angle_for(sc, precession_period, theta, spin_rate, p_hat, P, phi=0.0):
