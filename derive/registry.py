@@ -16,9 +16,11 @@ GENERATED = {
     "symtop_rhs": "derive.codegen:module_symtop_rhs",
     "invariants": "derive.codegen:module_invariants",
     "precession": "derive.codegen:module_precession",
+    "instrument": "derive.emit_instrument:module_instrument",
 }
 
 CHECK_ROWS = [
+    "derive.instrument:check_rows",
     "derive.diffuse:check_rows",
 ]
 
