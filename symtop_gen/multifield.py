@@ -1,0 +1,245 @@
+"""Time-dependent multi-field dynamics: several seeded pressure series acting at once (issue 5).
+
+Composition only -- no formulas here.  ``rhs_fields`` evaluates every field's series at ``t``
+(:func:`symtop_gen.fields.pressure_at`), turns each field's direction into body components
+(generated ``body_direction``, memo eq. 37), adds the fields' generated shield torques
+(``torque_total``, memo eqs. 47 + 49), each with its own direction and its own optics, and calls
+the generated Euler-angle accelerations (``accel_symtop``, memo eq. 18).
+
+Per-field optics: a field with ``albedo_override`` (the solar wind: absorbed protons, 0) uses
+the spacecraft's geometry with A_C = A_T = D_C = D_T = that value's absorbed model (0); a field
+without it (sunlight) uses the spacecraft's optical albedos.
+
+Flat parameter vector ``p`` (one per ensemble member, so that
+:func:`symtop_gen.ensemble.integrate_many` can take it):
+
+    p = [I_xy, I_z, m, cubic,  (geom_f[8], t0_f, dt_f, n_f) for f in 0..m-1,
+         (P_f[n_f], p_hat_f[n_f, 3] row-major) for f in 0..m-1,  tail-padding]
+
+Stops: where the shield stops being fully lit for any field or the top is unlit
+(events ``shield_partly_lit``, ``top_unlit``, as in :mod:`symtop_gen.dynamics`), where theta
+reaches 0 or pi, and -- since series are never extrapolated -- the right-hand side is NaN
+outside a series' grid (the run then stops with a non-finite status, reported as
+``left_series_grid``); :func:`simulate_fields` refuses a ``t_end`` beyond any grid up front.
+"""
+import math
+from dataclasses import dataclass, field
+from typing import Optional, Sequence
+
+import numba
+import numpy as np
+
+from generated import shield_torque as GS
+from generated import symtop_rhs as GR
+from symtop_gen.fields import PressureSeries, pressure_at
+from symtop_gen.spacecraft import THETA_MIN, Spacecraft, check_state, _finite
+
+HEADER = 4          # I_xy, I_z, m, cubic
+PER_FIELD = 11      # geom (8), t0, dt, n
+EVENT_NAMES = ("shield_partly_lit", "top_unlit", "theta_singular")
+
+
+@numba.njit(cache=True, nogil=True)
+def _data_offset(p, f):
+    m = int(p[2])
+    off = HEADER + PER_FIELD * m
+    for g in range(f):
+        off += 4 * int(p[HEADER + PER_FIELD * g + 10])
+    return off
+
+
+@numba.njit(cache=True, nogil=True)
+def field_at(t, p, f, out_phat):
+    """Pressure of field f at t (NaN outside its grid), its direction into out_phat (ref frame)."""
+    base = HEADER + PER_FIELD * f
+    t0 = p[base + 8]
+    dt = p[base + 9]
+    n = int(p[base + 10])
+    off = _data_offset(p, f)
+    P = p[off:off + n]
+    ph = p[off + n:off + 4 * n].reshape((n, 3))
+    return pressure_at(t, t0, dt, P, ph, out_phat, p[3] != 0.0)
+
+
+@numba.njit(cache=True, nogil=True)
+def torque_fields(t, y, p, K):
+    """Sum over the fields of the generated shield torque (body frame, N m) into K."""
+    m = int(p[2])
+    K[0] = 0.0
+    K[1] = 0.0
+    K[2] = 0.0
+    ph = np.empty(3)
+    pb = np.empty(3)
+    Kf = np.empty(3)
+    for f in range(m):
+        P = field_at(t, p, f, ph)
+        if P != P:
+            K[0] = np.nan
+            K[1] = np.nan
+            K[2] = np.nan
+            return
+        GS.body_direction(y[:3], ph, pb)
+        base = HEADER + PER_FIELD * f
+        GS.torque_total(pb, p[base:base + 8], P, Kf)
+        K[0] += Kf[0]
+        K[1] += Kf[1]
+        K[2] += Kf[2]
+
+
+@numba.njit(cache=True, nogil=True)
+def rhs_fields(t, y, p, out):
+    """dy/dt with the summed torques of every field (memo eq. 18 for K = sum_f K_f)."""
+    K = np.empty(3)
+    torque_fields(t, y, p, K)
+    out[0] = y[3]
+    out[1] = y[4]
+    out[2] = y[5]
+    acc = np.empty(3)
+    GR.accel_symtop(y, K, p[0:2], acc)
+    out[3] = acc[0]
+    out[4] = acc[1]
+    out[5] = acc[2]
+
+
+@numba.njit(cache=True, nogil=True)
+def events_fields(t, y, p, out):
+    """Validity events (> 0 while valid): min over fields with P > 0 of the lit margins (memo
+    eq. 33), and |sin theta| - THETA_MIN."""
+    m = int(p[2])
+    out[0] = 1.0
+    out[1] = 1.0
+    ph = np.empty(3)
+    pb = np.empty(3)
+    mg = np.empty(2)
+    for f in range(m):
+        P = field_at(t, p, f, ph)
+        if P > 0.0:
+            GS.body_direction(y[:3], ph, pb)
+            base = HEADER + PER_FIELD * f
+            GS.lit_margins(pb, p[base:base + 8], mg)
+            if mg[0] < out[0]:
+                out[0] = mg[0]
+            if mg[1] < out[1]:
+                out[1] = mg[1]
+    out[2] = abs(math.sin(y[1])) - THETA_MIN
+
+
+def field_geom(sc, series):
+    """The geom a field's torque is evaluated with: the spacecraft's optics, or an override."""
+    g = sc.geom.copy()
+    if series.albedo_override is not None:
+        a = float(series.albedo_override)
+        if a != 0.0:
+            raise ValueError(f"series {series.name!r}: albedo_override must be None or 0 "
+                             f"(absorbed flux), got {a}")
+        g[4:8] = 0.0
+    return g
+
+
+def _check_series(fields):
+    if isinstance(fields, PressureSeries):
+        fields = [fields]
+    fields = list(fields)
+    if not fields:
+        raise ValueError("fields must be a non-empty sequence of PressureSeries")
+    for s in fields:
+        if not isinstance(s, PressureSeries):
+            raise ValueError(f"fields must contain PressureSeries, got {type(s).__name__}")
+        if not (np.all(np.isfinite(s.P)) and np.all(s.P >= 0) and np.all(np.isfinite(s.p_hat))):
+            raise ValueError(f"series {s.name!r}: P must be finite and >= 0, p_hat finite")
+    return fields
+
+
+def pack_params(sc, fields, cubic=True, length=None):
+    """The flat parameter vector of :func:`rhs_fields` (module docstring); zero-padded to
+    ``length`` when given (so that ensemble members of different sizes share one array)."""
+    if not isinstance(sc, Spacecraft):
+        raise ValueError(f"sc must be a symtop_gen.Spacecraft, got {type(sc).__name__}")
+    fields = _check_series(fields)
+    head = [sc.I_xy, sc.I_z, float(len(fields)), 1.0 if cubic else 0.0]
+    for s in fields:
+        head += list(field_geom(sc, s)) + [float(s.t0), float(s.dt), float(s.n)]
+    data = [np.concatenate([s.P, s.p_hat.ravel()]) for s in fields]
+    p = np.concatenate([np.array(head)] + data)
+    if length is not None:
+        if length < p.size:
+            raise ValueError(f"length must be >= {p.size} (the packed size), got {length}")
+        p = np.concatenate([p, np.zeros(length - p.size)])
+    return p
+
+
+def grid_span(fields):
+    """(latest t0, earliest grid end) over the series: where every series is defined."""
+    fields = _check_series(fields)
+    return max(s.t0 for s in fields), min(s.t_end for s in fields)
+
+
+@dataclass
+class FieldsResult:
+    """t (s), y (6, len(t)), final state, status, stop reason, counters, the series used."""
+    t: np.ndarray
+    y: np.ndarray
+    t_final: float
+    y_final: np.ndarray
+    status: int
+    message: str
+    stop_reason: Optional[str]
+    n_steps: int
+    n_rhs: int
+    fields: list = field(default_factory=list)
+
+    @property
+    def success(self):
+        return self.status >= 0
+
+    def save(self, path):
+        """The trajectory (.npz) and, beside it, every series (<stem>.<field>.npz)."""
+        from pathlib import Path
+        path = Path(path)
+        np.savez(path, t=self.t, y=self.y, status=self.status, message=self.message)
+        for s in self.fields:
+            s.save(path.with_name(f"{path.stem}.{s.name}.npz"))
+
+
+def _stop_reason(status, event_name, t_final, t_hi):
+    if event_name is not None:
+        return event_name
+    if status < 0 and t_final >= t_hi * (1 - 1e-12) - 1e-9:
+        return "left_series_grid"
+    return None
+
+
+def simulate_fields(sc, y0, t_end, fields: Sequence[PressureSeries], t0=0.0, rtol=1e-10,
+                    atol=1e-12, t_eval=None, cubic=True, max_steps=10 ** 8):
+    """Integrate memo eq. (18) under the summed torques of several time-dependent fields.
+
+    fields: PressureSeries (symtop_gen.fields), e.g. RadiationField().realize(...) and
+    SolarWindField().realize(...).  [t0, t_end] must lie within every series' grid
+    (ValueError otherwise: series are not extrapolated).  cubic: Catmull-Rom (C1)
+    interpolation of the series (default; linear has kinks the step control must resolve)."""
+    from symtop_gen.integrator import integrate
+    fields = _check_series(fields)
+    y0 = check_state(y0)
+    t0 = _finite("t0", t0)
+    t_end = _finite("t_end", t_end)
+    if not t_end > t0:
+        raise ValueError(f"t_end must be > t0 = {t0} s, got {t_end}")
+    lo, hi = grid_span(fields)
+    if t0 < lo or t_end > hi:
+        raise ValueError(f"[t0, t_end] = [{t0}, {t_end}] s must lie within every series' grid, "
+                         f"valid range [{lo}, {hi}] s")
+    p = pack_params(sc, fields, cubic)
+    ev = np.empty(3)
+    events_fields(t0, y0, p, ev)
+    if ev[0] <= 0 or ev[1] <= 0:
+        raise ValueError("y0: the shield is not fully lit (or the top is unlit) for some field "
+                         "at t0; the closed-form torques (memo eqs. 33, 47, 49) do not apply")
+    if t_eval is not None:
+        t_eval = np.asarray(t_eval, dtype=np.float64)
+        if t_eval.ndim != 1 or np.any(np.diff(t_eval) <= 0) or t_eval[0] < t0 or t_eval[-1] > t_end:
+            raise ValueError("t_eval must be a strictly increasing 1-D array within [t0, t_end]")
+    r = integrate(rhs_fields, y0, (t0, t_end), p, rtol=rtol, atol=atol, t_eval=t_eval,
+                  events=events_fields, n_events=3, event_names=EVENT_NAMES, max_steps=max_steps)
+    reason = _stop_reason(r.status, r.event_name, r.t_final, hi)
+    return FieldsResult(r.t, r.y, r.t_final, r.y_final, r.status, r.message, reason, r.n_steps,
+                        r.n_rhs, fields)
