@@ -1,0 +1,409 @@
+#!/usr/bin/env python
+"""`make bench` (issue 3): speed and accuracy of the simulation paths, measured in one run.
+
+FAME-like spacecraft (st.FAME, 20-min spin, 35 deg Sun angle, 1 AU radiation pressure), rtol 1e-10,
+atol 1e-12, spans of 1, 30 and 365 days.  For each span and method: wall time (median of the
+runs shown), accepted steps, RHS calls, and the final-state error in phi, theta, psi against a
+high-accuracy reference.  Methods:
+
+ (1) scipy.integrate.solve_ivp(DOP853) + sympy.lambdify of the derivation itself
+     (derive.rigid_body.symmetric_top_accelerations with the torque
+     derive.cone_torque.cone_torque_full + derive.flattop_torque.top_torque, the FAME numbers
+     substituted; lambdify(modules="math", cse=True), the fastest plain lambdify) -- what a
+     user would write;
+ (2) solve_ivp(DOP853) + the generated numba RHS (generated/symtop_rhs.py);
+ (3) the compiled DOP853 (st.simulate, default method; its three validity events included);
+ heyoka.py (Taylor, tol = machine eps) when importable, its JIT (construction) time separate,
+     on the plain state and on the state with the mean rates of phi and psi taken out.
+
+Reference: the compiled DOP853 at rtol 1e-13, atol 1e-15 on the better-scaled state
+(phi and psi with their mean rates -- memo eq. 57 and the axial integral -- taken out:
+v = phi - W_phi t, u = psi - W_psi t, and their rates), whose RHS is the same derivation with
+the substitution made in SymPy and emitted by symtop_gen.emitter at run time.  Its own error is
+estimated by the same run at rtol 1e-14 (row "reference uncertainty").
+
+Also: the cost of one generated RHS call inside a compiled loop (ns) and from Python (us), and a
+1000-member 30-day ensemble (st.simulate_many) on all cores.
+
+Usage: scripts/bench.py [--quick] [--out build/bench.md] [--no-heyoka] [--ensemble N]
+--quick: tiny spans, one run each, a small ensemble, no heyoka (a smoke run).
+"""
+import argparse
+import math
+import os
+import platform
+import statistics
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+import numba  # noqa: E402
+import numpy as np  # noqa: E402
+import sympy as sp  # noqa: E402
+
+import symtop_gen as st  # noqa: E402
+from generated import symtop_rhs as GR  # noqa: E402
+from generated.constants import RADIATION_PRESSURE_1AU  # noqa: E402
+from symtop_gen.dynamics import params_vector  # noqa: E402
+
+DAY = 86400.0
+RTOL, ATOL = 1e-10, 1e-12
+REF_RTOL, REF_ATOL = 1e-13, 1e-15
+
+
+def log(*a):
+    print(*a, file=sys.stderr, flush=True)
+
+
+def machine():
+    cpu = "unknown"
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return (f"{os.cpu_count()} cores (nproc), {cpu}; Python {platform.python_version()}, "
+            f"numba {numba.__version__}, numpy {np.__version__}, sympy {sp.__version__}, "
+            f"numba threads {numba.get_num_threads()}; load average at this point "
+            f"{os.getloadavg()[0]:.2f} (other processes share the cores)")
+
+
+def timed(fn, n):
+    ts, out = [], None
+    for _ in range(n):
+        t0 = time.perf_counter()
+        out = fn()
+        ts.append(time.perf_counter() - t0)
+    return statistics.median(ts), out
+
+
+# ----------------------------------------------------------------------------------------------
+# the problem and the derivation's expressions
+# ----------------------------------------------------------------------------------------------
+SC = st.FAME
+W = 2 * math.pi / st.FAME_SPIN_PERIOD
+Y0 = np.array([0.0, st.FAME_SUN_ANGLE, 0.0, 0.0, 0.0, W])
+P_HAT = np.array([0.0, 0.0, -1.0])
+P = RADIATION_PRESSURE_1AU
+PARAMS = params_vector(SC, P_HAT, P)
+W_PHI = st.precession_rate(SC, Y0[1], W, P_HAT, P)           # memo eq. (57)
+W_PSI = W - W_PHI * math.cos(Y0[1])                           # axial integral psi' + phi' cos(theta)
+
+
+def derivation():
+    """The derivation's accelerations with (a) the full shield torque, FAME numbers substituted
+    (for lambdify and heyoka) and (b) the factored torque of derive.codegen, symbolic params."""
+    from derive import codegen as CG
+    from derive import symbols as S
+    from derive.cone_torque import cone_torque_full, to_ref
+    from derive.flattop_torque import top_torque
+    from derive.rigid_body import symmetric_top_accelerations
+    acc = symmetric_top_accelerations()
+    Ks = (S.K_x, S.K_y, S.K_z)
+    Kfull = to_ref(cone_torque_full(S.A_C, S.D_C) + top_torque(S.A_T, S.D_T))
+    nums = {S.a: SC.a, S.b: SC.b, S.h: SC.h, S.alpha: SC.alpha, S.A_C: SC.albedo_cone,
+            S.A_T: SC.albedo_top, S.D_C: SC.diffuse_cone, S.D_T: SC.diffuse_top,
+            S.I_xy: SC.I_xy, S.I_z: SC.I_z, S.beta: SC.beta, S.P: P,
+            S.p_X: P_HAT[0], S.p_Y: P_HAT[1], S.p_Z: P_HAT[2]}
+    Kn = Kfull.xreplace(nums)
+    full = [e.xreplace(dict(zip(Ks, Kn))).xreplace(nums) for e in acc]
+    zxp = sp.Matrix([-S.p_by, S.p_bx, 0])
+    Kf = to_ref(S.P * (CG.KC1 * S.p_bz + CG.KC0) * zxp)
+    fast = [e.subs(CG.BETA).xreplace(dict(zip(Ks, Kf))) for e in acc]
+    return S, CG, full, fast
+
+
+def scaled(S, exprs, Wf, Wp):
+    """The state (v, theta, u, v', theta', u') with phi = v + Wf t, psi = u + Wp t."""
+    v, u, dv, du = sp.symbols("v u dv du", real=True)
+    rep = {S.phi: v + Wf * S.t, S.psi: u + Wp * S.t, S.dphi: dv + Wf, S.dpsi: du + Wp}
+    return (v, S.theta, u, dv, S.dtheta, du), [dv, S.dtheta, du] + [e.xreplace(rep) for e in exprs]
+
+
+def emit_njit(name, inputs, outputs):
+    from symtop_gen.emitter import Function, render_function
+    src = render_function(Function(name, "bench: " + name, inputs, outputs))
+    src = src.replace("cache=True", "cache=False")
+    ns = {"math": math, "numba": numba}
+    exec(compile(src, f"<bench {name}>", "exec"), ns)
+    return ns[name]
+
+
+def to_plain(ys, t):
+    """(v, theta, u, ...) -> (phi, theta, psi, ...) at time t."""
+    y = np.array(ys, dtype=np.float64)
+    y[0] += W_PHI * t
+    y[2] += W_PSI * t
+    y[3] += W_PHI
+    y[5] += W_PSI
+    return y
+
+
+def from_plain(y):
+    ys = np.array(y, dtype=np.float64)
+    ys[3] -= W_PHI
+    ys[5] -= W_PSI
+    return ys
+
+
+# ----------------------------------------------------------------------------------------------
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--quick", action="store_true", help="tiny spans, one run each (smoke run)")
+    ap.add_argument("--out", default=str(ROOT / "build" / "bench.md"))
+    ap.add_argument("--no-heyoka", action="store_true")
+    ap.add_argument("--ensemble", type=int, default=None, help="ensemble members (default 1000)")
+    a = ap.parse_args(argv)
+    quick = a.quick
+    if quick:
+        spans = [0.02, 0.1]
+        reps = {"lambdify": [1, 1], "scipy-numba": [1, 1], "compiled": [1, 1], "heyoka": [1, 1]}
+        n_ens, ens_days, ens_reps, loop_n = (a.ensemble or 8), 0.05, 1, 10 ** 5
+    else:
+        spans = [1.0, 30.0, 365.0]
+        reps = {"lambdify": [5, 3, 1], "scipy-numba": [5, 3, 1], "compiled": [5, 5, 5],
+                "heyoka": [5, 5, 3]}
+        n_ens, ens_days, ens_reps, loop_n = (a.ensemble or 1000), 30.0, 3, 2 * 10 ** 6
+    use_heyoka = not (quick or a.no_heyoka)
+    hy = None
+    if use_heyoka:
+        try:
+            import heyoka as hy
+        except ImportError:
+            log("heyoka not importable: peer rows skipped (pip install .[bench])")
+
+    from scipy.integrate import solve_ivp
+    machine_start = machine()
+    log("machine:", machine_start)
+    t0 = time.perf_counter()
+    S, CG, full, fast = derivation()
+    t_sym = time.perf_counter() - t0
+    log(f"derivation expressions: {t_sym:.1f} s")
+
+    # (1) lambdify of the derivation
+    t0 = time.perf_counter()
+    lam = sp.lambdify((S.t, list(S.ANGLES + S.RATES)), list(S.RATES) + full, modules="math",
+                      cse=True)
+    t_lam = time.perf_counter() - t0
+    f_lam = lambda t, y: lam(t, y)  # noqa: E731  what a user passes to solve_ivp
+    # (2) the generated numba RHS from Python
+    buf = np.empty(6)
+
+    def f_gen(t, y):
+        GR.rhs_symtop(t, y, PARAMS, buf)
+        return buf.copy()
+
+    # the lambdified RHS agrees with the generated one
+    yt = np.array([0.3, 0.6, 1.1, 1e-5, 2e-6, W])
+    d = np.max(np.abs(np.array(f_lam(0.0, yt)) - f_gen(0.0, yt)) / (1e-30 + np.abs(f_gen(0.0, yt))))
+    log(f"lambdify vs generated RHS, max relative difference {d:.1e}")
+    assert d < 1e-8, d
+
+    # the better-scaled reference RHS (emitted at run time from the same derivation)
+    PR = CG.PARAMS + (sp.Symbol("W_phi"), sp.Symbol("W_psi"))
+    st_syms, sc_out = scaled(S, fast, PR[-2], PR[-1])
+    t0 = time.perf_counter()
+    st.simulate(SC, Y0, 10.0, P_HAT, P)
+    if quick:
+        rhs_scaled = None
+    else:
+        rhs_scaled = emit_njit("rhs_scaled", [("t", S.t), ("y", st_syms), ("p", PR)], sc_out)
+    p_scaled = np.concatenate([PARAMS[:len(CG.PARAMS)], [W_PHI, W_PSI]])
+    from symtop_gen.integrator import integrate
+    if not quick:
+        integrate(rhs_scaled, from_plain(Y0), (0.0, 10.0), p_scaled)
+    t_jit = time.perf_counter() - t0
+    log(f"numba JIT (scaled RHS, integrator cores): {t_jit:.1f} s")
+
+    def reference(T, rtol):
+        if quick:   # smoke run: no extra JIT, the plain state at the reference tolerance
+            r = st.simulate(SC, Y0, T, P_HAT, P, rtol=rtol, atol=REF_ATOL)
+            return r.y_final
+        r = integrate(rhs_scaled, from_plain(Y0), (0.0, T), p_scaled, rtol=rtol, atol=REF_ATOL)
+        assert r.status == 0, r.message
+        return to_plain(r.y_final, T)
+
+    def errs(y, ref):
+        return [abs(float(y[i] - ref[i])) for i in range(3)]
+
+    rows, ref_rows = [], []
+    hy_jit = {}
+    ta_plain = ta_scaled = None
+    if hy is not None:
+        hv = hy.make_vars("phi", "theta", "psi", "dphi", "dtheta", "dpsi")
+        sd = dict(zip(S.ANGLES + S.RATES, hv))
+        t0 = time.perf_counter()
+        sysp = list(zip(hv, [hy.from_sympy(e, sd) for e in list(S.RATES) + full]))
+        ta_plain = hy.taylor_adaptive(sysp, list(Y0))
+        hy_jit["plain"] = time.perf_counter() - t0
+        Wf, Wp = sp.Float(W_PHI, 17), sp.Float(W_PSI, 17)
+        st_full, sc_full = scaled(S, full, Wf, Wp)
+        hs = hy.make_vars("v", "theta", "u", "dv", "dtheta", "du")
+        sd2 = dict(zip(st_full, hs))
+        sd2[S.t] = hy.time
+        t0 = time.perf_counter()
+        syss = list(zip(hs, [hy.from_sympy(e, sd2) for e in sc_full]))
+        ta_scaled = hy.taylor_adaptive(syss, list(from_plain(Y0)))
+        hy_jit["scaled"] = time.perf_counter() - t0
+        log(f"heyoka JIT: plain {hy_jit['plain']:.1f} s, scaled {hy_jit['scaled']:.1f} s")
+
+    def run_heyoka(ta, y0, T):
+        ta.time = 0.0
+        ta.state[:] = y0
+        res = ta.propagate_until(T)
+        return res, ta.state.copy()
+
+    for k, days in enumerate(spans):
+        T = days * DAY
+        t0 = time.perf_counter()
+        ref = reference(T, REF_RTOL)
+        t_ref = time.perf_counter() - t0
+        ref2 = reference(T, REF_RTOL / 10)
+        ref_rows.append((days, t_ref, errs(ref, ref2)))
+        log(f"{days} d: reference {t_ref:.2f} s, uncertainty {errs(ref, ref2)}")
+
+        n = reps["lambdify"][k]
+        tm, sol = timed(lambda: solve_ivp(f_lam, (0, T), Y0, method="DOP853", rtol=RTOL,
+                                          atol=ATOL), n)
+        rows.append((days, "(1) SciPy DOP853 + sympy.lambdify RHS", n, tm, len(sol.t) - 1,
+                     sol.nfev, errs(sol.y[:, -1], ref)))
+        log(rows[-1])
+        n = reps["scipy-numba"][k]
+        tm, sol = timed(lambda: solve_ivp(f_gen, (0, T), Y0, method="DOP853", rtol=RTOL,
+                                          atol=ATOL), n)
+        rows.append((days, "(2) SciPy DOP853 + generated numba RHS", n, tm, len(sol.t) - 1,
+                     sol.nfev, errs(sol.y[:, -1], ref)))
+        log(rows[-1])
+        n = reps["compiled"][k]
+        tm, r = timed(lambda: st.simulate(SC, Y0, T, P_HAT, P, rtol=RTOL, atol=ATOL), n)
+        assert r.status == 0, r.message
+        rows.append((days, "(3) compiled DOP853 (st.simulate)", n, tm, r.n_steps, r.n_rhs,
+                     errs(r.y_final, ref)))
+        log(rows[-1])
+        if ta_plain is not None:
+            n = reps["heyoka"][k]
+            tm, (res, yh) = timed(lambda: run_heyoka(ta_plain, Y0, T), n)
+            rows.append((days, "heyoka.py, tol = eps", n, tm, int(res[3]), None, errs(yh, ref)))
+            log(rows[-1])
+            tm, (res, yh) = timed(lambda: run_heyoka(ta_scaled, from_plain(Y0), T), n)
+            rows.append((days, "heyoka.py, tol = eps, mean rates out", n, tm, int(res[3]), None,
+                         errs(to_plain(yh, T), ref)))
+            log(rows[-1])
+
+    # RHS cost
+    @numba.njit
+    def rhs_loop(y, p, out, n):
+        acc = 0.0
+        for i in range(n):
+            y[2] = 1e-3 * i
+            GR.rhs_symtop(0.0, y, p, out)
+            acc += out[3] + out[4] + out[5]
+        return acc
+
+    yl = Y0.copy()
+    out6 = np.empty(6)
+    rhs_loop(yl, PARAMS, out6, 10)
+    t_loop, _ = timed(lambda: rhs_loop(yl, PARAMS, out6, loop_n), 5)
+    ns_call = t_loop / loop_n * 1e9
+
+    def per_call(fn, n=20000):
+        t0 = time.perf_counter()
+        for _ in range(n):
+            fn()
+        return (time.perf_counter() - t0) / n * 1e6
+
+    us_gen = statistics.median(per_call(lambda: GR.rhs_symtop(0.0, yl, PARAMS, out6))
+                               for _ in range(5))
+    us_lam = statistics.median(per_call(lambda: lam(0.0, yl)) for _ in range(5))
+    log(f"RHS: {ns_call:.1f} ns compiled loop, {us_gen:.2f} us generated from Python, "
+        f"{us_lam:.2f} us lambdify from Python")
+
+    # ensemble
+    rng = np.random.default_rng(0)
+    y0s = np.tile(Y0, (n_ens, 1))
+    y0s[:, 1] += rng.uniform(-0.01, 0.01, n_ens)
+    y0s[:, 3:5] = rng.normal(scale=1e-6, size=(n_ens, 2))
+    Ps = P * rng.uniform(0.9, 1.1, n_ens)
+    Te = ens_days * DAY
+    te = np.linspace(0.0, Te, 31)
+    st.simulate_many(SC, y0s[:4], 60.0, P_HAT, Ps[:4], np.linspace(0, 60.0, 3))   # JIT
+    t_ens, ens = timed(lambda: st.simulate_many(SC, y0s, Te, P_HAT, Ps, te), ens_reps)
+    assert np.all(ens.status == 0)
+    t_one = statistics.median(
+        timed(lambda: st.simulate(SC, y0s[i], Te, P_HAT, Ps[i], t_eval=te), 1)[0]
+        for i in range(min(n_ens, 8)))
+    log(f"ensemble {n_ens} x {ens_days} d: {t_ens:.2f} s")
+
+    # ------------------------------------------------------------------------------------------
+    L = []
+    L.append("# `make bench`" + (" (--quick smoke run: tiny spans, timings meaningless)" if quick else ""))
+    L.append("")
+    L.append(f"Machine: {machine_start}; at the end: load average {os.getloadavg()[0]:.2f}.  Date: {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}.")
+    L.append("")
+    L.append(f"FAME-like spacecraft (st.FAME), 1 AU radiation pressure along -Z (Sun line), "
+             f"y0 = (0, 35 deg, 0, 0, 0, 2 pi/20 min), rtol {RTOL:g}, atol {ATOL:g}.  Wall time "
+             "is the median of the runs shown (the 365-day SciPy rows: one run, to keep "
+             "`make bench` to a few minutes).  Errors: |final angle - reference| in rad.  "
+             f"Reference: compiled DOP853 at rtol {REF_RTOL:g}, atol {REF_ATOL:g} on "
+             + ("the plain state (--quick)." if quick else "the state with the mean rates of "
+                "phi and psi taken out (see scripts/bench.py)."))
+    L.append("")
+    L.append("| span | method | runs | wall (s) | steps | RHS calls | err phi | err theta | err psi |")
+    L.append("|---:|---|---:|---:|---:|---:|---:|---:|---:|")
+    for days, name, n, tm, steps, nfev, e in rows:
+        L.append(f"| {days:g} d | {name} | {n} | {tm:.4g} | {steps} | "
+                 f"{'-' if nfev is None else nfev} | {e[0]:.1e} | {e[1]:.1e} | {e[2]:.1e} |")
+    for days, t_ref, e in ref_rows:
+        L.append(f"| {days:g} d | reference uncertainty (rtol {REF_RTOL:g} vs {REF_RTOL/10:g}) | 1 | "
+                 f"{t_ref:.4g} | | | {e[0]:.1e} | {e[1]:.1e} | {e[2]:.1e} |")
+    L.append("")
+    L.append("Ratios (same run): wall time of the row named over the compiled integrator's.")
+    L.append("")
+    L.append("| span | (1) lambdify / (3) compiled | (2) SciPy+numba / (3) compiled | (1) / (2) |"
+             + (" heyoka / (3) | heyoka mean-rates-out / (3) |" if ta_plain is not None else ""))
+    L.append("|---:|---:|---:|---:|" + ("---:|---:|" if ta_plain is not None else ""))
+    for days in spans:
+        m = {name[:3] if name.startswith("(") else name: tm for d, name, n, tm, *_ in rows
+             if d == days}
+        line = (f"| {days:g} d | {m['(1)'] / m['(3)']:.1f}x | {m['(2)'] / m['(3)']:.1f}x | "
+                f"{m['(1)'] / m['(2)']:.2f}x |")
+        if ta_plain is not None:
+            line += (f" {m['heyoka.py, tol = eps'] / m['(3)']:.2f}x |"
+                     f" {m['heyoka.py, tol = eps, mean rates out'] / m['(3)']:.2f}x |")
+        L.append(line)
+    L.append("")
+    L.append("One-off costs: building the derivation's expressions in SymPy "
+             f"{t_sym:.1f} s; sympy.lambdify {t_lam:.2f} s; numba JIT of the integrator cores "
+             f"and the reference RHS {t_jit:.1f} s"
+             + (f"; heyoka JIT (taylor_adaptive construction) {hy_jit['plain']:.1f} s plain, "
+                f"{hy_jit['scaled']:.1f} s mean rates out" if hy_jit else
+                "; heyoka.py not run (not importable, or --quick/--no-heyoka)") + ".")
+    L.append("")
+    L.append("| RHS evaluation | cost |")
+    L.append("|---|---:|")
+    L.append(f"| generated rhs_symtop inside a compiled loop | {ns_call:.1f} ns |")
+    L.append(f"| generated rhs_symtop called from Python | {us_gen:.2f} us |")
+    L.append(f"| sympy.lambdify RHS called from Python | {us_lam:.2f} us |")
+    L.append("")
+    L.append(f"Ensemble: st.simulate_many, {n_ens} members x {ens_days:g} days (perturbed theta, "
+             f"rates, P +-10 %; 31-point t_eval), {numba.get_num_threads()} threads: "
+             f"**{t_ens:.2f} s** (median of {ens_reps}); one member alone via st.simulate "
+             f"{t_one * 1e3:.1f} ms (x {n_ens} = {t_one * n_ens:.1f} s serial); "
+             f"total steps {int(ens.n_steps.sum())}.")
+    L.append("")
+    text = "\n".join(L)
+    print(text)
+    out = Path(a.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(text)
+    log(f"wrote {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
