@@ -100,11 +100,13 @@ def render_function(fn: Function):
     return "\n".join(lines) + "\n"
 
 
-def source_hash(paths):
-    """sha256 over the given source files (sorted by path, contents and names)."""
+def source_hash(paths, root):
+    """sha256 over the given source files: their paths relative to root and their contents
+    (independent of where the checkout lives)."""
     h = hashlib.sha256()
-    for p in sorted(Path(p) for p in paths):
-        h.update(p.as_posix().encode())
+    root = Path(root).resolve()
+    for p in sorted(Path(p).resolve() for p in paths):
+        h.update(p.relative_to(root).as_posix().encode())
         h.update(b"\0")
         h.update(p.read_bytes())
     return h.hexdigest()[:16]
@@ -119,7 +121,7 @@ def render_module(doc, functions, sources, root, constants=None):
         "# GENERATED FILE -- DO NOT EDIT.",
         "# Produced by `make derive` (python -m derive) from: " + ", ".join(rel),
         "# SymPy %s; total operation count after CSE: %d" % (sp.__version__, total),
-        "# Derivation source hash: %s" % source_hash(sources),
+        "# Derivation source hash: %s" % source_hash(sources, root),
         '"""%s"""' % doc.strip(),
         "import math",
         "",
