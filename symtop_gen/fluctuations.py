@@ -1,0 +1,283 @@
+"""Monte Carlo of pressure fluctuations: attitude perturbation and along-scan timing error.
+
+Beyond the memo, issue 5.  For each member i of an ensemble, seeded series of the radiation
+field and the solar-wind field (symtop_gen.fields) drive the multi-field dynamics
+(symtop_gen.multifield); the same member is also run noise-free, and the instrument module
+compares the two:
+
+* attitude perturbation (rad) = angle between the perturbed and the noise-free spin axes,
+* along-scan timing error (s) = transit time of a star in the perturbed run minus in the
+  noise-free run, for stars planted on the noise-free scan of each viewport
+  (symtop_gen.instrument.timing_errors); times the spin rate it is an along-scan angle.
+
+Sources ("radiation", "wind", "both"): the noise-free run has sunlight at its mean
+(RadiationField(fluctuations=False)) and the solar wind at its mean -- pressure
+``SolarWindField.pressure_mean``, direction the field's own aberrated direction at the mean
+speed, no scatter.  "radiation" makes the sunlight fluctuate (wind at its mean), "wind" the
+wind (sunlight at its mean), "both" both.  Member i uses the same radiation seed and the same
+wind seed for every source.  Seeds: member i of ensemble seed S has radiation seed
+``SeedSequence([S, i, 0])`` and wind seed ``SeedSequence([S, i, 1])`` (first 63-bit word).
+
+Runners: ``runner="local"`` integrates all members at once with
+symtop_gen.ensemble.integrate_many (numba prange); ``runner="dask"`` hands chunks of members to a
+``dask.distributed`` client, each task integrating its members one by one with
+symtop_gen.integrator.integrate -- the same compiled core on the same inputs, so the results are
+bit-identical to the local runner for the same seeds.
+"""
+import math
+from dataclasses import dataclass, field, asdict
+from typing import Optional
+
+import numpy as np
+
+from generated import instrument as GIN
+from symtop_gen import instrument as INS
+from symtop_gen import multifield as MF
+from symtop_gen.fields import DAY, PressureSeries, RadiationField, SolarWindField
+from symtop_gen.spacecraft import FAME, FAME_SPIN_PERIOD, FAME_SUN_ANGLE, Spacecraft
+
+SOURCES = ("radiation", "wind", "both")
+
+
+@dataclass
+class FluctuationConfig:
+    """Ensemble set-up (SI).  Validated by :meth:`check`."""
+    n_members: int = 16
+    days: float = 4.0
+    seed: int = 2026
+    dt_series: float = 300.0        # s, grid of the pressure series
+    dt_sample: float = 20.0         # s, sampling of the solution (transits, spectra)
+    star_every: int = 3             # a planted star every this many samples
+    basic_angle: float = INS.FAME_BASIC_ANGLE
+    spin_period: float = FAME_SPIN_PERIOD
+    sun_angle: float = FAME_SUN_ANGLE
+    rtol: float = 1e-10
+    atol: float = 1e-12
+
+    def check(self):
+        if isinstance(self.n_members, bool) or not isinstance(self.n_members, (int, np.integer)) \
+                or not 1 <= self.n_members <= 100000:
+            raise ValueError(f"n_members must be an int in [1, 100000], got {self.n_members!r}")
+        if not (isinstance(self.seed, (int, np.integer)) and self.seed >= 0):
+            raise ValueError(f"seed must be an int >= 0, got {self.seed!r}")
+        for n, v, lo, hi in (("days", self.days, 0.0, 400.0),
+                             ("dt_series", self.dt_series, 0.0, 86400.0),
+                             ("dt_sample", self.dt_sample, 0.0, 3600.0),
+                             ("spin_period", self.spin_period, 0.0, 1e6),
+                             ("sun_angle", self.sun_angle, 0.0, math.pi / 2)):
+            if not (math.isfinite(float(v)) and lo < float(v) <= hi):
+                raise ValueError(f"{n} must be in ({lo:g}, {hi:g}], got {v!r}")
+        if not (isinstance(self.star_every, (int, np.integer)) and self.star_every >= 1):
+            raise ValueError(f"star_every must be an int >= 1, got {self.star_every!r}")
+        INS._check_basic(self.basic_angle)
+        if self.dt_sample * 2 * math.pi / self.spin_period > math.pi / 4:
+            raise ValueError("dt_sample must be < spin_period / 8 (transit finding), got "
+                             f"{self.dt_sample}")
+        return self
+
+
+def member_seeds(seed, i):
+    """(radiation seed, wind seed) of member i."""
+    r = int(np.random.SeedSequence([int(seed), int(i), 0]).generate_state(1, np.uint64)[0] >> 1)
+    w = int(np.random.SeedSequence([int(seed), int(i), 1]).generate_state(1, np.uint64)[0] >> 1)
+    return r, w
+
+
+def mean_wind_series(wind, t0, t_end, dt):
+    """The noise-free wind: constant pressure ``wind.pressure_mean`` along the field's own
+    aberrated direction at its mean speed (no scatter)."""
+    v = wind.speed_mean
+    narrow = SolarWindField(speed_p05=v * (1 - 1e-12), speed_p95=v * (1 + 1e-12),
+                            direction_sigma=0.0, v_orb=wind.v_orb, mean_ion_mass=wind.mean_ion_mass,
+                            use_relative_speed=wind.use_relative_speed)
+    s = narrow.realize(t0, t_end, dt, 0)
+    return PressureSeries(s.t0, s.dt, np.full(s.n, wind.pressure_mean), s.p_hat, wind.name,
+                          {"noise_free_of": wind.params()}, 0, absorbed=True, albedo_override=0.0)
+
+
+def member_fields(cfg, source, i, radiation=None, wind=None):
+    """The series of member i under ``source`` (or of the noise-free run if source is None)."""
+    radiation = radiation or RadiationField()
+    wind = wind or SolarWindField()
+    T = cfg.days * DAY
+    rs, ws = member_seeds(cfg.seed, i)
+    if source in ("radiation", "both"):
+        rad = radiation.realize(0.0, T, cfg.dt_series, rs)
+    else:
+        rad = RadiationField(P_1au=radiation.P_1au, r_au=radiation.r_au, fluctuations=False,
+                             aberration=radiation.aberration, v_orb=radiation.v_orb
+                             ).realize(0.0, T, cfg.dt_series, 0)
+    if source in ("wind", "both"):
+        wnd = wind.realize(0.0, T, cfg.dt_series, ws)
+    else:
+        wnd = mean_wind_series(wind, 0.0, T, cfg.dt_series)
+    return [rad, wnd]
+
+
+def initial_state(sc, cfg, P_rad):
+    """Spin axis at the Sun angle, spinning at 2 pi / spin_period, node rate set to the
+    closed-form steady precession rate (memo eq. 57) so that little nutation is excited."""
+    from symtop_gen.dynamics import precession_rate
+    w = 2 * math.pi / cfg.spin_period
+    dphi = precession_rate(sc, cfg.sun_angle, w, np.array([0.0, 0.0, -1.0]), P_rad)
+    return np.array([0.0, cfg.sun_angle, 0.0, dphi, 0.0, w])
+
+
+def t_eval_of(cfg):
+    T = cfg.days * DAY
+    n = int(round(T / cfg.dt_sample))
+    return np.linspace(0.0, T, n + 1)
+
+
+def _params(sc, cfg, source, members, radiation, wind):
+    ps = [MF.pack_params(sc, member_fields(cfg, source, i, radiation, wind)) for i in members]
+    return np.stack(ps)
+
+
+def _integrate_members(sc, cfg, source, members, radiation, wind, y0, use_many):
+    """Sampled solutions (len(members), 6, k) and statuses of the given members."""
+    from symtop_gen.ensemble import integrate_many
+    from symtop_gen.integrator import integrate
+    te = t_eval_of(cfg)
+    T = te[-1]
+    P = _params(sc, cfg, source, members, radiation, wind)
+    if use_many:
+        r = integrate_many(MF.rhs_fields, np.tile(y0, (len(members), 1)), P, T, te, cfg.rtol,
+                           cfg.atol, events=MF.events_fields, n_events=3,
+                           event_names=MF.EVENT_NAMES)
+        return r.y, r.status
+    Y = np.empty((len(members), 6, te.size))
+    stt = np.empty(len(members), np.int64)
+    for j in range(len(members)):
+        r = integrate(MF.rhs_fields, y0, (0.0, T), P[j], cfg.rtol, cfg.atol, t_eval=te,
+                      events=MF.events_fields, n_events=3, event_names=MF.EVENT_NAMES)
+        Y[j] = r.y if r.y.shape[1] == te.size else np.nan
+        if r.y.shape[1] < te.size:
+            Y[j, :, :r.y.shape[1]] = r.y
+        stt[j] = r.status
+    return Y, stt
+
+
+def _metrics(cfg, te, y_ref, Y):
+    """attitude (N, k) rad and timing errors (N, m, 2) s, and star times (m,)."""
+    N = Y.shape[0]
+    att = np.empty((N, te.size))
+    tim = None
+    ts = None
+    for j in range(N):
+        att[j] = INS.attitude_angles(y_ref, Y[j])
+        ts, e = INS.timing_errors(te, y_ref, Y[j], every=cfg.star_every,
+                                  basic_angle=cfg.basic_angle)
+        if tim is None:
+            tim = np.empty((N,) + e.shape)
+        tim[j] = e
+    return att, tim, ts
+
+
+def _dask_task(sc_dict, cfg_dict, source, members, y0):
+    sc = Spacecraft(**sc_dict)
+    cfg = FluctuationConfig(**cfg_dict)
+    return _integrate_members(sc, cfg, source, members, None, None, y0, use_many=False)
+
+
+@dataclass
+class SourceStats:
+    """Per-source results: time grids, per-member series, and summary statistics."""
+    source: str
+    t: np.ndarray                 # (k,) sample times
+    attitude: np.ndarray          # (N, k) rad
+    t_stars: np.ndarray           # (m,) noise-free transit times of the planted stars
+    timing: np.ndarray            # (N, m, 2) s
+    status: np.ndarray            # (N,)
+
+    def rms_attitude(self):
+        return float(np.sqrt(np.nanmean(self.attitude ** 2)))
+
+    def rms_timing(self):
+        return float(np.sqrt(np.nanmean(self.timing ** 2)))
+
+    def over_time(self, q=(5, 50, 95)):
+        """RMS over members and percentiles at every time: attitude (rad), timing (s)."""
+        a = {"rms": np.sqrt(np.nanmean(self.attitude ** 2, axis=0))}
+        e = np.abs(self.timing).reshape(self.timing.shape[0], -1, 2)
+        tm = {"rms": np.sqrt(np.nanmean(self.timing ** 2, axis=(0, 2)))}
+        for p in q:
+            a[f"p{p}"] = np.nanpercentile(self.attitude, p, axis=0)
+            tm[f"p{p}"] = np.nanpercentile(np.abs(self.timing), p, axis=(0, 2))
+        return a, tm
+
+
+@dataclass
+class EnsembleReport:
+    config: FluctuationConfig
+    spacecraft: Spacecraft
+    y0: np.ndarray
+    t: np.ndarray
+    y_ref: np.ndarray
+    stats: dict = field(default_factory=dict)     # source -> SourceStats
+    runner: str = "local"
+
+
+def run(sc=FAME, cfg: Optional[FluctuationConfig] = None, sources=SOURCES, runner="local",
+        client=None, chunk=None):
+    """Run the ensemble for each source; see the module docstring.
+
+    runner "local" (integrate_many) or "dask" (needs ``client``, a dask.distributed.Client;
+    ``chunk`` members per task, default 1/4 of them).  Returns an :class:`EnsembleReport`."""
+    from symtop_gen.ensemble import integrate_many  # noqa: F401  (fail early if missing)
+    from symtop_gen.integrator import integrate
+    if not isinstance(sc, Spacecraft):
+        raise ValueError(f"sc must be a symtop_gen.Spacecraft, got {type(sc).__name__}")
+    cfg = (cfg or FluctuationConfig()).check()
+    sources = tuple(sources)
+    for s in sources:
+        if s not in SOURCES:
+            raise ValueError(f"sources must be among {SOURCES}, got {s!r}")
+    if runner not in ("local", "dask"):
+        raise ValueError(f"runner must be 'local' or 'dask', got {runner!r}")
+    if runner == "dask" and client is None:
+        raise ValueError("runner='dask' needs client (a dask.distributed.Client)")
+    ref_fields = member_fields(cfg, None, 0)
+    y0 = initial_state(sc, cfg, float(ref_fields[0].P[0]))
+    te = t_eval_of(cfg)
+    rr = integrate(MF.rhs_fields, y0, (0.0, te[-1]), MF.pack_params(sc, ref_fields), cfg.rtol,
+                   cfg.atol, t_eval=te, events=MF.events_fields, n_events=3,
+                   event_names=MF.EVENT_NAMES)
+    if rr.status != 0:
+        raise ValueError(f"the noise-free run stopped early: {rr.message}")
+    y_ref = rr.y
+    rep = EnsembleReport(cfg, sc, y0, te, y_ref, runner=runner)
+    members = list(range(cfg.n_members))
+    for s in sources:
+        if runner == "local":
+            Y, stt = _integrate_members(sc, cfg, s, members, None, None, y0, use_many=True)
+        else:
+            ch = chunk or max(1, math.ceil(cfg.n_members / 4))
+            futs = [client.submit(_dask_task, sc.as_dict(), asdict(cfg), s,
+                                  members[k:k + ch], y0, pure=False)
+                    for k in range(0, len(members), ch)]
+            parts = client.gather(futs)
+            Y = np.concatenate([p[0] for p in parts])
+            stt = np.concatenate([p[1] for p in parts])
+        att, tim, ts = _metrics(cfg, te, y_ref, Y)
+        rep.stats[s] = SourceStats(s, te, att, ts, tim, stt)
+    return rep
+
+
+def spectra(series, dt, nperseg=None):
+    """Welch PSD averaged over members: (f Hz, PSD (unit^2/Hz)) of rows of ``series`` (N, k)."""
+    from scipy.signal import welch
+    x = np.asarray(series, dtype=float)
+    x = np.nan_to_num(x - np.nanmean(x, axis=1, keepdims=True))
+    nper = nperseg or min(x.shape[1], 4096)
+    f, p = welch(x, fs=1.0 / dt, nperseg=nper, axis=-1)
+    return f, p.mean(axis=0)
+
+
+def characteristic_frequencies(sc, cfg, y0):
+    """(spin, nutation, precession) frequencies, Hz: psi'/2pi, the torque-free coning rate
+    (generated nutation_rate at theta_L -> 0)/2pi, and the steady precession rate /2pi."""
+    w = float(y0[5])
+    omz = w + float(y0[3]) * math.cos(float(y0[1]))
+    nut = GIN.nutation_rate(0.0, omz, sc.inertia)
+    return w / (2 * math.pi), nut / (2 * math.pi), abs(float(y0[3])) / (2 * math.pi)
