@@ -17,9 +17,11 @@ GENERATED = {
     "invariants": "derive.codegen:module_invariants",
     "precession": "derive.codegen:module_precession",
     "instrument": "derive.emit_instrument:module_instrument",
+    "partly_lit": "derive.emit_partly_lit:module_partly_lit",
 }
 
 CHECK_ROWS = [
+    "derive.partly_lit:check_rows",
     "derive.instrument:check_rows",
     "derive.diffuse:check_rows",
 ]
