@@ -18,9 +18,11 @@ GENERATED = {
     "precession": "derive.codegen:module_precession",
     "instrument": "derive.emit_instrument:module_instrument",
     "partly_lit": "derive.emit_partly_lit:module_partly_lit",
+    "scaled_state": "derive.emit_scaled_state:module_scaled_state",
 }
 
 CHECK_ROWS = [
+    "derive.scaled_state:check_rows",
     "derive.partly_lit:check_rows",
     "derive.instrument:check_rows",
     "derive.diffuse:check_rows",

@@ -1,0 +1,43 @@
+"""What ``python -m derive`` emits into generated/scaled_state.py (issue 3, accuracy lever).
+
+Layouts (written into the generated module as constants):
+
+* ``y``  = SCALED_STATE = (v, theta, u, v', theta', u') with phi = v + W_phi t, psi = u + W_psi t
+* ``p``  = codegen.PARAMS + (W_phi, W_psi): the fused RHS's parameters and the two mean rates
+"""
+from derive import symbols as S
+from derive.codegen import PARAM_NAMES, PARAMS, STATE, _src
+from derive.scaled_state import (MEAN_RATES, SCALED_STATE, from_plain, scaled_rhs,
+                                 spin_mean_rate, to_plain)
+
+SCALED_PARAMS = PARAMS + MEAN_RATES
+SCALED_PARAM_NAMES = PARAM_NAMES + ("W_phi", "W_psi")
+
+
+def module_scaled_state():
+    from derive.codegen import module_symtop_rhs
+    from symtop_gen.emitter import Function
+    plain = module_symtop_rhs()[1][0].outputs          # exactly generated rhs_symtop's outputs
+    fns = [
+        Function("rhs_scaled", "memo eqs. (18), (51)-(54) in the scaled state (beyond the memo, "
+                 "issue 3): d/dt (v, theta, u, v', theta', u'), phi = v + W_phi t, "
+                 "psi = u + W_psi t; p = SCALED_PARAMS.",
+                 [("t", S.t), ("y", SCALED_STATE), ("p", SCALED_PARAMS)], scaled_rhs(plain)),
+        Function("to_plain", "the plain state (phi, theta, psi, phi', theta', psi') of the "
+                 "scaled state y at time t; w = (W_phi, W_psi).",
+                 [("t", S.t), ("y", SCALED_STATE), ("w", MEAN_RATES)], to_plain()),
+        Function("from_plain", "the scaled state of the plain state y at time t; "
+                 "w = (W_phi, W_psi).", [("t", S.t), ("y", STATE), ("w", MEAN_RATES)],
+                 from_plain()),
+        Function("spin_mean_rate", "W_psi = Omega_z - W_phi cos(theta), the axial integral "
+                 "(memo eq. 20) with phi' = W_phi.",
+                 [("theta", S.theta), ("Omega_z", S.Om_z), ("W_phi", MEAN_RATES[0])],
+                 [spin_mean_rate()], scalar=True),
+    ]
+    consts = {"SCALED_STATE": ("v", "theta", "u", "dv", "dtheta", "du"),
+              "SCALED_PARAMS": SCALED_PARAM_NAMES}
+    return ("Better-scaled state for long runs: phi and psi with their mean rates taken out "
+            "(beyond the memo, issue 3).", fns,
+            _src("rotations", "kinematics", "rigid_body", "cone_geometry", "surface_force",
+                 "cone_torque", "flattop_torque", "codegen", "scaled_state", "emit_scaled_state"),
+            consts)
