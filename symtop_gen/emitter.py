@@ -40,6 +40,17 @@ class ArrayArgPrinter(PythonCodePrinter):
             return "math.sqrt(%s)" % self._print(base)
         return super()._print_Pow(expr, rational=rational)
 
+    def _print_Mul(self, expr):
+        # A lone denominator b**k (k = 2..4) is printed as the product b*b...; it needs
+        # parentheses: a/(b*b), not a/b*b (issue 4.1 found this; correct output is unchanged).
+        s = super()._print_Mul(expr)
+        for f in sp.Mul.make_args(expr):
+            if f.is_Pow and f.exp.is_Integer and -4 <= int(f.exp) < -1:
+                den = self._print(sp.Pow(f.base, -f.exp))
+                if s.endswith("/" + den):
+                    s = s[:-len(den)] + "(" + den + ")"
+        return s
+
     def _print_Rational(self, expr):
         return "(%d.0/%d.0)" % (expr.p, expr.q)
 
