@@ -232,7 +232,9 @@ def timing_errors(t, y_ref, y, every=1, basic_angle=FAME_BASIC_ANGLE, tol=1e-9):
     At every ``every``-th sample time t_j a star is placed at each noise-free viewport
     direction v_k(t_j) (so its noise-free transit time is t_j exactly); the error is its
     transit time through the same viewport in the perturbed run y minus t_j.  Both runs must be
-    sampled at the same times t.  Returns (t_stars, errors)."""
+    sampled at the same times t; stars are planted from a quarter spin after the first sample to
+    a quarter spin before the last.  Returns (t_stars, errors); NaN where no transit is found
+    within a quarter spin period."""
     t, y_ref = _check_samples(t, y_ref)
     _, y = _check_samples(t, y)
     basic = _check_basic(basic_angle)
@@ -241,5 +243,7 @@ def timing_errors(t, y_ref, y, every=1, basic_angle=FAME_BASIC_ANGLE, tol=1e-9):
     dt = float(np.min(np.diff(t)))
     spin = float(np.max(np.abs(y_ref[5]) + np.abs(y_ref[3])))
     w = max(2, int(math.ceil((math.pi / 2) / (spin * dt))))
-    idx = np.arange(0, t.size, int(every), dtype=np.int64)
+    if t.size <= 2 * w:
+        raise ValueError(f"t: need more than {2 * w} samples (half a spin period each side)")
+    idx = np.arange(w, t.size - w, int(every), dtype=np.int64)
     return t[idx], _timing_errors(t, y_ref, y, idx, basic, w, float(tol))
