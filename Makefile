@@ -33,5 +33,9 @@ test: $(STAMP)
 bench: $(STAMP)
 	$(VPY) scripts/bench.py
 
+## build/results/report.md: plots and tables (issue 5); ARGS=--full for larger ensembles
+results: $(STAMP)
+	$(VPY) -m symtop_gen.results $(ARGS)
+
 clean:
 	rm -rf build .pytest_cache

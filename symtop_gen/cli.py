@@ -82,11 +82,20 @@ def main(argv=None):
     s.add_argument("--config", required=True, help="TOML file")
     s.add_argument("--days", type=float, required=True)
     s.add_argument("--out", required=True, help="output .npz")
+    r = sub.add_parser("results", help="write build/results/report.md (make results; --quick, "
+                       "--full, --seed N, ...)", add_help=False)
+    r.add_argument("rest", nargs=argparse.REMAINDER)
+    argv = sys.argv[1:] if argv is None else list(argv)
+    if argv[:1] == ["results"]:     # its options go to symtop_gen.results unparsed
+        argv = ["results", "--"] + argv[1:]
     args = ap.parse_args(argv)
     try:
         if args.cmd == "check":
             from symtop_gen.check import main as check_main
             return check_main([])
+        if args.cmd == "results":
+            from symtop_gen.results import main as results_main
+            return results_main(args.rest[1:] if args.rest[:1] == ["--"] else args.rest)
         return cmd_simulate(args)
     except (ConfigError, ValueError, TypeError) as e:
         print(f"symtop: error: {e}".splitlines()[0], file=sys.stderr)
