@@ -19,6 +19,7 @@ GENERATED = {
     "instrument": "derive.emit_instrument:module_instrument",
     "partly_lit": "derive.emit_partly_lit:module_partly_lit",
     "scaled_state": "derive.emit_scaled_state:module_scaled_state",
+    "sunline": "derive.emit_sunline:module_sunline",
 }
 
 CHECK_ROWS = [
@@ -26,6 +27,8 @@ CHECK_ROWS = [
     "derive.partly_lit:check_rows",
     "derive.instrument:check_rows",
     "derive.diffuse:check_rows",
+    "derive.sunline_frame:check_rows",
+    "derive.earth_orbit:check_rows",
 ]
 
 NUMERIC_CHECKS = [
