@@ -19,6 +19,7 @@ from generated import invariants as GI
 from generated import precession as GP
 from generated import shield_torque as GS
 from generated import symtop_rhs as GR
+from generated import partly_lit as GPL   # issue 4.2: partly lit shield
 from symtop_gen.spacecraft import (THETA_MIN, Spacecraft, check_pressure, check_state,
                                    check_theta, check_unit_vector, _finite)
 
@@ -70,8 +71,9 @@ def check_lit(sc, pb, part="total"):
 def torque(sc, phi, theta, psi, p_hat, P, part="total"):
     """Body-frame torque (N m, shape (3,)) of pressure P (N/m^2) flowing along p_hat (ref frame).
 
-    part: "cone" (memo eq. 47), "top" (eq. 49) or "total".  Raises ValueError where the closed
-    form is invalid (shield partly lit, top unlit)."""
+    part: "cone" (memo eq. 47), "top" (eq. 49) or "total".  A partly lit shield (Sun angle >
+    alpha) uses the lit-arc closed form (issue 4.2, generated/partly_lit.py).  Raises ValueError
+    where the model is invalid: the flat top unlit (the body is no longer shielded)."""
     _check_sc(sc)
     if part not in PARTS:
         raise ValueError(f"part must be one of {PARTS}, got {part!r}")
@@ -79,9 +81,11 @@ def torque(sc, phi, theta, psi, p_hat, P, part="total"):
     p_hat = check_unit_vector("p_hat", p_hat)
     P = check_pressure(P)
     pb = body_direction(phi, theta, psi, p_hat)
-    check_lit(sc, pb, part)
+    check_lit(sc, pb, "top")
     out = np.empty(3)
     fn = {"cone": GS.torque_cone, "top": GS.torque_top, "total": GS.torque_total}[part]
+    if part != "top" and lit_margins(sc, pb)[0] <= 0.0:        # partly lit (issue 4.2)
+        fn = {"cone": GPL.torque_cone_partial, "total": GPL.torque_total_any}[part]
     fn(pb, sc.geom, P, out)
     return out
 
@@ -95,16 +99,21 @@ def params_vector(sc, p_hat, P):
 
 
 def rhs(t, y, sc, p_hat, P):
-    """dy/dt, shape (6,): memo eqs. (18), (51)-(54) with the fully lit shield and top."""
+    """dy/dt, shape (6,): memo eqs. (18), (51)-(54) with the shield and top (partly lit shield:
+    generated rhs_symtop_any, issue 4.2; the top must be lit)."""
     _check_sc(sc)
     _finite("t", t)
     y = check_state(y)
     p_hat = check_unit_vector("p_hat", p_hat)
     P = check_pressure(P)
+    fn = GR.rhs_symtop
     if P > 0:
-        check_lit(sc, body_direction(y[0], y[1], y[2], p_hat))
+        pb = body_direction(y[0], y[1], y[2], p_hat)
+        check_lit(sc, pb, "top")
+        if lit_margins(sc, pb)[0] <= 0.0:                      # partly lit (issue 4.2)
+            fn = GPL.rhs_symtop_any
     out = np.empty(6)
-    GR.rhs_symtop(float(t), y, params_vector(sc, p_hat, P), out)
+    fn(float(t), y, params_vector(sc, p_hat, P), out)
     return out
 
 
@@ -193,6 +202,7 @@ class SimulationResult:
     n_rhs: int
     method: str
     drift: dict = field(default_factory=dict)
+    crossings: list = field(default_factory=list)   # [(t, "partly_lit"|"fully_lit")], issue 4.2
 
     @property
     def success(self):
@@ -210,13 +220,19 @@ def _drift(sc, y0, y1, P):
 
 
 def simulate(sc, y0, t_end, p_hat, P, rtol=1e-10, atol=1e-12, t_eval=None, method="compiled",
-             max_steps=10 ** 8):
+             max_steps=10 ** 8, partly_lit="continue"):
     """Integrate memo eqs. (18), (51)-(54) from t = 0 to t_end (s).
 
     method "compiled" (default) is symtop_gen.integrator's numba DOP853; "scipy" is
     scipy.integrate.solve_ivp(method="DOP853") on the same generated RHS.  The run stops with
     a clear reason (result.stop_reason, result.message) where the model stops being valid:
-    the shield not fully lit, the top unlit, theta reaching 0 or pi."""
+    the top unlit, theta reaching 0 or pi.
+
+    partly_lit "continue" (default, issue 4.2): the run goes on through the lit / partly-lit
+    boundary (Sun angle = alpha) with the torque form that holds on each side, restarting the
+    integrator at each crossing (symtop_gen.shadow); result.crossings lists them.  "stop": the
+    memo's model only -- the run stops at the boundary (stop_reason "shield_partly_lit"), as
+    simulate_many does."""
     _check_sc(sc)
     y0 = check_state(y0)
     t_end = _finite("t_end", t_end)
@@ -226,14 +242,22 @@ def simulate(sc, y0, t_end, p_hat, P, rtol=1e-10, atol=1e-12, t_eval=None, metho
     P = check_pressure(P)
     if method not in ("compiled", "scipy"):
         raise ValueError(f"method must be 'compiled' or 'scipy', got {method!r}")
+    if partly_lit not in ("continue", "stop"):
+        raise ValueError(f"partly_lit must be 'continue' or 'stop', got {partly_lit!r}")
     if P > 0:
-        check_lit(sc, body_direction(y0[0], y0[1], y0[2], p_hat))
+        check_lit(sc, body_direction(y0[0], y0[1], y0[2], p_hat),
+                  "top" if partly_lit == "continue" else "total")
     p = params_vector(sc, p_hat, P)
     if t_eval is not None:
         t_eval = np.asarray(t_eval, dtype=np.float64)
         if t_eval.ndim != 1 or np.any(np.diff(t_eval) <= 0) or t_eval[0] < 0 or t_eval[-1] > t_end:
             raise ValueError("t_eval must be a strictly increasing 1-D array within [0, t_end]")
-    if method == "compiled":
+    if partly_lit == "continue":
+        from symtop_gen.shadow import simulate_segments
+        s = simulate_segments(sc, y0, t_end, p, rtol, atol, t_eval, method, max_steps)
+        res = SimulationResult(s.t, s.y, s.t_final, s.y_final, s.status, s.message,
+                               s.stop_reason, s.n_steps, s.n_rhs, method, crossings=s.crossings)
+    elif method == "compiled":
         from symtop_gen.integrator import integrate
         r = integrate(GR.rhs_symtop, y0, (0.0, t_end), p, rtol=rtol, atol=atol, t_eval=t_eval,
                       events=symtop_events, n_events=3, event_names=EVENT_NAMES,

@@ -49,12 +49,20 @@ def test_compiled_agrees_with_scipy(fame):
 
 
 def test_event_stops_run_when_shield_goes_partly_lit(fame):
-    """A cone angle just above the Sun angle: nutation carries the Sun past alpha."""
+    """A cone angle just above the Sun angle: nutation carries the Sun past alpha.  By default
+    (issue 4.2) the run goes on through the boundary with the partly lit torque and reports each
+    crossing; partly_lit="stop" keeps the memo's model and stops there."""
     sc, y0, p, P, w = fame
     sc2 = sc.replace(alpha=y0[1] + 1e-4, h=3.0)
     y = y0.copy()
     y[4] = 1e-5                       # nod towards the Sun line's far side
-    r = st.simulate(sc2, y, 3600.0, p, P)
+    r = st.simulate(sc2, y, 3600.0, p, P, partly_lit="stop")
     assert r.status == 1 and r.stop_reason == "shield_partly_lit"
     pb = st.body_direction(*r.y_final[:3], p)
     assert abs(st.dynamics.lit_margins(sc2, pb)[0]) < 1e-9
+    rc = st.simulate(sc2, y, 3600.0, p, P)
+    assert rc.status == 0 and rc.stop_reason is None and rc.t_final == 3600.0
+    assert len(rc.crossings) >= 2 and rc.crossings[0] == (r.t_final, "partly_lit")
+    assert [k for _, k in rc.crossings[:2]] == ["partly_lit", "fully_lit"]
+    assert "crossed the lit / partly-lit boundary" in rc.message
+    assert rc.drift["axial_rate"] <= 1e-10          # K_z = 0 on the partly lit shield too

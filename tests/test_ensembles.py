@@ -64,7 +64,7 @@ def test_events_per_member(fame):
     assert ens.stop_reason == [None, "shield_partly_lit"]
     assert ens.t_final[1] < 3600.0 and ens.n_filled[1] < 13
     assert np.all(np.isnan(ens.y[1, :, ens.n_filled[1]:]))
-    _same(ens.member(1), st.simulate(sc2, y1, 3600.0, p, P, t_eval=te))
+    _same(ens.member(1), st.simulate(sc2, y1, 3600.0, p, P, t_eval=te, partly_lit="stop"))
 
 
 def test_per_member_p_hat(fame):

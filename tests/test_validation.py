@@ -45,13 +45,25 @@ def test_states_rejected(fame):
 
 
 def test_partly_lit_shield_detected():
+    """Sun angle 35 deg > alpha = 30 deg: detected and given the partly lit closed form (issue
+    4.2) instead of an error; what is derived only for the fully lit shield still refuses."""
+    from symtop_gen.check import quadrature_torque
+    from symtop_gen.shadow import lit_state
     sc = st.FAME.replace(alpha=math.radians(30))   # Sun angle 35 deg > alpha
-    with pytest.raises(ValueError, match="p_hat: the shield is not fully lit"):
-        st.torque(sc, 0, st.FAME_SUN_ANGLE, 0, PH, P)
-    with pytest.raises(ValueError, match="not fully lit"):
-        st.rhs(0.0, [0, st.FAME_SUN_ANGLE, 0, 0, 0, 0.005], sc, PH, P)
-    # the top alone is still valid
+    pb = st.body_direction(0, st.FAME_SUN_ANGLE, 0, PH)
+    assert lit_state(sc, pb) == "partly_lit"
+    K = st.torque(sc, 0, st.FAME_SUN_ANGLE, 0, PH, P)
+    Kq = quadrature_torque(sc, pb, P, "total", n_gamma=2 ** 14)     # O(h^2) at the shadow line
+    assert np.linalg.norm(K - Kq) <= 1e-7 * np.linalg.norm(Kq)
+    y = [0, st.FAME_SUN_ANGLE, 0, 0, 0, 0.005]
+    assert np.all(np.isfinite(st.rhs(0.0, y, sc, PH, P)))
     st.torque(sc, 0, st.FAME_SUN_ANGLE, 0, PH, P, part="top")
+    with pytest.raises(ValueError, match="p_hat: the shield is not fully lit"):
+        st.precession_rate(sc, st.FAME_SUN_ANGLE, 0.005, PH, P)     # eq. 57: fully lit only
+    with pytest.raises(ValueError, match="not fully lit"):
+        st.simulate(sc, y, 10.0, PH, P, partly_lit="stop")           # the memo's model only
+    with pytest.raises(ValueError, match="partly_lit must be"):
+        st.simulate(sc, y, 10.0, PH, P, partly_lit="extrapolate")
 
 
 def test_top_unlit_detected():
