@@ -13,13 +13,15 @@ high-accuracy reference.  Methods:
      user would write;
  (2) solve_ivp(DOP853) + the generated numba RHS (generated/symtop_rhs.py);
  (3) the compiled DOP853 (st.simulate, default method; its three validity events included);
+ (4) the compiled DOP853 on the better-scaled state (st.simulate_scaled, generated/scaled_state.py)
+     at rtol 1e-12, atol 1e-14;
  heyoka.py (Taylor, tol = machine eps) when importable, its JIT (construction) time separate,
      on the plain state and on the state with the mean rates of phi and psi taken out.
 
 Reference: the compiled DOP853 at rtol 1e-13, atol 1e-15 on the better-scaled state
 (phi and psi with their mean rates -- memo eq. 57 and the axial integral -- taken out:
-v = phi - W_phi t, u = psi - W_psi t, and their rates), whose RHS is the same derivation with
-the substitution made in SymPy and emitted by symtop_gen.emitter at run time.  Its own error is
+v = phi - W_phi t, u = psi - W_psi t, and their rates: st.simulate_scaled, whose RHS
+generated/scaled_state.py is the same derivation with the substitution made in SymPy).  Its own error is
 estimated by the same run at rtol 1e-14 (row "reference uncertainty").
 
 Also: the cost of one generated RHS call inside a compiled loop (ns) and from Python (us), and a
@@ -45,6 +47,7 @@ import numpy as np  # noqa: E402
 import sympy as sp  # noqa: E402
 
 import symtop_gen as st  # noqa: E402
+from generated import scaled_state as GX  # noqa: E402
 from generated import symtop_rhs as GR  # noqa: E402
 from generated.constants import RADIATION_PRESSURE_1AU  # noqa: E402
 from symtop_gen.dynamics import params_vector  # noqa: E402
@@ -52,6 +55,7 @@ from symtop_gen.dynamics import params_vector  # noqa: E402
 DAY = 86400.0
 RTOL, ATOL = 1e-10, 1e-12
 REF_RTOL, REF_ATOL = 1e-13, 1e-15
+SCALED_RTOL = 1e-12
 
 
 def log(*a):
@@ -91,13 +95,14 @@ Y0 = np.array([0.0, st.FAME_SUN_ANGLE, 0.0, 0.0, 0.0, W])
 P_HAT = np.array([0.0, 0.0, -1.0])
 P = RADIATION_PRESSURE_1AU
 PARAMS = params_vector(SC, P_HAT, P)
-W_PHI = st.precession_rate(SC, Y0[1], W, P_HAT, P)           # memo eq. (57)
-W_PSI = W - W_PHI * math.cos(Y0[1])                           # axial integral psi' + phi' cos(theta)
+# mean rates: memo eq. (57) and the axial integral (eq. 20), as st.simulate_scaled's default
+from symtop_gen.scaled import default_mean_rates  # noqa: E402
+W_PHI, W_PSI = default_mean_rates(SC, Y0, P_HAT, P)
 
 
 def derivation():
-    """The derivation's accelerations with (a) the full shield torque, FAME numbers substituted
-    (for lambdify and heyoka) and (b) the factored torque of derive.codegen, symbolic params."""
+    """The derivation's accelerations with the full shield torque, the FAME numbers substituted
+    (for lambdify and heyoka)."""
     from derive import codegen as CG
     from derive import symbols as S
     from derive.cone_torque import cone_torque_full, to_ref
@@ -112,43 +117,27 @@ def derivation():
             S.p_X: P_HAT[0], S.p_Y: P_HAT[1], S.p_Z: P_HAT[2]}
     Kn = Kfull.xreplace(nums)
     full = [e.xreplace(dict(zip(Ks, Kn))).xreplace(nums) for e in acc]
-    zxp = sp.Matrix([-S.p_by, S.p_bx, 0])
-    Kf = to_ref(S.P * (CG.KC1 * S.p_bz + CG.KC0) * zxp)
-    fast = [e.subs(CG.BETA).xreplace(dict(zip(Ks, Kf))) for e in acc]
-    return S, CG, full, fast
+    return S, CG, full
 
 
-def scaled(S, exprs, Wf, Wp):
-    """The state (v, theta, u, v', theta', u') with phi = v + Wf t, psi = u + Wp t."""
-    v, u, dv, du = sp.symbols("v u dv du", real=True)
-    rep = {S.phi: v + Wf * S.t, S.psi: u + Wp * S.t, S.dphi: dv + Wf, S.dpsi: du + Wp}
-    return (v, S.theta, u, dv, S.dtheta, du), [dv, S.dtheta, du] + [e.xreplace(rep) for e in exprs]
-
-
-def emit_njit(name, inputs, outputs):
-    from symtop_gen.emitter import Function, render_function
-    src = render_function(Function(name, "bench: " + name, inputs, outputs))
-    src = src.replace("cache=True", "cache=False")
-    ns = {"math": math, "numba": numba}
-    exec(compile(src, f"<bench {name}>", "exec"), ns)
-    return ns[name]
+def scaled_system(S, full):
+    """heyoka's scaled system: derive.scaled_state's substitution on the lambdified expressions,
+    the mean rates as numbers."""
+    from derive.scaled_state import MEAN_RATES, SCALED_STATE, scaled_rhs
+    num = dict(zip(MEAN_RATES, (sp.Float(W_PHI, 17), sp.Float(W_PSI, 17))))
+    return SCALED_STATE, [e.xreplace(num) for e in scaled_rhs(list(S.RATES) + full)]
 
 
 def to_plain(ys, t):
-    """(v, theta, u, ...) -> (phi, theta, psi, ...) at time t."""
-    y = np.array(ys, dtype=np.float64)
-    y[0] += W_PHI * t
-    y[2] += W_PSI * t
-    y[3] += W_PHI
-    y[5] += W_PSI
-    return y
+    out = np.empty(6)
+    GX.to_plain(float(t), np.asarray(ys, dtype=np.float64), np.array([W_PHI, W_PSI]), out)
+    return out
 
 
 def from_plain(y):
-    ys = np.array(y, dtype=np.float64)
-    ys[3] -= W_PHI
-    ys[5] -= W_PSI
-    return ys
+    out = np.empty(6)
+    GX.from_plain(0.0, np.asarray(y, dtype=np.float64), np.array([W_PHI, W_PSI]), out)
+    return out
 
 
 # ----------------------------------------------------------------------------------------------
@@ -167,7 +156,7 @@ def main(argv=None):
     else:
         spans = [1.0, 30.0, 365.0]
         reps = {"lambdify": [5, 3, 1], "scipy-numba": [5, 3, 1], "compiled": [5, 5, 5],
-                "heyoka": [5, 5, 3]}
+                "heyoka": [5, 5, 3], "scaled": [5, 3, 1]}
         n_ens, ens_days, ens_reps, loop_n = (a.ensemble or 1000), 30.0, 3, 2 * 10 ** 6
     use_heyoka = not (quick or a.no_heyoka)
     hy = None
@@ -181,7 +170,7 @@ def main(argv=None):
     machine_start = machine()
     log("machine:", machine_start)
     t0 = time.perf_counter()
-    S, CG, full, fast = derivation()
+    S, CG, full = derivation()
     t_sym = time.perf_counter() - t0
     log(f"derivation expressions: {t_sym:.1f} s")
 
@@ -204,29 +193,22 @@ def main(argv=None):
     log(f"lambdify vs generated RHS, max relative difference {d:.1e}")
     assert d < 1e-8, d
 
-    # the better-scaled reference RHS (emitted at run time from the same derivation)
-    PR = CG.PARAMS + (sp.Symbol("W_phi"), sp.Symbol("W_psi"))
-    st_syms, sc_out = scaled(S, fast, PR[-2], PR[-1])
+    # JIT of the integrator cores (plain and scaled state)
     t0 = time.perf_counter()
     st.simulate(SC, Y0, 10.0, P_HAT, P)
-    if quick:
-        rhs_scaled = None
-    else:
-        rhs_scaled = emit_njit("rhs_scaled", [("t", S.t), ("y", st_syms), ("p", PR)], sc_out)
-    p_scaled = np.concatenate([PARAMS[:len(CG.PARAMS)], [W_PHI, W_PSI]])
-    from symtop_gen.integrator import integrate
     if not quick:
-        integrate(rhs_scaled, from_plain(Y0), (0.0, 10.0), p_scaled)
+        st.simulate_scaled(SC, Y0, 10.0, P_HAT, P)
     t_jit = time.perf_counter() - t0
-    log(f"numba JIT (scaled RHS, integrator cores): {t_jit:.1f} s")
+    log(f"numba JIT (integrator cores): {t_jit:.1f} s")
 
     def reference(T, rtol):
         if quick:   # smoke run: no extra JIT, the plain state at the reference tolerance
             r = st.simulate(SC, Y0, T, P_HAT, P, rtol=rtol, atol=REF_ATOL)
-            return r.y_final
-        r = integrate(rhs_scaled, from_plain(Y0), (0.0, T), p_scaled, rtol=rtol, atol=REF_ATOL)
+        else:       # generated/scaled_state.py: phi, psi with their mean rates taken out
+            r = st.simulate_scaled(SC, Y0, T, P_HAT, P, rtol=rtol, atol=REF_ATOL,
+                                   mean_rates=(W_PHI, W_PSI))
         assert r.status == 0, r.message
-        return to_plain(r.y_final, T)
+        return r.y_final
 
     def errs(y, ref):
         return [abs(float(y[i] - ref[i])) for i in range(3)]
@@ -241,8 +223,7 @@ def main(argv=None):
         sysp = list(zip(hv, [hy.from_sympy(e, sd) for e in list(S.RATES) + full]))
         ta_plain = hy.taylor_adaptive(sysp, list(Y0))
         hy_jit["plain"] = time.perf_counter() - t0
-        Wf, Wp = sp.Float(W_PHI, 17), sp.Float(W_PSI, 17)
-        st_full, sc_full = scaled(S, full, Wf, Wp)
+        st_full, sc_full = scaled_system(S, full)
         hs = hy.make_vars("v", "theta", "u", "dv", "dtheta", "du")
         sd2 = dict(zip(st_full, hs))
         sd2[S.t] = hy.time
@@ -285,6 +266,14 @@ def main(argv=None):
         rows.append((days, "(3) compiled DOP853 (st.simulate)", n, tm, r.n_steps, r.n_rhs,
                      errs(r.y_final, ref)))
         log(rows[-1])
+        if not quick:
+            n = reps["scaled"][k]
+            tm, r = timed(lambda: st.simulate_scaled(SC, Y0, T, P_HAT, P, rtol=SCALED_RTOL,
+                                                     atol=SCALED_RTOL / 100), n)
+            assert r.status == 0, r.message
+            rows.append((days, f"(4) compiled DOP853, scaled state (st.simulate_scaled), "
+                         f"rtol {SCALED_RTOL:g}", n, tm, r.n_steps, r.n_rhs, errs(r.y_final, ref)))
+            log(rows[-1])
         if ta_plain is not None:
             n = reps["heyoka"][k]
             tm, (res, yh) = timed(lambda: run_heyoka(ta_plain, Y0, T), n)
@@ -347,8 +336,8 @@ def main(argv=None):
     L.append("")
     L.append(f"FAME-like spacecraft (st.FAME), 1 AU radiation pressure along -Z (Sun line), "
              f"y0 = (0, 35 deg, 0, 0, 0, 2 pi/20 min), rtol {RTOL:g}, atol {ATOL:g}.  Wall time "
-             "is the median of the runs shown (the 365-day SciPy rows: one run, to keep "
-             "`make bench` to a few minutes).  Errors: |final angle - reference| in rad.  "
+             "is the median of the runs shown (the 365-day SciPy and scaled-state rows: one run, to "
+             "keep `make bench` to a few minutes).  Errors: |final angle - reference| in rad.  "
              f"Reference: compiled DOP853 at rtol {REF_RTOL:g}, atol {REF_ATOL:g} on "
              + ("the plain state (--quick)." if quick else "the state with the mean rates of "
                 "phi and psi taken out (see scripts/bench.py)."))
@@ -376,6 +365,14 @@ def main(argv=None):
             line += (f" {m['heyoka.py, tol = eps'] / m['(3)']:.2f}x |"
                      f" {m['heyoka.py, tol = eps, mean rates out'] / m['(3)']:.2f}x |")
         L.append(line)
+    L.append("")
+    last = spans[-1]
+    ok = [(tm, name) for d, name, n, tm, steps, nfev, e in rows
+          if d == last and e[0] <= 1e-9 and e[1] <= 1e-9 and e[2] <= 1e-8]
+    L.append(f"Astrometry-grade target at {last:g} d (err phi, theta <= 1e-9 rad, psi <= 1e-8 "
+             "rad, vs the reference; resolvable only down to the reference uncertainty above): "
+             + ("; ".join(f"{name} in {tm:.3g} s" for tm, name in sorted(ok)) if ok
+                else "no row reaches it") + ".")
     L.append("")
     L.append("One-off costs: building the derivation's expressions in SymPy "
              f"{t_sym:.1f} s; sympy.lambdify {t_lam:.2f} s; numba JIT of the integrator cores "

@@ -13,3 +13,5 @@ __all__ = ["FAME", "FAME_SPIN_PERIOD", "FAME_SUN_ANGLE", "Spacecraft", "Simulati
 
 from symtop_gen.ensembles import EnsembleSimulation, simulate_many  # issue 3
 __all__ += ["EnsembleSimulation", "simulate_many"]
+from symtop_gen.scaled import simulate_scaled  # issue 3
+__all__ += ["simulate_scaled"]

@@ -4,7 +4,9 @@ N members (initial states, spacecraft, pressures, pressure directions), integrat
 on the machine's cores by :func:`symtop_gen.ensemble.integrate_many` with the generated
 ``rhs_symtop`` and the validity events of :func:`symtop_gen.dynamics.simulate`.  Member ``i``
 is, bit for bit, what ``st.simulate(sc[i], y0s[i], t_end, p_hat[i], P[i], rtol, atol,
-t_eval)`` gives (same compiled core, same inputs); only the scheduling differs.
+t_eval, partly_lit="stop")`` gives (same compiled core, same inputs); only the scheduling
+differs.  Like that mode (the memo's fully lit model), a member stops where its shield stops
+being fully lit; it does not continue through a partly lit phase.
 
 No physics here: the right-hand side, events and invariants are the generated functions used by
 :mod:`symtop_gen.dynamics`; this module validates, packs parameter vectors, and reports.

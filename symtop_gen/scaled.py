@@ -1,0 +1,99 @@
+"""Long, accurate runs in the better-scaled state (issue 3): ``simulate_scaled``.
+
+The compiled DOP853 integrates generated/scaled_state.py's ``rhs_scaled``: the state
+(v, theta, u, v', theta', u') with phi = v + W_phi t, psi = u + W_psi t (derive/scaled_state.py).
+With the mean rates taken out the angles stay small, so the error norm is no longer swamped by
+psi (~1.6e5 rad after a year for a 20-minute spinner) and the round-off no longer grows with it.
+Results are returned in the plain state, with the same events, stop reasons and drift report as
+:func:`symtop_gen.simulate` with ``partly_lit="stop"`` (the memo's fully lit model: the
+run stops where the shield stops being fully lit).
+
+Default mean rates: W_phi = memo eq. (57) (``precession_rate``) at the initial state for the
+specular model with P > 0, else the initial phi'; W_psi from the axial integral (memo eq. 20).
+Any constant rates are exact (the substitution is an identity); good ones keep v, u small.
+"""
+import math
+
+import numba
+import numpy as np
+
+from generated import scaled_state as GX
+from symtop_gen.dynamics import (EVENT_NAMES, N_P, SimulationResult, _check_sc, _drift,
+                                 body_direction, check_lit, invariants, params_vector,
+                                 precession_rate, symtop_events)
+from symtop_gen.spacecraft import _finite, check_pressure, check_state, check_unit_vector
+
+__all__ = ["simulate_scaled", "default_mean_rates"]
+
+
+@numba.njit(cache=True)
+def scaled_events(t, y, p, out):
+    """symtop_events at the plain state; p = PARAMS + (W_phi, W_psi) + geom."""
+    yp = np.empty(6)
+    GX.to_plain(t, y, p[N_P:N_P + 2], yp)
+    pe = np.empty(p.shape[0] - 2)
+    pe[:N_P] = p[:N_P]
+    pe[N_P:] = p[N_P + 2:]
+    symtop_events(t, yp, pe, out)
+
+
+def default_mean_rates(sc, y0, p_hat, P):
+    """(W_phi, W_psi), rad/s: eq. (57) at y0 (specular, P > 0, else y0's phi') and the axial
+    integral's spin rate."""
+    w_phi = float(y0[3])
+    if P > 0 and not (sc.diffuse_cone or sc.diffuse_top) and y0[5] != 0.0:
+        w_phi = precession_rate(sc, y0[1], y0[5], p_hat, P, phi=y0[0])
+    w_psi = float(GX.spin_mean_rate(float(y0[1]), float(invariants(sc, y0)[0]), w_phi))
+    return w_phi, w_psi
+
+
+def simulate_scaled(sc, y0, t_end, p_hat, P, rtol=1e-13, atol=1e-15, t_eval=None,
+                    mean_rates=None, max_steps=10 ** 8):
+    """Integrate memo eqs. (18), (51)-(54) from t = 0 to t_end (s) in the scaled state.
+
+    Arguments as :func:`symtop_gen.simulate` (defaults tighter: rtol 1e-13, atol 1e-15, which
+    this state can use); mean_rates = (W_phi, W_psi) in rad/s, default
+    :func:`default_mean_rates`.  Returns a SimulationResult in the plain state, method
+    "compiled-scaled"."""
+    from symtop_gen.integrator import integrate
+    _check_sc(sc)
+    y0 = check_state(y0)
+    t_end = _finite("t_end", t_end)
+    if not t_end > 0:
+        raise ValueError(f"t_end must be > 0 s, got {t_end}")
+    p_hat = check_unit_vector("p_hat", p_hat)
+    P = check_pressure(P)
+    if P > 0:
+        check_lit(sc, body_direction(y0[0], y0[1], y0[2], p_hat))
+    if t_eval is not None:
+        t_eval = np.asarray(t_eval, dtype=np.float64)
+        if t_eval.ndim != 1 or np.any(np.diff(t_eval) <= 0) or t_eval[0] < 0 or t_eval[-1] > t_end:
+            raise ValueError("t_eval must be a strictly increasing 1-D array within [0, t_end]")
+    if mean_rates is None:
+        w = default_mean_rates(sc, y0, p_hat, P)
+    else:
+        w = tuple(np.asarray(mean_rates, dtype=np.float64).ravel())
+        if len(w) != 2:
+            raise ValueError(f"mean_rates must be (W_phi, W_psi) in rad/s, got {mean_rates!r}")
+        w = (_finite("mean_rates[0] (W_phi)", w[0]), _finite("mean_rates[1] (W_psi)", w[1]))
+    w = np.array(w, dtype=np.float64)
+    pv = params_vector(sc, p_hat, P)
+    p = np.concatenate([pv[:N_P], w, pv[N_P:]])
+    ys0 = np.empty(6)
+    GX.from_plain(0.0, y0, w, ys0)
+    r = integrate(GX.rhs_scaled, ys0, (0.0, t_end), p, rtol=rtol, atol=atol, t_eval=t_eval,
+                  events=scaled_events, n_events=3, event_names=EVENT_NAMES, max_steps=max_steps)
+    y_final = np.empty(6)
+    GX.to_plain(r.t_final, r.y_final, w, y_final)
+    y = np.empty_like(r.y)
+    col = np.empty(6)
+    for j in range(r.y.shape[1]):
+        GX.to_plain(float(r.t[j]), np.ascontiguousarray(r.y[:, j]), w, col)
+        y[:, j] = col
+    if t_eval is None:
+        y[:, 0] = y0
+    res = SimulationResult(r.t, y, r.t_final, y_final, r.status, r.message, r.event_name,
+                           r.n_steps, r.n_rhs, "compiled-scaled")
+    res.drift = _drift(sc, y0, y_final, P)
+    res.mean_rates = (float(w[0]), float(w[1]))
+    return res
