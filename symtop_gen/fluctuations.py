@@ -281,3 +281,43 @@ def characteristic_frequencies(sc, cfg, y0):
     omz = w + float(y0[3]) * math.cos(float(y0[1]))
     nut = GIN.nutation_rate(0.0, omz, sc.inertia)
     return w / (2 * math.pi), nut / (2 * math.pi), abs(float(y0[3])) / (2 * math.pi)
+
+
+def numeric_checks():
+    """`make check` rows (issue 5): the compiled multi-field RHS against a Python evaluation of
+    the same series and generated torques, and a transit on a torque-free scan at known phase."""
+    from generated import symtop_rhs as GR
+    from symtop_gen.dynamics import simulate, torque
+    from symtop_gen.fields import RadiationField, SolarWindField
+    sc = FAME
+    series = [RadiationField().realize(0.0, 0.2 * DAY, 300.0, 1),
+              SolarWindField().realize(0.0, 0.2 * DAY, 300.0, 2)]
+    p = MF.pack_params(sc, series)
+    rng = np.random.default_rng(5)
+    worst = 0.0
+    out = np.empty(6)
+    w = 2 * math.pi / FAME_SPIN_PERIOD
+    for _ in range(20):
+        t = rng.uniform(0, series[0].t_end)
+        y = np.array([rng.uniform(-3, 3), rng.uniform(0.3, 0.9), rng.uniform(-3, 3),
+                      rng.normal() * 1e-5, rng.normal() * 1e-6, w])
+        MF.rhs_fields(t, y, p, out)
+        K = np.zeros(3)
+        for s in series:
+            P, ph = s.evaluate(np.array([t]), "cubic")
+            scf = sc if s.albedo_override is None else sc.replace(
+                albedo_cone=0.0, albedo_top=0.0, diffuse_cone=0.0, diffuse_top=0.0)
+            K += torque(scf, y[0], y[1], y[2], ph[0], float(P[0]))
+        acc = np.empty(3)
+        GR.accel_symtop(y, K, sc.inertia, acc)
+        worst = max(worst, float(np.max(np.abs(out[3:] - acc) / np.max(np.abs(acc)))))
+    # transit of a star planted where viewport 1 points at psi = 2 on a torque-free scan
+    T = 2 * FAME_SPIN_PERIOD
+    te = np.arange(0.0, T + 5, 10.0)
+    y0 = np.array([0.4, 0.7, 0.2, 0.0, 0.0, w])
+    r = simulate(sc, y0, T, np.array([0.0, 0.0, -1.0]), 0.0, t_eval=te)
+    vs = INS.viewport_directions(np.array([[0.4], [0.7], [2.0], [0.0], [0.0], [w]]))[0, 0]
+    t1, _ = INS.transit_times(r.t, r.y, vs)
+    err = float(abs(t1[0] - 1.8 / w)) if len(t1) else math.inf
+    return [("issue 5: rhs_fields vs Python reference (max rel)", worst, 1e-11, worst < 1e-11),
+            ("issue 5: transit time at known scan phase (s)", err, 1e-6, err < 1e-6)]
