@@ -15,3 +15,5 @@ from symtop_gen.ensembles import EnsembleSimulation, simulate_many  # issue 3
 __all__ += ["EnsembleSimulation", "simulate_many"]
 from symtop_gen.scaled import simulate_scaled  # issue 3
 __all__ += ["simulate_scaled"]
+from symtop_gen.sunline import orbit_state, simulate_sunline  # issue 4.1
+__all__ += ["orbit_state", "simulate_sunline"]

@@ -1,0 +1,287 @@
+"""Runtime for the Sun-line frame (issue 4 item 1): Euler angles measured from the frame that
+turns with the Sun direction about the ecliptic normal, Earth on a circular or Keplerian orbit.
+
+Thin layer over generated/sunline.py (derive/sunline_frame.py, derive/earth_orbit.py): input
+validation, parameter packing, validity events, the compiled integrator.  No physics here.
+
+Frame: +Z toward the Sun, +Y ecliptic north, X = Y x Z; it turns at lambda'(t) about +Y.
+p_hat is fixed in this frame (radiation: (0, 0, -1)); P is the pressure at 1 AU, scaled by
+(1 AU / r(t))^2 along the orbit (r = 1 AU on the circular orbit).
+"""
+import math
+
+import numba
+import numpy as np
+
+from generated import constants as C
+from generated import shield_torque as GS
+from generated import sunline as GL
+from symtop_gen.dynamics import SimulationResult, _check_sc, body_direction, check_lit
+from symtop_gen.spacecraft import THETA_MIN, _finite, check_pressure, check_state, check_unit_vector
+
+ORBITS = ("circular", "kepler")
+N_SP = len(GL.SUNLINE_PARAMS)
+EVENT_NAMES = ("shield_partly_lit", "top_unlit", "theta_singular")
+
+
+def orbit_vector(orbit="circular", eccentricity=None, mean_anomaly0=0.0, year=None):
+    """(n_orb, e_orb, M_0) of generated/sunline.py, validated.
+
+    orbit         "circular" (e = 0, lambda' = 2 pi / year constant) or "kepler"
+    eccentricity  kepler only: in [0, ECCENTRICITY_MAX]; default the Earth's 0.0167
+    mean_anomaly0 kepler only: mean anomaly at t = 0, rad (0 = perihelion at t = 0)
+    year          orbital period, s, > 0; default the sidereal year"""
+    if orbit not in ORBITS:
+        raise ValueError(f"orbit must be one of {ORBITS}, got {orbit!r}")
+    year = C.SIDEREAL_YEAR if year is None else _finite("year", year)
+    if not year > 0:
+        raise ValueError(f"year must be > 0 s, got {year}")
+    M0 = _finite("mean_anomaly0", mean_anomaly0)
+    if orbit == "circular":
+        if eccentricity not in (None, 0, 0.0):
+            raise ValueError("eccentricity must be None or 0 for orbit='circular' "
+                             f"(use orbit='kepler'), got {eccentricity!r}")
+        e = 0.0
+    else:
+        e = GL.EARTH_ECCENTRICITY if eccentricity is None else _finite("eccentricity", eccentricity)
+        if not 0.0 <= e <= GL.ECCENTRICITY_MAX:
+            raise ValueError(f"eccentricity must be in [0, {GL.ECCENTRICITY_MAX}] (the unrolled "
+                             f"Newton solution of Kepler's equation converges there), got {e}")
+    return np.array([2 * math.pi / year, e, M0], dtype=np.float64)
+
+
+def orbit_state(t, orbit="circular", eccentricity=None, mean_anomaly0=0.0, year=None):
+    """(E, lambda(t) - lambda(0), lambda', lambda'', (1 AU/r)^2) at time t (s)."""
+    t = _finite("t", t)
+    out = np.empty(5)
+    GL.orbit_state(t, orbit_vector(orbit, eccentricity, mean_anomaly0, year), out)
+    return out
+
+
+def params_vector_sunline(sc, p_hat, P, orb):
+    """generated SUNLINE_PARAMS followed by geom (for the events)."""
+    k = np.empty(2)
+    GS.torque_coefficients(sc.geom, k)
+    head = np.array([sc.I_xy, sc.I_z, p_hat[0], p_hat[1], p_hat[2], P, k[0], k[1]])
+    return np.concatenate([head, orb, sc.geom])
+
+
+def _common(sc, y, p_hat, P):
+    _check_sc(sc)
+    y = check_state(y)
+    p_hat = check_unit_vector("p_hat", p_hat)
+    P = check_pressure(P)
+    if P > 0:
+        check_lit(sc, body_direction(y[0], y[1], y[2], p_hat))
+    return y, p_hat, P
+
+
+def rhs_sunline(t, y, sc, p_hat, P, orbit="circular", eccentricity=None, mean_anomaly0=0.0,
+                year=None):
+    """dy/dt, shape (6,), Euler angles from the Sun-line frame (generated rhs_symtop_sunline)."""
+    t = _finite("t", t)
+    y, p_hat, P = _common(sc, y, p_hat, P)
+    orb = orbit_vector(orbit, eccentricity, mean_anomaly0, year)
+    out = np.empty(6)
+    GL.rhs_symtop_sunline(t, y, params_vector_sunline(sc, p_hat, P, orb), out)
+    return out
+
+
+def invariants_sunline(sc, y, dlam):
+    """(Omega_z, kinetic energy, |L|, L in Sun-line components) with the full body rate."""
+    _check_sc(sc)
+    out = np.empty(6)
+    GL.invariants_sunline(check_state(y), sc.inertia, _finite("dlam", dlam), out)
+    return out
+
+
+def precession_rate_sunline(sc, theta, spin_rate, p_hat, P, phi=0.0, orbit="circular",
+                            eccentricity=None, mean_anomaly0=0.0, year=None):
+    """Expected mean precession rate 2 pi / period (rad/s) about the Sun line in the Sun-line
+    frame for an axis starting at Sun angle theta, node phi: (eq. 57 rate, first-order,
+    second-order in lamb').  lambda' is taken at t = 0 (constant on the circular orbit; on the
+    Keplerian orbit the expectation is for the instantaneous lambda' and pressure)."""
+    from symtop_gen.dynamics import precession_rate
+    precession_rate(sc, theta, spin_rate, p_hat, P, phi)      # validates everything
+    st0 = orbit_state(0.0, orbit, eccentricity, mean_anomaly0, year)
+    out = np.empty(5)
+    GL.precession_rate_sunline(float(theta), float(phi), float(spin_rate), st0[2], sc.geom,
+                               sc.inertia, np.asarray(p_hat, float), float(P) * st0[4], out)
+    return float(out[0]), float(out[3]), float(out[4])
+
+
+@numba.njit(cache=True)
+def sunline_events(t, y, p, out):
+    """Validity events of the fully lit Euler-angle model (> 0 while valid)."""
+    if p[5] > 0.0:
+        pb = np.empty(3)
+        GS.body_direction(y[:3], p[2:5], pb)
+        m = np.empty(2)
+        GS.lit_margins(pb, p[N_SP:], m)
+        out[0] = m[0]
+        out[1] = m[1]
+    else:
+        out[0] = 1.0
+        out[1] = 1.0
+    out[2] = abs(math.sin(y[1])) - THETA_MIN
+
+
+def simulate_sunline(sc, y0, t_end, p_hat, P, orbit="circular", eccentricity=None,
+                     mean_anomaly0=0.0, year=None, rtol=1e-10, atol=1e-12, t_eval=None,
+                     max_steps=10 ** 8):
+    """Integrate the symmetric top with Euler angles measured from the Sun-line frame
+    (issue 4.1) from t = 0 to t_end (s), compiled DOP853.  The Sun-line frame coincides with
+    the fixed frame of st.simulate at t = 0.  Stops with a reason where the model is invalid
+    (shield partly lit, top unlit, theta at 0 or pi).  result.drift["axial_rate"] is the
+    relative change of Omega_z (conserved: K_z = 0)."""
+    y0, p_hat, P = _common(sc, y0, p_hat, P)
+    t_end = _finite("t_end", t_end)
+    if not t_end > 0:
+        raise ValueError(f"t_end must be > 0 s, got {t_end}")
+    orb = orbit_vector(orbit, eccentricity, mean_anomaly0, year)
+    p = params_vector_sunline(sc, p_hat, P, orb)
+    if t_eval is not None:
+        t_eval = np.asarray(t_eval, dtype=np.float64)
+        if t_eval.ndim != 1 or np.any(np.diff(t_eval) <= 0) or t_eval[0] < 0 or t_eval[-1] > t_end:
+            raise ValueError("t_eval must be a strictly increasing 1-D array within [0, t_end]")
+    from symtop_gen.integrator import integrate
+    r = integrate(GL.rhs_symtop_sunline, y0, (0.0, t_end), p, rtol=rtol, atol=atol,
+                  t_eval=t_eval, events=sunline_events, n_events=3, event_names=EVENT_NAMES,
+                  max_steps=max_steps)
+    res = SimulationResult(r.t, r.y, r.t_final, r.y_final, r.status, r.message, r.event_name,
+                           r.n_steps, r.n_rhs, "compiled-sunline-" + orbit)
+    s0 = np.empty(5)
+    s1 = np.empty(5)
+    GL.orbit_state(0.0, orb, s0)
+    GL.orbit_state(float(r.t_final), orb, s1)
+    inv = np.empty(6)
+    GL.invariants_sunline(y0, sc.inertia, s0[2], inv)
+    w0 = inv[0]
+    GL.invariants_sunline(np.asarray(r.y_final, dtype=np.float64), sc.inertia, s1[2], inv)
+    w1 = inv[0]
+    res.drift = {"axial_rate": abs(w1 - w0) / max(abs(w0), 1e-300)}
+    return res
+
+
+# ------------------------------------------------------------------ precession-period check
+def momentum_azimuth(sc, t, y, orb=None):
+    """Node (rad, unwrapped) of the angular momentum about +Z of the reference frame, for
+    samples y (6, n) at times t: L = (sin th sin ph, -sin th cos ph, cos th) |L| as the spin
+    axis (memo eq. 10, third row).  orb None: fixed-frame run (generated invariants), else a
+    Sun-line run on that orbit vector (full body rate)."""
+    from generated import invariants as GI
+    inv = np.empty(6)
+    s = np.empty(5)
+    az = np.empty(len(t))
+    sun_angle = np.empty(len(t))
+    for i in range(len(t)):
+        yi = np.ascontiguousarray(y[:, i])
+        if orb is None:
+            GI.invariants(yi, sc.inertia, inv)
+        else:
+            GL.orbit_state(float(t[i]), orb, s)
+            GL.invariants_sunline(yi, sc.inertia, s[2], inv)
+        az[i] = math.atan2(inv[3], -inv[4])
+        sun_angle[i] = math.atan2(math.hypot(inv[3], inv[4]), inv[5])
+    return np.unwrap(az), sun_angle
+
+
+def mean_period(t, az, turns):
+    """(t at which az - az[0] first reaches 2 pi turns) / turns, linear interpolation."""
+    d = (az - az[0]) * np.sign(az[-1] - az[0])
+    goal = 2 * math.pi * turns
+    k = int(np.argmax(d >= goal))
+    if d[k] < goal or k == 0:
+        raise ValueError(f"turns: the run does not complete {turns} turns")
+    return float(t[k - 1] + (goal - d[k - 1]) * (t[k] - t[k - 1]) / (d[k] - d[k - 1])) / turns
+
+
+def precession_period_shift(sc=None, y0=None, turns=3, days=31.0, dt=600.0, orbit="circular"):
+    """The frame rotation's effect on the precession period (issue 4.1 check).
+
+    Runs the FAME case (y0 = (0, 35 deg, 0, 0, 0, 2 pi/1200 s) by default) in the fixed frame
+    (st.simulate, Sun fixed) and in the Sun-line frame, measures the mean period of the
+    angular momentum's node about the Sun line over `turns` turns, and compares with memo
+    eq. 57 and with the expectation of derive.sunline_frame.precession_shift (at the initial
+    Sun angle and node of L).  Returns a dict of periods (s) and relative rate shifts."""
+    import symtop_gen as st
+    sc = st.FAME if sc is None else sc
+    w = 2 * math.pi / st.FAME_SPIN_PERIOD
+    y0 = np.array([0.0, st.FAME_SUN_ANGLE, 0.0, 0.0, 0.0, w]) if y0 is None else check_state(y0)
+    p = np.array([0.0, 0.0, -1.0])
+    P = C.RADIATION_PRESSURE_1AU
+    T = days * 86400.0
+    te = np.arange(0.0, T, dt)
+    rf = st.simulate(sc, y0, T, p, P, t_eval=te)
+    orb = orbit_vector(orbit)
+    rs = simulate_sunline(sc, y0, T, p, P, orbit=orbit, t_eval=te)
+    if rf.status != 0 or rs.status != 0:
+        raise RuntimeError("precession_period_shift: a run stopped early: %s / %s"
+                           % (rf.message, rs.message))
+    azf, thf = momentum_azimuth(sc, rf.t, rf.y)
+    azs, ths = momentum_azimuth(sc, rs.t, rs.y, orb)
+    Tf, Ts = mean_period(rf.t, azf, turns), mean_period(rs.t, azs, turns)
+    s0 = orbit_state(0.0, orbit)
+    out = np.empty(5)
+    GL.precession_rate_sunline(float(ths[0]), float(azs[0]), y0[5], s0[2], sc.geom, sc.inertia,
+                               p, P * s0[4], out)
+    om57, om1, om2 = out[0], out[3], out[4]
+    GL.precession_rate_sunline(float(thf[0]), float(azf[0]), y0[5], 0.0, sc.geom, sc.inertia,
+                               p, P, out)
+    om57_fixed = out[0]
+    T57 = 2 * math.pi / om57_fixed
+    return {
+        "period_fixed": Tf, "period_sunline": Ts, "period_eq57": T57,
+        "period_expected_1st": 2 * math.pi / om1, "period_expected_2nd": 2 * math.pi / om2,
+        "shift_vs_fixed": Tf / Ts - 1.0,                  # relative change of the mean rate
+        "shift_vs_eq57": T57 / Ts - 1.0,
+        "fixed_vs_eq57": T57 / Tf - 1.0,
+        "expected_1st": om1 / om57 - 1.0, "expected_2nd": om2 / om57 - 1.0,
+        "eps": s0[2] / om57, "sun_angle_range_sunline_deg": (math.degrees(ths.min()),
+                                                             math.degrees(ths.max())),
+    }
+
+
+def numeric_checks():
+    """NUMERIC_CHECKS entry (derive/registry.py): the measured shift of the FAME precession
+    rate by the frame rotation vs the derived expectation, and the torque-free Sun-line run
+    against the inertially fixed angular momentum."""
+    import symtop_gen as st
+    r = precession_period_shift()
+    out = []
+    d1 = abs(r["shift_vs_fixed"] - r["expected_1st"])
+    d2 = abs(r["shift_vs_fixed"] - r["expected_2nd"])
+    # eps = lambda'/Omega_p.  The first-order expectation leaves the second-order term (its
+    # coefficient is -1.6 eps^2 for FAME); the second-order one the third-order remainder
+    # (2.6 eps^3 for FAME, from the exact period of the reduced flow) plus the fast-top error
+    # of eq 57 itself (the fixed-frame run's |rate / eq 57 - 1|).
+    lim1 = 3 * r["eps"] ** 2
+    lim2 = 10 * r["eps"] ** 3 + abs(r["fixed_vs_eq57"])
+    out.append((f"Sun-line FAME: precession period {r['period_sunline'] / 86400:.5f} d vs fixed "
+                f"frame {r['period_fixed'] / 86400:.5f} d (eq 57: {r['period_eq57'] / 86400:.5f} d):"
+                f" rate shift {r['shift_vs_fixed']:.5e} vs 1st-order expectation "
+                f"{r['expected_1st']:.5e}: |diff|", d1, lim1, d1 <= lim1))
+    out.append((f"Sun-line FAME: rate shift {r['shift_vs_fixed']:.5e} vs 2nd-order expectation "
+                f"{r['expected_2nd']:.5e}: |diff|", d2, lim2, d2 <= lim2))
+    # torque-free: L fixed inertially, so L_sunline(t) = R_y(lambda(t)) L_sunline(0)
+    sc = st.FAME
+    y0 = np.array([0.0, st.FAME_SUN_ANGLE, 0.0, 1e-4, 2e-5, 2 * math.pi / st.FAME_SPIN_PERIOD])
+    T = 5 * 86400.0
+    rr = simulate_sunline(sc, y0, T, [0.0, 0.0, -1.0], 0.0, orbit="kepler",
+                          mean_anomaly0=0.3, rtol=1e-12, atol=1e-14)
+    orb = orbit_vector("kepler", mean_anomaly0=0.3)
+    s0, s1 = np.empty(5), np.empty(5)
+    GL.orbit_state(0.0, orb, s0)
+    GL.orbit_state(float(rr.t_final), orb, s1)
+    i0, i1 = np.empty(6), np.empty(6)
+    GL.invariants_sunline(y0, sc.inertia, s0[2], i0)
+    GL.invariants_sunline(rr.y_final, sc.inertia, s1[2], i1)
+    c, s = math.cos(s1[1]), math.sin(s1[1])
+    Ry = np.array([[c, 0.0, -s], [0.0, 1.0, 0.0], [s, 0.0, c]])
+    e = float(np.linalg.norm(Ry @ i0[3:] - i1[3:]) / np.linalg.norm(i0[3:]))
+    out.append(("Sun-line torque-free 5 d (Kepler orbit): |R_y(lambda) L(0) - L(t)| / |L|", e,
+                1e-10, e <= 1e-10))
+    eT = abs(i1[1] - i0[1]) / i0[1]
+    out.append(("Sun-line torque-free 5 d (Kepler orbit): relative kinetic-energy drift", eT,
+                1e-10, eT <= 1e-10))
+    return out
