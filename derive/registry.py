@@ -20,9 +20,13 @@ GENERATED = {
     "partly_lit": "derive.emit_partly_lit:module_partly_lit",
     "scaled_state": "derive.emit_scaled_state:module_scaled_state",
     "sunline": "derive.emit_sunline:module_sunline",
+    "general_body": "derive.emit_general_body:module_general_body",
+    "quaternion": "derive.emit_quaternion:module_quaternion",
 }
 
 CHECK_ROWS = [
+    "derive.general_body:check_rows",
+    "derive.quaternion:check_rows",
     "derive.scaled_state:check_rows",
     "derive.partly_lit:check_rows",
     "derive.instrument:check_rows",

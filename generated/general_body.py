@@ -1,0 +1,202 @@
+# GENERATED FILE -- DO NOT EDIT.
+# Produced by `make derive` (python -m derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/emit_general_body.py, derive/flattop_torque.py, derive/general_body.py, derive/kinematics.py, derive/rigid_body.py, derive/rotations.py, derive/surface_force.py, symtop_gen/emitter.py
+# SymPy 1.14.0; total operation count after CSE: 628
+# Derivation source hash: 50afd6d04d27d7d6
+"""Any rigid body with the shield torques, memo eq. (15) (beyond the memo, issue 4)."""
+import math
+
+import numba
+
+PARAMS_GENERAL = ('I_x', 'I_y', 'I_z', 'p_X', 'p_Y', 'p_Z', 'P', 'k1', 'k0')
+STATE = ('phi', 'theta', 'psi', 'dphi', 'dtheta', 'dpsi')
+
+
+@numba.njit(cache=True, fastmath=False, error_model='numpy')
+def rhs_general(t, y, p, out):
+    """memo eq. (15) solved, with the fully lit shield and top (eqs. 47, 49): dy/dt of any rigid body (principal moments I_x, I_y, I_z), y = (phi, theta, psi, phi', theta', psi'), p = PARAMS_GENERAL.
+
+    Operation count after CSE: 324.
+    """
+    _x0 = y[3]*y[5]
+    _x1 = math.sin(y[2])
+    _x2 = math.cos(y[2])
+    _x3 = 1.0/p[0]
+    _x4 = _x2*_x3
+    _x5 = _x1*_x4
+    _x6 = 1.0/p[1]
+    _x7 = _x1*_x6
+    _x8 = _x2*_x7
+    _x9 = p[0]*_x8
+    _x10 = _x1*_x1
+    _x11 = math.sin(y[1])
+    _x12 = 1.0/_x11
+    _x13 = _x2*_x2
+    _x14 = y[4]*_x12
+    _x15 = math.cos(y[1])
+    _x16 = y[3]*_x15
+    _x17 = _x14*_x16
+    _x18 = _x10*_x17
+    _x19 = _x13*_x17
+    _x20 = y[3]*y[3]
+    _x21 = _x15*_x20
+    _x22 = p[2]*_x5
+    _x23 = _x21*_x22
+    _x24 = _x21*_x8
+    _x25 = p[0]*_x24
+    _x26 = y[5]*_x10
+    _x27 = y[5]*_x13
+    _x28 = p[1]*_x3
+    _x29 = p[0]*_x6
+    _x30 = math.sin(y[0])
+    _x31 = math.cos(y[0])
+    _x32 = p[8] + p[7]*(_x11*_x30*p[3] - _x11*_x31*p[4] + _x15*p[5])
+    _x33 = _x11*p[5]
+    _x34 = _x2*_x30
+    _x35 = _x1*_x31
+    _x36 = _x1*_x30
+    _x37 = _x1*_x33 + p[3]*(-_x15*_x36 + _x2*_x31) + p[4]*(_x15*_x35 + _x34)
+    _x38 = p[6]*_x32
+    _x39 = _x38*(_x2*_x33 + p[3]*(-_x15*_x34 - _x35) + p[4]*(_x15*_x2*_x31 - _x36))
+    _x40 = _x1*_x3*_x39
+    _x41 = y[3]*_x11
+    _x42 = _x26*_x41
+    _x43 = _x27*_x41
+    _x44 = p[1]*_x1
+    _x45 = _x4*_x44
+    _x46 = y[5]*y[4]
+    _x47 = p[2]*_x8
+    _x48 = p[2]*_x3
+    _x49 = p[2]*_x6
+    _x50 = y[4]*_x16
+    _x51 = _x11*_x21
+    _x52 = _x37*_x38
+    _x53 = y[4]*_x41
+    _x54 = 1.0/math.tan(y[1])
+    _x55 = y[4]*_x54
+    _x56 = _x26*_x55
+    _x57 = _x27*_x55
+    _x58 = 1.0/p[2]
+    _x59 = _x2*_x58
+    _x60 = y[4]*y[4]*_x59
+    _x61 = p[0]*_x1
+    _x62 = _x16*_x55
+    _x63 = _x10*_x62
+    _x64 = _x13*_x62
+    _x65 = _x53*_x58
+    _x66 = p[0]*_x65
+    _x67 = p[1]*_x65
+    _x68 = _x11*_x11*_x20*_x59
+    _x69 = y[5]*_x41*_x54
+    _x70 = _x11*_x54
+    out[0] = y[3]
+    out[1] = y[4]
+    out[2] = y[5]
+    out[3] = -p[0]*_x14*_x27*_x6 + p[1]*y[3]*y[5]*_x1*_x2*_x3 + p[1]*_x1*_x15*_x2*_x20*_x3 - p[1]*_x14*_x26*_x3 + p[2]*y[3]*y[5]*_x1*_x2*_x6 + p[2]*y[3]*y[4]*_x10*_x12*_x15*_x3 + p[2]*y[3]*y[4]*_x12*_x13*_x15*_x6 + p[2]*y[5]*y[4]*_x10*_x12*_x3 + p[2]*y[5]*y[4]*_x12*_x13*_x6 - p[2]*_x0*_x5 + p[2]*_x1*_x15*_x2*_x20*_x6 + y[5]*y[4]*_x10*_x12 + y[5]*y[4]*_x12*_x13 + p[6]*_x12*_x2*_x32*_x37*_x6 - _x0*_x9 - _x12*_x40 - _x18*_x28 - _x18 - _x19*_x29 - _x19 - _x23 - _x25
+    out[4] = p[0]*y[3]*y[5]*_x10*_x11*_x6 + p[0]*y[3]*y[4]*_x1*_x15*_x2*_x6 + p[0]*y[5]*y[4]*_x1*_x2*_x6 + p[0]*_x10*_x11*_x15*_x20*_x6 + p[1]*y[3]*y[5]*_x11*_x13*_x3 + p[1]*_x11*_x13*_x15*_x20*_x3 + p[2]*y[3]*y[4]*_x1*_x15*_x2*_x3 + p[2]*y[5]*y[4]*_x1*_x2*_x3 - _x10*_x49*_x51 - _x13*_x48*_x51 - _x39*_x4 - _x42*_x49 - _x42 - _x43*_x48 - _x43 - _x45*_x46 - _x45*_x50 - _x46*_x47 - _x47*_x50 - _x52*_x7
+    out[5] = -p[2]*_x24*_x70 - _x10*_x66 + _x10*_x67 + _x13*_x66 - _x13*_x67 - _x2*_x52*_x54*_x6 - _x21*_x45*_x70 + _x22*_x69 + _x23*_x70 + _x25*_x70 + _x28*_x56 + _x28*_x63 + _x29*_x57 + _x29*_x64 + _x40*_x54 + _x44*_x60 - _x44*_x68 - _x45*_x69 - _x47*_x69 - _x48*_x56 - _x48*_x63 - _x49*_x57 - _x49*_x64 + _x53 - _x56 - _x57 - _x60*_x61 + _x61*_x68 + _x63 + _x64 + _x69*_x9
+
+
+@numba.njit(cache=True, fastmath=False, error_model='numpy')
+def accel_general(y, K, inertia3, out):
+    """memo eq. (15) solved: (phi'', theta'', psi'') of any rigid body for a given body-frame torque K (N m), inertia3 = (I_x, I_y, I_z).
+
+    Operation count after CSE: 233.
+    """
+    _x0 = math.sin(y[1])
+    _x1 = 1.0/_x0
+    _x2 = math.sin(y[2])
+    _x3 = 1.0/inertia3[0]
+    _x4 = K[0]*_x2*_x3
+    _x5 = math.cos(y[2])
+    _x6 = 1.0/inertia3[1]
+    _x7 = K[1]*_x6
+    _x8 = _x5*_x7
+    _x9 = y[4]*_x1
+    _x10 = _x2*_x2
+    _x11 = y[5]*_x10
+    _x12 = _x11*_x9
+    _x13 = _x5*_x5
+    _x14 = y[5]*_x13
+    _x15 = _x14*_x9
+    _x16 = inertia3[1]*_x3
+    _x17 = _x2*_x5
+    _x18 = y[5]*_x17
+    _x19 = y[3]*_x18
+    _x20 = inertia3[2]*_x6
+    _x21 = inertia3[2]*_x3
+    _x22 = inertia3[0]*_x6
+    _x23 = math.cos(y[1])
+    _x24 = y[3]*_x23
+    _x25 = _x24*_x9
+    _x26 = _x10*_x25
+    _x27 = _x13*_x25
+    _x28 = y[3]*y[3]
+    _x29 = _x23*_x28
+    _x30 = _x16*_x17
+    _x31 = _x29*_x30
+    _x32 = _x17*_x29
+    _x33 = _x20*_x32
+    _x34 = _x21*_x32
+    _x35 = _x22*_x32
+    _x36 = y[3]*_x0
+    _x37 = _x11*_x36
+    _x38 = _x14*_x36
+    _x39 = y[4]*_x18
+    _x40 = y[4]*_x24
+    _x41 = _x0*_x29
+    _x42 = 1.0/inertia3[2]
+    _x43 = y[4]*_x36
+    _x44 = 1.0/math.tan(y[1])
+    _x45 = y[4]*_x44
+    _x46 = _x11*_x45
+    _x47 = _x14*_x45
+    _x48 = inertia3[1]*_x42
+    _x49 = y[4]*y[4]*_x17
+    _x50 = inertia3[0]*_x42
+    _x51 = _x24*_x45
+    _x52 = _x10*_x51
+    _x53 = _x13*_x51
+    _x54 = _x43*_x50
+    _x55 = _x43*_x48
+    _x56 = _x0*_x0*_x17*_x28
+    _x57 = _x18*_x36*_x44
+    _x58 = _x0*_x44
+    out[0] = _x1*_x4 + _x1*_x8 - _x12*_x16 + _x12*_x21 + _x12 + _x15*_x20 - _x15*_x22 + _x15 + _x16*_x19 - _x16*_x26 + _x19*_x20 - _x19*_x21 - _x19*_x22 + _x20*_x27 + _x21*_x26 - _x22*_x27 - _x26 - _x27 + _x31 + _x33 - _x34 - _x35
+    out[1] = inertia3[0]*y[3]*y[5]*_x0*_x10*_x6 + inertia3[0]*y[3]*y[4]*_x2*_x23*_x5*_x6 + inertia3[0]*y[5]*y[4]*_x2*_x5*_x6 + inertia3[0]*_x0*_x10*_x23*_x28*_x6 + inertia3[1]*y[3]*y[5]*_x0*_x13*_x3 + inertia3[1]*_x0*_x13*_x23*_x28*_x3 + inertia3[2]*y[3]*y[4]*_x2*_x23*_x3*_x5 + inertia3[2]*y[5]*y[4]*_x2*_x3*_x5 + K[0]*_x3*_x5 - _x10*_x20*_x41 - _x13*_x21*_x41 - _x16*_x39 - _x17*_x20*_x40 - _x2*_x7 - _x20*_x37 - _x20*_x39 - _x21*_x38 - _x30*_x40 - _x37 - _x38
+    out[2] = K[2]*_x42 - _x10*_x54 + _x10*_x55 + _x13*_x54 - _x13*_x55 + _x16*_x46 + _x16*_x52 - _x16*_x57 - _x20*_x47 - _x20*_x53 - _x20*_x57 - _x21*_x46 - _x21*_x52 + _x21*_x57 + _x22*_x47 + _x22*_x53 + _x22*_x57 - _x31*_x58 - _x33*_x58 + _x34*_x58 + _x35*_x58 - _x4*_x44 + _x43 - _x44*_x8 - _x46 - _x47 + _x48*_x49 - _x48*_x56 - _x49*_x50 + _x50*_x56 + _x52 + _x53
+
+
+@numba.njit(cache=True, fastmath=False, error_model='numpy')
+def invariants_general(y, inertia3, out):
+    """memo eqs. (1), (14): out = (Omega_x, Omega_y, Omega_z, kinetic energy (J), |L| (kg m^2/s), L_ref x, y, z) at y, any principal moments.
+
+    Operation count after CSE: 71.
+    """
+    _x0 = math.cos(y[2])
+    _x1 = math.sin(y[2])
+    _x2 = math.sin(y[1])
+    _x3 = y[3]*_x2
+    _x4 = y[4]*_x0 + _x1*_x3
+    _x5 = -y[4]*_x1 + _x0*_x3
+    _x6 = math.cos(y[1])
+    _x7 = y[3]*_x6 + y[5]
+    _x8 = _x7*_x7
+    _x9 = _x4*_x4
+    _x10 = _x5*_x5
+    _x11 = math.sin(y[0])
+    _x12 = inertia3[2]*_x7
+    _x13 = _x12*_x2
+    _x14 = math.cos(y[0])
+    _x15 = _x1*_x11
+    _x16 = inertia3[0]*_x4
+    _x17 = _x1*_x14
+    _x18 = _x0*_x11
+    _x19 = inertia3[1]*_x5
+    out[0] = _x4
+    out[1] = _x5
+    out[2] = _x7
+    out[3] = ((1.0/2.0))*inertia3[0]*_x9 + ((1.0/2.0))*inertia3[1]*_x10 + ((1.0/2.0))*inertia3[2]*_x8
+    out[4] = math.sqrt(inertia3[0]*inertia3[0]*_x9 + inertia3[1]*inertia3[1]*_x10 + inertia3[2]*inertia3[2]*_x8)
+    out[5] = _x11*_x13 + _x16*(_x0*_x14 - _x15*_x6) + _x19*(-_x17 - _x18*_x6)
+    out[6] = -_x13*_x14 + _x16*(_x17*_x6 + _x18) + _x19*(_x0*_x14*_x6 - _x15)
+    out[7] = _x0*_x19*_x2 + _x1*_x16*_x2 + _x12*_x6
