@@ -320,7 +320,9 @@ def main(argv=None):
     Ps = P * rng.uniform(0.9, 1.1, n_ens)
     Te = ens_days * DAY
     te = np.linspace(0.0, Te, 31)
+    t0 = time.perf_counter()
     st.simulate_many(SC, y0s[:4], 60.0, P_HAT, Ps[:4], np.linspace(0, 60.0, 3))   # JIT
+    t_ens_jit = time.perf_counter() - t0
     t_ens, ens = timed(lambda: st.simulate_many(SC, y0s, Te, P_HAT, Ps, te), ens_reps)
     assert np.all(ens.status == 0)
     t_one = statistics.median(
@@ -391,7 +393,8 @@ def main(argv=None):
              f"rates, P +-10 %; 31-point t_eval), {numba.get_num_threads()} threads: "
              f"**{t_ens:.2f} s** (median of {ens_reps}); one member alone via st.simulate "
              f"{t_one * 1e3:.1f} ms (x {n_ens} = {t_one * n_ens:.1f} s serial); "
-             f"total steps {int(ens.n_steps.sum())}.")
+             f"total steps {int(ens.n_steps.sum())}; JIT of the parallel kernel (first call, "
+             f"not in the figure) {t_ens_jit:.1f} s.")
     L.append("")
     text = "\n".join(L)
     print(text)
