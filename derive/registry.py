@@ -36,6 +36,7 @@ CHECK_ROWS = [
 ]
 
 NUMERIC_CHECKS = [
+    "symtop_gen.check_general:numeric_checks",
     "symtop_gen.fluctuations:numeric_checks",
     "symtop_gen.sunline:numeric_checks",
     "symtop_gen.check_partly_lit:numeric_checks",
