@@ -17,3 +17,5 @@ from symtop_gen.scaled import simulate_scaled  # issue 3
 __all__ += ["simulate_scaled"]
 from symtop_gen.sunline import orbit_state, simulate_sunline  # issue 4.1
 __all__ += ["orbit_state", "simulate_sunline"]
+from symtop_gen.general import GeneralSpacecraft, simulate_general  # issue 4.4-4.5
+__all__ += ["GeneralSpacecraft", "simulate_general"]

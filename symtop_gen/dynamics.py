@@ -220,7 +220,7 @@ def _drift(sc, y0, y1, P):
 
 
 def simulate(sc, y0, t_end, p_hat, P, rtol=1e-10, atol=1e-12, t_eval=None, method="compiled",
-             max_steps=10 ** 8, partly_lit="continue"):
+             max_steps=10 ** 8, partly_lit="continue", formulation="euler"):
     """Integrate memo eqs. (18), (51)-(54) from t = 0 to t_end (s).
 
     method "compiled" (default) is symtop_gen.integrator's numba DOP853; "scipy" is
@@ -232,7 +232,21 @@ def simulate(sc, y0, t_end, p_hat, P, rtol=1e-10, atol=1e-12, t_eval=None, metho
     boundary (Sun angle = alpha) with the torque form that holds on each side, restarting the
     integrator at each crossing (symtop_gen.shadow); result.crossings lists them.  "stop": the
     memo's model only -- the run stops at the boundary (stop_reason "shield_partly_lit"), as
-    simulate_many does."""
+    simulate_many does.
+
+    formulation "euler" (default): Euler angles as above.  "quaternion" or "auto" (issue 4.5):
+    symtop_gen.general.simulate_general -- quaternion + body rates throughout, or Euler angles
+    switching to quaternions near theta = 0, pi; fully lit model (those stop at
+    "shield_partly_lit"), method "compiled" only."""
+    if formulation != "euler":  # issue 4.5
+        from symtop_gen.general import FORMULATIONS, simulate_general
+        if formulation not in FORMULATIONS:
+            raise ValueError(f"formulation must be one of {FORMULATIONS}, got {formulation!r}")
+        if method != "compiled":
+            raise ValueError(f"method must be 'compiled' with formulation={formulation!r}, got {method!r}")
+        _check_sc(sc)
+        return simulate_general(sc, y0, t_end, p_hat, P, rtol=rtol, atol=atol, t_eval=t_eval,
+                                formulation=formulation, max_steps=max_steps)
     _check_sc(sc)
     y0 = check_state(y0)
     t_end = _finite("t_end", t_end)
