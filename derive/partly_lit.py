@@ -59,7 +59,7 @@ from functools import lru_cache
 import sympy as sp
 
 from derive import symbols as S
-from derive.cone_torque import (_c, _s, _trig_poly, cone_torque_full, cos_chi, lit_margin,
+from derive.cone_torque import (_trig_poly, cone_torque_full, cos_chi, lit_margin,
                                 tidy_alpha, torque_rho_integrated)
 
 q = sp.Symbol("q_perp", positive=True)           # sqrt(p_x^2 + p_y^2), the transverse part
