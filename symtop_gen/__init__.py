@@ -19,3 +19,5 @@ from symtop_gen.sunline import orbit_state, simulate_sunline  # issue 4.1
 __all__ += ["orbit_state", "simulate_sunline"]
 from symtop_gen.general import GeneralSpacecraft, simulate_general  # issue 4.4-4.5
 __all__ += ["GeneralSpacecraft", "simulate_general"]
+from symtop_gen.multifield import simulate_fields  # issue 5
+__all__ += ["simulate_fields"]
