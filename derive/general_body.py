@@ -46,16 +46,22 @@ def fused_torque_residual():
         lambda e: sp.simplify(sp.expand(e)))
 
 
+def _no_tan(expr):
+    """tan and cot written as quotients of sin and cos."""
+    return expr.replace(sp.tan, lambda u: sp.sin(u) / sp.cos(u)).replace(
+        sp.cot, lambda u: sp.cos(u) / sp.sin(u))
+
+
 def trig_normal(expr):
-    """The numerator of expr as a polynomial in sin and cos of phi, theta, psi with cos^2
-    replaced by 1 - sin^2: zero iff expr vanishes identically (for sin(theta) != 0)."""
+    """The numerator of expr as a polynomial in sin and cos of phi, theta, psi, reduced modulo
+    cos^2 + sin^2 - 1 (remainder in cos): zero iff expr vanishes identically (sin(theta) != 0)."""
+    expr = _no_tan(expr)
     e = sp.expand(sp.expand_trig(sp.numer(sp.together(sp.expand(sp.expand_trig(expr))))))
-    subs = {sp.cos(a) ** 2: 1 - sp.sin(a) ** 2 for a in S.ANGLES}
-    for _ in range(4):
-        e2 = sp.expand(e.subs(subs))
-        if e2 == e:
-            break
-        e = e2
+    cs = {a: sp.symbols(f"c_{a} s_{a}", real=True) for a in S.ANGLES}
+    e = e.subs({sp.cos(a): c for a, (c, _) in cs.items()}).subs(
+        {sp.sin(a): s_ for a, (_, s_) in cs.items()})
+    for c, s_ in cs.values():
+        e = sp.expand(sp.rem(e, c ** 2 + s_ ** 2 - 1, c))
     return e
 
 
@@ -76,7 +82,7 @@ def general_accelerations():
     A = res.jacobian(list(S.ACCELS))
     b = res.subs({a: 0 for a in S.ACCELS})
     assert not A.free_symbols - {S.theta, S.psi}
-    Ainv = A.inv(method="LU").applyfunc(lambda e: sp.trigsimp(sp.simplify(e)))
+    Ainv = A.inv(method="LU").applyfunc(lambda e: _no_tan(sp.trigsimp(sp.simplify(e))))
     return (Ainv * (-b)).applyfunc(sp.expand)
 
 
