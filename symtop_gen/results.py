@@ -177,7 +177,7 @@ def section_nutation(out, size, P, plt):
     ax[0].set_xlabel("initial node rate / steady precession rate")
     ax[0].set_ylabel("nutation half-amplitude in theta (arcsec)")
     ax[1].plot(np.degrees(dth) , np.array(amps2) * ARCSEC, "-o")
-    ax[1].set_xlabel("initial theta' / spin rate (deg/rad)")
+    ax[1].set_xlabel("initial theta' / spin rate (as an angle, deg)")
     fig.suptitle("Nutation excited by the initial conditions (FAME-like, 0.5 day)")
     fig.tight_layout()
     fig.savefig(out / "nutation.png", dpi=110)
