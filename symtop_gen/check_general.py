@@ -35,8 +35,7 @@ def quat_vs_euler(days=30.0, n_out=4001, rtol=1e-10, atol=1e-12):
                             formulation="quaternion")
     if re.status != 0 or rq.status != 0:
         raise RuntimeError(f"FAME runs stopped: {re.message} / {rq.message}")
-    d = rq.y - re.y
-    d[[0, 2]] = _wrap(d[[0, 2]])
+    d = rq.y - re.y              # phi, psi continued through the steps: no wrapping needed
     qe = np.stack([G.euler_to_quaternion(re.y[:, k]) for k in range(re.y.shape[1])], axis=1)
     return {"max_dphi": float(np.max(np.abs(d[0]))), "max_dtheta": float(np.max(np.abs(d[1]))),
             "max_dpsi": float(np.max(np.abs(d[2]))),

@@ -17,8 +17,9 @@ Formulations of :func:`simulate_general`:
   once |sin(theta)| >= sin(2 switch_angle) (hysteresis, so it does not chatter).
 
 Euler angles reported from quaternion segments: theta in [0, pi]; phi and psi from atan2, put
-on the branch nearest the previous output sample (continuous when output samples are less than
-half a turn apart); where |sin(theta)| < THETA_MIN phi, psi and the rates are undefined and
+on the 2 pi branch followed continuously through every accepted integration step (so they
+continue the Euler-angle values, as an Euler-angle run would, except across a pole, where they
+are genuinely discontinuous); where |sin(theta)| < THETA_MIN phi, psi and the rates are undefined and
 reported as NaN (the quaternion state ``y_quat`` is always defined).
 """
 import math
@@ -167,6 +168,31 @@ def quat_events(t, y, p, out):
 
 
 # ---------------------------------------------------------------------------- conversions
+@numba.njit(cache=True)
+def _track_branches(qs, phi0, psi0, s_min):
+    """(phi, psi) of each column of qs (unit quaternions, in time order), each put on the
+    2 pi branch nearest the previous defined value (start: phi0, psi0; NaN = none yet).
+    Columns with sin(theta) < s_min keep the previous branch reference."""
+    n = qs.shape[1]
+    out = np.empty((2, n))
+    ang = np.empty(3)
+    ref0, ref1 = phi0, psi0
+    two_pi = 2.0 * math.pi
+    for k in range(n):
+        q = qs[:, k].copy()
+        GQ.quat_to_euler(q, ang)
+        if GQ.sin_theta_quat(q) >= s_min:
+            a0, a2 = ang[0], ang[2]
+            if not math.isnan(ref0):
+                a0 += two_pi * math.floor((ref0 - a0) / two_pi + 0.5)
+            if not math.isnan(ref1):
+                a2 += two_pi * math.floor((ref1 - a2) / two_pi + 0.5)
+            ref0, ref1 = a0, a2
+        out[0, k] = ref0
+        out[1, k] = ref1
+    return out
+
+
 def euler_to_quaternion(y):
     """(q0, q1, q2, q3, Omega_x, Omega_y, Omega_z) of the Euler state y = (phi, theta, psi,
     phi', theta', psi') (generated euler_to_quat, rates_to_omega; memo eqs. 10, 14)."""
@@ -353,17 +379,26 @@ def simulate_general(sc, y0, t_end, p_hat, P, rtol=1e-10, atol=1e-12, t_eval=Non
         if use_quat:
             r = integrate(GQ.rhs_quat, yq, (t0, t_end), pq, rtol=rtol, atol=atol, t_eval=te,
                           events=quat_events, n_events=3, event_names=QUAT_EVENT_NAMES,
-                          max_steps=max_steps)
+                          max_steps=max_steps, keep_steps=True)
             qs = r.y
             norm_dev = max(norm_dev, float(np.max(np.abs(np.linalg.norm(qs[:4], axis=0) - 1.0))),
-                           abs(float(np.linalg.norm(r.y_final[:4])) - 1.0))
+                           float(np.max(np.abs(np.linalg.norm(r.y_steps[:4], axis=0) - 1.0))))
             qs = qs.copy()
             qs[:4] /= np.linalg.norm(qs[:4], axis=0)
+            # branches of phi, psi tracked through every accepted step and output sample
+            t_all = np.concatenate([r.t_steps, r.t])
+            order = np.argsort(t_all, kind="stable")
+            q_all = np.concatenate([r.y_steps[:4], qs[:4]], axis=1)[:, order]
+            q_all = q_all / np.linalg.norm(q_all, axis=0)
+            br = _track_branches(np.ascontiguousarray(q_all), float(last[0]), float(last[1]),
+                                 THETA_MIN)
+            pos = np.empty(order.size, dtype=np.int64)
+            pos[order] = np.arange(order.size)
+            out_pos = pos[r.t_steps.size:]
             es = np.empty((6, qs.shape[1]))
             for k in range(qs.shape[1]):
-                es[:, k] = quaternion_to_euler(qs[:, k], last)
-                if np.isfinite(es[0, k]):
-                    last = (es[0, k], es[2, k])
+                es[:, k] = quaternion_to_euler(qs[:, k], br[:, out_pos[k]])
+            last = (br[0, -1], br[1, -1])
             yq_end = r.y_final.copy()
             yq_end[:4] /= np.linalg.norm(yq_end[:4])
             ye_end = quaternion_to_euler(yq_end, last)

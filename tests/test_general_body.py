@@ -1,0 +1,95 @@
+"""Issue 4 item 4: any rigid body (memo eq. 15) with the shield torques."""
+import math
+
+import numpy as np
+import pytest
+import sympy as sp
+
+import symtop_gen as st
+from symtop_gen import general as G
+
+
+def test_reduces_to_symmetric_top_identically():
+    from derive.general_body import symmetric_reduction_residual, symmetric_rhs_residual
+    assert symmetric_reduction_residual() == sp.zeros(3, 1)
+    assert symmetric_rhs_residual() == sp.zeros(3, 1)
+
+
+def test_rhs_general_equals_rhs_symtop_numerically(fame):
+    sc, y0, p, P, w = fame
+    body = st.GeneralSpacecraft.from_spacecraft(sc)
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        y = y0 + np.concatenate([rng.normal(scale=0.1, size=3), rng.normal(scale=1e-4, size=3)])
+        a, b = st.rhs(0.0, y, sc, p, P), G.rhs_general(0.0, y, body, p, P)
+        assert np.max(np.abs(a - b)) <= 1e-12 * np.max(np.abs(a))
+
+
+def test_run_with_equal_moments_matches_simulate(fame):
+    sc, y0, p, P, w = fame
+    T = 2 * 86400
+    te = np.linspace(0, T, 201)
+    r0 = st.simulate(sc, y0, T, p, P, t_eval=te)
+    r1 = st.simulate_general(st.GeneralSpacecraft.from_spacecraft(sc), y0, T, p, P, t_eval=te)
+    assert r1.status == 0
+    assert np.max(np.abs(r1.y[:3] - r0.y[:3])) <= 1e-9
+    assert np.max(np.abs(r1.y[3:] - r0.y[3:])) <= 1e-9 * w
+
+
+def test_asymmetric_body_torque_free_invariants_and_quaternion_agreement(fame):
+    sc, y0, p, P, w = fame
+    body = st.GeneralSpacecraft.from_spacecraft(sc, I_x=95.0, I_y=120.0)
+    y = y0.copy()
+    y[3], y[4] = 1e-4, 2e-5
+    T = 86400.0
+    te = np.linspace(0, T, 97)
+    re = st.simulate_general(body, y, T, p, 0.0, rtol=1e-12, atol=1e-14, t_eval=te)
+    rq = st.simulate_general(body, y, T, p, 0.0, rtol=1e-12, atol=1e-14, t_eval=te,
+                             formulation="quaternion")
+    assert re.status == 0 and rq.status == 0
+    for r in (re, rq):
+        assert r.drift["energy"] <= 1e-10 and r.drift["angular_momentum"] <= 1e-10
+        assert r.drift["L_direction"] <= 1e-10
+    assert np.max(G.attitude_difference(re.y_quat, rq.y_quat)) <= 1e-8
+    # the asymmetric body's Omega_z is not conserved (it is for the symmetric top)
+    wz = re.y_quat[6]
+    assert np.ptp(wz) > 1e-9 * abs(wz[0])
+
+
+def test_asymmetric_body_with_torque_runs(fame):
+    sc, y0, p, P, w = fame
+    body = st.GeneralSpacecraft.from_spacecraft(sc, I_x=100.0, I_y=118.0)
+    r = st.simulate_general(body, y0, 86400.0, p, P)
+    assert r.status == 0 and np.all(np.isfinite(r.y_final))
+    rs = st.simulate(sc, y0, 86400.0, p, P)
+    # the Sun angle stays near 35 deg; nearby the symmetric top's
+    assert abs(r.y_final[1] - rs.y_final[1]) < 0.05
+
+
+@pytest.mark.parametrize("kw, name", [
+    (dict(I_x=-1.0), "I_x"), (dict(I_y=0.0), "I_y"), (dict(I_z=300.0), "I_z"),
+    (dict(I_x=10.0, I_y=10.0, I_z=25.0), "I_z"), (dict(I_x=40.0, I_y=10.0, I_z=25.0), "I_x"),
+    (dict(a=-1.0), "a"), (dict(alpha=2.0), "alpha"), (dict(albedo_cone=1.5), "albedo_cone"),
+])
+def test_validation_names_parameter(kw, name):
+    d = dict(a=0.8, b=1.6, h=0.5, alpha=math.radians(80), albedo_cone=0.3, albedo_top=0.1,
+             I_x=109.1, I_y=109.1, I_z=145.5)
+    d.update(kw)
+    with pytest.raises(ValueError, match=name):
+        st.GeneralSpacecraft(**d)
+
+
+def test_entry_points_validate(fame):
+    sc, y0, p, P, w = fame
+    with pytest.raises(ValueError, match="sc"):
+        st.simulate_general("FAME", y0, 10.0, p, P)
+    with pytest.raises(ValueError, match="formulation"):
+        st.simulate_general(sc, y0, 10.0, p, P, formulation="matrix")
+    with pytest.raises(ValueError, match="switch_angle"):
+        st.simulate_general(sc, y0, 10.0, p, P, formulation="auto", switch_angle=1.0)
+    with pytest.raises(ValueError, match="t_end"):
+        st.simulate_general(sc, y0, -1.0, p, P)
+    with pytest.raises(ValueError, match="p_hat"):
+        st.simulate_general(sc, y0, 10.0, [0, 0, 2.0], P)
+    with pytest.raises(ValueError, match="theta"):
+        st.simulate_general(sc, [0, 0, 0, 0, 0, w], 10.0, p, 0.0)
