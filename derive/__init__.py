@@ -16,6 +16,8 @@ equations_of_motion    (51)-(54)  assembled equations, K_i = G g_i
 precession             (55)-(61)  fast-top precession and its nulling
 partly_lit             beyond the memo (issue 4.2): cone torque on a partly lit shield
 instrument             beyond the memo (issue 5): scan geometry, transits (emit_instrument)
+general_body           beyond the memo (issue 4.4): eq. (15) for any body (emit_general_body)
+quaternion             beyond the memo (issue 4.5): quaternion + body rates (emit_quaternion)
 memo_printed           the memo's equations as printed (comparison only)
 verify                 derived vs printed: the verdict table
 codegen                what is emitted into generated/
