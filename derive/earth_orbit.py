@@ -132,11 +132,11 @@ def check_rows():
     dnu = sp.diff(nu, E_an)
     ok, how = equal(dnu, sp.sqrt(1 - e_orb ** 2) / (1 - e_orb * sp.cos(E_an)),
                     point_subs={e_orb: sp.Rational(1, 7)})
-    rows.append(Row("issue 4.1 orbit", "d nu/dE = sqrt(1 - e^2)/(1 - e cos E) (continuous nu)",
+    rows.append(Row("issue 4.1 orbit", "d nu/dE = sqrt(1 - e^2)/(1 - e cos E) (continuous nu; at e = 1/7)",
                     "agrees" if ok else "erratum", how or "differs"))
     focal = a_orb * (1 - e_orb ** 2) / (1 + e_orb * sp.cos(nu))
     ok, how = equal(focal, r, point_subs={e_orb: sp.Rational(1, 5)})
-    rows.append(Row("issue 4.1 orbit", "r = a (1 - e^2)/(1 + e cos nu) (focal equation)",
+    rows.append(Row("issue 4.1 orbit", "r = a (1 - e^2)/(1 + e cos nu) (focal equation; at e = 1/5)",
                     "agrees" if ok else "erratum", how or "differs"))
     circ = [sp.simplify(x.subs(e_orb, 0)) for x in (dlam, ddlam, scale)]
     rows.append(statement("issue 4.1 orbit", "e = 0: lambda' = n, lambda'' = 0, (a/r)^2 = 1",
