@@ -18,6 +18,8 @@ partly_lit             beyond the memo (issue 4.2): cone torque on a partly lit 
 instrument             beyond the memo (issue 5): scan geometry, transits (emit_instrument)
 general_body           beyond the memo (issue 4.4): eq. (15) for any body (emit_general_body)
 quaternion             beyond the memo (issue 4.5): quaternion + body rates (emit_quaternion)
+sunline_frame          beyond the memo (issue 4.1): Euler angles from the Sun-line frame (emit_sunline)
+earth_orbit            beyond the memo (issue 4.1): lambda', lambda'', (1 AU/r)^2 of a Kepler orbit
 memo_printed           the memo's equations as printed (comparison only)
 verify                 derived vs printed: the verdict table
 codegen                what is emitted into generated/
