@@ -27,7 +27,7 @@ check: $(STAMP)
 
 ## the test suite
 test: $(STAMP)
-	$(VPY) -m pytest -q -p no:cacheprovider
+	$(VPY) -m pytest -p no:cacheprovider --durations=15
 
 ## benchmarks (not tests): ratios against baselines run in the same process
 bench: $(STAMP)
