@@ -376,8 +376,9 @@ def rows():
     add(Row("32", "p_rho = P_rho/P, ...", "agrees", "definition (unit direction components)"))
     add(not_comparable("33", "full illumination P . N < 0",
                        "a condition; derived equivalent: min over the cone of cos chi = "
-                       f"{_pretty(CT.lit_margin())} > 0, i.e. Sun angle < alpha; enforced at "
-                       "run time (shield_partly_lit)"))
+                       f"{_pretty(CT.lit_margin())} > 0, i.e. Sun angle < alpha; beyond it the "
+                       "runtime switches to the partly lit form (derive/partly_lit.py), or stops "
+                       "with partly_lit='stop'"))
     add(compare("34", "cos(chi) = -P.N = -cos(gamma_N)", -sp.cos(S.gamma_N), M["34"]["cos_chi"]))
     F35, _ = SF.element_force_conical(A=S.A)
     add(compare("35", "element force in chi", F35, M["35"]["dF"],
