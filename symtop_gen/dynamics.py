@@ -118,19 +118,26 @@ def rhs(t, y, sc, p_hat, P):
 
 
 @numba.njit(cache=True)
-def symtop_events(t, y, p, out):
-    """Validity events of the fully lit Euler-angle model (> 0 while valid)."""
-    if p[5] > 0.0:
+def validity_events(y, p_ref, P, geom, out):
+    """out = (min cos chi on the cone, cos chi of the top, |sin theta| - THETA_MIN): the fully
+    lit Euler-angle model holds while all three are > 0 (the lit ones only matter if P > 0)."""
+    if P > 0.0:
         pb = np.empty(3)
-        GS.body_direction(y[:3], p[2:5], pb)
+        GS.body_direction(y[:3], p_ref, pb)
         m = np.empty(2)
-        GS.lit_margins(pb, p[N_P:], m)
+        GS.lit_margins(pb, geom, m)
         out[0] = m[0]
         out[1] = m[1]
     else:
         out[0] = 1.0
         out[1] = 1.0
     out[2] = abs(math.sin(y[1])) - THETA_MIN
+
+
+@numba.njit(cache=True)
+def symtop_events(t, y, p, out):
+    """Validity events of the fully lit Euler-angle model (> 0 while valid), p as rhs_symtop's."""
+    validity_events(y, p[2:5], p[5], p[N_P:], out)
 
 
 def nulling_angle(sc, tol=1e-13):

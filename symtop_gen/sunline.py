@@ -16,8 +16,9 @@ import numpy as np
 from generated import constants as C
 from generated import shield_torque as GS
 from generated import sunline as GL
-from symtop_gen.dynamics import SimulationResult, _check_sc, body_direction, check_lit
-from symtop_gen.spacecraft import THETA_MIN, _finite, check_pressure, check_state, check_unit_vector
+from symtop_gen.dynamics import (SimulationResult, _check_sc, body_direction, check_lit,
+                                 validity_events)
+from symtop_gen.spacecraft import _finite, check_pressure, check_state, check_unit_vector
 
 ORBITS = ("circular", "kepler")
 N_SP = len(GL.SUNLINE_PARAMS)
@@ -113,17 +114,7 @@ def precession_rate_sunline(sc, theta, spin_rate, p_hat, P, phi=0.0, orbit="circ
 @numba.njit(cache=True)
 def sunline_events(t, y, p, out):
     """Validity events of the fully lit Euler-angle model (> 0 while valid)."""
-    if p[5] > 0.0:
-        pb = np.empty(3)
-        GS.body_direction(y[:3], p[2:5], pb)
-        m = np.empty(2)
-        GS.lit_margins(pb, p[N_SP:], m)
-        out[0] = m[0]
-        out[1] = m[1]
-    else:
-        out[0] = 1.0
-        out[1] = 1.0
-    out[2] = abs(math.sin(y[1])) - THETA_MIN
+    validity_events(y, p[2:5], p[5], p[N_SP:], out)
 
 
 def simulate_sunline(sc, y0, t_end, p_hat, P, orbit="circular", eccentricity=None,
