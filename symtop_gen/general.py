@@ -33,7 +33,7 @@ from generated import general_body as GG
 from generated import quaternion as GQ
 from generated import shield_torque as GS
 from generated import symtop_rhs as GR
-from symtop_gen.dynamics import SimulationResult, check_lit, params_vector
+from symtop_gen.dynamics import SimulationResult, check_lit, params_vector, validity_events
 from symtop_gen.spacecraft import (THETA_MIN, Spacecraft, _finite, check_positive, check_pressure,
                                    check_state, check_unit_vector)
 
@@ -136,16 +136,7 @@ def euler_events(t, y, p, out):
     Reads the tail p[-14:] = (p_hat, P, geom, s_lo, s_hi)."""
     n = p.shape[0]
     tail = p[n - N_TAIL:]
-    if tail[3] > 0.0:
-        pb = np.empty(3)
-        GS.body_direction(y[:3], tail[0:3], pb)
-        m = np.empty(2)
-        GS.lit_margins(pb, tail[4:12], m)
-        out[0] = m[0]
-        out[1] = m[1]
-    else:
-        out[0] = 1.0
-        out[1] = 1.0
+    validity_events(y, tail[0:3], tail[3], tail[4:12], out)
     out[2] = abs(math.sin(y[1])) - tail[12]
 
 
