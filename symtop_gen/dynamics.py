@@ -21,7 +21,8 @@ from generated import shield_torque as GS
 from generated import symtop_rhs as GR
 from generated import partly_lit as GPL   # issue 4.2: partly lit shield
 from symtop_gen.spacecraft import (THETA_MIN, Spacecraft, check_pressure, check_state,
-                                   check_theta, check_unit_vector, _finite)
+                                   check_t_end, check_t_eval, check_theta, check_unit_vector,
+                                   _finite)
 
 PARTS = ("cone", "top", "total")
 N_P = len(C.PARAMS)          # the fused RHS's own parameters; geom follows them
@@ -256,9 +257,7 @@ def simulate(sc, y0, t_end, p_hat, P, rtol=1e-10, atol=1e-12, t_eval=None, metho
                                 formulation=formulation, max_steps=max_steps)
     _check_sc(sc)
     y0 = check_state(y0)
-    t_end = _finite("t_end", t_end)
-    if not t_end > 0:
-        raise ValueError(f"t_end must be > 0 s, got {t_end}")
+    t_end = check_t_end(t_end)
     p_hat = check_unit_vector("p_hat", p_hat)
     P = check_pressure(P)
     if method not in ("compiled", "scipy"):
@@ -269,10 +268,7 @@ def simulate(sc, y0, t_end, p_hat, P, rtol=1e-10, atol=1e-12, t_eval=None, metho
         check_lit(sc, body_direction(y0[0], y0[1], y0[2], p_hat),
                   "top" if partly_lit == "continue" else "total")
     p = params_vector(sc, p_hat, P)
-    if t_eval is not None:
-        t_eval = np.asarray(t_eval, dtype=np.float64)
-        if t_eval.ndim != 1 or np.any(np.diff(t_eval) <= 0) or t_eval[0] < 0 or t_eval[-1] > t_end:
-            raise ValueError("t_eval must be a strictly increasing 1-D array within [0, t_end]")
+    t_eval = check_t_eval(t_eval, t_end)
     if partly_lit == "continue":
         from symtop_gen.shadow import simulate_segments
         s = simulate_segments(sc, y0, t_end, p, rtol, atol, t_eval, method, max_steps)

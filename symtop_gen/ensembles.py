@@ -19,7 +19,8 @@ import numpy as np
 from generated import symtop_rhs as GR
 from symtop_gen.dynamics import (EVENT_NAMES, SimulationResult, _drift, body_direction,
                                  check_lit, params_vector, symtop_events)
-from symtop_gen.spacecraft import Spacecraft, _finite, check_pressure, check_state, check_unit_vector
+from symtop_gen.spacecraft import (Spacecraft, check_pressure, check_state, check_t_end,
+                                   check_t_eval, check_unit_vector)
 
 __all__ = ["EnsembleSimulation", "simulate_many"]
 
@@ -114,9 +115,7 @@ def simulate_many(sc, y0s, t_end, p_hat, P, t_eval=None, rtol=1e-10, atol=1e-12,
         except ValueError as e:
             raise ValueError(f"y0s[{i}]: {e}") from None
     scs = _per_member("sc", sc, N, _check_sc)
-    t_end = _finite("t_end", t_end)
-    if not t_end > 0:
-        raise ValueError(f"t_end must be > 0 s, got {t_end}")
+    t_end = check_t_end(t_end)
     ph = np.asarray(p_hat, dtype=np.float64)
     if ph.shape == (3,):
         phs = [check_unit_vector("p_hat", ph)] * N
@@ -137,10 +136,7 @@ def simulate_many(sc, y0s, t_end, p_hat, P, t_eval=None, rtol=1e-10, atol=1e-12,
     else:
         raise ValueError(f"P must be a scalar or have shape (N,) = ({N},), got {Pa.shape}")
     if t_eval is not None:
-        t_eval = np.asarray(t_eval, dtype=np.float64)
-        if t_eval.ndim != 1 or np.any(np.diff(t_eval) <= 0) or (
-                t_eval.size and (t_eval[0] < 0 or t_eval[-1] > t_end)):
-            raise ValueError("t_eval must be a strictly increasing 1-D array within [0, t_end]")
+        t_eval = check_t_eval(t_eval, t_end)
     for i in range(N):
         if Ps[i] > 0:
             try:

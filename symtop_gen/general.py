@@ -35,7 +35,7 @@ from generated import shield_torque as GS
 from generated import symtop_rhs as GR
 from symtop_gen.dynamics import SimulationResult, check_lit, params_vector, validity_events
 from symtop_gen.spacecraft import (THETA_MIN, Spacecraft, _finite, check_positive, check_pressure,
-                                   check_state, check_unit_vector)
+                                   check_state, check_t_end, check_t_eval, check_unit_vector)
 
 FORMULATIONS = ("euler", "quaternion", "auto")
 EVENT_NAMES = ("shield_partly_lit", "top_unlit", "theta_singular")
@@ -298,16 +298,6 @@ class GeneralSimulationResult(SimulationResult):
     segments: list = field(default_factory=list)
 
 
-def _check_t_eval(t_eval, t_end):
-    if t_eval is None:
-        return None
-    t_eval = np.asarray(t_eval, dtype=np.float64)
-    if t_eval.ndim != 1 or t_eval.size == 0 or np.any(np.diff(t_eval) <= 0) or t_eval[0] < 0 \
-            or t_eval[-1] > t_end:
-        raise ValueError("t_eval must be a strictly increasing 1-D array within [0, t_end]")
-    return t_eval
-
-
 def simulate_general(sc, y0, t_end, p_hat, P, rtol=1e-10, atol=1e-12, t_eval=None,
                      formulation="euler", switch_angle=0.1, max_steps=10 ** 8):
     """Integrate any rigid body with the fully lit shield torque from t = 0 to t_end (s).
@@ -333,15 +323,13 @@ def simulate_general(sc, y0, t_end, p_hat, P, rtol=1e-10, atol=1e-12, t_eval=Non
                              "'quaternion' or 'auto'")
         ye0 = check_state(y0)
         yq0 = euler_to_quaternion(ye0)
-    t_end = _finite("t_end", t_end)
-    if not t_end > 0:
-        raise ValueError(f"t_end must be > 0 s, got {t_end}")
+    t_end = check_t_end(t_end)
     p_hat = check_unit_vector("p_hat", p_hat)
     P = check_pressure(P)
     switch_angle = _finite("switch_angle", switch_angle)
     if not 1e-3 <= switch_angle <= math.pi / 4:
         raise ValueError(f"switch_angle must be in [1e-3, pi/4] rad, got {switch_angle}")
-    t_eval = _check_t_eval(t_eval, t_end)
+    t_eval = check_t_eval(t_eval, t_end)
     if P > 0:
         check_lit(body, _pb_quat(yq0, p_hat))
     from symtop_gen.integrator import integrate

@@ -32,7 +32,7 @@ import numpy as np
 from generated import shield_torque as GS
 from generated import symtop_rhs as GR
 from symtop_gen.fields import PressureSeries, pressure_at
-from symtop_gen.spacecraft import THETA_MIN, Spacecraft, check_state, _finite
+from symtop_gen.spacecraft import THETA_MIN, Spacecraft, check_state, check_t_eval, _finite
 
 HEADER = 4          # I_xy, I_z, m, cubic
 PER_FIELD = 11      # geom (8), t0, dt, n
@@ -234,10 +234,7 @@ def simulate_fields(sc, y0, t_end, fields: Sequence[PressureSeries], t0=0.0, rto
     if ev[0] <= 0 or ev[1] <= 0:
         raise ValueError("y0: the shield is not fully lit (or the top is unlit) for some field "
                          "at t0; the closed-form torques (memo eqs. 33, 47, 49) do not apply")
-    if t_eval is not None:
-        t_eval = np.asarray(t_eval, dtype=np.float64)
-        if t_eval.ndim != 1 or np.any(np.diff(t_eval) <= 0) or t_eval[0] < t0 or t_eval[-1] > t_end:
-            raise ValueError("t_eval must be a strictly increasing 1-D array within [t0, t_end]")
+    t_eval = check_t_eval(t_eval, t_end, t0)
     r = integrate(rhs_fields, y0, (t0, t_end), p, rtol=rtol, atol=atol, t_eval=t_eval,
                   events=events_fields, n_events=3, event_names=EVENT_NAMES, max_steps=max_steps)
     reason = _stop_reason(r.status, r.event_name, r.t_final, hi)

@@ -12,7 +12,6 @@ Default mean rates: W_phi = memo eq. (57) (``precession_rate``) at the initial s
 specular model with P > 0, else the initial phi'; W_psi from the axial integral (memo eq. 20).
 Any constant rates are exact (the substitution is an identity); good ones keep v, u small.
 """
-import math
 
 import numba
 import numpy as np
@@ -21,7 +20,8 @@ from generated import scaled_state as GX
 from symtop_gen.dynamics import (EVENT_NAMES, N_P, SimulationResult, _check_sc, _drift,
                                  body_direction, check_lit, invariants, params_vector,
                                  precession_rate, symtop_events)
-from symtop_gen.spacecraft import _finite, check_pressure, check_state, check_unit_vector
+from symtop_gen.spacecraft import (_finite, check_pressure, check_state, check_t_end, check_t_eval,
+                                   check_unit_vector)
 
 __all__ = ["simulate_scaled", "default_mean_rates"]
 
@@ -58,17 +58,12 @@ def simulate_scaled(sc, y0, t_end, p_hat, P, rtol=1e-13, atol=1e-15, t_eval=None
     from symtop_gen.integrator import integrate
     _check_sc(sc)
     y0 = check_state(y0)
-    t_end = _finite("t_end", t_end)
-    if not t_end > 0:
-        raise ValueError(f"t_end must be > 0 s, got {t_end}")
+    t_end = check_t_end(t_end)
     p_hat = check_unit_vector("p_hat", p_hat)
     P = check_pressure(P)
     if P > 0:
         check_lit(sc, body_direction(y0[0], y0[1], y0[2], p_hat))
-    if t_eval is not None:
-        t_eval = np.asarray(t_eval, dtype=np.float64)
-        if t_eval.ndim != 1 or np.any(np.diff(t_eval) <= 0) or t_eval[0] < 0 or t_eval[-1] > t_end:
-            raise ValueError("t_eval must be a strictly increasing 1-D array within [0, t_end]")
+    t_eval = check_t_eval(t_eval, t_end)
     if mean_rates is None:
         w = default_mean_rates(sc, y0, p_hat, P)
     else:

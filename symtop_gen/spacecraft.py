@@ -160,3 +160,22 @@ def check_theta(theta, name="theta"):
         raise ValueError(f"{name} must keep |sin(theta)| >= {THETA_MIN} (the Euler-angle equations, "
                          f"memo eq. 18, are singular at theta = 0 and pi), got {theta}")
     return theta
+
+
+def check_t_end(t_end, t0=0.0):
+    """A run's end time, s: finite and > t0."""
+    t_end = _finite("t_end", t_end)
+    if not t_end > t0:
+        raise ValueError(f"t_end must be > {t0} s, got {t_end}")
+    return t_end
+
+
+def check_t_eval(t_eval, t_end, t0=0.0):
+    """Output times: None, or a strictly increasing 1-D array within [t0, t_end]."""
+    if t_eval is None:
+        return None
+    t_eval = np.asarray(t_eval, dtype=np.float64)
+    if (t_eval.ndim != 1 or not np.all(np.isfinite(t_eval)) or np.any(np.diff(t_eval) <= 0)
+            or (t_eval.size and (t_eval[0] < t0 or t_eval[-1] > t_end))):
+        raise ValueError(f"t_eval must be a strictly increasing 1-D array within [{t0}, t_end = {t_end}]")
+    return t_eval

@@ -18,7 +18,8 @@ from generated import shield_torque as GS
 from generated import sunline as GL
 from symtop_gen.dynamics import (SimulationResult, _check_sc, body_direction, check_lit,
                                  validity_events)
-from symtop_gen.spacecraft import _finite, check_pressure, check_state, check_unit_vector
+from symtop_gen.spacecraft import (_finite, check_pressure, check_state, check_t_end, check_t_eval,
+                                   check_unit_vector)
 
 ORBITS = ("circular", "kepler")
 N_SP = len(GL.SUNLINE_PARAMS)
@@ -126,15 +127,10 @@ def simulate_sunline(sc, y0, t_end, p_hat, P, orbit="circular", eccentricity=Non
     (shield partly lit, top unlit, theta at 0 or pi).  result.drift["axial_rate"] is the
     relative change of Omega_z (conserved: K_z = 0)."""
     y0, p_hat, P = _common(sc, y0, p_hat, P)
-    t_end = _finite("t_end", t_end)
-    if not t_end > 0:
-        raise ValueError(f"t_end must be > 0 s, got {t_end}")
+    t_end = check_t_end(t_end)
     orb = orbit_vector(orbit, eccentricity, mean_anomaly0, year)
     p = params_vector_sunline(sc, p_hat, P, orb)
-    if t_eval is not None:
-        t_eval = np.asarray(t_eval, dtype=np.float64)
-        if t_eval.ndim != 1 or np.any(np.diff(t_eval) <= 0) or t_eval[0] < 0 or t_eval[-1] > t_end:
-            raise ValueError("t_eval must be a strictly increasing 1-D array within [0, t_end]")
+    t_eval = check_t_eval(t_eval, t_end)
     from symtop_gen.integrator import integrate
     r = integrate(GL.rhs_symtop_sunline, y0, (0.0, t_end), p, rtol=rtol, atol=atol,
                   t_eval=t_eval, events=sunline_events, n_events=3, event_names=EVENT_NAMES,
