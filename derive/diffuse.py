@@ -13,7 +13,7 @@ from derive import symbols as S
 
 
 def check_rows():
-    from derive.cone_torque import cone_torque_full, p_body
+    from derive.cone_torque import cone_torque_full
     from derive.flattop_torque import top_torque
     from derive.surface_force import element_force
     from derive.verify import compare, statement

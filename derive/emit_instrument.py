@@ -1,5 +1,4 @@
 """Builder of generated/instrument.py: the scan geometry of derive/instrument.py (issue 5)."""
-import sympy as sp
 
 from derive import symbols as S
 from derive.codegen import INERTIA, _src

@@ -35,7 +35,6 @@ def top_torque(A=S.A_T, D=S.D_T):
 @lru_cache(maxsize=None)
 def top_force(A=S.A_T, D=S.D_T):
     """Total force on the lit flat top."""
-    pt = disk_point()
     N = sp.Matrix([0, 0, 1])
     dF = element_force(p_body, N, A=A, D=D, dS=S.r_top)
     return dF.applyfunc(lambda e: sp.factor(integrate_full_circle(sp.integrate(sp.expand(e), (S.r_top, 0, S.a)))))

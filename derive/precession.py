@@ -12,7 +12,7 @@ from functools import lru_cache
 import sympy as sp
 
 from derive import symbols as S
-from derive.equations_of_motion import G_parts, G_total, g_functions
+from derive.equations_of_motion import G_total, g_functions
 
 eps = sp.Symbol("epsilon", positive=True)
 _K1f, _K2f, _K3f = (sp.Function(n)(S.phi, S.theta) for n in ("K_1", "K_2", "K_3"))

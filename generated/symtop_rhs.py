@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/flattop_torque.py, derive/kinematics.py, derive/rigid_body.py, derive/rotations.py, derive/surface_force.py, symtop_gen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 214
-# Derivation source hash: 8d6a2e77115f161d
+# Derivation source hash: ff1f36621cc88cf9
 """Symmetric-top right-hand sides, memo eqs. (18) and (51)-(54)."""
 import math
 

@@ -199,7 +199,6 @@ class SourceStats:
     def over_time(self, q=(5, 50, 95)):
         """RMS over members and percentiles at every time: attitude (rad), timing (s)."""
         a = {"rms": np.sqrt(np.nanmean(self.attitude ** 2, axis=0))}
-        e = np.abs(self.timing).reshape(self.timing.shape[0], -1, 2)
         tm = {"rms": np.sqrt(np.nanmean(self.timing ** 2, axis=(0, 2)))}
         for p in q:
             a[f"p{p}"] = np.nanpercentile(self.attitude, p, axis=0)
