@@ -212,22 +212,25 @@ def kepler_r_au(e: float = 0.0167086, t_perihelion: float = 0.0,
                 ) -> Callable[[np.ndarray], np.ndarray]:
     r"""A ``r_au(t)`` for :class:`RadiationField`: heliocentric distance of a Keplerian orbit in AU.
 
-    ``r/a = 1 - e cos E`` with ``E - e sin E = M = 2 pi (t - t_perihelion) / period`` (Newton
-    iterations).  Defaults: the Earth's orbit (J2000 e, anomalistic year, a).
+    ``r/a = 1 - e cos E`` with ``E - e sin E = M = 2 pi (t - t_perihelion) / period``, evaluated
+    by the generated orbit of derive/earth_orbit.py (``generated.sunline.orbit_state``, which
+    returns (a/r)^2; valid for 0 <= e <= its ECCENTRICITY_MAX).  Defaults: the Earth's orbit
+    (J2000 e, anomalistic year, a).
     """
-    _check("kepler_r_au", "e", e, 0.0, 0.99, lo_open=False)
+    from generated import sunline as GL
+    _check("kepler_r_au", "e", e, 0.0, GL.ECCENTRICITY_MAX, lo_open=False)
     _check("kepler_r_au", "period", period, 0.0, 1e12, unit="s")
     _check("kepler_r_au", "a_au", a_au, 0.0, 1e3)
+    orbit = np.array([2.0 * np.pi / period, e, -2.0 * np.pi * t_perihelion / period])
 
     def r_au(t):
-        M = 2.0 * np.pi * (np.asarray(t, dtype=float) - t_perihelion) / period
-        E = M.copy()
-        for _ in range(30):
-            dE = (E - e * np.sin(E) - M) / (1.0 - e * np.cos(E))
-            E = E - dE
-            if np.max(np.abs(dE), initial=0.0) < 1e-14:
-                break
-        return a_au * (1.0 - e * np.cos(E))
+        tt = np.asarray(t, dtype=float)
+        res = np.empty(tt.shape)
+        st = np.empty(5)
+        for i, ti in enumerate(tt.flat):
+            GL.orbit_state(float(ti), orbit, st)
+            res.flat[i] = a_au / math.sqrt(st[4])
+        return res
 
     r_au.__qualname__ = f"kepler_r_au(e={e}, t_perihelion={t_perihelion}, period={period}, a_au={a_au})"
     return r_au

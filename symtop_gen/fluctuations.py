@@ -33,6 +33,7 @@ import numpy as np
 from generated import instrument as GIN
 from symtop_gen import instrument as INS
 from symtop_gen import multifield as MF
+from symtop_gen.dynamics import invariants
 from symtop_gen.fields import DAY, PressureSeries, RadiationField, SolarWindField
 from symtop_gen.spacecraft import FAME, FAME_SPIN_PERIOD, FAME_SUN_ANGLE, Spacecraft
 
@@ -277,7 +278,7 @@ def characteristic_frequencies(sc, cfg, y0):
     """(spin, nutation, precession) frequencies, Hz: psi'/2pi, the torque-free coning rate
     (generated nutation_rate at theta_L -> 0)/2pi, and the steady precession rate /2pi."""
     w = float(y0[5])
-    omz = w + float(y0[3]) * math.cos(float(y0[1]))
+    omz = float(invariants(sc, y0)[0])             # Omega_z (memo eq. 14)
     nut = GIN.nutation_rate(0.0, omz, sc.inertia)
     return w / (2 * math.pi), nut / (2 * math.pi), abs(float(y0[3])) / (2 * math.pi)
 

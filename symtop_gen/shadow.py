@@ -16,7 +16,6 @@ across the boundary: derive/partly_lit.py).  Each crossing is reported in
 going dark (Sun angle >= 90 deg) still stops the run (``top_unlit``): the model assumes the body
 is shielded, which is false there.
 """
-import math
 from types import SimpleNamespace
 
 import numba
@@ -25,9 +24,8 @@ import numpy as np
 from generated import partly_lit as GPL
 from generated import shield_torque as GS
 from generated import symtop_rhs as GR
-from symtop_gen.spacecraft import THETA_MIN
+from symtop_gen.dynamics import N_P, validity_events
 
-N_P = 8                     # len(constants.PARAMS): geom follows at p[N_P:]
 PARTLY_LIT_EVENT_NAMES = ("shield_fully_lit", "top_unlit", "theta_singular")
 MAX_STALLED_RESTARTS = 100  # consecutive boundary events without progress in t: grazing
 
@@ -52,17 +50,8 @@ def lit_state(sc, pb):
 def partly_lit_events(t, y, p, out):
     """Events of a partly lit segment (> 0 while it goes on): out[0] = -(min cos chi over the
     cone) (<= 0: fully lit again), out[1] = cos chi of the top, out[2] = |sin theta| - THETA_MIN."""
-    if p[5] > 0.0:
-        pb = np.empty(3)
-        GS.body_direction(y[:3], p[2:5], pb)
-        m = np.empty(2)
-        GS.lit_margins(pb, p[N_P:], m)
-        out[0] = -m[0]
-        out[1] = m[1]
-    else:
-        out[0] = -1.0
-        out[1] = 1.0
-    out[2] = abs(math.sin(y[1])) - THETA_MIN
+    validity_events(y, p[2:5], p[5], p[N_P:], out)
+    out[0] = -out[0]
 
 
 def _segment_compiled(rhs, events, names, y0, t0, t_end, p, rtol, atol, t_eval, max_steps):
