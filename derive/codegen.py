@@ -83,14 +83,59 @@ def module_shield_torque():
                  "equations_of_motion", "codegen"))
 
 
-def module_symtop_rhs():
+def fused_accelerations_any_psi():
+    """memo eqs. (18), (51)-(54): (phi'', theta'', psi'') of the symmetric top under the fully lit
+    torque K = P (k1 p_z + k0)(z_hat x p_body), as the derivation gives them (psi appears)."""
     from derive.cone_torque import to_ref
     from derive.rigid_body import symmetric_top_accelerations
-    from symtop_gen.emitter import Function
     acc = symmetric_top_accelerations().subs(BETA)
     zxp = sp.Matrix([-S.p_by, S.p_bx, 0])
     K = to_ref(S.P * (KC1 * S.p_bz + KC0) * zxp)
-    acc_K = acc.subs({S.K_x: K[0], S.K_y: K[1], S.K_z: K[2]})
+    return acc.subs({S.K_x: K[0], S.K_y: K[1], S.K_z: K[2]})
+
+
+def spin_phase_free_residual():
+    """d/dpsi of each fused acceleration: identically zero (checked by ``spin_phase_free``)."""
+    return [sp.diff(e, S.psi) for e in fused_accelerations_any_psi()]
+
+
+def fused_accelerations():
+    """memo eqs. (18), (51)-(54): the fused accelerations with psi set to 0.
+
+    They do not depend on the spin phase psi at all: z_hat x p_body is z_hat x p in the node frame
+    rotated about z_hat by psi, p_z is unchanged by that rotation, and the symmetric top's
+    equations use the torque only through its node-frame components.  This is proved here (each
+    d/dpsi reduces to 0 modulo sin^2 + cos^2 = 1, derive.verify.trig_poly_zero; also a row of
+    `make check`), so psi = 0 is exact and drops sin(psi), cos(psi) from the right-hand side
+    (111/112/247 -> 42/49/102 operations before CSE); tan and sin(2 theta) are then
+    written with sin(theta), cos(theta), leaving four libm calls."""
+    from derive.verify import trig_poly_zero
+    res = spin_phase_free_residual()
+    proved = [trig_poly_zero(sp.together(d)) for d in res]
+    if proved != [True, True, True]:
+        raise AssertionError(f"fused accelerations depend on psi: {proved}")
+    acc = fused_accelerations_any_psi().subs(S.psi, 0)
+    # one sin/cos pair per angle: tan and the double angle in terms of them (exact identities)
+    acc = acc.replace(sp.tan, lambda x: sp.sin(x) / sp.cos(x))
+    return acc.replace(lambda e: isinstance(e, sp.sin) and (e.args[0] / 2).is_Symbol,
+                       lambda e: 2 * sp.sin(e.args[0] / 2) * sp.cos(e.args[0] / 2))
+
+
+def check_rows():
+    """Beyond the memo: the fused right-hand side is independent of the spin phase psi."""
+    from derive.verify import Row, trig_poly_zero
+    proved = [trig_poly_zero(sp.together(d)) for d in spin_phase_free_residual()]
+    ok = proved == [True, True, True]
+    return [Row("spin-phase", "fused accelerations (memo eqs. 18, 51-54) independent of psi "
+                "(issue 3: generated RHS evaluated at psi = 0)", "agrees" if ok else "erratum",
+                "d/dpsi = 0 identically (mod sin^2 + cos^2 = 1)" if ok else f"not proved: {proved}")]
+
+
+def module_symtop_rhs():
+    from derive.rigid_body import symmetric_top_accelerations
+    from symtop_gen.emitter import Function
+    acc = symmetric_top_accelerations().subs(BETA)
+    acc_K = fused_accelerations()
     Ks = (S.K_x, S.K_y, S.K_z)
     fns = [
         Function("rhs_symtop", "memo eqs. (18), (51)-(54): dy/dt of the symmetric top with the "
@@ -103,7 +148,7 @@ def module_symtop_rhs():
     ]
     return ("Symmetric-top right-hand sides, memo eqs. (18) and (51)-(54).", fns,
             _src("rotations", "kinematics", "rigid_body", "cone_geometry", "surface_force",
-                 "cone_torque", "flattop_torque", "codegen"))
+                 "cone_torque", "flattop_torque", "codegen", "verify"))
 
 
 def module_invariants():

@@ -39,5 +39,5 @@ def module_scaled_state():
     return ("Better-scaled state for long runs: phi and psi with their mean rates taken out "
             "(beyond the memo, issue 3).", fns,
             _src("rotations", "kinematics", "rigid_body", "cone_geometry", "surface_force",
-                 "cone_torque", "flattop_torque", "codegen", "scaled_state", "emit_scaled_state"),
+                 "cone_torque", "flattop_torque", "codegen", "verify", "scaled_state", "emit_scaled_state"),
             consts)

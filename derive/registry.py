@@ -25,6 +25,7 @@ GENERATED = {
 }
 
 CHECK_ROWS = [
+    "derive.codegen:check_rows",
     "derive.general_body:check_rows",
     "derive.quaternion:check_rows",
     "derive.scaled_state:check_rows",

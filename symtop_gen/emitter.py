@@ -125,7 +125,9 @@ def source_hash(paths, root):
 
 def render_module(doc, functions, sources, root, constants=None):
     """A whole generated module: header, imports, constants, functions."""
-    bodies = [render_function(f) for f in functions]
+    # an item with its own ``render()`` (returning source and setting ``op_count``) is emitted
+    # as it renders itself, e.g. derive/taylor.py's recurrence kernels
+    bodies = [f.render() if hasattr(f, "render") else render_function(f) for f in functions]
     total = sum(f.op_count for f in functions)
     rel = sorted(Path(s).resolve().relative_to(Path(root).resolve()).as_posix() for s in sources)
     header = [
