@@ -72,6 +72,12 @@ def module_shield_torque():
         Function("lit_margins", "memo eq. (33): out[0] = min over the cone of cos(chi) "
                  "(> 0 iff fully lit), out[1] = cos(chi) of the flat top (> 0 iff lit).",
                  [("pb", P_BODY), ("geom", GEOM)], [lit_margin(), -S.p_bz]),
+        Function("validity_margins", "memo eq. (33) at the state: out = (min over the cone of "
+                 "cos(chi), cos(chi) of the flat top, |sin(theta)|); the shield is fully lit iff "
+                 "out[0] > 0 and out[1] > 0, and Euler angles are singular where out[2] -> 0.  "
+                 "Exactly independent of psi (proved in derive.codegen.validity_margins), "
+                 "emitted at psi = 0.",
+                 [("y", STATE), ("p_ref", P_REF), ("geom", GEOM)], validity_margins()),
         Function("torque_coefficients", "out = (k1, k0) with the fully lit torque "
                  "K = P (k1 p_z + k0) (z_hat x p_body), m^3 (memo eqs. 47-50; k0 = 0 if D = 0).",
                  [("geom", GEOM)], list(torque_coefficients())),
@@ -80,7 +86,7 @@ def module_shield_torque():
     ]
     return ("Shield torques, memo eqs. (37)-(54), body frame.", fns,
             _src("rotations", "cone_geometry", "surface_force", "cone_torque", "flattop_torque",
-                 "equations_of_motion", "codegen"))
+                 "equations_of_motion", "codegen", "verify"))
 
 
 def fused_accelerations_any_psi():
@@ -119,6 +125,21 @@ def fused_accelerations():
     acc = acc.replace(sp.tan, lambda x: sp.sin(x) / sp.cos(x))
     return acc.replace(lambda e: isinstance(e, sp.sin) and (e.args[0] / 2).is_Symbol,
                        lambda e: 2 * sp.sin(e.args[0] / 2) * sp.cos(e.args[0] / 2))
+
+
+def validity_margins():
+    """memo eq. (33) as functions of the state: (cone lit margin, top lit margin, |sin theta|)
+    with p_body = R(phi, theta, psi) p_ref (memo eq. 37), proved independent of psi and taken at
+    psi = 0 (the cone margin depends on p_body through p_z and p_x^2 + p_y^2 only)."""
+    from derive.cone_torque import lit_margin
+    from derive.rotations import R_body
+    from derive.verify import trig_poly_zero
+    pb = R_body() * sp.Matrix(P_REF)
+    out = [lit_margin().xreplace(dict(zip(P_BODY, pb))), -pb[2]]
+    proved = [trig_poly_zero(sp.together(sp.diff(e, S.psi))) for e in out]
+    if proved != [True, True]:
+        raise AssertionError(f"lit margins depend on psi: {proved}")
+    return [e.subs(S.psi, 0) for e in out] + [sp.Abs(sp.sin(S.theta))]
 
 
 def check_rows():

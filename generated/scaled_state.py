@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/emit_scaled_state.py, derive/flattop_torque.py, derive/kinematics.py, derive/rigid_body.py, derive/rotations.py, derive/scaled_state.py, derive/surface_force.py, derive/verify.py, symtop_gen/emitter.py
-# SymPy 1.14.0; total operation count after CSE: 110
-# Derivation source hash: 092dcadc6f4115f9
+# SymPy 1.14.0; total operation count after CSE: 144
+# Derivation source hash: 7e6dbcb718f3467f
 """Better-scaled state for long runs: phi and psi with their mean rates taken out (beyond the memo, issue 3)."""
 import math
 
@@ -49,6 +49,25 @@ def rhs_scaled(t, y, p, out):
     out[3] = _x18*(p[0]*y[4]*_x0 - p[0]*_x4 + p[5]*_x11*_x15 - _x4*_x5 - _x7)
     out[4] = _x0*_x12*_x16*_x2*_x5 - _x0*_x19 + _x1*_x12*_x16*_x2*_x2*_x5 - _x16*_x20*(-_x1*_x13 + _x1*_x14 + _x12*p[4])
     out[5] = _x16*(-p[0]*_x17*_x3 + p[0]*_x22*_x6 - _x1*_x16*_x17*_x25*_x5 + _x1*_x24*_x6 - _x16*_x21*_x23 + _x21*_x5 + _x22*_x25 - 2.0*_x22*_x7 + _x24*_x3)/(_x16*_x5 - 1.0)
+
+
+@numba.njit(cache=True, fastmath=False, error_model='numpy')
+def validity_margins_scaled(t, y, w, p_ref, geom, out):
+    """memo eq. (33) at the scaled state: as generated/shield_torque.py's validity_margins (cone and top lit margins, |sin(theta)|) with phi = v + W_phi t.
+
+    Operation count after CSE: 34.
+    """
+    _x0 = math.cos(y[1])
+    _x1 = math.sin(y[1])
+    _x2 = w[0]*t + y[0]
+    _x3 = math.sin(_x2)
+    _x4 = _x3*p_ref[0]
+    _x5 = math.cos(_x2)
+    _x6 = _x5*p_ref[1]
+    _x7 = _x0*p_ref[2] + _x1*_x4 - _x1*_x6
+    out[0] = -_x7*math.sin(geom[3]) - math.sqrt((_x3*p_ref[1] + _x5*p_ref[0])*(_x3*p_ref[1] + _x5*p_ref[0]) + (-_x0*_x4 + _x0*_x6 + _x1*p_ref[2])*(-_x0*_x4 + _x0*_x6 + _x1*p_ref[2]))*math.cos(geom[3])
+    out[1] = -_x7
+    out[2] = abs(_x1)
 
 
 @numba.njit(cache=True, fastmath=False, error_model='numpy')

@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
-# Produced by `make derive` (python -m derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/equations_of_motion.py, derive/flattop_torque.py, derive/rotations.py, derive/surface_force.py, symtop_gen/emitter.py
-# SymPy 1.14.0; total operation count after CSE: 477
-# Derivation source hash: 996ea17876c45e3b
+# Produced by `make derive` (python -m derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/equations_of_motion.py, derive/flattop_torque.py, derive/rotations.py, derive/surface_force.py, derive/verify.py, symtop_gen/emitter.py
+# SymPy 1.14.0; total operation count after CSE: 509
+# Derivation source hash: 3397d07969172012
 """Shield torques, memo eqs. (37)-(54), body frame."""
 import math
 
@@ -113,6 +113,24 @@ def lit_margins(pb, geom, out):
     """
     out[0] = -pb[2]*math.sin(geom[3]) - math.sqrt(pb[0]*pb[0] + pb[1]*pb[1])*math.cos(geom[3])
     out[1] = -pb[2]
+
+
+@numba.njit(cache=True, fastmath=False, error_model='numpy')
+def validity_margins(y, p_ref, geom, out):
+    """memo eq. (33) at the state: out = (min over the cone of cos(chi), cos(chi) of the flat top, |sin(theta)|); the shield is fully lit iff out[0] > 0 and out[1] > 0, and Euler angles are singular where out[2] -> 0.  Exactly independent of psi (proved in derive.codegen.validity_margins), emitted at psi = 0.
+
+    Operation count after CSE: 32.
+    """
+    _x0 = math.cos(y[1])
+    _x1 = math.sin(y[1])
+    _x2 = math.sin(y[0])
+    _x3 = _x2*p_ref[0]
+    _x4 = math.cos(y[0])
+    _x5 = _x4*p_ref[1]
+    _x6 = _x0*p_ref[2] + _x1*_x3 - _x1*_x5
+    out[0] = -_x6*math.sin(geom[3]) - math.sqrt((_x2*p_ref[1] + _x4*p_ref[0])*(_x2*p_ref[1] + _x4*p_ref[0]) + (-_x0*_x3 + _x0*_x5 + _x1*p_ref[2])*(-_x0*_x3 + _x0*_x5 + _x1*p_ref[2]))*math.cos(geom[3])
+    out[1] = -_x6
+    out[2] = abs(_x1)
 
 
 @numba.njit(cache=True, fastmath=False, error_model='numpy')

@@ -122,17 +122,11 @@ def rhs(t, y, sc, p_hat, P):
 def validity_events(y, p_ref, P, geom, out):
     """out = (min cos chi on the cone, cos chi of the top, |sin theta| - THETA_MIN): the fully
     lit Euler-angle model holds while all three are > 0 (the lit ones only matter if P > 0)."""
-    if P > 0.0:
-        pb = np.empty(3)
-        GS.body_direction(y[:3], p_ref, pb)
-        m = np.empty(2)
-        GS.lit_margins(pb, geom, m)
-        out[0] = m[0]
-        out[1] = m[1]
-    else:
+    GS.validity_margins(y, p_ref, geom, out)        # generated: memo eq. (33), |sin theta|
+    if not P > 0.0:
         out[0] = 1.0
         out[1] = 1.0
-    out[2] = abs(math.sin(y[1])) - THETA_MIN
+    out[2] -= THETA_MIN
 
 
 @numba.njit(cache=True)

@@ -41,7 +41,8 @@ Method (all of it compiled with ``numba.njit``; there is no Python per step)
 
 With the same problem and options, the integrator therefore takes the same
 steps as ``scipy.integrate.solve_ivp(method="DOP853")`` up to floating-point
-round-off (SciPy sums with BLAS ``dot``; here sums run over stages in order).
+round-off (SciPy sums with BLAS ``dot``; here each stage's sum is a balanced tree over its
+nonzero tableau entries, written into the compiled step kernel as literals).
 The error estimate is dominated by cancellation, so its round-off is far above
 ``eps`` and step sizes typically agree to ~1e-6 relative; an accept/reject
 decision very close to ``err == 1`` can occasionally flip, after which the
@@ -329,77 +330,6 @@ def _all_finite(x):
 
 
 @njit(cache=True)
-def _stage_input(y, K, n_prev, row, h, out):
-    """``out = y + (sum_{j<n_prev} A[row, j] K[j]) * h`` (SciPy's ``rk_step``).
-
-    Zero tableau entries are skipped (they only ever add ``+-0.0``).
-    """
-    n = y.shape[0]
-    for i in range(n):
-        out[i] = 0.0
-    for j in range(n_prev):
-        a = _A[row, j]
-        if a != 0.0:
-            for i in range(n):
-                out[i] += a * K[j, i]
-    for i in range(n):
-        out[i] = y[i] + out[i] * h
-
-
-@njit(cache=True)
-def _error_norm(K, h, y, y_new, rtol, atol):
-    """SciPy's DOP853 ``_estimate_error_norm`` (combined 5th/3rd-order estimate).
-
-    ``sc = atol + rtol*max(|y|, |y_new|)``; ``e5 = K^T E5 / sc``,
-    ``e3 = K^T E3 / sc``; returns
-    ``|h| ||e5||^2 / sqrt(n (||e5||^2 + 0.01 ||e3||^2))`` (0 if both vanish).
-    """
-    n = y.shape[0]
-    e5sq = 0.0
-    e3sq = 0.0
-    for i in range(n):
-        s5 = 0.0
-        s3 = 0.0
-        for j in range(_N_STAGES + 1):
-            k = K[j, i]
-            if _E5[j] != 0.0:
-                s5 += _E5[j] * k
-            if _E3[j] != 0.0:
-                s3 += _E3[j] * k
-        sc = atol[i] + max(abs(y[i]), abs(y_new[i])) * rtol
-        e5 = s5 / sc
-        e3 = s3 / sc
-        e5sq += e5 * e5
-        e3sq += e3 * e3
-    if e5sq == 0.0 and e3sq == 0.0:
-        return 0.0
-    denom = e5sq + 0.01 * e3sq
-    return abs(h) * e5sq / math.sqrt(denom * n)
-
-
-@njit(cache=True)
-def _dense_coeffs(K, h, y_old, y_new, F):
-    """Coefficients of the 7th-order DOP853 interpolant (SciPy's
-    ``DOP853._dense_output_impl``); needs all 16 stages in ``K``."""
-    n = y_old.shape[0]
-    for i in range(n):
-        dy = y_new[i] - y_old[i]
-        f_old = K[0, i]
-        f_new = K[_N_STAGES, i]
-        F[0, i] = dy
-        F[1, i] = h * f_old - dy
-        F[2, i] = 2.0 * dy - h * (f_new + f_old)
-    for r in range(_INTERPOLATOR_POWER - 3):
-        for i in range(n):
-            acc = 0.0
-            for s in range(_N_STAGES_EXTENDED):
-                d = _D[r, s]
-                if d != 0.0:
-                    acc += d * K[s, i]
-            F[3 + r, i] = h * acc
-
-
-@njit(cache=True)
 def _dense_eval(F, y_old, t_old, h, t, out):
     """Evaluate the step's interpolant at ``t`` (SciPy's ``Dop853DenseOutput``)."""
     x = (t - t_old) / h
@@ -448,6 +378,81 @@ def _no_events(t, y, p, out):  # pragma: no cover - placeholder, never called
 
 
 # ---------------------------------------------------------------------------
+# Step kernels with the tableau written in as literals.  Their source is built
+# here from the arrays above (zero entries left out, terms in stage order, so the
+# arithmetic is the same as SciPy's sums up to its BLAS ordering); the stages are
+# separate 1-D arrays k0..k15, so no array view is made per stage and the
+# first-same-as-last swap is a pointer swap.
+# ---------------------------------------------------------------------------
+def _tree_sum(terms):
+    """Source summing ``terms`` pairwise (a balanced tree): the same terms as a left-to-right
+    sum, but a dependency chain of log2(len) additions instead of len - 1, which is what bounds
+    a stage's latency (the stages run one after another)."""
+    if len(terms) == 1:
+        return terms[0]
+    m = (len(terms) + 1) // 2
+    return "(%s + %s)" % (_tree_sum(terms[:m]), _tree_sum(terms[m:]))
+
+
+def _lincomb(coeffs, idx="i"):
+    """Source of ``sum_j coeffs[j] * k<j>[i]`` over the nonzero coefficients (pairwise)."""
+    terms = ["%r * k%d[%s]" % (float(c), j, idx) for j, c in enumerate(coeffs) if c != 0.0]
+    return _tree_sum(terms) if terms else "0.0"
+
+
+def _kernel_source():
+    ks = ", ".join("k%d" % j for j in range(_N_STAGES_EXTENDED))
+    L = []
+    # the 12 stages and the first-same-as-last evaluation, then the error norm
+    L.append("def step_stages(t, h, y, p, rtol, atol, %s, ytmp, y_new):" % ks)
+    L.append("    n = y.shape[0]")
+    for s in range(1, _N_STAGES):
+        L.append("    for i in range(n):")
+        L.append("        ytmp[i] = y[i] + (%s) * h" % _lincomb(_A[s, :s]))
+        L.append("    rhs(t + %r * h, ytmp, p, k%d)" % (float(_C[s]), s))
+    L.append("    for i in range(n):")
+    L.append("        y_new[i] = y[i] + (%s) * h" % _lincomb(_A[_N_STAGES, :_N_STAGES]))
+    L.append("    rhs(t + h, y_new, p, k%d)" % _N_STAGES)
+    L.append("    e5sq = 0.0")
+    L.append("    e3sq = 0.0")
+    L.append("    for i in range(n):")
+    L.append("        sc = atol[i] + max(abs(y[i]), abs(y_new[i])) * rtol")
+    L.append("        e5 = (%s) / sc" % _lincomb(_E5))
+    L.append("        e3 = (%s) / sc" % _lincomb(_E3))
+    L.append("        e5sq += e5 * e5")
+    L.append("        e3sq += e3 * e3")
+    L.append("    if e5sq == 0.0 and e3sq == 0.0:")
+    L.append("        return 0.0")
+    L.append("    return abs(h) * e5sq / math.sqrt((e5sq + 0.01 * e3sq) * n)")
+    L.append("")
+    # the three extra stages and the interpolant's coefficients (dense output)
+    L.append("def dense_stages(t, h, y, y_new, p, %s, ytmp, F):" % ks)
+    L.append("    n = y.shape[0]")
+    for s in range(_N_STAGES + 1, _N_STAGES_EXTENDED):
+        L.append("    for i in range(n):")
+        L.append("        ytmp[i] = y[i] + (%s) * h" % _lincomb(_A[s, :s]))
+        L.append("    rhs(t + %r * h, ytmp, p, k%d)" % (float(_C[s]), s))
+    L.append("    for i in range(n):")
+    L.append("        dy = y_new[i] - y[i]")
+    L.append("        F[0, i] = dy")
+    L.append("        F[1, i] = h * k0[i] - dy")
+    L.append("        F[2, i] = 2.0 * dy - h * (k%d[i] + k0[i])" % _N_STAGES)
+    for r in range(_INTERPOLATOR_POWER - 3):
+        L.append("        F[%d, i] = h * (%s)" % (3 + r, _lincomb(_D[r])))
+    return "\n".join(L) + "\n"
+
+
+_KERNEL_SOURCE = _kernel_source()
+
+
+def _build_kernels(rhs):
+    """``step_stages`` and ``dense_stages`` compiled for this ``rhs``."""
+    ns = {"math": math, "rhs": rhs}
+    exec(compile(_KERNEL_SOURCE, "<symtop_gen.integrator DOP853 kernels>", "exec"), ns)
+    return njit(ns["step_stages"]), njit(ns["dense_stages"])
+
+
+# ---------------------------------------------------------------------------
 # The compiled solver (one per rhs/events pair; closures cannot be disk-cached,
 # and must not be: a cached core would silently keep an old rhs inlined).
 # ---------------------------------------------------------------------------
@@ -457,6 +462,7 @@ _SOLVER_CACHE: dict = {}
 def _build_core(rhs, events, n_events):
     has_events = n_events > 0
     n_ev = max(n_events, 1)
+    step_stages, dense_stages = _build_kernels(rhs)
 
     @njit
     def locate_event(k, ta, tb, fa, fb, t_old, h, y_old, F, p, ybuf, gbuf):
@@ -545,12 +551,26 @@ def _build_core(rhs, events, n_events):
         """
         n = y0.shape[0]
         n_eval = t_eval.shape[0]
-        K = np.empty((_N_STAGES_EXTENDED, n))
+        k0 = np.empty(n)
+        k1 = np.empty(n)
+        k2 = np.empty(n)
+        k3 = np.empty(n)
+        k4 = np.empty(n)
+        k5 = np.empty(n)
+        k6 = np.empty(n)
+        k7 = np.empty(n)
+        k8 = np.empty(n)
+        k9 = np.empty(n)
+        k10 = np.empty(n)
+        k11 = np.empty(n)
+        k12 = np.empty(n)
+        k13 = np.empty(n)
+        k14 = np.empty(n)
+        k15 = np.empty(n)
         F = np.empty((_INTERPOLATOR_POWER, n))
         y = y0.copy()
         y_new = np.empty(n)
         ytmp = np.empty(n)
-        f = np.empty(n)
         zeros = np.zeros(n)
         g_old = np.empty(n_ev)
         g_new = np.empty(n_ev)
@@ -571,9 +591,9 @@ def _build_core(rhs, events, n_events):
         t = t0
         h_abs = 0.0
 
-        rhs(t, y, p, f)
+        rhs(t, y, p, k0)          # f(t, y): stage 0 of the next step (first same as last)
         n_rhs += 1
-        if not _all_finite(f):
+        if not _all_finite(k0):
             status = NON_FINITE
         elif first_step > 0.0:
             h_abs = first_step
@@ -581,17 +601,17 @@ def _build_core(rhs, events, n_events):
             # SciPy's select_initial_step (direction +1, order 7).
             interval = abs(t_end - t0)
             d0 = _rms_scaled(y, zeros, y, rtol, atol)
-            d1 = _rms_scaled(f, zeros, y, rtol, atol)
+            d1 = _rms_scaled(k0, zeros, y, rtol, atol)
             if d0 < 1e-5 or d1 < 1e-5:
                 h0 = 1e-6
             else:
                 h0 = 0.01 * d0 / d1
             h0 = min(h0, interval)
             for i in range(n):
-                ytmp[i] = y[i] + h0 * f[i]
-            rhs(t + h0, ytmp, p, K[1])
+                ytmp[i] = y[i] + h0 * k0[i]
+            rhs(t + h0, ytmp, p, k1)
             n_rhs += 1
-            d2 = _rms_scaled(K[1], f, y, rtol, atol) / h0
+            d2 = _rms_scaled(k1, k0, y, rtol, atol) / h0
             if d1 <= 1e-15 and d2 <= 1e-15:
                 h1 = max(1e-6, h0 * 1e-3)
             else:
@@ -623,17 +643,12 @@ def _build_core(rhs, events, n_events):
                 h = t_new - t
                 h_abs = abs(h)
 
-                K[0, :] = f
-                for s in range(1, _N_STAGES):
-                    _stage_input(y, K, s, s, h, ytmp)
-                    rhs(t + _C[s] * h, ytmp, p, K[s])
-                _stage_input(y, K, _N_STAGES, _N_STAGES, h, y_new)
-                rhs(t + h, y_new, p, K[_N_STAGES])
+                err = step_stages(t, h, y, p, rtol, atol, k0, k1, k2, k3, k4, k5, k6, k7,
+                                  k8, k9, k10, k11, k12, k13, k14, k15, ytmp, y_new)
                 n_rhs += _N_STAGES
-                err = _error_norm(K, h, y, y_new, rtol, atol)
 
                 if not (math.isfinite(err) and _all_finite(y_new)
-                        and _all_finite(K[_N_STAGES])):
+                        and _all_finite(k12)):
                     nonfinite = True
                     rejected = True
                     n_rejected += 1
@@ -668,11 +683,9 @@ def _build_core(rhs, events, n_events):
                 for k in range(n_events):
                     if g_old[k] > 0.0 and g_new[k] <= 0.0:
                         if not have_dense:
-                            for s in range(_N_STAGES + 1, _N_STAGES_EXTENDED):
-                                _stage_input(y, K, s, s, h, ytmp)
-                                rhs(t + _C[s] * h, ytmp, p, K[s])
+                            dense_stages(t, h, y, y_new, p, k0, k1, k2, k3, k4, k5, k6, k7,
+                                         k8, k9, k10, k11, k12, k13, k14, k15, ytmp, F)
                             n_rhs += _N_STAGES_EXTENDED - _N_STAGES - 1
-                            _dense_coeffs(K, h, y, y_new, F)
                             have_dense = True
                         tr = locate_event(k, t, t_new, g_old[k], g_new[k],
                                           t, h, y, F, p, ytmp, gbuf)
@@ -682,11 +695,9 @@ def _build_core(rhs, events, n_events):
 
             while j_eval < n_eval and t_eval[j_eval] <= t_stop:
                 if not have_dense:
-                    for s in range(_N_STAGES + 1, _N_STAGES_EXTENDED):
-                        _stage_input(y, K, s, s, h, ytmp)
-                        rhs(t + _C[s] * h, ytmp, p, K[s])
+                    dense_stages(t, h, y, y_new, p, k0, k1, k2, k3, k4, k5, k6, k7,
+                                 k8, k9, k10, k11, k12, k13, k14, k15, ytmp, F)
                     n_rhs += _N_STAGES_EXTENDED - _N_STAGES - 1
-                    _dense_coeffs(K, h, y, y_new, F)
                     have_dense = True
                 _dense_eval(F, y, t, h, t_eval[j_eval], ytmp)
                 for i in range(n):
@@ -707,7 +718,9 @@ def _build_core(rhs, events, n_events):
             tmp = y
             y = y_new
             y_new = tmp
-            f[:] = K[_N_STAGES]
+            tmp = k0              # f(t_new, y_new) is the next step's stage 0
+            k0 = k12
+            k12 = tmp
             t = t_new
             if has_events:
                 g_old[:] = g_new

@@ -19,7 +19,7 @@ import numpy as np
 from generated import scaled_state as GX
 from symtop_gen.dynamics import (EVENT_NAMES, N_P, SimulationResult, _check_sc, _drift,
                                  body_direction, check_lit, invariants, params_vector,
-                                 precession_rate, symtop_events)
+                                 precession_rate, THETA_MIN)
 from symtop_gen.spacecraft import (_finite, check_pressure, check_state, check_t_end, check_t_eval,
                                    check_unit_vector)
 
@@ -29,12 +29,11 @@ __all__ = ["simulate_scaled", "default_mean_rates"]
 @numba.njit(cache=True)
 def scaled_events(t, y, p, out):
     """symtop_events at the plain state; p = PARAMS + (W_phi, W_psi) + geom."""
-    yp = np.empty(6)
-    GX.to_plain(t, y, p[N_P:N_P + 2], yp)
-    pe = np.empty(p.shape[0] - 2)
-    pe[:N_P] = p[:N_P]
-    pe[N_P:] = p[N_P + 2:]
-    symtop_events(t, yp, pe, out)
+    GX.validity_margins_scaled(t, y, p[N_P:N_P + 2], p[2:5], p[N_P + 2:], out)
+    if not p[5] > 0.0:
+        out[0] = 1.0
+        out[1] = 1.0
+    out[2] -= THETA_MIN
 
 
 def default_mean_rates(sc, y0, p_hat, P):
