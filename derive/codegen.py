@@ -114,7 +114,8 @@ def fused_accelerations():
     d/dpsi reduces to 0 modulo sin^2 + cos^2 = 1, derive.verify.trig_poly_zero; also a row of
     `make check`), so psi = 0 is exact and drops sin(psi), cos(psi) from the right-hand side
     (111/112/247 -> 42/49/102 operations before CSE); tan and sin(2 theta) are then
-    written with sin(theta), cos(theta), leaving four libm calls."""
+    written with sin(theta), cos(theta), leaving four libm calls; psi'' is taken from the
+    axial integral (``_psi_from_axial_integral``)."""
     from derive.verify import trig_poly_zero
     res = spin_phase_free_residual()
     proved = [trig_poly_zero(sp.together(d)) for d in res]
@@ -123,8 +124,27 @@ def fused_accelerations():
     acc = fused_accelerations_any_psi().subs(S.psi, 0)
     # one sin/cos pair per angle: tan and the double angle in terms of them (exact identities)
     acc = acc.replace(sp.tan, lambda x: sp.sin(x) / sp.cos(x))
-    return acc.replace(lambda e: isinstance(e, sp.sin) and (e.args[0] / 2).is_Symbol,
-                       lambda e: 2 * sp.sin(e.args[0] / 2) * sp.cos(e.args[0] / 2))
+    acc = acc.replace(lambda e: isinstance(e, sp.sin) and (e.args[0] / 2).is_Symbol,
+                      lambda e: 2 * sp.sin(e.args[0] / 2) * sp.cos(e.args[0] / 2))
+    return _psi_from_axial_integral(acc)
+
+
+def _psi_from_axial_integral(acc):
+    """psi'' from the axial integral (memo eqs. 19-20): the fused torque has no body-z component,
+    so Omega_z = psi' + phi' cos(theta) is constant along these accelerations (proved below,
+    exactly) and d Omega_z/dt = 0 gives psi'' through phi'' -- a few operations instead of the
+    solved form's ~100, with phi'' shared by CSE."""
+    from derive.rigid_body import axial_rate
+    from derive.verify import trig_poly_zero
+    w = axial_rate()
+    dw = sum(sp.diff(w, q) * dq for q, dq in zip(S.ANGLES, S.RATES))
+    dw += sp.diff(w, S.dphi) * acc[0] + sp.diff(w, S.dtheta) * acc[1] + sp.diff(w, S.dpsi) * S.ddpsi
+    if trig_poly_zero(sp.together(dw.subs(S.ddpsi, acc[2]))) is not True:
+        raise AssertionError("the fused accelerations do not conserve Omega_z")
+    # dw is linear in psi'': solve it without simplifying, so phi'' stays a shared subexpression
+    coeff = sp.diff(dw, S.ddpsi)
+    assert not coeff.has(S.ddpsi) and coeff != 0
+    return sp.Matrix([acc[0], acc[1], -dw.subs(S.ddpsi, 0) / coeff])
 
 
 def validity_margins():

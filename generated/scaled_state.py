@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/emit_scaled_state.py, derive/flattop_torque.py, derive/kinematics.py, derive/rigid_body.py, derive/rotations.py, derive/scaled_state.py, derive/surface_force.py, derive/verify.py, symtop_gen/emitter.py
-# SymPy 1.14.0; total operation count after CSE: 144
-# Derivation source hash: 7e6dbcb718f3467f
+# SymPy 1.14.0; total operation count after CSE: 112
+# Derivation source hash: 39c49ae33d29e514
 """Better-scaled state for long runs: phi and psi with their mean rates taken out (beyond the memo, issue 3)."""
 import math
 
@@ -15,40 +15,29 @@ SCALED_PARAMS = ('I_xy', 'I_z', 'p_X', 'p_Y', 'p_Z', 'P', 'k1', 'k0', 'W_phi', '
 def rhs_scaled(t, y, p, out):
     """memo eqs. (18), (51)-(54) in the scaled state (beyond the memo, issue 3): d/dt (v, theta, u, v', theta', u'), phi = v + W_phi t, psi = u + W_psi t; p = SCALED_PARAMS.
 
-    Operation count after CSE: 95.
+    Operation count after CSE: 63.
     """
-    _x0 = p[9] + y[5]
-    _x1 = math.cos(y[1])
-    _x2 = p[8] + y[3]
-    _x3 = y[4]*_x2
-    _x4 = _x1*_x3
-    _x5 = p[0] - p[1]
-    _x6 = y[4]*_x0
-    _x7 = _x5*_x6
-    _x8 = p[8]*t + y[0]
-    _x9 = math.cos(_x8)
-    _x10 = math.sin(_x8)
-    _x11 = _x10*p[3] + _x9*p[2]
-    _x12 = math.sin(y[1])
-    _x13 = _x10*p[2]
-    _x14 = _x9*p[3]
-    _x15 = p[7] + p[6]*(_x1*p[4] + _x12*_x13 - _x12*_x14)
-    _x16 = 1.0/p[0]
-    _x17 = 1.0/_x12
-    _x18 = _x16*_x17
-    _x19 = _x12*_x2
-    _x20 = p[5]*_x15
-    _x21 = y[4]*_x19
-    _x22 = _x1*_x17
-    _x23 = _x5*_x5
-    _x24 = _x18*_x23
-    _x25 = _x11*_x20
+    _x0 = 1.0/p[0]
+    _x1 = math.sin(y[1])
+    _x2 = p[9] + y[5]
+    _x3 = math.cos(y[1])
+    _x4 = p[8] + y[3]
+    _x5 = y[4]*_x3*_x4
+    _x6 = p[0] - p[1]
+    _x7 = p[8]*t + y[0]
+    _x8 = math.cos(_x7)
+    _x9 = math.sin(_x7)
+    _x10 = _x9*p[2]
+    _x11 = _x8*p[3]
+    _x12 = p[7] + p[6]*(_x1*_x10 - _x1*_x11 + _x3*p[4])
+    _x13 = _x0*(p[0]*y[4]*_x2 - p[0]*_x5 - y[4]*_x2*_x6 + p[5]*_x12*(_x8*p[2] + _x9*p[3]) - _x5*_x6)/_x1
+    _x14 = _x1*_x4
     out[0] = y[3]
     out[1] = y[4]
     out[2] = y[5]
-    out[3] = _x18*(p[0]*y[4]*_x0 - p[0]*_x4 + p[5]*_x11*_x15 - _x4*_x5 - _x7)
-    out[4] = _x0*_x12*_x16*_x2*_x5 - _x0*_x19 + _x1*_x12*_x16*_x2*_x2*_x5 - _x16*_x20*(-_x1*_x13 + _x1*_x14 + _x12*p[4])
-    out[5] = _x16*(-p[0]*_x17*_x3 + p[0]*_x22*_x6 - _x1*_x16*_x17*_x25*_x5 + _x1*_x24*_x6 - _x16*_x21*_x23 + _x21*_x5 + _x22*_x25 - 2.0*_x22*_x7 + _x24*_x3)/(_x16*_x5 - 1.0)
+    out[3] = _x13
+    out[4] = -p[5]*_x0*_x12*(_x1*p[4] - _x10*_x3 + _x11*_x3) + _x0*_x1*_x2*_x4*_x6 + _x0*_x1*_x3*_x4*_x4*_x6 - _x14*_x2
+    out[5] = y[4]*_x14 - _x13*_x3
 
 
 @numba.njit(cache=True, fastmath=False, error_model='numpy')

@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/equations_of_motion.py, derive/flattop_torque.py, derive/rotations.py, derive/surface_force.py, derive/verify.py, symtop_gen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 509
-# Derivation source hash: 3397d07969172012
+# Derivation source hash: 430917eb89a86e9c
 """Shield torques, memo eqs. (37)-(54), body frame."""
 import math
 

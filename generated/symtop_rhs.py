@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/flattop_torque.py, derive/kinematics.py, derive/rigid_body.py, derive/rotations.py, derive/surface_force.py, derive/verify.py, symtop_gen/emitter.py
-# SymPy 1.14.0; total operation count after CSE: 182
-# Derivation source hash: a9f00ce2a9cf868d
+# SymPy 1.14.0; total operation count after CSE: 150
+# Derivation source hash: d8ae034616905d77
 """Symmetric-top right-hand sides, memo eqs. (18) and (51)-(54)."""
 import math
 
@@ -12,37 +12,26 @@ import numba
 def rhs_symtop(t, y, p, out):
     """memo eqs. (18), (51)-(54): dy/dt of the symmetric top with the fully lit shield and top, y = (phi, theta, psi, phi', theta', psi'), p = PARAMS.
 
-    Operation count after CSE: 91.
+    Operation count after CSE: 59.
     """
-    _x0 = math.cos(y[1])
-    _x1 = y[3]*y[4]
-    _x2 = _x0*_x1
-    _x3 = p[0] - p[1]
-    _x4 = y[5]*y[4]
-    _x5 = _x3*_x4
-    _x6 = math.cos(y[0])
-    _x7 = math.sin(y[0])
-    _x8 = _x6*p[2] + _x7*p[3]
-    _x9 = math.sin(y[1])
-    _x10 = _x7*p[2]
-    _x11 = _x6*p[3]
-    _x12 = p[7] + p[6]*(_x0*p[4] + _x10*_x9 - _x11*_x9)
-    _x13 = 1.0/p[0]
-    _x14 = 1.0/_x9
-    _x15 = _x13*_x14
-    _x16 = y[3]*_x9
-    _x17 = p[5]*_x12
-    _x18 = y[4]*_x16
-    _x19 = _x0*_x14
-    _x20 = _x3*_x3
-    _x21 = _x15*_x20
-    _x22 = _x17*_x8
+    _x0 = 1.0/p[0]
+    _x1 = math.sin(y[1])
+    _x2 = math.cos(y[1])
+    _x3 = y[3]*y[4]*_x2
+    _x4 = p[0] - p[1]
+    _x5 = math.cos(y[0])
+    _x6 = math.sin(y[0])
+    _x7 = _x6*p[2]
+    _x8 = _x5*p[3]
+    _x9 = p[7] + p[6]*(_x1*_x7 - _x1*_x8 + _x2*p[4])
+    _x10 = _x0*(p[0]*y[5]*y[4] - p[0]*_x3 - y[5]*y[4]*_x4 + p[5]*_x9*(_x5*p[2] + _x6*p[3]) - _x3*_x4)/_x1
+    _x11 = y[3]*_x1
     out[0] = y[3]
     out[1] = y[4]
     out[2] = y[5]
-    out[3] = _x15*(p[0]*y[5]*y[4] - p[0]*_x2 + p[5]*_x12*_x8 - _x2*_x3 - _x5)
-    out[4] = y[3]*y[3]*_x0*_x13*_x3*_x9 + y[3]*y[5]*_x13*_x3*_x9 - y[5]*_x16 - _x13*_x17*(-_x0*_x10 + _x0*_x11 + _x9*p[4])
-    out[5] = _x13*(-p[0]*_x1*_x14 + p[0]*_x19*_x4 - _x0*_x13*_x14*_x22*_x3 + _x0*_x21*_x4 + _x1*_x21 - _x13*_x18*_x20 + _x18*_x3 + _x19*_x22 - 2.0*_x19*_x5)/(_x13*_x3 - 1.0)
+    out[3] = _x10
+    out[4] = y[3]*y[3]*_x0*_x1*_x2*_x4 + y[3]*y[5]*_x0*_x1*_x4 - y[5]*_x11 - p[5]*_x0*_x9*(_x1*p[4] - _x2*_x7 + _x2*_x8)
+    out[5] = y[4]*_x11 - _x10*_x2
 
 
 @numba.njit(cache=True, fastmath=False, error_model='numpy')
