@@ -312,6 +312,7 @@ _MIN_FACTOR = 0.2
 _MAX_FACTOR = 10.0
 _ERROR_ESTIMATOR_ORDER = 7
 _ERROR_EXPONENT = -1.0 / (_ERROR_ESTIMATOR_ORDER + 1)
+assert _ERROR_EXPONENT == -0.125   # _err_power computes err ** _ERROR_EXPONENT with square roots
 
 # Event location: Brent's method to |dt| <= _EVENT_XTOL * max(1, |t|).
 _EVENT_XTOL = 1e-12
@@ -343,6 +344,13 @@ def _dense_eval(F, y_old, t_old, h, t, out):
             else:
                 acc *= 1.0 - x
         out[i] = acc + y_old[i]
+
+
+@njit(cache=True)
+def _err_power(err):
+    """``err ** (-1/8)`` (the controller's exponent -1/(7+1)) as three square roots: within an
+    ulp or two of ``pow``, at a fraction of its cost."""
+    return 1.0 / math.sqrt(math.sqrt(math.sqrt(err)))
 
 
 @njit(cache=True)
@@ -416,9 +424,9 @@ def _kernel_source():
     L.append("    e5sq = 0.0")
     L.append("    e3sq = 0.0")
     L.append("    for i in range(n):")
-    L.append("        sc = atol[i] + max(abs(y[i]), abs(y_new[i])) * rtol")
-    L.append("        e5 = (%s) / sc" % _lincomb(_E5))
-    L.append("        e3 = (%s) / sc" % _lincomb(_E3))
+    L.append("        w = 1.0 / (atol[i] + max(abs(y[i]), abs(y_new[i])) * rtol)")
+    L.append("        e5 = (%s) * w" % _lincomb(_E5))
+    L.append("        e3 = (%s) * w" % _lincomb(_E3))
     L.append("        e5sq += e5 * e5")
     L.append("        e3sq += e3 * e3")
     L.append("    if e5sq == 0.0 and e3sq == 0.0:")
@@ -659,13 +667,13 @@ def _build_core(rhs, events, n_events):
                     if err == 0.0:
                         factor = _MAX_FACTOR
                     else:
-                        factor = min(_MAX_FACTOR, _SAFETY * err ** _ERROR_EXPONENT)
+                        factor = min(_MAX_FACTOR, _SAFETY * _err_power(err))
                     if rejected:
                         factor = min(1.0, factor)
                     h_abs *= factor
                     accepted = True
                     break
-                h_abs *= max(_MIN_FACTOR, _SAFETY * err ** _ERROR_EXPONENT)
+                h_abs *= max(_MIN_FACTOR, _SAFETY * _err_power(err))
                 rejected = True
                 n_rejected += 1
 
@@ -723,7 +731,9 @@ def _build_core(rhs, events, n_events):
             k12 = tmp
             t = t_new
             if has_events:
-                g_old[:] = g_new
+                tmp = g_old
+                g_old = g_new
+                g_new = tmp
             if keep_steps:
                 ts, ys, n_kept = _append_step(ts, ys, n_kept, t, y)
 
