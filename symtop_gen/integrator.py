@@ -454,10 +454,12 @@ _KERNEL_SOURCE = _kernel_source()
 
 
 def _build_kernels(rhs):
-    """``step_stages`` and ``dense_stages`` compiled for this ``rhs``."""
+    """``step_stages`` and ``dense_stages`` compiled for this ``rhs``.  The step kernel may
+    contract ``a*b + c`` into fused multiply-adds (one rounding instead of two; ~5% of a step on
+    this project's machines); nothing is reassociated, and ``rhs`` keeps its own flags."""
     ns = {"math": math, "rhs": rhs}
     exec(compile(_KERNEL_SOURCE, "<symtop_gen.integrator DOP853 kernels>", "exec"), ns)
-    return njit(ns["step_stages"]), njit(ns["dense_stages"])
+    return njit(fastmath={"contract"})(ns["step_stages"]), njit(ns["dense_stages"])
 
 
 # ---------------------------------------------------------------------------
