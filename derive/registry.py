@@ -22,6 +22,7 @@ GENERATED = {
     "sunline": "derive.emit_sunline:module_sunline",
     "general_body": "derive.emit_general_body:module_general_body",
     "quaternion": "derive.emit_quaternion:module_quaternion",
+    "taylor_scaled": "derive.taylor:module_taylor_scaled",          # issue 3: Taylor recurrences
 }
 
 CHECK_ROWS = [
@@ -29,6 +30,7 @@ CHECK_ROWS = [
     "derive.general_body:check_rows",
     "derive.quaternion:check_rows",
     "derive.scaled_state:check_rows",
+    "derive.taylor:check_rows",
     "derive.partly_lit:check_rows",
     "derive.instrument:check_rows",
     "derive.diffuse:check_rows",
