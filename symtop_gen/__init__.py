@@ -15,6 +15,8 @@ from symtop_gen.ensembles import EnsembleSimulation, simulate_many  # issue 3
 __all__ += ["EnsembleSimulation", "simulate_many"]
 from symtop_gen.scaled import simulate_scaled  # issue 3
 __all__ += ["simulate_scaled"]
+from symtop_gen.taylor import simulate_taylor  # issue 3: Taylor recurrences from the derivation
+__all__ += ["simulate_taylor"]
 from symtop_gen.sunline import orbit_state, simulate_sunline  # issue 4.1
 __all__ += ["orbit_state", "simulate_sunline"]
 from symtop_gen.general import GeneralSpacecraft, simulate_general  # issue 4.4-4.5

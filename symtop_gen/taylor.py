@@ -1,0 +1,348 @@
+"""Adaptive Taylor integration of the scaled state (issue 3): ``simulate_taylor``.
+
+The core (``make_taylor_solver``) is physics-free and compiled whole with numba (no Python per
+step).  It integrates dx/dt = f(t, x; p) given a kernel ``coeffs(t, x, p, order, C)`` that fills
+C[i, k] = x_i^(k)(t)/k! (k = 0..order) for the first n rows -- for this project the recurrences
+generated from the derivation (generated/taylor_scaled.py, built by derive/taylor.py from
+generated rhs_scaled's own expressions).
+
+Method (Jorba & Zou 2005, as heyoka documents and uses it):
+
+* order p = ceil(-ln(tol)/2 + 1) (20 at tol = machine eps);
+* step h = min(rho_{p-1}, rho_p) exp(-0.7/(p-1)) / e^2 with
+  rho_k = (m / ||x^[k]||_inf)^(1/k), m = 1 while ||x||_inf <= 1 (absolute error), else
+  m = ||x||_inf (relative error);  no step is ever rejected;
+* the norms are taken with rate components weighted by ``time_unit`` T (s): the same choice as
+  integrating with time measured in units of T (angle coefficients scale as T^k, rate
+  coefficients as T^(k+1)); T = 1 is plain SI;
+* x(t + tau) = sum_k C[:, k] tau^k by Horner; the state and time are carried as unevaluated
+  sums hi + lo updated with error-free TwoSum (compensated summation: with t ~ 3e7 s and
+  psi' ~ 5e-3 rad/s the round-off of plain t += h alone would cost ~1e-9 rad in psi per year);
+* dense output for free: a t_eval point inside a step is the step polynomial at that time;
+* events ``events(t, x, p, out)`` (``n_events`` values, > 0 while valid) are checked at each
+  step end and a crossing is located on the step polynomial with Brent's method (as
+  symtop_gen/integrator.py does on DOP853's interpolant) to |dt| <= 1e-12 max(1, |t|).
+
+References: A. Jorba, M. Zou, "A software package for the numerical integration of ODEs by means
+of high-order Taylor methods", Experimental Mathematics 14 (2005) 99-117; F. Biscani, D. Izzo,
+"Revisiting high-order Taylor methods for astrodynamics and celestial mechanics", MNRAS 504
+(2021) 2614 (heyoka).
+"""
+import math
+
+import numpy as np
+from numba import njit
+
+from generated import scaled_state as GX
+from generated import taylor_scaled as GT
+from symtop_gen.dynamics import (EVENT_NAMES, N_P, SimulationResult, _check_sc, _drift,
+                                 body_direction, check_lit, params_vector)
+from symtop_gen.spacecraft import (_finite, check_pressure, check_state, check_t_end,
+                                   check_t_eval, check_unit_vector)
+
+__all__ = ["simulate_taylor", "make_taylor_solver", "taylor_order", "TOL_RANGE"]
+
+SUCCESS, EVENT, STEP_TOO_SMALL, MAX_STEPS, NON_FINITE = 0, 1, -1, -2, -3
+TOL_RANGE = (1e-25, 1e-2)
+_EVENT_XTOL = 1e-12
+_EVENT_MAXITER = 200
+
+
+def taylor_order(tol):
+    """Jorba & Zou's order for tolerance tol: ceil(-ln(tol)/2 + 1), at least 2."""
+    return max(2, int(math.ceil(-math.log(tol) / 2.0 + 1.0)))
+
+
+@njit(cache=True)
+def _two_sum(a, b):
+    s = a + b
+    bb = s - a
+    return s, (a - (s - bb)) + (b - bb)
+
+
+@njit(cache=True)
+def _horner_delta(C, n, order, tau, out):
+    """out[i] = sum_{k=1..order} C[i, k] tau^k (the change of x_i over tau)."""
+    for i in range(n):
+        acc = C[i, order]
+        for k in range(order - 1, 0, -1):
+            acc = acc * tau + C[i, k]
+        out[i] = acc * tau
+
+
+@njit(cache=True)
+def _state_at(C, n, order, tau, x_hi, x_lo, out):
+    _horner_delta(C, n, order, tau, out)
+    for i in range(n):
+        out[i] = x_hi[i] + (out[i] + x_lo[i])
+
+
+@njit(cache=True)
+def _step_size(C, x, n, order, w, rhofac):
+    """Jorba & Zou: min over k = p-1, p of (m/||x^[k]||)^(1/k) times the safety factor."""
+    nx = 0.0
+    n1 = 0.0
+    n2 = 0.0
+    for i in range(n):
+        nx = max(nx, w[i] * abs(x[i]))
+        n1 = max(n1, w[i] * abs(C[i, order - 1]))
+        n2 = max(n2, w[i] * abs(C[i, order]))
+    m = nx if nx > 1.0 else 1.0
+    r1 = math.inf if n1 == 0.0 else (m / n1) ** (1.0 / (order - 1))
+    r2 = math.inf if n2 == 0.0 else (m / n2) ** (1.0 / order)
+    return min(r1, r2) * rhofac
+
+
+def _build_core(coeffs, events, n_events, n_rows):
+    has_events = n_events > 0
+    n_ev = max(n_events, 1)
+
+    @njit
+    def locate(k, fa, fb, h, t_hi, t_lo, C, n, order, x_hi, x_lo, p, ybuf, gbuf):
+        """Root in tau of event k on the step polynomial over [0, h] (Brent, as SciPy's
+        brentq); requires fa > 0 >= fb."""
+        if fb == 0.0:
+            return h
+        xtol = _EVENT_XTOL * max(1.0, abs(t_hi)) / 2.0
+        xpre, xcur = 0.0, h
+        fpre, fcur = fa, fb
+        xblk = fblk = spre = scur = 0.0
+        for _ in range(_EVENT_MAXITER):
+            if fpre != 0.0 and fcur != 0.0 and ((fpre < 0.0) != (fcur < 0.0)):
+                xblk, fblk = xpre, fpre
+                spre = scur = xcur - xpre
+            if abs(fblk) < abs(fcur):
+                xpre, xcur, xblk = xcur, xblk, xcur
+                fpre, fcur, fblk = fcur, fblk, fcur
+            delta = xtol
+            sbis = 0.5 * (xblk - xcur)
+            if fcur == 0.0 or abs(sbis) < delta:
+                return xcur
+            if abs(spre) > delta and abs(fcur) < abs(fpre):
+                if xpre == xblk:
+                    stry = -fcur * (xcur - xpre) / (fcur - fpre)
+                else:
+                    dpre = (fpre - fcur) / (xpre - xcur)
+                    dblk = (fblk - fcur) / (xblk - xcur)
+                    stry = -fcur * (fblk * dblk - fpre * dpre) / (dblk * dpre * (fblk - fpre))
+                if 2.0 * abs(stry) < min(abs(spre), 3.0 * abs(sbis) - delta):
+                    spre, scur = scur, stry
+                else:
+                    spre = scur = sbis
+            else:
+                spre = scur = sbis
+            xpre, fpre = xcur, fcur
+            if abs(scur) > delta:
+                xcur += scur
+            else:
+                xcur += delta if sbis > 0.0 else -delta
+            _state_at(C, n, order, xcur, x_hi, x_lo, ybuf)
+            tt, _ = _two_sum(t_hi, xcur + t_lo)
+            events(tt, ybuf, p, gbuf)
+            fcur = gbuf[k]
+        return xcur
+
+    @njit
+    def core(y0, t0, t_end, p, order, w, t_eval, max_steps, y_eval, y_final):
+        """Integrate from t0 to t_end (> t0).  Returns (status, t_final, n_filled, n_steps,
+        event_index, h_min, h_max)."""
+        n = y0.shape[0]
+        rhofac = math.exp(-0.7 / (order - 1)) / math.e ** 2
+        C = np.empty((n_rows, order + 1))
+        x_hi = y0.copy()
+        x_lo = np.zeros(n)
+        x_new = np.empty(n)
+        d = np.empty(n)
+        ybuf = np.empty(n)
+        g_old = np.empty(n_ev)
+        g_new = np.empty(n_ev)
+        gbuf = np.empty(n_ev)
+        t_hi, t_lo = t0, 0.0
+        n_eval = t_eval.shape[0]
+        j_eval = 0
+        while j_eval < n_eval and t_eval[j_eval] <= t0:
+            for i in range(n):
+                y_eval[i, j_eval] = y0[i]
+            j_eval += 1
+        status = SUCCESS
+        event_index = -1
+        n_steps = 0
+        h_min, h_max = math.inf, 0.0
+        if has_events:
+            events(t0, x_hi, p, g_old)
+        while True:
+            rem = (t_end - t_hi) - t_lo
+            if rem <= 0.0:
+                break
+            if n_steps >= max_steps:
+                status = MAX_STEPS
+                break
+            coeffs(t_hi, x_hi, p, order, C)
+            h = _step_size(C, x_hi, n, order, w, rhofac)
+            if not math.isfinite(h):
+                status = NON_FINITE
+                break
+            if h >= rem:
+                h = rem
+            if h <= 0.0 or t_hi + (h + t_lo) == t_hi and t_lo + h == t_lo:
+                status = STEP_TOO_SMALL
+                break
+            n_steps += 1
+            h_min = min(h_min, h)
+            h_max = max(h_max, h)
+            _horner_delta(C, n, order, h, d)
+            finite = True
+            for i in range(n):
+                x_new[i] = x_hi[i] + (d[i] + x_lo[i])
+                if not math.isfinite(x_new[i]):
+                    finite = False
+            if not finite:
+                status = NON_FINITE
+                break
+            tau_stop = h
+            fired = -1
+            if has_events:
+                t_new, _ = _two_sum(t_hi, h + t_lo)
+                events(t_new, x_new, p, g_new)
+                for k in range(n_events):
+                    if g_old[k] > 0.0 and g_new[k] <= 0.0:
+                        tr = locate(k, g_old[k], g_new[k], h, t_hi, t_lo, C, n, order,
+                                    x_hi, x_lo, p, ybuf, gbuf)
+                        if fired < 0 or tr < tau_stop:
+                            fired = k
+                            tau_stop = tr
+            while j_eval < n_eval:
+                tau = (t_eval[j_eval] - t_hi) - t_lo
+                if tau > tau_stop:
+                    break
+                _state_at(C, n, order, tau, x_hi, x_lo, ybuf)
+                for i in range(n):
+                    y_eval[i, j_eval] = ybuf[i]
+                j_eval += 1
+            if fired >= 0:
+                _state_at(C, n, order, tau_stop, x_hi, x_lo, ybuf)
+                x_hi[:] = ybuf
+                x_lo[:] = 0.0
+                t_hi, t_lo = _two_sum(t_hi, tau_stop + t_lo)
+                event_index = fired
+                status = EVENT
+                break
+            for i in range(n):
+                x_hi[i], x_lo[i] = _two_sum(x_hi[i], d[i] + x_lo[i])
+            if h == rem:
+                t_hi, t_lo = t_end, 0.0
+            else:
+                t_hi, t_lo = _two_sum(t_hi, h + t_lo)
+            if has_events:
+                g_old[:] = g_new
+        for i in range(n):
+            y_final[i] = x_hi[i] + x_lo[i]
+        return status, t_hi + t_lo, j_eval, n_steps, event_index, h_min, h_max
+
+    return core
+
+
+_CACHE = {}
+
+
+def make_taylor_solver(coeffs, n_rows, events=None, n_events=0):
+    """The compiled core for a coefficient kernel (cached per (kernel, events))."""
+    key = (coeffs, events, n_events, n_rows)
+    if key not in _CACHE:
+        ev = events
+        if ev is None:
+            @njit
+            def ev(t, y, p, out):  # pragma: no cover - never called without events
+                pass
+        _CACHE[key] = _build_core(coeffs, ev, n_events, n_rows)
+    return _CACHE[key]
+
+
+def _check_tol(tol):
+    tol = _finite("tol", tol)
+    lo, hi = TOL_RANGE
+    if not lo <= tol <= hi:
+        raise ValueError(f"tol must be in [{lo:g}, {hi:g}] (Taylor order ceil(-ln(tol)/2 + 1)), "
+                         f"got {tol!r}")
+    return tol
+
+
+def simulate_taylor(sc, y0, t_end, p_hat, P, tol=2.0 ** -52, t_eval=None, mean_rates=None,
+                    max_steps=10 ** 8, time_unit=1.0):
+    """Integrate memo eqs. (18), (51)-(54) from t = 0 to t_end (s) with an adaptive Taylor
+    method on the scaled state (phi = v + W_phi t, psi = u + W_psi t; beyond the memo, issue 3).
+
+    The recurrences are generated from the derivation (generated/taylor_scaled.py).  Arguments
+    as :func:`symtop_gen.simulate_scaled`; tol in TOL_RANGE sets the order
+    (``taylor_order``), time_unit (s, > 0) the time unit of the step-size norm (rates weighted
+    by it).  Stops where the fully lit model stops holding (stop_reason as simulate_scaled).
+    Returns a SimulationResult in the plain state, method "taylor-scaled"; n_rhs counts
+    coefficient-kernel calls; extra attributes mean_rates, order, h_range (s)."""
+    from symtop_gen.scaled import default_mean_rates, scaled_events
+    _check_sc(sc)
+    y0 = check_state(y0)
+    t_end = check_t_end(t_end)
+    p_hat = check_unit_vector("p_hat", p_hat)
+    P = check_pressure(P)
+    tol = _check_tol(tol)
+    T = _finite("time_unit", time_unit)
+    if not T > 0:
+        raise ValueError(f"time_unit must be > 0 s (valid range (0, inf)), got {time_unit!r}")
+    if isinstance(max_steps, bool) or not isinstance(max_steps, (int, np.integer)) or max_steps < 1:
+        raise ValueError(f"max_steps must be an integer >= 1, got {max_steps!r}")
+    if P > 0:
+        check_lit(sc, body_direction(y0[0], y0[1], y0[2], p_hat))
+    t_eval = check_t_eval(t_eval, t_end)
+    if mean_rates is None:
+        w = default_mean_rates(sc, y0, p_hat, P)
+    else:
+        w = tuple(np.asarray(mean_rates, dtype=np.float64).ravel())
+        if len(w) != 2:
+            raise ValueError(f"mean_rates must be (W_phi, W_psi) in rad/s, got {mean_rates!r}")
+        w = (_finite("mean_rates[0] (W_phi)", w[0]), _finite("mean_rates[1] (W_psi)", w[1]))
+    w = np.array(w, dtype=np.float64)
+    pv = params_vector(sc, p_hat, P)
+    p = np.concatenate([pv[:N_P], w, pv[N_P:]])
+    ys0 = np.empty(6)
+    GX.from_plain(0.0, y0, w, ys0)
+    order = taylor_order(tol)
+    weights = np.array([1.0, 1.0, 1.0, T, T, T])
+    te = np.empty(0) if t_eval is None else np.ascontiguousarray(t_eval, dtype=np.float64)
+    # p_hat along Z (or no pressure): the kernel with p_X = p_Y = 0 substituted (fewer operations)
+    kernel = GT.taylor_scaled_z if (P == 0.0 or p_hat[0] == p_hat[1] == 0.0) else GT.taylor_scaled
+    core = make_taylor_solver(kernel, GT.N_ROWS, scaled_events, 3)
+    y_eval = np.full((6, te.size), np.nan)
+    y_fin = np.empty(6)
+    status, t_final, n_filled, n_steps, ev, h_min, h_max = core(
+        ys0, 0.0, t_end, p, np.int64(order), weights, te, np.int64(max_steps), y_eval, y_fin)
+    status, t_final = int(status), float(t_final)
+    reason = EVENT_NAMES[ev] if status == EVENT else None
+    msg = {SUCCESS: f"reached t_end={t_final!r}",
+           EVENT: f"terminated by event '{reason}' at t={t_final!r}",
+           STEP_TOO_SMALL: f"step size too small at t={t_final!r}",
+           MAX_STEPS: f"max_steps={max_steps} steps taken without reaching t_end={t_end!r}; "
+                      f"stopped at t={t_final!r}",
+           NON_FINITE: f"non-finite Taylor coefficients or state near t={t_final!r}"}[status]
+    y_final = np.empty(6)
+    GX.to_plain(t_final, y_fin, w, y_final)
+    if t_eval is None:
+        t_out = np.array([0.0, t_final])
+        ys = np.stack([ys0, y_fin], axis=1)
+    else:
+        t_out = te[:n_filled].copy()
+        ys = y_eval[:, :n_filled]
+    y = np.empty_like(ys)
+    col = np.empty(6)
+    for j in range(ys.shape[1]):
+        GX.to_plain(float(t_out[j]), np.ascontiguousarray(ys[:, j]), w, col)
+        y[:, j] = col
+    if t_eval is None:
+        y[:, 0] = y0
+        y[:, 1] = y_final
+    res = SimulationResult(t_out, y, t_final, y_final, status, msg, reason, int(n_steps),
+                           int(n_steps), "taylor-scaled")
+    res.drift = _drift(sc, y0, y_final, P)
+    res.mean_rates = (float(w[0]), float(w[1]))
+    res.order = order
+    res.h_range = (float(h_min), float(h_max))
+    return res
