@@ -48,10 +48,11 @@ __all__ = ["EnsembleResult", "make_ensemble_solver", "integrate_many"]
 _ENSEMBLE_CACHE: dict = {}
 
 
-def make_ensemble_solver(rhs, events=None, n_events=0):
+def make_ensemble_solver(rhs, events=None, n_events=0, n_state=None):
     """Return the compiled parallel ensemble kernel for ``rhs``/``events``.
 
-    Cached per ``(rhs, events, n_events)``.  The kernel signature is
+    Cached per ``(rhs, events, n_events, n_state)``; ``n_state`` as for
+    :func:`~symtop_gen.integrator.make_solver`.  The kernel signature is
     ``run(y0s, params, start, stop, t0, t_end, t_eval, rtol, atol, max_steps,
     first_step, keep_steps, Y, YF, status, t_final, n_filled, n_steps, n_rhs,
     n_rejected, event_index, t_event)`` and fills rows ``start:stop`` of the
@@ -60,8 +61,8 @@ def make_ensemble_solver(rhs, events=None, n_events=0):
     the kernel then calls exactly the core specialisation that
     :func:`~symtop_gen.integrator.integrate` uses (steps are never kept here).
     """
-    core = make_solver(rhs, events, n_events)
-    key = (rhs, events, n_events)
+    core = make_solver(rhs, events, n_events, n_state)
+    key = (rhs, events, n_events, n_state)
     run = _ENSEMBLE_CACHE.get(key)
     if run is not None:
         return run
@@ -215,7 +216,7 @@ def integrate_many(rhs, y0s, params, t_end, t_eval, rtol, atol, events=None,
     event_index = np.full(N, -1, dtype=np.int64)
     t_event = np.full(N, np.nan)
 
-    run = make_ensemble_solver(rhs, events, n_events)
+    run = make_ensemble_solver(rhs, events, n_events, n_state=n if n <= 64 else None)
     bar = None
     if progress:
         from tqdm.auto import tqdm

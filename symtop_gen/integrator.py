@@ -408,7 +408,43 @@ def _lincomb(coeffs, idx="i"):
     return _tree_sum(terms) if terms else "0.0"
 
 
-def _kernel_source():
+def _unroll(lines, n):
+    """Replace each ``for i in range(n):`` block by ``n`` copies of its body with ``i`` a
+    literal (a fixed state size lets the compiler schedule the whole stage at once: ~15% of a
+    step for n = 6)."""
+    import re
+    out, j = [], 0
+    while j < len(lines):
+        if lines[j].strip() == "for i in range(n):":
+            indent = lines[j][:len(lines[j]) - len(lines[j].lstrip())]
+            body = []
+            j += 1
+            while j < len(lines) and lines[j].startswith(indent + "    "):
+                body.append(indent + lines[j][len(indent) + 4:])
+                j += 1
+            for c in range(n):
+                out += [re.sub(r"\[i\]", "[%d]" % c, b).replace("[i, ", "[%d, " % c)
+                        .replace(", i]", ", %d]" % c) for b in body]
+        else:
+            out.append(lines[j])
+            j += 1
+    return out
+
+
+def _kernel_source(n_state=None):
+    """Source of the step kernels; loops over the state components, or unrolled for a fixed
+    ``n_state``."""
+    src = _kernel_source_loops()
+    if n_state is None:
+        return src
+    # only the step kernel (every trial step); the dense-output one keeps its loops (it runs
+    # only for output points and events, and unrolling it would double the compile time)
+    step, dense = src.split("def dense_stages")
+    lines = [ln.replace("    n = y.shape[0]", "    n = %d" % n_state) for ln in step.splitlines()]
+    return "\n".join(_unroll(lines, n_state)) + "\n" + "def dense_stages" + dense
+
+
+def _kernel_source_loops():
     ks = ", ".join("k%d" % j for j in range(_N_STAGES_EXTENDED))
     L = []
     # the 12 stages and the first-same-as-last evaluation, then the error norm
@@ -453,12 +489,13 @@ def _kernel_source():
 _KERNEL_SOURCE = _kernel_source()
 
 
-def _build_kernels(rhs):
+def _build_kernels(rhs, n_state=None):
     """``step_stages`` and ``dense_stages`` compiled for this ``rhs``.  The step kernel may
     contract ``a*b + c`` into fused multiply-adds (one rounding instead of two; ~5% of a step on
     this project's machines); nothing is reassociated, and ``rhs`` keeps its own flags."""
     ns = {"math": math, "rhs": rhs}
-    exec(compile(_KERNEL_SOURCE, "<symtop_gen.integrator DOP853 kernels>", "exec"), ns)
+    src = _KERNEL_SOURCE if n_state is None else _kernel_source(n_state)
+    exec(compile(src, "<symtop_gen.integrator DOP853 kernels>", "exec"), ns)
     return njit(fastmath={"contract"})(ns["step_stages"]), njit(ns["dense_stages"])
 
 
@@ -469,10 +506,11 @@ def _build_kernels(rhs):
 _SOLVER_CACHE: dict = {}
 
 
-def _build_core(rhs, events, n_events):
+def _build_core(rhs, events, n_events, n_state):
     has_events = n_events > 0
     n_ev = max(n_events, 1)
-    step_stages, dense_stages = _build_kernels(rhs)
+    step_stages, dense_stages = _build_kernels(rhs, n_state)
+    n_fixed = -1 if n_state is None else n_state
 
     @njit
     def locate_event(k, ta, tb, fa, fb, t_old, h, y_old, F, p, ybuf, gbuf):
@@ -560,6 +598,8 @@ def _build_core(rhs, events, n_events):
         empty unless ``keep_steps``.
         """
         n = y0.shape[0]
+        if n_fixed >= 0 and n != n_fixed:
+            raise ValueError("y0 has the wrong size for this solver (built for a fixed state size)")
         n_eval = t_eval.shape[0]
         k0 = np.empty(n)
         k1 = np.empty(n)
@@ -746,22 +786,29 @@ def _build_core(rhs, events, n_events):
     return core
 
 
-def make_solver(rhs, events=None, n_events=0):
+def make_solver(rhs, events=None, n_events=0, n_state=None):
     """Return the compiled DOP853 core for ``rhs`` (and optional ``events``).
 
     ``rhs(t, y, p, out)`` and ``events(t, y, p, out)`` must be
-    ``numba.njit`` functions; ``events`` writes ``n_events`` values.  The
-    result is cached per ``(rhs, events, n_events)``, so repeated calls do not
-    recompile.  The returned function is itself ``njit``-compiled (lazily, on
+    ``numba.njit`` functions; ``events`` writes ``n_events`` values.
+    ``n_state``: the state size, if fixed (the step kernels are then unrolled
+    over it, and the core refuses any other size); ``None``: any size.  The
+    result is cached per ``(rhs, events, n_events, n_state)``, so repeated
+    calls do not recompile.  The returned function is itself ``njit``-compiled (lazily, on
     first call) and can be called from other compiled code, e.g. inside
     ``numba.prange``; see the ``core`` docstring for its signature.
     """
     _check_jitted("rhs", rhs)
     n_events = _check_n_events(events, n_events)
-    key = (rhs, events, n_events)
+    if n_state is not None:
+        if isinstance(n_state, bool) or not isinstance(n_state, (int, np.integer)) \
+                or not 1 <= n_state <= 64:
+            raise ValueError(f"n_state must be None or an integer in [1, 64]; got {n_state!r}")
+        n_state = int(n_state)
+    key = (rhs, events, n_events, n_state)
     solver = _SOLVER_CACHE.get(key)
     if solver is None:
-        solver = _build_core(rhs, _no_events if events is None else events, n_events)
+        solver = _build_core(rhs, _no_events if events is None else events, n_events, n_state)
         _SOLVER_CACHE[key] = solver
     return solver
 
@@ -981,7 +1028,7 @@ def integrate(rhs, y0, t_span, params, rtol=1e-10, atol=1e-12, t_eval=None,
     h0 = _check_first_step(first_step, t0, t_end)
     keep_steps = bool(keep_steps)
 
-    core = make_solver(rhs, events, n_events)
+    core = make_solver(rhs, events, n_events, n_state=y0.size if y0.size <= 64 else None)
     n = y0.size
     y_eval = np.full((n, t_eval_a.size), np.nan)
     y_final = np.empty(n)

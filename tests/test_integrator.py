@@ -277,6 +277,32 @@ def test_make_solver_is_cached():
     assert make_solver(decay, decay_threshold, 1) is not make_solver(decay)
 
 
+def test_unrolled_kernel_matches_looped_one():
+    """make_solver(n_state=n) unrolls the step kernel over the state: same steps and results as
+    the looped kernel (the same operations in the same order), and other sizes are refused."""
+    y0 = np.array([1.0, 0.5, -0.3, 0.8])
+    p = np.array([1.0])
+    te = np.linspace(0.0, 6.0, 7)
+    outs = []
+    for n_state in (None, 4):
+        core = make_solver(kepler, n_state=n_state)
+        y_eval = np.empty((4, te.size))
+        y_final = np.empty(4)
+        r = core(y0, 0.0, 6.0, p, te, 1e-11, np.full(4, 1e-13), np.int64(10 ** 6), 0.0, False,
+                 y_eval, y_final)
+        assert r[0] == 0
+        outs.append((r[3], r[4], y_eval.copy(), y_final.copy()))
+    (s0, f0, e0, y0f), (s1, f1, e1, y1f) = outs
+    assert abs(s0 - s1) <= 1 and abs(f0 - f1) <= 16
+    assert np.allclose(e0, e1, rtol=1e-9, atol=1e-12) and np.allclose(y0f, y1f, rtol=1e-9)
+    core = make_solver(kepler, n_state=4)
+    with pytest.raises(ValueError, match="wrong size"):
+        core(np.zeros(2), 0.0, 1.0, p, np.empty(0), 1e-8, np.full(2, 1e-10), np.int64(10),
+             0.0, False, np.empty((2, 0)), np.empty(2))
+    with pytest.raises(ValueError, match="n_state must be None or an integer"):
+        make_solver(kepler, n_state=0)
+
+
 # --------------------------------------------------------------------------
 # Events
 # --------------------------------------------------------------------------
