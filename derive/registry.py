@@ -23,6 +23,7 @@ GENERATED = {
     "general_body": "derive.emit_general_body:module_general_body",
     "quaternion": "derive.emit_quaternion:module_quaternion",
     "taylor_scaled": "derive.taylor:module_taylor_scaled",          # issue 3: Taylor recurrences
+    "taylor_unrolled": "derive.taylor:module_taylor_unrolled",      # the same, fixed orders
 }
 
 CHECK_ROWS = [

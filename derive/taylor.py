@@ -541,8 +541,30 @@ class TaylorKernel:
         return "\n".join(lines) + "\n"
 
 
+S_ALPHA, C_ALPHA = sp.symbols("s_alpha c_alpha", real=True)
+
+
+def validity_margins_z():
+    """memo eq. (33) in the scaled state with p_hat along Z (p_X = p_Y = 0): the validity margins
+    of derive.codegen.validity_margins (cone and top lit margins, |sin theta|) with
+    phi = v + W_phi t substituted; they no longer depend on phi.  sin(alpha), cos(alpha) are
+    the parameters S_ALPHA, C_ALPHA (computed once per run, ``alpha_trig``)."""
+    from derive.codegen import validity_margins
+    from derive.scaled_state import substitution
+    sub = dict(VARIANTS["taylor_scaled_z"][0])
+    out = [sp.sympify(e).xreplace(substitution()).xreplace(sub) for e in validity_margins()]
+    out = [sp.simplify(e).xreplace({sp.sin(S.alpha): S_ALPHA, sp.cos(S.alpha): C_ALPHA})
+           for e in out]
+    left = set().union(*(e.free_symbols for e in out)) & {SCALED_STATE[0], S.t, S.alpha}
+    if left:
+        raise AssertionError(f"validity margins with p_hat along Z depend on {left}")
+    return out
+
+
 def module_taylor_scaled():
     """generated/taylor_scaled.py: the Taylor recurrences of the scaled RHS (issue 3)."""
+    from derive.codegen import GEOM, P_REF
+    from symtop_gen.emitter import Function
     ks = [TaylorKernel(v) for v in VARIANTS]
     for k in ks:
         k.render()                 # fixes n_rows and counts for the constants below
@@ -555,7 +577,15 @@ def module_taylor_scaled():
               "OPERATIONS": {k.name: tuple(sorted(k.counts.items())) for k in ks}}
     return ("Taylor-method recurrences of the scaled right-hand side: memo eqs. (18), (51)-(54) "
             "(beyond the memo, issue 3); see derive/taylor.py.  N_ROWS rows of work space "
-            "serve every kernel.", ks,
+            "serve every kernel.", ks + [
+                Function("validity_margins_z", "memo eq. (33) in the scaled state, p_hat along "
+                         "Z (p_X = p_Y = 0): out = (cone lit margin, top lit margin, "
+                         "|sin(theta)|) as generated/shield_torque.py's validity_margins; "
+                         "g = (sin(alpha), cos(alpha)) from alpha_trig.",
+                         [("y", SCALED_STATE), ("p_ref", P_REF), ("g", (S_ALPHA, C_ALPHA))],
+                         validity_margins_z()),
+                Function("alpha_trig", "out = (sin(alpha), cos(alpha)) of the cone angle.",
+                         [("geom", GEOM)], [sp.sin(S.alpha), sp.cos(S.alpha)])],
             _src("rotations", "kinematics", "rigid_body", "cone_geometry", "surface_force",
                  "cone_torque", "flattop_torque", "codegen", "verify", "scaled_state",
                  "emit_scaled_state", "taylor"),
@@ -570,3 +600,116 @@ def check_rows():
     return [Row("taylor-1", "Taylor form of the scaled RHS (memo eqs. 18, 51-54; psi'' via the "
                 "axial integral, eq. 20) = rhs_scaled (issue 3)", "agrees" if ok else "erratum",
                 "identically (mod sin^2 + cos^2 = 1)" if ok else f"differs: {res}")]
+
+
+# ---------------------------------------------------------------------------------------------
+# the same recurrences unrolled for fixed orders (speed, issue 3)
+# ---------------------------------------------------------------------------------------------
+# orders of the tolerances 1e-12, 1e-13, 1e-14, 1e-15 and machine eps (and 17 between them)
+UNROLLED = {"taylor_scaled_z": (15, 16, 17, 18, 19, 20)}
+
+
+class UnrolledTaylorKernel:
+    """taylor_scaled_z's recurrences for one fixed order N, unrolled: straight-line code (every
+    sum written out), every coefficient a local variable, only the state's written to C."""
+
+    def __init__(self, variant, order):
+        self.variant = variant
+        self.order = order
+        self.name = f"{variant}_{order}"
+        self.op_count = 0
+
+    def render(self):
+        from symtop_gen.emitter import ArrayArgPrinter, _symbol_map
+        d, outs = decomposition(self.variant)
+        N = self.order
+        pr = ArrayArgPrinter(_symbol_map([("t", S.t), ("y", SCALED_STATE), ("p", SCALED_PARAMS)]))
+        crepl, cred = sp.cse(d.consts, symbols=sp.numbered_symbols("_k"), order="canonical")
+        self.op_count = int(sum(sp.count_ops(v) for _, v in crepl)
+                            + sum(sp.count_ops(e) for e in cred)) + sum(
+            n for k, n in d.counts().items() if k != "time")
+        deriv = {("row", i): h for i, h in enumerate(outs) if h[0] == "row"}
+
+        def v(h, k):
+            if h[0] == "zero":
+                return "0.0"
+            if h[0] == "const":
+                return f"_c{h[1]}" if k == 0 else "0.0"
+            return f"x{h[1]}_{k}"
+
+        def jt(a, j):      # j a^[j], from a's derivative row when a is a state component
+            if a in deriv and deriv[a][1] < N_STATE:
+                return f"x{deriv[a][1]}_{j - 1}"
+            return f"{j}.0*x{a[1]}_{j}"
+
+        L = ["@numba.njit(cache=True, fastmath={'reassoc', 'contract'}, error_model='numpy')",
+             f"def {self.name}(t, y, p, order, C):",
+             f'    """{self.variant} for order {N} unrolled (memo eqs. (18), (51)-(54) in the '
+             "scaled state; beyond the memo, issue 3): the same recurrences as straight-line "
+             f"code; writes C[0:6, 0..{N}] only.  order must be {N}.\n\n"
+             f"    Operation count (as {self.variant}): {self.op_count}.\n    \"\"\""]
+        L += [f"    {s_} = {pr.doprint(e)}" for s_, e in crepl]
+        L += [f"    _c{j} = {pr.doprint(e)}" for j, e in enumerate(cred)]
+        L += [f"    x{i}_0 = y[{i}]" for i in range(N_STATE)]
+        for k in range(N):
+            for kind, args, rows in d.nodes:
+                r = rows[0]
+                if kind == "time":
+                    L.append(f"    x{r}_{k} = " + ("t" if k == 0 else "1.0" if k == 1 else "0.0"))
+                elif kind == "lin":
+                    c0, terms = args
+                    parts = [("" if d.consts[c[1]] == 1 else f"_c{c[1]}*") + v(h, k)
+                             for c, h in terms if h[0] == "row" or k == 0]
+                    if k == 0 and c0 != ("zero",):
+                        parts.append(v(c0, 0))
+                    L.append(f"    x{r}_{k} = " + (" + ".join(parts) or "0.0"))
+                elif kind == "mul":
+                    a, b = args
+                    L.append(f"    x{r}_{k} = " + " + ".join(f"{v(a, j)}*{v(b, k - j)}"
+                                                          for j in range(k + 1)))
+                elif kind == "sq":
+                    (a,) = args
+                    terms = [f"{v(a, j)}*{v(a, k - j)}" for j in range((k + 1) // 2)]
+                    e = f"2.0*({' + '.join(terms)})" if terms else ""
+                    if k % 2 == 0:
+                        e = (e + " + " if e else "") + f"{v(a, k // 2)}*{v(a, k // 2)}"
+                    L.append(f"    x{r}_{k} = {e}")
+                elif kind == "div":
+                    a, b = args
+                    if k == 0:
+                        L += [f"    _i{r} = 1.0/{v(b, 0)}", f"    x{r}_0 = {v(a, 0)}*_i{r}"]
+                    else:
+                        s_ = " + ".join(f"{v(b, j)}*x{r}_{k - j}" for j in range(1, k + 1))
+                        L.append(f"    x{r}_{k} = ({v(a, k)} - ({s_}))*_i{r}")
+                elif kind == "sincos":
+                    (a,) = args
+                    s_, c_ = rows
+                    if k == 0:
+                        L += [f"    x{s_}_0 = math.sin({v(a, 0)})",
+                              f"    x{c_}_0 = math.cos({v(a, 0)})"]
+                    else:
+                        rk = repr(1.0 / k)
+                        L.append(f"    x{s_}_{k} = (" + " + ".join(
+                            f"{jt(a, j)}*x{c_}_{k - j}" for j in range(1, k + 1)) + f")*{rk}")
+                        L.append(f"    x{c_}_{k} = -(" + " + ".join(
+                            f"{jt(a, j)}*x{s_}_{k - j}" for j in range(1, k + 1)) + f")*{rk}")
+                else:
+                    raise AssertionError(kind)
+            for i, h in enumerate(outs):
+                L.append(f"    x{i}_{k + 1} = " + (f"x{h[1]}_{k}*{1.0 / (k + 1)!r}"
+                                                   if h[0] == "row" else
+                                                   (v(h, 0) if k == 0 else "0.0")))
+        L += [f"    C[{i}, {k}] = x{i}_{k}" for i in range(N_STATE) for k in range(N + 1)]
+        return "\n".join(L) + "\n"
+
+
+def module_taylor_unrolled():
+    """generated/taylor_unrolled.py: taylor_scaled_z unrolled for the orders in UNROLLED."""
+    ks = [UnrolledTaylorKernel(v, n) for v, orders in UNROLLED.items() for n in orders]
+    return ("Taylor-method recurrences of the scaled right-hand side (memo eqs. (18), (51)-(54); "
+            "beyond the memo, issue 3) unrolled for fixed orders: the kernels of "
+            "generated/taylor_scaled.py as straight-line code (see derive/taylor.py).", ks,
+            _src("rotations", "kinematics", "rigid_body", "cone_geometry", "surface_force",
+                 "cone_torque", "flattop_torque", "codegen", "verify", "scaled_state",
+                 "emit_scaled_state", "taylor"),
+            {"UNROLLED": UNROLLED})

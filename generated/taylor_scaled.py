@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/emit_scaled_state.py, derive/flattop_torque.py, derive/kinematics.py, derive/rigid_body.py, derive/rotations.py, derive/scaled_state.py, derive/surface_force.py, derive/taylor.py, derive/verify.py, symtop_gen/emitter.py
-# SymPy 1.14.0; total operation count after CSE: 65
-# Derivation source hash: 11e305d0f69d798e
+# SymPy 1.14.0; total operation count after CSE: 78
+# Derivation source hash: fbb58474e70a5606
 """Taylor-method recurrences of the scaled right-hand side: memo eqs. (18), (51)-(54) (beyond the memo, issue 3); see derive/taylor.py.  N_ROWS rows of work space serve every kernel."""
 import math
 
@@ -348,3 +348,26 @@ def taylor_scaled_z(t, y, p, order, C):
         R3[k + 1] = R15[k]*rk1
         R4[k + 1] = R21[k]*rk1
         R5[k + 1] = R25[k]*rk1
+
+
+@numba.njit(cache=True, fastmath=False, error_model='numpy')
+def validity_margins_z(y, p_ref, g, out):
+    """memo eq. (33) in the scaled state, p_hat along Z (p_X = p_Y = 0): out = (cone lit margin, top lit margin, |sin(theta)|) as generated/shield_torque.py's validity_margins; g = (sin(alpha), cos(alpha)) from alpha_trig.
+
+    Operation count after CSE: 11.
+    """
+    _x0 = p_ref[2]*math.cos(y[1])
+    _x1 = math.sin(y[1])
+    out[0] = -_x0*g[0] - g[1]*abs(_x1*p_ref[2])
+    out[1] = -_x0
+    out[2] = abs(_x1)
+
+
+@numba.njit(cache=True, fastmath=False, error_model='numpy')
+def alpha_trig(geom, out):
+    """out = (sin(alpha), cos(alpha)) of the cone angle.
+
+    Operation count after CSE: 2.
+    """
+    out[0] = math.sin(geom[3])
+    out[1] = math.cos(geom[3])
