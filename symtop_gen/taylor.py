@@ -35,9 +35,10 @@ from numba import njit
 
 from generated import scaled_state as GX
 from generated import taylor_scaled as GT
+from generated import taylor_unrolled as GU
 from symtop_gen.dynamics import (EVENT_NAMES, N_P, SimulationResult, _check_sc, _drift,
                                  body_direction, check_lit, params_vector)
-from symtop_gen.spacecraft import (_finite, check_pressure, check_state, check_t_end,
+from symtop_gen.spacecraft import (THETA_MIN, _finite, check_pressure, check_state, check_t_end,
                                    check_t_eval, check_unit_vector)
 
 __all__ = ["simulate_taylor", "make_taylor_solver", "taylor_order", "TOL_RANGE"]
@@ -46,6 +47,17 @@ SUCCESS, EVENT, STEP_TOO_SMALL, MAX_STEPS, NON_FINITE = 0, 1, -1, -2, -3
 TOL_RANGE = (1e-25, 1e-2)
 _EVENT_XTOL = 1e-12
 _EVENT_MAXITER = 200
+
+
+@njit(cache=True)
+def events_z(t, y, p, out):
+    """The validity events of symtop_gen.scaled.scaled_events for p_hat along Z, from generated
+    validity_margins_z; p = PARAMS + (W_phi, W_psi) + (sin alpha, cos alpha)."""
+    GT.validity_margins_z(y, p[2:5], p[N_P + 2:N_P + 4], out)
+    if not p[5] > 0.0:
+        out[0] = 1.0
+        out[1] = 1.0
+    out[2] -= THETA_MIN
 
 
 def taylor_order(tol):
@@ -62,12 +74,15 @@ def _two_sum(a, b):
 
 @njit(cache=True)
 def _horner_delta(C, n, order, tau, out):
-    """out[i] = sum_{k=1..order} C[i, k] tau^k (the change of x_i over tau)."""
+    """out[i] = sum_{k=1..order} C[i, k] tau^k (the change of x_i over tau); the components'
+    Horner chains interleaved (k outer)."""
     for i in range(n):
-        acc = C[i, order]
-        for k in range(order - 1, 0, -1):
-            acc = acc * tau + C[i, k]
-        out[i] = acc * tau
+        out[i] = C[i, order]
+    for k in range(order - 1, 0, -1):
+        for i in range(n):
+            out[i] = out[i] * tau + C[i, k]
+    for i in range(n):
+        out[i] *= tau
 
 
 @njit(cache=True)
@@ -88,9 +103,12 @@ def _step_size(C, x, n, order, w, rhofac):
         n1 = max(n1, w[i] * abs(C[i, order - 1]))
         n2 = max(n2, w[i] * abs(C[i, order]))
     m = nx if nx > 1.0 else 1.0
-    r1 = math.inf if n1 == 0.0 else (m / n1) ** (1.0 / (order - 1))
-    r2 = math.inf if n2 == 0.0 else (m / n2) ** (1.0 / order)
-    return min(r1, r2) * rhofac
+    if n1 == 0.0 and n2 == 0.0:
+        return math.inf
+    # min of the two radii in log space: one exp instead of two pow
+    l1 = math.inf if n1 == 0.0 else math.log(m / n1) / (order - 1)
+    l2 = math.inf if n2 == 0.0 else math.log(m / n2) / order
+    return math.exp(min(l1, l2)) * rhofac
 
 
 def _build_core(coeffs, events, n_events, n_rows):
@@ -179,10 +197,10 @@ def _build_core(coeffs, events, n_events, n_rows):
                 break
             coeffs(t_hi, x_hi, p, order, C)
             h = _step_size(C, x_hi, n, order, w, rhofac)
-            if not math.isfinite(h):
+            if math.isnan(h):
                 status = NON_FINITE
                 break
-            if h >= rem:
+            if h >= rem:                    # also h = inf: all coefficients vanish
                 h = rem
             if h <= 0.0 or t_hi + (h + t_lo) == t_hi and t_lo + h == t_lo:
                 status = STEP_TOO_SMALL
@@ -308,9 +326,19 @@ def simulate_taylor(sc, y0, t_end, p_hat, P, tol=2.0 ** -52, t_eval=None, mean_r
     order = taylor_order(tol)
     weights = np.array([1.0, 1.0, 1.0, T, T, T])
     te = np.empty(0) if t_eval is None else np.ascontiguousarray(t_eval, dtype=np.float64)
-    # p_hat along Z (or no pressure): the kernel with p_X = p_Y = 0 substituted (fewer operations)
-    kernel = GT.taylor_scaled_z if (P == 0.0 or p_hat[0] == p_hat[1] == 0.0) else GT.taylor_scaled
-    core = make_taylor_solver(kernel, GT.N_ROWS, scaled_events, 3)
+    # p_hat along Z (or no pressure): the kernel with p_X = p_Y = 0 substituted (fewer
+    # operations), unrolled when generated for this order
+    name = "taylor_scaled_z" if (P == 0.0 or p_hat[0] == p_hat[1] == 0.0) else "taylor_scaled"
+    kernel = (getattr(GU, f"{name}_{order}") if order in GU.UNROLLED.get(name, ())
+              else getattr(GT, name))
+    if name == "taylor_scaled_z" and p_hat[0] == p_hat[1] == 0.0:
+        events = events_z                 # the margins with p_X = p_Y = 0 (psi- and phi-free)
+        g = np.empty(2)
+        GT.alpha_trig(sc.geom, g)
+        p = np.concatenate([p[:N_P + 2], g])
+    else:
+        events = scaled_events
+    core = make_taylor_solver(kernel, GT.N_ROWS, events, 3)
     y_eval = np.full((6, te.size), np.nan)
     y_fin = np.empty(6)
     status, t_final, n_filled, n_steps, ev, h_min, h_max = core(

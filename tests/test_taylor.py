@@ -15,6 +15,7 @@ import sympy as sp
 import symtop_gen as st
 from generated import scaled_state as GX
 from generated import taylor_scaled as GT
+from generated import taylor_unrolled as GU
 from symtop_gen.dynamics import N_P, params_vector
 
 ORDER = 8
@@ -241,3 +242,22 @@ def test_validation(fame, kw, match):
     args.update(kw)
     with pytest.raises(ValueError, match=match):
         st.simulate_taylor(**args)
+
+
+@pytest.mark.parametrize("order", sorted(GU.UNROLLED["taylor_scaled_z"]))
+def test_unrolled_kernels_are_the_looped_ones(fame, order):
+    rng = np.random.default_rng(order)
+    t, ys, p, _ = _random_case(fame, rng, False)
+    a = np.full((GT.N_ROWS, order + 1), np.nan)
+    b = np.full((GT.N_ROWS, order + 1), np.nan)
+    GT.taylor_scaled_z(t, ys, p, order, a)
+    getattr(GU, f"taylor_scaled_z_{order}")(t, ys, p, order, b)
+    np.testing.assert_allclose(b[:6], a[:6], rtol=1e-13, atol=0)
+
+
+def test_static_state_reaches_t_end(fame):
+    """No torque, no motion: every coefficient beyond order 0 vanishes (h = inf)."""
+    sc, y0, p, P, w = fame
+    r = st.simulate_taylor(sc, [0.0, 0.6, 0.0, 0.0, 0.0, 0.0], 1000.0, p, 0.0)
+    assert r.status == 0 and r.t_final == 1000.0
+    np.testing.assert_array_equal(r.y_final, [0.0, 0.6, 0.0, 0.0, 0.0, 0.0])
