@@ -642,7 +642,10 @@ class UnrolledTaylorKernel:
                 return f"x{deriv[a][1]}_{j - 1}"
             return f"{j}.0*x{a[1]}_{j}"
 
-        L = ["@numba.njit(cache=True, fastmath={'reassoc', 'contract'}, error_model='numpy')",
+        # reassociation lets LLVM sum the written-out sums as trees; no nnan/ninf, so a
+        # non-finite coefficient still propagates to the core's checks
+        L = ["@numba.njit(cache=True, fastmath={'reassoc', 'contract', 'nsz', 'arcp'}, "
+             "error_model='numpy')",
              f"def {self.name}(t, y, p, order, C):",
              f'    """{self.variant} for order {N} unrolled (memo eqs. (18), (51)-(54) in the '
              "scaled state; beyond the memo, issue 3): the same recurrences as straight-line "

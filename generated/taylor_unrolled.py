@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/emit_scaled_state.py, derive/flattop_torque.py, derive/kinematics.py, derive/rigid_body.py, derive/rotations.py, derive/scaled_state.py, derive/surface_force.py, derive/taylor.py, derive/verify.py, symtop_gen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 156
-# Derivation source hash: fbb58474e70a5606
+# Derivation source hash: 1a9110235a126712
 """Taylor-method recurrences of the scaled right-hand side (memo eqs. (18), (51)-(54); beyond the memo, issue 3) unrolled for fixed orders: the kernels of generated/taylor_scaled.py as straight-line code (see derive/taylor.py)."""
 import math
 
@@ -10,7 +10,7 @@ import numba
 UNROLLED = {'taylor_scaled_z': (15, 16, 17, 18, 19, 20)}
 
 
-@numba.njit(cache=True, fastmath={'reassoc', 'contract'}, error_model='numpy')
+@numba.njit(cache=True, fastmath={'reassoc', 'contract', 'nsz', 'arcp'}, error_model='numpy')
 def taylor_scaled_z_15(t, y, p, order, C):
     """taylor_scaled_z for order 15 unrolled (memo eqs. (18), (51)-(54) in the scaled state; beyond the memo, issue 3): the same recurrences as straight-line code; writes C[0:6, 0..15] only.  order must be 15.
 
@@ -524,7 +524,7 @@ def taylor_scaled_z_15(t, y, p, order, C):
     C[5, 15] = x5_15
 
 
-@numba.njit(cache=True, fastmath={'reassoc', 'contract'}, error_model='numpy')
+@numba.njit(cache=True, fastmath={'reassoc', 'contract', 'nsz', 'arcp'}, error_model='numpy')
 def taylor_scaled_z_16(t, y, p, order, C):
     """taylor_scaled_z for order 16 unrolled (memo eqs. (18), (51)-(54) in the scaled state; beyond the memo, issue 3): the same recurrences as straight-line code; writes C[0:6, 0..16] only.  order must be 16.
 
@@ -1070,7 +1070,7 @@ def taylor_scaled_z_16(t, y, p, order, C):
     C[5, 16] = x5_16
 
 
-@numba.njit(cache=True, fastmath={'reassoc', 'contract'}, error_model='numpy')
+@numba.njit(cache=True, fastmath={'reassoc', 'contract', 'nsz', 'arcp'}, error_model='numpy')
 def taylor_scaled_z_17(t, y, p, order, C):
     """taylor_scaled_z for order 17 unrolled (memo eqs. (18), (51)-(54) in the scaled state; beyond the memo, issue 3): the same recurrences as straight-line code; writes C[0:6, 0..17] only.  order must be 17.
 
@@ -1648,7 +1648,7 @@ def taylor_scaled_z_17(t, y, p, order, C):
     C[5, 17] = x5_17
 
 
-@numba.njit(cache=True, fastmath={'reassoc', 'contract'}, error_model='numpy')
+@numba.njit(cache=True, fastmath={'reassoc', 'contract', 'nsz', 'arcp'}, error_model='numpy')
 def taylor_scaled_z_18(t, y, p, order, C):
     """taylor_scaled_z for order 18 unrolled (memo eqs. (18), (51)-(54) in the scaled state; beyond the memo, issue 3): the same recurrences as straight-line code; writes C[0:6, 0..18] only.  order must be 18.
 
@@ -2258,7 +2258,7 @@ def taylor_scaled_z_18(t, y, p, order, C):
     C[5, 18] = x5_18
 
 
-@numba.njit(cache=True, fastmath={'reassoc', 'contract'}, error_model='numpy')
+@numba.njit(cache=True, fastmath={'reassoc', 'contract', 'nsz', 'arcp'}, error_model='numpy')
 def taylor_scaled_z_19(t, y, p, order, C):
     """taylor_scaled_z for order 19 unrolled (memo eqs. (18), (51)-(54) in the scaled state; beyond the memo, issue 3): the same recurrences as straight-line code; writes C[0:6, 0..19] only.  order must be 19.
 
@@ -2900,7 +2900,7 @@ def taylor_scaled_z_19(t, y, p, order, C):
     C[5, 19] = x5_19
 
 
-@numba.njit(cache=True, fastmath={'reassoc', 'contract'}, error_model='numpy')
+@numba.njit(cache=True, fastmath={'reassoc', 'contract', 'nsz', 'arcp'}, error_model='numpy')
 def taylor_scaled_z_20(t, y, p, order, C):
     """taylor_scaled_z for order 20 unrolled (memo eqs. (18), (51)-(54) in the scaled state; beyond the memo, issue 3): the same recurrences as straight-line code; writes C[0:6, 0..20] only.  order must be 20.
 
