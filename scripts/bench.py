@@ -24,11 +24,22 @@ v = phi - W_phi t, u = psi - W_psi t, and their rates: st.simulate_scaled, whose
 generated/scaled_state.py is the same derivation with the substitution made in SymPy).  Its own error is
 estimated by the same run at rtol 1e-14 (row "reference uncertainty").
 
+Astrometry comparison (issue 3 target: after 365 days <= 1e-9 rad in phi and theta, <= 1e-8 rad
+in psi, in less wall time than heyoka.py needs for the same accuracy): st.simulate_taylor (the
+Taylor integrator whose recurrences are generated from the derivation, generated/taylor_scaled.py)
+and heyoka.py on exactly the equations our generated code integrates (generated rhs_scaled's
+SymPy expressions, derive.emit_scaled_state.scaled_rhs_outputs, with the FAME numbers
+substituted), each swept over tolerances; the fastest run of each that meets the target and
+their ratio.  Reference: st.simulate_taylor at tol 1e-19 (order 23); its uncertainty is its
+difference from the independent compiled DOP853 at rtol 1e-14 on the scaled state (printed; it
+must be <= 1/5 of the target to certify it).
+
 Also: the cost of one generated RHS call inside a compiled loop (ns) and from Python (us), and a
 1000-member 30-day ensemble (st.simulate_many) on all cores.
 
-Usage: scripts/bench.py [--quick] [--out build/bench.md] [--no-heyoka] [--ensemble N]
+Usage: scripts/bench.py [--quick] [--out build/bench.md] [--no-heyoka] [--ensemble N] [--astrometry]
 --quick: tiny spans, one run each, a small ensemble, no heyoka (a smoke run).
+--astrometry: only the astrometry comparison (and its reference), about a minute.
 """
 import argparse
 import math
@@ -141,12 +152,152 @@ def from_plain(y):
 
 
 # ----------------------------------------------------------------------------------------------
+# astrometry-grade accuracy: simulate_taylor vs heyoka.py on the same equations (issue 3)
+# ----------------------------------------------------------------------------------------------
+TARGET = (1e-9, 1e-9, 1e-8)                       # rad: phi, theta, psi after 365 days
+TAYLOR_REF_TOL = 1e-19
+EPS = float(np.finfo(float).eps)
+SWEEP = (1e-12, 1e-13, 1e-14, 1e-15, EPS)
+
+
+def fused_scaled_system_for_heyoka(hy):
+    """heyoka's system: generated rhs_scaled's own SymPy expressions (the fused, psi-free scaled
+    RHS) with the FAME numbers (SCALED_PARAMS at P_HAT, P and the mean rates) substituted."""
+    from derive import symbols as S
+    from derive.emit_scaled_state import SCALED_PARAMS, scaled_rhs_outputs
+    from derive.scaled_state import SCALED_STATE
+    pv = params_vector(SC, P_HAT, P)
+    nums = np.concatenate([pv[:len(SCALED_PARAMS) - 2], [W_PHI, W_PSI]])
+    sub = {s: sp.Float(float(v), 17) for s, v in zip(SCALED_PARAMS, nums)}
+    exprs = [sp.sympify(e).xreplace(sub) for e in scaled_rhs_outputs()]
+    hs = hy.make_vars("v", "theta", "u", "dv", "dtheta", "du")
+    sd = dict(zip(SCALED_STATE, hs))
+    sd[S.t] = hy.time
+    return list(zip(hs, [hy.from_sympy(e, sd) for e in exprs]))
+
+
+def astrometry(spans, ref2_by_span, quick, hy):
+    """Rows and verdict of the astrometry comparison (report lines)."""
+    L = []
+    reps = {1.0: 5, 30.0: 5, 365.0: 3}
+    ys0 = from_plain(Y0)
+    taylor_jit = {}
+    for tol in SWEEP + (TAYLOR_REF_TOL,):   # JIT of the Taylor core and kernel of each order
+        t0 = time.perf_counter()
+        st.simulate_taylor(SC, Y0, 10.0, P_HAT, P, tol=tol)
+        taylor_jit[tol] = time.perf_counter() - t0
+    sys_h = None
+    hy_jit = {}
+    if hy is not None:
+        t0 = time.perf_counter()
+        sys_h = fused_scaled_system_for_heyoka(hy)
+        t_expr = time.perf_counter() - t0
+        tas = {}
+        for tol in SWEEP:
+            t0 = time.perf_counter()
+            tas[tol] = hy.taylor_adaptive(sys_h, list(ys0), tol=tol)
+            hy_jit[tol] = time.perf_counter() - t0
+    rows, refs = [], []
+    for days in spans:
+        T = days * DAY
+        t0 = time.perf_counter()
+        ref = st.simulate_taylor(SC, Y0, T, P_HAT, P, tol=TAYLOR_REF_TOL)
+        t_ref = time.perf_counter() - t0
+        assert ref.status == 0, ref.message
+        unc = [abs(float(ref.y_final[i] - ref2_by_span[days][i])) for i in range(3)]
+        refs.append((days, t_ref, ref.n_steps, ref.order, unc))
+        log(f"astrometry {days} d: Taylor reference {t_ref:.2f} s, uncertainty {unc}")
+        n = 1 if quick else reps.get(days, 3)
+        for tol in SWEEP:
+            tm, r = timed(lambda: st.simulate_taylor(SC, Y0, T, P_HAT, P, tol=tol), n)
+            assert r.status == 0, r.message
+            e = [abs(float(r.y_final[i] - ref.y_final[i])) for i in range(3)]
+            rows.append((days, "st.simulate_taylor", tol, r.order, n, tm, r.n_steps, e))
+            log(rows[-1])
+            if sys_h is not None:
+                ta = tas[tol]
+
+                def run():
+                    ta.time = 0.0
+                    ta.state[:] = ys0
+                    return ta.propagate_until(T)
+
+                tm, res = timed(run, n)
+                e = [abs(float(v)) for v in (to_plain(ta.state, T) - ref.y_final)[:3]]
+                rows.append((days, "heyoka.py (same equations)", tol, ta.order, n, tm,
+                             int(res[3]), e))
+                log(rows[-1])
+    L.append("### Astrometry-grade accuracy: st.simulate_taylor vs heyoka.py on the same "
+             "equations")
+    L.append("")
+    L.append("Both integrate generated rhs_scaled's expressions (the fused, psi-free RHS in the "
+             "scaled state; heyoka with the FAME numbers substituted, st.simulate_taylor with "
+             "the recurrences of generated/taylor_scaled.py and its three validity events); "
+             "both use Jorba & Zou's order and step size, so their step counts nearly agree "
+             f"and the wall time per step decides.  Reference: st.simulate_taylor at tol "
+             f"{TAYLOR_REF_TOL:g}; its uncertainty: the difference from compiled DOP853 at rtol "
+             f"{REF_RTOL / 10:g} on the scaled state"
+             + (" (--quick: on the plain state)" if quick else "") + ".")
+    L.append("")
+    L.append("| span | reference | wall (s) | steps | order | unc phi | unc theta | unc psi | "
+             "<= target/5 |")
+    L.append("|---:|---|---:|---:|---:|---:|---:|---:|---|")
+    for days, t_ref, steps, order, unc in refs:
+        ok = all(u <= tg / 5 for u, tg in zip(unc, TARGET))
+        L.append(f"| {days:g} d | st.simulate_taylor tol {TAYLOR_REF_TOL:g} | {t_ref:.3g} | "
+                 f"{steps} | {order} | {unc[0]:.1e} | {unc[1]:.1e} | {unc[2]:.1e} | "
+                 f"{'yes' if ok else 'no'} |")
+    L.append("")
+    L.append("| span | method | tol | order | runs | wall (s) | steps | us/step | err phi | "
+             "err theta | err psi | meets target |")
+    L.append("|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|")
+    for days, name, tol, order, n, tm, steps, e in rows:
+        ok = all(x <= tg for x, tg in zip(e, TARGET))
+        L.append(f"| {days:g} d | {name} | {tol:.1e} | {order} | {n} | {tm:.4g} | {steps} | "
+                 f"{tm / max(steps, 1) * 1e6:.2f} | {e[0]:.1e} | {e[1]:.1e} | {e[2]:.1e} | "
+                 f"{'yes' if ok else 'no'} |")
+    L.append("")
+    last = spans[-1]
+    best = {}
+    for days, name, tol, order, n, tm, steps, e in rows:
+        if days == last and all(x <= tg for x, tg in zip(e, TARGET)):
+            if name not in best or tm < best[name][0]:
+                best[name] = (tm, tol, steps)
+    verdict = [f"Fastest run meeting the target (err phi, theta <= {TARGET[0]:g} rad, psi <= "
+               f"{TARGET[2]:g} rad) at {last:g} d:"]
+    for name in ("st.simulate_taylor", "heyoka.py (same equations)"):
+        if name in best:
+            tm, tol, steps = best[name]
+            verdict.append(f"{name} {tm:.3g} s (tol {tol:.1e}, {steps} steps, "
+                           f"{tm / steps * 1e6:.2f} us/step)")
+        elif name.startswith("st.") or sys_h is not None:
+            verdict.append(f"{name}: no tolerance of the sweep meets it")
+    if len(best) == 2:
+        a, b = best["st.simulate_taylor"][0], best["heyoka.py (same equations)"][0]
+        verdict.append(f"ratio heyoka / simulate_taylor = {b / a:.2f}x "
+                       + ("(target met: simulate_taylor faster)" if a < b else
+                          "(target not met: heyoka faster)"))
+    L.append("**" + verdict[0] + " " + "; ".join(verdict[1:]) + ".**")
+    L.append("")
+    L.append("One-off costs here: numba JIT of st.simulate_taylor's core and kernel per "
+             "tolerance (first call; the kernels are cached on disk, the core per process) "
+             + ", ".join(f"{tol:.0e}: {v:.2f} s" for tol, v in taylor_jit.items())
+             + (f"; heyoka: the SymPy expressions {t_expr:.1f} s, JIT (taylor_adaptive "
+                "construction) per tolerance " + ", ".join(f"{tol:.0e}: {v:.2f} s" for tol, v in
+                                                         hy_jit.items())
+                if hy_jit else "; heyoka.py not run") + ".")
+    L.append("")
+    return L
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true", help="tiny spans, one run each (smoke run)")
     ap.add_argument("--out", default=str(ROOT / "build" / "bench.md"))
     ap.add_argument("--no-heyoka", action="store_true")
     ap.add_argument("--ensemble", type=int, default=None, help="ensemble members (default 1000)")
+    ap.add_argument("--astrometry", action="store_true",
+                    help="only the astrometry comparison (simulate_taylor vs heyoka), ~1 min")
     a = ap.parse_args(argv)
     quick = a.quick
     if quick:
@@ -169,6 +320,23 @@ def main(argv=None):
     from scipy.integrate import solve_ivp
     machine_start = machine()
     log("machine:", machine_start)
+    if a.astrometry:
+        st.simulate_scaled(SC, Y0, 10.0, P_HAT, P)                # JIT
+        ref2 = {}
+        for days in spans:
+            r = st.simulate_scaled(SC, Y0, days * DAY, P_HAT, P, rtol=REF_RTOL / 10,
+                                   atol=REF_ATOL, mean_rates=(W_PHI, W_PSI))
+            assert r.status == 0, r.message
+            ref2[days] = r.y_final
+        L = [f"# `scripts/bench.py --astrometry`", "",
+             f"Machine: {machine_start}; at the end: load average {os.getloadavg()[0]:.2f}.  "
+             f"Date: {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}.", ""]
+        L += astrometry(spans, ref2, quick, hy)
+        text = "\n".join(L)
+        print(text)
+        Path(a.out).parent.mkdir(parents=True, exist_ok=True)
+        Path(a.out).write_text(text)
+        return 0
     t0 = time.perf_counter()
     S, CG, full = derivation()
     t_sym = time.perf_counter() - t0
@@ -214,6 +382,7 @@ def main(argv=None):
         return [abs(float(y[i] - ref[i])) for i in range(3)]
 
     rows, ref_rows = [], []
+    ref2_by_span = {}
     hy_jit = {}
     ta_plain = ta_scaled = None
     if hy is not None:
@@ -245,6 +414,7 @@ def main(argv=None):
         ref = reference(T, REF_RTOL)
         t_ref = time.perf_counter() - t0
         ref2 = reference(T, REF_RTOL / 10)
+        ref2_by_span[days] = ref2
         ref_rows.append((days, t_ref, errs(ref, ref2)))
         log(f"{days} d: reference {t_ref:.2f} s, uncertainty {errs(ref, ref2)}")
 
@@ -283,6 +453,8 @@ def main(argv=None):
             rows.append((days, "heyoka.py, tol = eps, mean rates out", n, tm, int(res[3]), None,
                          errs(to_plain(yh, T), ref)))
             log(rows[-1])
+
+    astro = astrometry(spans, ref2_by_span, quick, hy)
 
     # RHS cost
     @numba.njit
@@ -376,6 +548,7 @@ def main(argv=None):
              + ("; ".join(f"{name} in {tm:.3g} s" for tm, name in sorted(ok)) if ok
                 else "no row reaches it") + ".")
     L.append("")
+    L += astro
     L.append("One-off costs: building the derivation's expressions in SymPy "
              f"{t_sym:.1f} s; sympy.lambdify {t_lam:.2f} s; numba JIT of the integrator cores "
              f"and the reference RHS {t_jit:.1f} s"
