@@ -78,6 +78,10 @@ def module_shield_torque():
                  "Exactly independent of psi (proved in derive.codegen.validity_margins), "
                  "emitted at psi = 0.",
                  [("y", STATE), ("p_ref", P_REF), ("geom", GEOM)], validity_margins()),
+        Function("validity_margins_z", "memo eq. (33): validity_margins for p_hat along the "
+                 "reference Z axis (p_X = p_Y = 0 substituted; p_ref[0], p_ref[1] are not read).",
+                 [("y", STATE), ("p_ref", P_REF), ("geom", GEOM)],
+                 [e.subs({S.p_X: 0, S.p_Y: 0}) for e in validity_margins()]),
         Function("torque_coefficients", "out = (k1, k0) with the fully lit torque "
                  "K = P (k1 p_z + k0) (z_hat x p_body), m^3 (memo eqs. 47-50; k0 = 0 if D = 0).",
                  [("geom", GEOM)], list(torque_coefficients())),
@@ -186,6 +190,11 @@ def module_symtop_rhs():
         Function("accel_symtop", "memo eq. (18): (phi'', theta'', psi'') of the symmetric top "
                  "for a given body-frame torque K (N m).",
                  [("y", STATE), ("K", Ks), ("inertia", INERTIA)], list(acc)),
+        Function("rhs_symtop_z", "memo eqs. (18), (51)-(54): rhs_symtop for p_hat along the "
+                 "reference Z axis (the Sun-line frame's default): p_X = p_Y = 0 substituted, "
+                 "so phi drops out (p = PARAMS; p[2], p[3] are not read).",
+                 [("t", sp.Symbol("t_unused")), ("y", STATE), ("p", PARAMS)],
+                 [e.subs({S.p_X: 0, S.p_Y: 0}) for e in list(S.RATES) + list(acc_K)]),
     ]
     return ("Symmetric-top right-hand sides, memo eqs. (18) and (51)-(54).", fns,
             _src("rotations", "kinematics", "rigid_body", "cone_geometry", "surface_force",

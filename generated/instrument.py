@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m derive) from: derive/codegen.py, derive/emit_instrument.py, derive/instrument.py, derive/kinematics.py, derive/rigid_body.py, derive/rotations.py, symtop_gen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 149
-# Derivation source hash: 47b7084f22c0ef6e
+# Derivation source hash: abf265d606cceffd
 """Scan geometry of a two-viewport spinning instrument (beyond the memo, issue 5)."""
 import math
 

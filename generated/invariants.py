@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m derive) from: derive/codegen.py, derive/kinematics.py, derive/rotations.py, symtop_gen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 69
-# Derivation source hash: 61549d76dbde33c1
+# Derivation source hash: 39816fd658a7bb14
 """Conserved and monitored quantities, memo eqs. (14) and (19)-(22)."""
 import math
 

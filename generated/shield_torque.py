@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/equations_of_motion.py, derive/flattop_torque.py, derive/rotations.py, derive/surface_force.py, derive/verify.py, symtop_gen/emitter.py
-# SymPy 1.14.0; total operation count after CSE: 509
-# Derivation source hash: 430917eb89a86e9c
+# SymPy 1.14.0; total operation count after CSE: 522
+# Derivation source hash: 6f34143a84186d5e
 """Shield torques, memo eqs. (37)-(54), body frame."""
 import math
 
@@ -131,6 +131,19 @@ def validity_margins(y, p_ref, geom, out):
     out[0] = -_x6*math.sin(geom[3]) - math.sqrt((_x2*p_ref[1] + _x4*p_ref[0])*(_x2*p_ref[1] + _x4*p_ref[0]) + (-_x0*_x3 + _x0*_x5 + _x1*p_ref[2])*(-_x0*_x3 + _x0*_x5 + _x1*p_ref[2]))*math.cos(geom[3])
     out[1] = -_x6
     out[2] = abs(_x1)
+
+
+@numba.njit(cache=True, fastmath=False, error_model='numpy')
+def validity_margins_z(y, p_ref, geom, out):
+    """memo eq. (33): validity_margins for p_hat along the reference Z axis (p_X = p_Y = 0 substituted; p_ref[0], p_ref[1] are not read).
+
+    Operation count after CSE: 13.
+    """
+    _x0 = p_ref[2]*math.cos(y[1])
+    _x1 = abs(math.sin(y[1]))
+    out[0] = -_x0*math.sin(geom[3]) - _x1*math.cos(geom[3])*abs(p_ref[2])
+    out[1] = -_x0
+    out[2] = _x1
 
 
 @numba.njit(cache=True, fastmath=False, error_model='numpy')

@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/flattop_torque.py, derive/kinematics.py, derive/rigid_body.py, derive/rotations.py, derive/surface_force.py, derive/verify.py, symtop_gen/emitter.py
-# SymPy 1.14.0; total operation count after CSE: 150
-# Derivation source hash: d8ae034616905d77
+# SymPy 1.14.0; total operation count after CSE: 191
+# Derivation source hash: 35e62c01ea34bcd1
 """Symmetric-top right-hand sides, memo eqs. (18) and (51)-(54)."""
 import math
 
@@ -57,3 +57,24 @@ def accel_symtop(y, K, inertia, out):
     out[0] = _x6*_x8*(inertia[0]*y[5]*y[4] - inertia[0]*_x3 + K[0]*_x0 + K[1]*_x1 - _x3*_x4 - _x5)
     out[1] = K[0]*_x1*_x6 - K[1]*_x0*_x6 + ((1.0/2.0))*y[3]*y[3]*_x11*math.sin(2.0*y[1]) + _x10*_x11 - _x10
     out[2] = _x6*(inertia[0]*y[5]*y[4]*_x12 - inertia[0]*_x2*_x8 - K[0]*_x0*_x11*_x12 + K[0]*_x0*_x12 - K[1]*_x1*_x11*_x12 + K[1]*_x1*_x12 - K[2] + y[3]*y[4]*_x13*_x6*_x8 + y[3]*y[4]*_x4*_x7 + y[5]*y[4]*_x12*_x13*_x6 - y[4]*_x13*_x6*_x9 - 2.0*_x12*_x5)/(_x4*_x6 - 1.0)
+
+
+@numba.njit(cache=True, fastmath=False, error_model='numpy')
+def rhs_symtop_z(t, y, p, out):
+    """memo eqs. (18), (51)-(54): rhs_symtop for p_hat along the reference Z axis (the Sun-line frame's default): p_X = p_Y = 0 substituted, so phi drops out (p = PARAMS; p[2], p[3] are not read).
+
+    Operation count after CSE: 41.
+    """
+    _x0 = 1.0/p[0]
+    _x1 = math.sin(y[1])
+    _x2 = math.cos(y[1])
+    _x3 = y[3]*y[4]*_x2
+    _x4 = p[0] - p[1]
+    _x5 = _x0*(p[0]*y[5]*y[4] - p[0]*_x3 - y[5]*y[4]*_x4 - _x3*_x4)/_x1
+    _x6 = y[3]*_x1
+    out[0] = y[3]
+    out[1] = y[4]
+    out[2] = y[5]
+    out[3] = _x5
+    out[4] = y[3]*y[3]*_x0*_x1*_x2*_x4 + y[3]*y[5]*_x0*_x1*_x4 - y[5]*_x6 - p[5]*_x0*_x1*p[4]*(_x2*p[6]*p[4] + p[7])
+    out[5] = y[4]*_x6 - _x2*_x5

@@ -53,7 +53,9 @@ def quadrature_torque(sc, pb, P, part, n_rho=8, n_gamma=256):
     return K
 
 
-def random_lit_case(rng):
+def random_lit_case(rng, along_z=False):
+    """A random spacecraft, angles and unit p_hat with the shield and top fully lit (margins >
+    0.02); along_z: p_hat = (0, 0, +-1), the Sun-line frame's case."""
     import symtop_gen as st
     while True:
         a = rng.uniform(0.2, 1.5)
@@ -65,6 +67,8 @@ def random_lit_case(rng):
         ang = rng.uniform(0.05, 3.1, 3)
         v = rng.normal(size=3)
         p = v / np.linalg.norm(v)
+        if along_z:
+            p = np.array([0.0, 0.0, math.copysign(1.0, v[2])])
         pb = st.body_direction(*ang, p)
         m = st.dynamics.lit_margins(sc, pb)
         if m[0] > 0.02 and m[1] > 0.02:
@@ -86,7 +90,9 @@ def check_quadrature(n=200, seed=7):
 
 
 def check_rhs_vs_sympy(n=50, seed=11):
-    """Generated rhs_symtop against the SymPy derivation evaluated numerically."""
+    """Generated rhs_symtop (odd cases) and rhs_symtop_z (even cases, p_hat along Z; st.rhs
+    picks it) against the SymPy derivation (the general torque, psi kept) evaluated
+    numerically."""
     import sympy as sp
 
     import symtop_gen as st
@@ -104,8 +110,8 @@ def check_rhs_vs_sympy(n=50, seed=11):
     rng = np.random.default_rng(seed)
     worst = 0.0
     with mpmath.workdps(30):
-        for _ in range(n):
-            sc, ang, p = random_lit_case(rng)
+        for i in range(n):
+            sc, ang, p = random_lit_case(rng, along_z=i % 2 == 0)
             y = np.concatenate([ang, rng.normal(scale=1e-3, size=2), [rng.uniform(1e-3, 1e-2)]])
             got = st.rhs(0.0, y, sc, p, 1e-5)[3:]
             ref = np.array([float(v) for v in f(*[mpmath.mpf(float(v)) for v in

@@ -107,7 +107,7 @@ def rhs(t, y, sc, p_hat, P):
     y = check_state(y)
     p_hat = check_unit_vector("p_hat", p_hat)
     P = check_pressure(P)
-    fn = GR.rhs_symtop
+    fn = fully_lit_functions(p_hat)[0]
     if P > 0:
         pb = body_direction(y[0], y[1], y[2], p_hat)
         check_lit(sc, pb, "top")
@@ -133,6 +133,36 @@ def validity_events(y, p_ref, P, geom, out):
 def symtop_events(t, y, p, out):
     """Validity events of the fully lit Euler-angle model (> 0 while valid), p as rhs_symtop's."""
     validity_events(y, p[2:5], p[5], p[N_P:], out)
+
+
+@numba.njit(cache=True)
+def symtop_events_z(t, y, p, out):
+    """symtop_events for p_hat along Z (p[2] = p[3] = 0): the generated margins with
+    p_X = p_Y = 0 substituted (no phi, two libm calls fewer)."""
+    GS.validity_margins_z(y, p[2:5], p[N_P:], out)
+    if not p[5] > 0.0:
+        out[0] = 1.0
+        out[1] = 1.0
+    out[2] -= THETA_MIN
+
+
+def along_z(p_hat):
+    """True when p_hat is exactly along the reference Z axis (p_X = p_Y = 0)."""
+    return float(p_hat[0]) == 0.0 and float(p_hat[1]) == 0.0
+
+
+def fully_lit_functions(p_hat):
+    """(rhs, events) of the fully lit model (memo eqs. 18, 51-54) for this p_hat: generated
+    rhs_symtop_z / validity_margins_z (p_X = p_Y = 0 substituted: phi drops out, 41 operations
+    and two libm calls instead of 59 and four) when p_hat is along Z, else rhs_symtop.  Chosen
+    here, per run, not by a branch inside compiled code (which would keep the compiler from
+    inlining either)."""
+    return fully_lit_pair(along_z(p_hat))
+
+
+def fully_lit_pair(p_along_z):
+    """(rhs, events): the p_hat-along-Z pair if p_along_z, else the general one."""
+    return (GR.rhs_symtop_z, symtop_events_z) if p_along_z else (GR.rhs_symtop, symtop_events)
 
 
 def nulling_angle(sc, tol=1e-13):
@@ -270,8 +300,9 @@ def simulate(sc, y0, t_end, p_hat, P, rtol=1e-10, atol=1e-12, t_eval=None, metho
                                s.stop_reason, s.n_steps, s.n_rhs, method, crossings=s.crossings)
     elif method == "compiled":
         from symtop_gen.integrator import integrate
-        r = integrate(GR.rhs_symtop, y0, (0.0, t_end), p, rtol=rtol, atol=atol, t_eval=t_eval,
-                      events=symtop_events, n_events=3, event_names=EVENT_NAMES,
+        rhs_fn, events_fn = fully_lit_functions(p_hat)
+        r = integrate(rhs_fn, y0, (0.0, t_end), p, rtol=rtol, atol=atol, t_eval=t_eval,
+                      events=events_fn, n_events=3, event_names=EVENT_NAMES,
                       max_steps=max_steps)
         res = SimulationResult(r.t, r.y, r.t_final, r.y_final, r.status, r.message,
                                r.event_name, r.n_steps, r.n_rhs, method)

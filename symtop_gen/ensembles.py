@@ -16,9 +16,8 @@ from typing import List, Optional, Tuple
 
 import numpy as np
 
-from generated import symtop_rhs as GR
-from symtop_gen.dynamics import (EVENT_NAMES, SimulationResult, _drift, body_direction,
-                                 check_lit, params_vector, symtop_events)
+from symtop_gen.dynamics import (EVENT_NAMES, SimulationResult, _drift, along_z,
+                                 body_direction, check_lit, fully_lit_pair, params_vector)
 from symtop_gen.spacecraft import (Spacecraft, check_pressure, check_state, check_t_end,
                                    check_t_eval, check_unit_vector)
 
@@ -90,6 +89,23 @@ def _check_sc(sc):
     return sc
 
 
+def _merge(parts, N):
+    """One EnsembleResult of N members from [(member indices, EnsembleResult of those)]."""
+    import dataclasses
+    first = parts[0][1]
+    fields = {}
+    for f in dataclasses.fields(first):
+        v = getattr(first, f.name)
+        if isinstance(v, np.ndarray) and f.name != "t":
+            out = np.empty((N,) + v.shape[1:], dtype=v.dtype)
+            for idx, r in parts:
+                out[idx] = getattr(r, f.name)
+            fields[f.name] = out
+        else:
+            fields[f.name] = v
+    return type(first)(**fields)
+
+
 def simulate_many(sc, y0s, t_end, p_hat, P, t_eval=None, rtol=1e-10, atol=1e-12,
                   progress=False, max_steps=10 ** 8, chunk=None):
     """Integrate N members of memo eqs. (18), (51)-(54) from t = 0 to t_end (s) in parallel.
@@ -145,9 +161,18 @@ def simulate_many(sc, y0s, t_end, p_hat, P, t_eval=None, rtol=1e-10, atol=1e-12,
                 raise ValueError(f"member {i}: {e}") from None
     params = np.stack([params_vector(scs[i], phs[i], Ps[i]) for i in range(N)])
 
-    r = integrate_many(GR.rhs_symtop, y0s, params, t_end, t_eval, rtol, atol,
-                       events=symtop_events, n_events=3, progress=progress, chunk=chunk,
-                       max_steps=max_steps, event_names=EVENT_NAMES)
+    # members with p_hat along Z and the others run with their own generated functions
+    # (fully_lit_functions), so each member is bit for bit what st.simulate gives it
+    z = np.array([along_z(ph) for ph in phs])
+    parts = []
+    for idx, group_z in ((np.flatnonzero(z), True), (np.flatnonzero(~z), False)):
+        if idx.size:
+            rhs_fn, events_fn = fully_lit_pair(group_z)
+            parts.append((idx, integrate_many(
+                rhs_fn, y0s[idx], params[idx], t_end, t_eval, rtol, atol, events=events_fn,
+                n_events=3, progress=progress, chunk=chunk, max_steps=max_steps,
+                event_names=EVENT_NAMES)))
+    r = parts[0][1] if len(parts) == 1 else _merge(parts, N)
     members = [r.member(i) for i in range(N)]
     drifts = tuple(_drift(scs[i], y0s[i], r.y_final[i], Ps[i]) for i in range(N))
     keys = ("axial_rate", "energy", "angular_momentum")

@@ -23,7 +23,6 @@ import numpy as np
 
 from generated import partly_lit as GPL
 from generated import shield_torque as GS
-from generated import symtop_rhs as GR
 from symtop_gen.dynamics import N_P, validity_events
 
 PARTLY_LIT_EVENT_NAMES = ("shield_fully_lit", "top_unlit", "theta_singular")
@@ -97,7 +96,7 @@ def simulate_segments(sc, y0, t_end, p, rtol, atol, t_eval, method, max_steps):
     crossing (see the module docstring).  Returns a SimpleNamespace with the fields of
     SimulationResult (t, y, t_final, y_final, status, message, stop_reason, n_steps, n_rhs)
     and crossings [(t, state entered)]."""
-    from symtop_gen.dynamics import EVENT_NAMES, body_direction, symtop_events
+    from symtop_gen.dynamics import EVENT_NAMES, body_direction, fully_lit_functions
     seg_run = _segment_compiled if method == "compiled" else _segment_scipy
     P, p_hat = float(p[5]), np.asarray(p[2:5])
     lit = P == 0.0 or lit_state(sc, body_direction(y0[0], y0[1], y0[2], p_hat)) == "fully_lit"
@@ -107,7 +106,7 @@ def simulate_segments(sc, y0, t_end, p, rtol, atol, t_eval, method, max_steps):
     stalled = 0
     first = True
     while True:
-        rhs, ev, names = ((GR.rhs_symtop, symtop_events, EVENT_NAMES) if lit else
+        rhs, ev, names = (fully_lit_functions(p_hat) + (EVENT_NAMES,) if lit else
                           (GPL.rhs_symtop_any, partly_lit_events, PARTLY_LIT_EVENT_NAMES))
         te = None
         if t_eval is not None:

@@ -72,7 +72,9 @@ def test_per_member_p_hat(fame):
     c, s = math.cos(0.01), math.sin(0.01)
     phs = np.array([p, [0.0, s, -c]])
     ens = st.simulate_many(sc, np.stack([y0, y0]), 3600.0, phs, P)
-    _same(ens.member(1), st.simulate(sc, y0, 3600.0, phs[1], P))
+    # member 0 (p_hat along Z) runs rhs_symtop_z, member 1 rhs_symtop: both as st.simulate
+    for i in range(2):
+        _same(ens.member(i), st.simulate(sc, y0, 3600.0, phs[i], P))
 
 
 @pytest.mark.parametrize("kw,match", [
