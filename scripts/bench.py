@@ -351,8 +351,10 @@ def main(argv=None):
     # (2) the generated numba RHS from Python
     buf = np.empty(6)
 
+    rhs_fn = st.dynamics.fully_lit_functions(P_HAT)[0]     # what st.simulate integrates here
+
     def f_gen(t, y):
-        GR.rhs_symtop(t, y, PARAMS, buf)
+        rhs_fn(t, y, PARAMS, buf)
         return buf.copy()
 
     # the lambdified RHS agrees with the generated one
@@ -457,20 +459,28 @@ def main(argv=None):
     astro = astrometry(spans, ref2_by_span, quick, hy)
 
     # RHS cost
-    @numba.njit
-    def rhs_loop(y, p, out, n):
-        acc = 0.0
-        for i in range(n):
-            y[2] = 1e-3 * i
-            GR.rhs_symtop(0.0, y, p, out)
-            acc += out[3] + out[4] + out[5]
-        return acc
+    def make_rhs_loop(fn):
+        @numba.njit
+        def rhs_loop(y, p, out, n):
+            acc = 0.0
+            th = y[1]
+            for i in range(n):
+                y[1] = th + 1e-9 * i     # theta (the RHS no longer reads psi)
+                fn(0.0, y, p, out)
+                acc += out[3] + out[4] + out[5]
+            y[1] = th
+            return acc
+        return rhs_loop
 
     yl = Y0.copy()
     out6 = np.empty(6)
-    rhs_loop(yl, PARAMS, out6, 10)
-    t_loop, _ = timed(lambda: rhs_loop(yl, PARAMS, out6, loop_n), 5)
-    ns_call = t_loop / loop_n * 1e9
+    ns_calls = {}
+    for name, fn in (("rhs_symtop", GR.rhs_symtop), ("rhs_symtop_z", GR.rhs_symtop_z)):
+        loop = make_rhs_loop(fn)
+        loop(yl, PARAMS, out6, 10)
+        t_loop, _ = timed(lambda: loop(yl, PARAMS, out6, loop_n), 5)
+        ns_calls[name] = t_loop / loop_n * 1e9
+    ns_call = ns_calls[rhs_fn.__name__]
 
     def per_call(fn, n=20000):
         t0 = time.perf_counter()
@@ -478,7 +488,7 @@ def main(argv=None):
             fn()
         return (time.perf_counter() - t0) / n * 1e6
 
-    us_gen = statistics.median(per_call(lambda: GR.rhs_symtop(0.0, yl, PARAMS, out6))
+    us_gen = statistics.median(per_call(lambda: rhs_fn(0.0, yl, PARAMS, out6))
                                for _ in range(5))
     us_lam = statistics.median(per_call(lambda: lam(0.0, yl)) for _ in range(5))
     log(f"RHS: {ns_call:.1f} ns compiled loop, {us_gen:.2f} us generated from Python, "
@@ -558,8 +568,11 @@ def main(argv=None):
     L.append("")
     L.append("| RHS evaluation | cost |")
     L.append("|---|---:|")
-    L.append(f"| generated rhs_symtop inside a compiled loop | {ns_call:.1f} ns |")
-    L.append(f"| generated rhs_symtop called from Python | {us_gen:.2f} us |")
+    L.append(f"| generated rhs_symtop (any p_hat) inside a compiled loop | "
+             f"{ns_calls['rhs_symtop']:.1f} ns |")
+    L.append(f"| generated rhs_symtop_z (p_hat along Z, what rows (2)-(3) integrate) inside a "
+             f"compiled loop | {ns_calls['rhs_symtop_z']:.1f} ns |")
+    L.append(f"| generated {rhs_fn.__name__} called from Python | {us_gen:.2f} us |")
     L.append(f"| sympy.lambdify RHS called from Python | {us_lam:.2f} us |")
     L.append("")
     L.append(f"Ensemble: st.simulate_many, {n_ens} members x {ens_days:g} days (perturbed theta, "
