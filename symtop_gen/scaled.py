@@ -46,15 +46,10 @@ def default_mean_rates(sc, y0, p_hat, P):
     return w_phi, w_psi
 
 
-def simulate_scaled(sc, y0, t_end, p_hat, P, rtol=1e-13, atol=1e-15, t_eval=None,
-                    mean_rates=None, max_steps=10 ** 8):
-    """Integrate memo eqs. (18), (51)-(54) from t = 0 to t_end (s) in the scaled state.
-
-    Arguments as :func:`symtop_gen.simulate` (defaults tighter: rtol 1e-13, atol 1e-15, which
-    this state can use); mean_rates = (W_phi, W_psi) in rad/s, default
-    :func:`default_mean_rates`.  Returns a SimulationResult in the plain state, method
-    "compiled-scaled"."""
-    from symtop_gen.integrator import integrate
+def scaled_problem(sc, y0, t_end, p_hat, P, t_eval, mean_rates):
+    """The validated inputs of a scaled-state run and its set-up, shared by simulate_scaled and
+    simulate_taylor: (y0, t_end, p_hat, P, t_eval, w, p, ys0) with w = (W_phi, W_psi) (given or
+    default_mean_rates), p = PARAMS + w + geom and ys0 the scaled initial state."""
     _check_sc(sc)
     y0 = check_state(y0)
     t_end = check_t_end(t_end)
@@ -75,15 +70,35 @@ def simulate_scaled(sc, y0, t_end, p_hat, P, rtol=1e-13, atol=1e-15, t_eval=None
     p = np.concatenate([pv[:N_P], w, pv[N_P:]])
     ys0 = np.empty(6)
     GX.from_plain(0.0, y0, w, ys0)
+    return y0, t_end, p_hat, P, t_eval, w, p, ys0
+
+
+def plain_columns(t, ys, w):
+    """The plain states (6, k) of the scaled states ys (6, k) at the times t (k,)."""
+    y = np.empty_like(ys)
+    col = np.empty(6)
+    for j in range(ys.shape[1]):
+        GX.to_plain(float(t[j]), np.ascontiguousarray(ys[:, j]), w, col)
+        y[:, j] = col
+    return y
+
+
+def simulate_scaled(sc, y0, t_end, p_hat, P, rtol=1e-13, atol=1e-15, t_eval=None,
+                    mean_rates=None, max_steps=10 ** 8):
+    """Integrate memo eqs. (18), (51)-(54) from t = 0 to t_end (s) in the scaled state.
+
+    Arguments as :func:`symtop_gen.simulate` (defaults tighter: rtol 1e-13, atol 1e-15, which
+    this state can use); mean_rates = (W_phi, W_psi) in rad/s, default
+    :func:`default_mean_rates`.  Returns a SimulationResult in the plain state, method
+    "compiled-scaled"."""
+    from symtop_gen.integrator import integrate
+    y0, t_end, p_hat, P, t_eval, w, p, ys0 = scaled_problem(sc, y0, t_end, p_hat, P, t_eval,
+                                                            mean_rates)
     r = integrate(GX.rhs_scaled, ys0, (0.0, t_end), p, rtol=rtol, atol=atol, t_eval=t_eval,
                   events=scaled_events, n_events=3, event_names=EVENT_NAMES, max_steps=max_steps)
     y_final = np.empty(6)
     GX.to_plain(r.t_final, r.y_final, w, y_final)
-    y = np.empty_like(r.y)
-    col = np.empty(6)
-    for j in range(r.y.shape[1]):
-        GX.to_plain(float(r.t[j]), np.ascontiguousarray(r.y[:, j]), w, col)
-        y[:, j] = col
+    y = plain_columns(r.t, r.y, w)
     if t_eval is None:
         y[:, 0] = y0
     res = SimulationResult(r.t, y, r.t_final, y_final, r.status, r.message, r.event_name,

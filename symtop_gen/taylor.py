@@ -36,10 +36,8 @@ from numba import njit
 from generated import scaled_state as GX
 from generated import taylor_scaled as GT
 from generated import taylor_unrolled as GU
-from symtop_gen.dynamics import (EVENT_NAMES, N_P, SimulationResult, _check_sc, _drift,
-                                 body_direction, check_lit, params_vector)
-from symtop_gen.spacecraft import (THETA_MIN, _finite, check_pressure, check_state, check_t_end,
-                                   check_t_eval, check_unit_vector)
+from symtop_gen.dynamics import EVENT_NAMES, N_P, SimulationResult, _drift
+from symtop_gen.spacecraft import THETA_MIN, _finite
 
 __all__ = ["simulate_taylor", "make_taylor_solver", "taylor_order", "TOL_RANGE"]
 
@@ -296,33 +294,15 @@ def simulate_taylor(sc, y0, t_end, p_hat, P, tol=2.0 ** -52, t_eval=None, mean_r
     by it).  Stops where the fully lit model stops holding (stop_reason as simulate_scaled).
     Returns a SimulationResult in the plain state, method "taylor-scaled"; n_rhs counts
     coefficient-kernel calls; extra attributes mean_rates, order, h_range (s)."""
-    from symtop_gen.scaled import default_mean_rates, scaled_events
-    _check_sc(sc)
-    y0 = check_state(y0)
-    t_end = check_t_end(t_end)
-    p_hat = check_unit_vector("p_hat", p_hat)
-    P = check_pressure(P)
+    from symtop_gen.scaled import plain_columns, scaled_events, scaled_problem
+    y0, t_end, p_hat, P, t_eval, w, p, ys0 = scaled_problem(sc, y0, t_end, p_hat, P, t_eval,
+                                                            mean_rates)
     tol = _check_tol(tol)
     T = _finite("time_unit", time_unit)
     if not T > 0:
         raise ValueError(f"time_unit must be > 0 s (valid range (0, inf)), got {time_unit!r}")
     if isinstance(max_steps, bool) or not isinstance(max_steps, (int, np.integer)) or max_steps < 1:
         raise ValueError(f"max_steps must be an integer >= 1, got {max_steps!r}")
-    if P > 0:
-        check_lit(sc, body_direction(y0[0], y0[1], y0[2], p_hat))
-    t_eval = check_t_eval(t_eval, t_end)
-    if mean_rates is None:
-        w = default_mean_rates(sc, y0, p_hat, P)
-    else:
-        w = tuple(np.asarray(mean_rates, dtype=np.float64).ravel())
-        if len(w) != 2:
-            raise ValueError(f"mean_rates must be (W_phi, W_psi) in rad/s, got {mean_rates!r}")
-        w = (_finite("mean_rates[0] (W_phi)", w[0]), _finite("mean_rates[1] (W_psi)", w[1]))
-    w = np.array(w, dtype=np.float64)
-    pv = params_vector(sc, p_hat, P)
-    p = np.concatenate([pv[:N_P], w, pv[N_P:]])
-    ys0 = np.empty(6)
-    GX.from_plain(0.0, y0, w, ys0)
     order = taylor_order(tol)
     weights = np.array([1.0, 1.0, 1.0, T, T, T])
     te = np.empty(0) if t_eval is None else np.ascontiguousarray(t_eval, dtype=np.float64)
@@ -359,11 +339,7 @@ def simulate_taylor(sc, y0, t_end, p_hat, P, tol=2.0 ** -52, t_eval=None, mean_r
     else:
         t_out = te[:n_filled].copy()
         ys = y_eval[:, :n_filled]
-    y = np.empty_like(ys)
-    col = np.empty(6)
-    for j in range(ys.shape[1]):
-        GX.to_plain(float(t_out[j]), np.ascontiguousarray(ys[:, j]), w, col)
-        y[:, j] = col
+    y = plain_columns(t_out, ys, w)
     if t_eval is None:
         y[:, 0] = y0
         y[:, 1] = y_final
