@@ -181,8 +181,9 @@ def astrometry(spans, ref2_by_span, quick, hy):
     L = []
     reps = {1.0: 5, 30.0: 5, 365.0: 3}
     ys0 = from_plain(Y0)
+    sweep = (1e-13, EPS) if quick else SWEEP     # --quick: two orders (a smoke run)
     taylor_jit = {}
-    for tol in SWEEP + (TAYLOR_REF_TOL,):   # JIT of the Taylor core and kernel of each order
+    for tol in sweep + (TAYLOR_REF_TOL,):   # JIT of the Taylor core and kernel of each order
         t0 = time.perf_counter()
         st.simulate_taylor(SC, Y0, 10.0, P_HAT, P, tol=tol)
         taylor_jit[tol] = time.perf_counter() - t0
@@ -193,7 +194,7 @@ def astrometry(spans, ref2_by_span, quick, hy):
         sys_h = fused_scaled_system_for_heyoka(hy)
         t_expr = time.perf_counter() - t0
         tas = {}
-        for tol in SWEEP:
+        for tol in sweep:
             t0 = time.perf_counter()
             tas[tol] = hy.taylor_adaptive(sys_h, list(ys0), tol=tol)
             hy_jit[tol] = time.perf_counter() - t0
@@ -208,7 +209,7 @@ def astrometry(spans, ref2_by_span, quick, hy):
         refs.append((days, t_ref, ref.n_steps, ref.order, unc))
         log(f"astrometry {days} d: Taylor reference {t_ref:.2f} s, uncertainty {unc}")
         n = 1 if quick else reps.get(days, 3)
-        for tol in SWEEP:
+        for tol in sweep:
             tm, r = timed(lambda: st.simulate_taylor(SC, Y0, T, P_HAT, P, tol=tol), n)
             assert r.status == 0, r.message
             e = [abs(float(r.y_final[i] - ref.y_final[i])) for i in range(3)]
