@@ -64,8 +64,9 @@ R. P. Brent, *Algorithms for Minimization without Derivatives*, 1973, ch. 4
 
 Public API
 ----------
-``make_solver(rhs, events=None, n_events=0)`` -> compiled core (cached per
-``(rhs, events, n_events)``); ``integrate(...)`` -> :class:`IntegrationResult`.
+``make_solver(rhs, events=None, n_events=0, n_state=None)`` -> compiled core
+(cached per ``(rhs, events, n_events, n_state)``; ``n_state`` unrolls the step
+kernel over a fixed state size); ``integrate(...)`` -> :class:`IntegrationResult`.
 """
 from __future__ import annotations
 
