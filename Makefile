@@ -19,11 +19,11 @@ env: $(STAMP)
 
 ## regenerate generated/ from derive/ (commit the result)
 derive: $(STAMP)
-	$(VPY) -m derive
+	$(VPY) -m symtop_gen.derive
 
 ## is generated/ current, every memo equation vs the derivation, numerical checks
 check: $(STAMP)
-	$(VPY) -m symtop_gen.check
+	$(VPY) -m symtop_gen.verify.check
 
 ## the test suite
 test: $(STAMP)
@@ -35,7 +35,7 @@ bench: $(STAMP)
 
 ## build/results/report.md: plots and tables (issue 5); ARGS=--full for larger ensembles
 results: $(STAMP)
-	$(VPY) -m symtop_gen.results $(ARGS)
+	$(VPY) -m symtop_gen.analysis.report $(ARGS)
 
 clean:
 	rm -rf build .pytest_cache

@@ -1,6 +1,6 @@
 """SymPy derivations of the memo's results, one module per memo section.
 
-Data flows one way: ``derive/`` -> ``generated/`` (by ``python -m derive``) -> ``symtop_gen``.
+Data flows one way: ``derive/`` -> ``generated/`` (by ``python -m symtop_gen.derive``) -> ``symtop_gen``.
 
 =====================  ===========================================================
 module                 memo equations

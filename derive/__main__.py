@@ -1,11 +1,11 @@
-"""``python -m derive [--out DIR] [--check]``: emit generated/ (or check it is current)."""
+"""``python -m symtop_gen.derive [--out DIR] [--check]``: emit generated/ (or check it is current)."""
 import argparse
 import difflib
 import sys
 import tempfile
 from pathlib import Path
 
-from derive.codegen import ROOT, render_all
+from symtop_gen.derive.codegen import GENERATED_DIR, render_all
 
 
 def write(out_dir):
@@ -17,7 +17,7 @@ def write(out_dir):
     return files
 
 
-def stale_diff(committed=ROOT / "generated"):
+def stale_diff(committed=GENERATED_DIR):
     """Unified diff between generated/ and a fresh regeneration ('' when current)."""
     with tempfile.TemporaryDirectory() as tmp:
         files = write(tmp)
@@ -35,8 +35,8 @@ def stale_diff(committed=ROOT / "generated"):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="python -m derive")
-    ap.add_argument("--out", default=str(ROOT / "generated"), help="output folder")
+    ap = argparse.ArgumentParser(prog="python -m symtop_gen.derive")
+    ap.add_argument("--out", default=str(GENERATED_DIR), help="output folder")
     ap.add_argument("--check", action="store_true",
                     help="regenerate into a temporary folder and fail with a diff if stale")
     args = ap.parse_args(argv)

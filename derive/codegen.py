@@ -1,4 +1,4 @@
-"""What ``python -m derive`` emits into ``generated/`` -- every function from a derivation.
+"""What ``python -m symtop_gen.derive`` emits into ``generated/`` -- every function from a derivation.
 
 Parameter layouts (also written into the generated modules as constants):
 
@@ -13,9 +13,11 @@ from pathlib import Path
 
 import sympy as sp
 
-from derive import symbols as S
+from symtop_gen.derive import symbols as S
 
-ROOT = Path(__file__).resolve().parent.parent
+DERIVE_DIR = Path(__file__).resolve().parent
+#: where `make derive` writes: the repository's generated/ (installed as symtop_gen.generated)
+GENERATED_DIR = DERIVE_DIR.parent / "generated"
 GEOM = (S.a, S.b, S.h, S.alpha, S.A_C, S.A_T, S.D_C, S.D_T)
 GEOM_NAMES = ("a", "b", "h", "alpha", "A_C", "A_T", "D_C", "D_T")
 INERTIA = (S.I_xy, S.I_z)
@@ -34,14 +36,18 @@ LAYOUT = {"GEOM": GEOM_NAMES, "INERTIA": ("I_xy", "I_z"), "PARAMS": PARAM_NAMES,
 
 
 def _src(*mods):
-    return [ROOT / "derive" / (m + ".py") for m in mods] + [ROOT / "symtop_gen" / "emitter.py"]
+    """The derivation sources of a generated module as (label, path): labels are the
+    repository paths, the same in a checkout and in an installed copy."""
+    from symtop_gen.codegen import emitter
+    return ([("derive/%s.py" % m, DERIVE_DIR / (m + ".py")) for m in mods]
+            + [("symtop_gen/codegen/emitter.py", Path(emitter.__file__).resolve())])
 
 
 def torque_coefficients():
     """(k1, k0): the fully lit cone + top torque per unit pressure is (k1 p_z + k0)(z x p_body),
     exactly; k0 comes from diffuse reflection only."""
-    from derive.cone_torque import cone_torque_full, torque_scalar
-    from derive.flattop_torque import top_torque
+    from symtop_gen.derive.cone_torque import cone_torque_full, torque_scalar
+    from symtop_gen.derive.flattop_torque import top_torque
     k = sp.expand(torque_scalar(cone_torque_full(S.A_C, S.D_C) + top_torque(S.A_T, S.D_T)) / S.P)
     k1 = k.coeff(S.p_bz, 1)
     k0 = k.coeff(S.p_bz, 0)
@@ -50,11 +56,11 @@ def torque_coefficients():
 
 
 def module_shield_torque():
-    from derive.cone_torque import cone_torque_full, lit_margin
-    from derive.equations_of_motion import G_parts
-    from derive.flattop_torque import top_torque
-    from derive.rotations import R_body
-    from symtop_gen.emitter import Function
+    from symtop_gen.derive.cone_torque import cone_torque_full, lit_margin
+    from symtop_gen.derive.equations_of_motion import G_parts
+    from symtop_gen.derive.flattop_torque import top_torque
+    from symtop_gen.derive.rotations import R_body
+    from symtop_gen.codegen.emitter import Function
     Kc = cone_torque_full(S.A_C, S.D_C)
     Kt = top_torque(S.A_T, S.D_T)
     pb = R_body() * sp.Matrix(P_REF)
@@ -96,8 +102,8 @@ def module_shield_torque():
 def fused_accelerations_any_psi():
     """memo eqs. (18), (51)-(54): (phi'', theta'', psi'') of the symmetric top under the fully lit
     torque K = P (k1 p_z + k0)(z_hat x p_body), as the derivation gives them (psi appears)."""
-    from derive.cone_torque import to_ref
-    from derive.rigid_body import symmetric_top_accelerations
+    from symtop_gen.derive.cone_torque import to_ref
+    from symtop_gen.derive.rigid_body import symmetric_top_accelerations
     acc = symmetric_top_accelerations().subs(BETA)
     zxp = sp.Matrix([-S.p_by, S.p_bx, 0])
     K = to_ref(S.P * (KC1 * S.p_bz + KC0) * zxp)
@@ -120,7 +126,7 @@ def fused_accelerations():
     (111/112/247 -> 42/49/102 operations before CSE); tan and sin(2 theta) are then
     written with sin(theta), cos(theta), leaving four libm calls; psi'' is taken from the
     axial integral (``_psi_from_axial_integral``)."""
-    from derive.verify import trig_poly_zero
+    from symtop_gen.derive.verify import trig_poly_zero
     res = spin_phase_free_residual()
     proved = [trig_poly_zero(sp.together(d)) for d in res]
     if proved != [True, True, True]:
@@ -138,8 +144,8 @@ def _psi_from_axial_integral(acc):
     so Omega_z = psi' + phi' cos(theta) is constant along these accelerations (proved below,
     exactly) and d Omega_z/dt = 0 gives psi'' through phi'' -- a few operations instead of the
     solved form's ~100, with phi'' shared by CSE."""
-    from derive.rigid_body import axial_rate
-    from derive.verify import trig_poly_zero
+    from symtop_gen.derive.rigid_body import axial_rate
+    from symtop_gen.derive.verify import trig_poly_zero
     w = axial_rate()
     dw = sum(sp.diff(w, q) * dq for q, dq in zip(S.ANGLES, S.RATES))
     dw += sp.diff(w, S.dphi) * acc[0] + sp.diff(w, S.dtheta) * acc[1] + sp.diff(w, S.dpsi) * S.ddpsi
@@ -155,9 +161,9 @@ def validity_margins():
     """memo eq. (33) as functions of the state: (cone lit margin, top lit margin, |sin theta|)
     with p_body = R(phi, theta, psi) p_ref (memo eq. 37), proved independent of psi and taken at
     psi = 0 (the cone margin depends on p_body through p_z and p_x^2 + p_y^2 only)."""
-    from derive.cone_torque import lit_margin
-    from derive.rotations import R_body
-    from derive.verify import trig_poly_zero
+    from symtop_gen.derive.cone_torque import lit_margin
+    from symtop_gen.derive.rotations import R_body
+    from symtop_gen.derive.verify import trig_poly_zero
     pb = R_body() * sp.Matrix(P_REF)
     out = [lit_margin().xreplace(dict(zip(P_BODY, pb))), -pb[2]]
     proved = [trig_poly_zero(sp.together(sp.diff(e, S.psi))) for e in out]
@@ -168,7 +174,7 @@ def validity_margins():
 
 def check_rows():
     """Beyond the memo: the fused right-hand side is independent of the spin phase psi."""
-    from derive.verify import Row, trig_poly_zero
+    from symtop_gen.derive.verify import Row, trig_poly_zero
     proved = [trig_poly_zero(sp.together(d)) for d in spin_phase_free_residual()]
     ok = proved == [True, True, True]
     return [Row("spin-phase", "fused accelerations (memo eqs. 18, 51-54) independent of psi "
@@ -177,8 +183,8 @@ def check_rows():
 
 
 def module_symtop_rhs():
-    from derive.rigid_body import symmetric_top_accelerations
-    from symtop_gen.emitter import Function
+    from symtop_gen.derive.rigid_body import symmetric_top_accelerations
+    from symtop_gen.codegen.emitter import Function
     acc = symmetric_top_accelerations().subs(BETA)
     acc_K = fused_accelerations()
     Ks = (S.K_x, S.K_y, S.K_z)
@@ -202,9 +208,9 @@ def module_symtop_rhs():
 
 
 def module_invariants():
-    from derive.kinematics import omega_body
-    from derive.rotations import R_body
-    from symtop_gen.emitter import Function
+    from symtop_gen.derive.kinematics import omega_body
+    from symtop_gen.derive.rotations import R_body
+    from symtop_gen.codegen.emitter import Function
     w = omega_body()
     I = sp.diag(S.I_xy, S.I_xy, S.I_z)
     Lb = I * w
@@ -219,8 +225,8 @@ def module_invariants():
 
 
 def module_precession():
-    from derive.precession import nulling_residual_scaled, precession_rate_explicit
-    from symtop_gen.emitter import Function
+    from symtop_gen.derive.precession import nulling_residual_scaled, precession_rate_explicit
+    from symtop_gen.codegen.emitter import Function
     w = precession_rate_explicit().subs(BETA)
     res = nulling_residual_scaled()
     fns = [
@@ -239,7 +245,7 @@ def module_precession():
 
 
 def module_constants():
-    from derive import surface_force as F
+    from symtop_gen.derive import surface_force as F
     consts = {
         "SOLAR_FLUX_1AU": float(F.SOLAR_FLUX_1AU),
         "SPEED_OF_LIGHT": float(F.SPEED_OF_LIGHT),
@@ -267,13 +273,13 @@ def _resolve(ref):
 
 def render_all():
     """{file name: text} for every generated module listed in derive/registry.py."""
-    from derive.registry import GENERATED
-    from symtop_gen.emitter import render_module
+    from symtop_gen.derive.registry import GENERATED
+    from symtop_gen.codegen.emitter import render_module
     out = {}
     for name, ref in GENERATED.items():
         spec = _resolve(ref)()
         doc, fns, sources = spec[:3]
         consts = spec[3] if len(spec) > 3 else None
-        out[name + ".py"] = render_module(doc, fns, sources, ROOT, consts)
+        out[name + ".py"] = render_module(doc, fns, sources, consts)
     out["__init__.py"] = ('"""Generated by `make derive` -- DO NOT EDIT.  See derive/codegen.py."""\n')
     return out

@@ -12,10 +12,10 @@ from functools import lru_cache
 
 import sympy as sp
 
-from derive import symbols as S
-from derive.cone_geometry import conical_basis, on_shield_range, point, rim_slant_distances
-from derive.rotations import R_body
-from derive.surface_force import element_force
+from symtop_gen.derive import symbols as S
+from symtop_gen.derive.cone_geometry import conical_basis, on_shield_range, point, rim_slant_distances
+from symtop_gen.derive.rotations import R_body
+from symtop_gen.derive.surface_force import element_force
 
 p_body = sp.Matrix([S.p_bx, S.p_by, S.p_bz])
 p_ref = sp.Matrix([S.p_X, S.p_Y, S.p_Z])

@@ -9,14 +9,14 @@ flat top; the torque integrals with D are checked against quadrature in `make ch
 """
 import sympy as sp
 
-from derive import symbols as S
+from symtop_gen.derive import symbols as S
 
 
 def check_rows():
-    from derive.cone_torque import cone_torque_full
-    from derive.flattop_torque import top_torque
-    from derive.surface_force import element_force
-    from derive.verify import compare, statement
+    from symtop_gen.derive.cone_torque import cone_torque_full
+    from symtop_gen.derive.flattop_torque import top_torque
+    from symtop_gen.derive.surface_force import element_force
+    from symtop_gen.derive.verify import compare, statement
     N = sp.Matrix([S.p_rho, S.p_gamma, S.p_alpha])       # a generic unit normal
     p = sp.Matrix([S.p_bx, S.p_by, S.p_bz])
     cos_chi = -p.dot(N)

@@ -25,7 +25,7 @@ from functools import lru_cache
 
 import sympy as sp
 
-from derive import symbols as S
+from symtop_gen.derive import symbols as S
 
 n_orb = sp.Symbol("n_orb", positive=True)
 e_orb = sp.Symbol("e_orb", nonnegative=True)
@@ -114,7 +114,7 @@ def orbit_outputs():
 
 def check_rows():
     """Symbolic checks of the orbit formulas (derive/registry.py CHECK_ROWS)."""
-    from derive.verify import Row, equal, statement
+    from symtop_gen.derive.verify import Row, equal, statement
     dlam, ddlam, scale = rates()
     rows = []
     r = a_orb * (1 - e_orb * sp.cos(E_an))

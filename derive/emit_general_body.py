@@ -1,4 +1,4 @@
-"""What ``python -m derive`` emits as generated/general_body.py (beyond the memo, issue 4 item 4).
+"""What ``python -m symtop_gen.derive`` emits as generated/general_body.py (beyond the memo, issue 4 item 4).
 
 Parameter layout (written into the generated module as constants):
 
@@ -9,8 +9,8 @@ Parameter layout (written into the generated module as constants):
 """
 import sympy as sp
 
-from derive import symbols as S
-from derive.codegen import KC0, KC1, P_REF, STATE, _src
+from symtop_gen.derive import symbols as S
+from symtop_gen.derive.codegen import KC0, KC1, P_REF, STATE, _src
 
 INERTIA3 = (S.I_x, S.I_y, S.I_z)
 PARAMS_GENERAL = INERTIA3 + P_REF + (S.P, KC1, KC0)
@@ -18,10 +18,10 @@ PARAMS_GENERAL_NAMES = ("I_x", "I_y", "I_z", "p_X", "p_Y", "p_Z", "P", "k1", "k0
 
 
 def module_general_body():
-    from derive.general_body import general_accelerations, general_rhs_accelerations
-    from derive.kinematics import omega_body
-    from derive.rotations import R_body
-    from symtop_gen.emitter import Function
+    from symtop_gen.derive.general_body import general_accelerations, general_rhs_accelerations
+    from symtop_gen.derive.kinematics import omega_body
+    from symtop_gen.derive.rotations import R_body
+    from symtop_gen.codegen.emitter import Function
     acc = general_accelerations()
     acc_K = general_rhs_accelerations()
     w = omega_body()

@@ -1,12 +1,12 @@
 """Builder of generated/instrument.py: the scan geometry of derive/instrument.py (issue 5)."""
 
-from derive import symbols as S
-from derive.codegen import INERTIA, _src
+from symtop_gen.derive import symbols as S
+from symtop_gen.derive.codegen import INERTIA, _src
 
 
 def module_instrument():
-    from derive import instrument as I
-    from symtop_gen.emitter import Function
+    from symtop_gen.derive import instrument as I
+    from symtop_gen.codegen.emitter import Function
     vp = list(I.viewport(0)) + list(I.viewport(1))
     fns = [
         Function("spin_axis", "Spin (body z) axis in reference-frame components, R^T e_z "

@@ -1,12 +1,12 @@
-"""What ``python -m derive`` emits into generated/partly_lit.py (issue 4, item 2).
+"""What ``python -m symtop_gen.derive`` emits into generated/partly_lit.py (issue 4, item 2).
 
 Layouts as in derive/codegen.py: ``pb`` body components of p_hat, ``geom`` = GEOM,
 ``p`` = PARAMS followed by GEOM (what ``symtop_gen.dynamics.params_vector`` builds).
 """
 import sympy as sp
 
-from derive import symbols as S
-from derive.codegen import BETA, GEOM, P_BODY, PARAMS, KC0, KC1, STATE, _src
+from symtop_gen.derive import symbols as S
+from symtop_gen.derive.codegen import BETA, GEOM, P_BODY, PARAMS, KC0, KC1, STATE, _src
 
 
 def _zxp():
@@ -16,9 +16,9 @@ def _zxp():
 def total_coefficient_any():
     """kappa with K_cone,any + K_top = kappa (z_hat x p_body): the fully lit branch written
     with the RHS parameters k1, k0 (= torque_coefficients, cone + top), as rhs_symtop does."""
-    from derive.cone_torque import lit_margin, torque_scalar
-    from derive.flattop_torque import top_torque
-    from derive.partly_lit import dark_half_width, dark_margin, gamma_d, partial_coefficient, q
+    from symtop_gen.derive.cone_torque import lit_margin, torque_scalar
+    from symtop_gen.derive.flattop_torque import top_torque
+    from symtop_gen.derive.partly_lit import dark_half_width, dark_margin, gamma_d, partial_coefficient, q
     k_top = torque_scalar(top_torque(S.A_T, S.D_T))
     k_part = partial_coefficient(S.A_C, S.D_C).subs(gamma_d, dark_half_width()).subs(
         q, sp.sqrt(S.p_bx ** 2 + S.p_by ** 2))
@@ -27,11 +27,11 @@ def total_coefficient_any():
 
 
 def module_partly_lit():
-    from derive.cone_torque import to_ref
-    from derive.flattop_torque import top_torque
-    from derive.partly_lit import cone_torque_any, dark_half_width
-    from derive.rigid_body import symmetric_top_accelerations
-    from symtop_gen.emitter import Function
+    from symtop_gen.derive.cone_torque import to_ref
+    from symtop_gen.derive.flattop_torque import top_torque
+    from symtop_gen.derive.partly_lit import cone_torque_any, dark_half_width
+    from symtop_gen.derive.rigid_body import symmetric_top_accelerations
+    from symtop_gen.codegen.emitter import Function
     Kc = cone_torque_any(S.A_C, S.D_C)
     Kt = top_torque(S.A_T, S.D_T)
     gd = dark_half_width()

@@ -1,4 +1,4 @@
-"""What ``python -m derive`` emits as generated/quaternion.py (beyond the memo, issue 4 item 5).
+"""What ``python -m symtop_gen.derive`` emits as generated/quaternion.py (beyond the memo, issue 4 item 5).
 
 * ``STATE_QUAT`` y = (q0, q1, q2, q3, Omega_x, Omega_y, Omega_z): the ref -> body quaternion
   (scalar first) and the body angular velocity (rad/s);
@@ -7,15 +7,15 @@
 """
 import sympy as sp
 
-from derive import symbols as S
-from derive.codegen import P_REF, _src
-from derive.emit_general_body import INERTIA3, PARAMS_GENERAL, PARAMS_GENERAL_NAMES
+from symtop_gen.derive import symbols as S
+from symtop_gen.derive.codegen import P_REF, _src
+from symtop_gen.derive.emit_general_body import INERTIA3, PARAMS_GENERAL, PARAMS_GENERAL_NAMES
 
 
 def module_quaternion():
-    from derive import quaternion as DQ
-    from derive.kinematics import omega_body
-    from symtop_gen.emitter import Function
+    from symtop_gen.derive import quaternion as DQ
+    from symtop_gen.derive.kinematics import omega_body
+    from symtop_gen.codegen.emitter import Function
     rhs = DQ.rhs_quaternion()
     fns = [
         Function("rhs_quat", "issue 4.5: dy/dt, y = (q0..q3, Omega_x, Omega_y, Omega_z): "

@@ -1,4 +1,4 @@
-"""What ``python -m derive`` emits into generated/scaled_state.py (issue 3, accuracy lever).
+"""What ``python -m symtop_gen.derive`` emits into generated/scaled_state.py (issue 3, accuracy lever).
 
 Layouts (written into the generated module as constants):
 
@@ -7,9 +7,9 @@ Layouts (written into the generated module as constants):
 """
 from functools import lru_cache
 
-from derive import symbols as S
-from derive.codegen import GEOM, P_REF, PARAM_NAMES, PARAMS, STATE, _src, validity_margins
-from derive.scaled_state import (MEAN_RATES, SCALED_STATE, from_plain, scaled_rhs,
+from symtop_gen.derive import symbols as S
+from symtop_gen.derive.codegen import GEOM, P_REF, PARAM_NAMES, PARAMS, STATE, _src, validity_margins
+from symtop_gen.derive.scaled_state import (MEAN_RATES, SCALED_STATE, from_plain, scaled_rhs,
                                  spin_mean_rate, substitution, to_plain)
 
 SCALED_PARAMS = PARAMS + MEAN_RATES
@@ -21,13 +21,13 @@ def scaled_rhs_outputs():
     """memo eqs. (18), (51)-(54) in the scaled state: the six expressions generated rhs_scaled
     emits (d/dt of SCALED_STATE in t, SCALED_STATE, SCALED_PARAMS), built from generated
     rhs_symtop's own outputs; shared with derive/taylor.py (Taylor recurrences, issue 3)."""
-    from derive.codegen import module_symtop_rhs
+    from symtop_gen.derive.codegen import module_symtop_rhs
     plain = module_symtop_rhs()[1][0].outputs          # exactly generated rhs_symtop's outputs
     return tuple(scaled_rhs(plain))
 
 
 def module_scaled_state():
-    from symtop_gen.emitter import Function
+    from symtop_gen.codegen.emitter import Function
     fns = [
         Function("rhs_scaled", "memo eqs. (18), (51)-(54) in the scaled state (beyond the memo, "
                  "issue 3): d/dt (v, theta, u, v', theta', u'), phi = v + W_phi t, "

@@ -1,4 +1,4 @@
-"""What ``python -m derive`` emits into generated/sunline.py (issue 4 item 1).
+"""What ``python -m symtop_gen.derive`` emits into generated/sunline.py (issue 4 item 1).
 
 Parameter layouts (written into the generated module as constants):
 
@@ -11,9 +11,9 @@ Parameter layouts (written into the generated module as constants):
 """
 import sympy as sp
 
-from derive import symbols as S
-from derive.codegen import BETA, GEOM, INERTIA, KC0, KC1, P_REF, PARAMS, PARAM_NAMES, STATE, _src
-from derive.earth_orbit import (ECCENTRICITY_MAX, EARTH_ECCENTRICITY, M0, NEWTON_ITERATIONS,
+from symtop_gen.derive import symbols as S
+from symtop_gen.derive.codegen import BETA, GEOM, INERTIA, KC0, KC1, P_REF, PARAMS, PARAM_NAMES, STATE, _src
+from symtop_gen.derive.earth_orbit import (ECCENTRICITY_MAX, EARTH_ECCENTRICITY, M0, NEWTON_ITERATIONS,
                                 e_orb, n_orb, orbit_outputs)
 
 ORBIT = (n_orb, e_orb, M0)
@@ -24,9 +24,9 @@ SUNLINE_PARAM_NAMES = PARAM_NAMES + ORBIT_NAMES
 
 def _precession_expectation():
     """(Omega_57, dOmega/dtheta, d2Omega/dtheta2, rate to 1st order, rate to 2nd order) in the
-    Sun-line frame, from derive.sunline_frame.precession_shift with Omega_p = memo eq. 57."""
-    from derive.precession import precession_rate_explicit
-    from derive.sunline_frame import omega_p_function, phi_i, precession_shift, theta_i
+    Sun-line frame, from symtop_gen.derive.sunline_frame.precession_shift with Omega_p = memo eq. 57."""
+    from symtop_gen.derive.precession import precession_rate_explicit
+    from symtop_gen.derive.sunline_frame import omega_p_function, phi_i, precession_shift, theta_i
     w = precession_rate_explicit().subs(BETA)
     d1 = sp.diff(w, S.theta)
     d2 = sp.diff(d1, S.theta)
@@ -41,11 +41,11 @@ def _precession_expectation():
 
 
 def module_sunline():
-    from derive.cone_torque import to_ref
-    from derive.kinematics import omega_body  # noqa: F401  (cached by sunline_frame)
-    from derive.rotations import R_body
-    from derive.sunline_frame import omega_sunline, symmetric_top_accelerations_sunline
-    from symtop_gen.emitter import Function
+    from symtop_gen.derive.cone_torque import to_ref
+    from symtop_gen.derive.kinematics import omega_body  # noqa: F401  (cached by sunline_frame)
+    from symtop_gen.derive.rotations import R_body
+    from symtop_gen.derive.sunline_frame import omega_sunline, symmetric_top_accelerations_sunline
+    from symtop_gen.codegen.emitter import Function
     acc = symmetric_top_accelerations_sunline().subs(BETA)
     E, lam, dlam, ddlam, scale = orbit_outputs()
     zxp = sp.Matrix([-S.p_by, S.p_bx, 0])

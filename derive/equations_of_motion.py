@@ -10,10 +10,10 @@ from functools import lru_cache
 
 import sympy as sp
 
-from derive import symbols as S
-from derive.cone_torque import cone_torque_full, tidy_alpha, to_ref, torque_scalar
-from derive.flattop_torque import top_torque
-from derive.rigid_body import symmetric_top_accelerations
+from symtop_gen.derive import symbols as S
+from symtop_gen.derive.cone_torque import cone_torque_full, tidy_alpha, to_ref, torque_scalar
+from symtop_gen.derive.flattop_torque import top_torque
+from symtop_gen.derive.rigid_body import symmetric_top_accelerations
 
 
 @lru_cache(maxsize=None)

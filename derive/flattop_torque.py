@@ -8,9 +8,9 @@ from functools import lru_cache
 
 import sympy as sp
 
-from derive import symbols as S
-from derive.cone_torque import p_body, integrate_full_circle, cone_torque_full
-from derive.surface_force import element_force
+from symtop_gen.derive import symbols as S
+from symtop_gen.derive.cone_torque import p_body, integrate_full_circle, cone_torque_full
+from symtop_gen.derive.surface_force import element_force
 
 
 def disk_point():

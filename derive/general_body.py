@@ -21,7 +21,7 @@ from functools import lru_cache
 
 import sympy as sp
 
-from derive import symbols as S
+from symtop_gen.derive import symbols as S
 
 INERTIA3 = (S.I_x, S.I_y, S.I_z)
 Z_HAT = sp.Matrix([0, 0, 1])
@@ -29,7 +29,7 @@ Z_HAT = sp.Matrix([0, 0, 1])
 
 def fused_torque_body(p_body=None):
     """K = P (k1 p_z + k0) (z_hat x p_body), body frame; k1, k0 as symbols (codegen.KC1, KC0)."""
-    from derive.codegen import KC0, KC1
+    from symtop_gen.derive.codegen import KC0, KC1
     pb = sp.Matrix([S.p_bx, S.p_by, S.p_bz]) if p_body is None else sp.Matrix(p_body)
     return S.P * (KC1 * pb[2] + KC0) * Z_HAT.cross(pb)
 
@@ -37,9 +37,9 @@ def fused_torque_body(p_body=None):
 def fused_torque_residual():
     """fused_torque_body with (k1, k0) = torque_coefficients() minus the derived cone + top
     torque (memo eqs. 47 + 49, diffuse parts included); vanishes identically."""
-    from derive.codegen import KC0, KC1, torque_coefficients
-    from derive.cone_torque import cone_torque_full
-    from derive.flattop_torque import top_torque
+    from symtop_gen.derive.codegen import KC0, KC1, torque_coefficients
+    from symtop_gen.derive.cone_torque import cone_torque_full
+    from symtop_gen.derive.flattop_torque import top_torque
     k1, k0 = torque_coefficients()
     K = fused_torque_body().subs({KC1: k1, KC0: k0})
     return (K - cone_torque_full(S.A_C, S.D_C) - top_torque(S.A_T, S.D_T)).applyfunc(
@@ -77,7 +77,7 @@ def general_accelerations():
     3 x 3 inverse simplified entry by entry.  (Same solution as
     rigid_body.general_body_accelerations, which simplifies the whole solved expressions -- slow
     and order-dependent in SymPy; this form is what is emitted.)"""
-    from derive.rigid_body import general_body_residuals
+    from symtop_gen.derive.rigid_body import general_body_residuals
     res = general_body_residuals()
     A = res.jacobian(list(S.ACCELS))
     b = res.subs({a: 0 for a in S.ACCELS})
@@ -88,7 +88,7 @@ def general_accelerations():
 
 def general_solution_residual():
     """general_body_residuals() (eq. 15) with general_accelerations() substituted; vanishes."""
-    from derive.rigid_body import general_body_residuals
+    from symtop_gen.derive.rigid_body import general_body_residuals
     r = general_body_residuals().subs(dict(zip(S.ACCELS, general_accelerations())))
     return r.applyfunc(trig_normal)
 
@@ -97,7 +97,7 @@ def general_solution_residual():
 def general_rhs_accelerations():
     """memo eq. (15) solved for (phi'', theta'', psi'') with the fused shield torque (p_body in
     terms of phi, theta, psi and p_ref)."""
-    from derive.cone_torque import to_ref
+    from symtop_gen.derive.cone_torque import to_ref
     acc = general_accelerations()
     return acc.subs(_torque_subs(to_ref(fused_torque_body())))
 
@@ -105,7 +105,7 @@ def general_rhs_accelerations():
 def symmetric_reduction_residual():
     """general_accelerations at I_x = I_y = I_xy minus symmetric_top_accelerations (beta =
     (I_xy - I_z)/I_xy), for a symbolic body torque; vanishes identically."""
-    from derive.rigid_body import symmetric_top_accelerations
+    from symtop_gen.derive.rigid_body import symmetric_top_accelerations
     gen = general_accelerations().subs({S.I_x: S.I_xy, S.I_y: S.I_xy})
     sym = symmetric_top_accelerations().subs(S.beta, (S.I_xy - S.I_z) / S.I_xy)
     return (gen - sym).applyfunc(trig_normal)
@@ -114,7 +114,7 @@ def symmetric_reduction_residual():
 def symmetric_rhs_residual():
     """The fused general RHS at I_x = I_y = I_xy minus the expressions emitted as rhs_symtop
     (codegen.module_symtop_rhs); vanishes identically."""
-    from derive.codegen import module_symtop_rhs
+    from symtop_gen.derive.codegen import module_symtop_rhs
     fns = {f.name: f for f in module_symtop_rhs()[1]}
     symtop = sp.Matrix(fns["rhs_symtop"].outputs[3:])
     gen = general_rhs_accelerations().subs({S.I_x: S.I_xy, S.I_y: S.I_xy})
@@ -123,7 +123,7 @@ def symmetric_rhs_residual():
 
 def check_rows():
     """Rows for `make check` (derive/registry.py CHECK_ROWS)."""
-    from derive.verify import statement
+    from symtop_gen.derive.verify import statement
     return [
         statement("issue 4.4", "eq. 15 solved for (phi'', theta'', psi''): satisfies eq. 15",
                   general_solution_residual(), "identical, any I_x, I_y, I_z and K"),

@@ -25,8 +25,8 @@ Beyond the memo, issue 5 (the memo's empty section 6).  Geometry only, no dynami
 """
 import sympy as sp
 
-from derive import symbols as S
-from derive.rotations import R_body
+from symtop_gen.derive import symbols as S
+from symtop_gen.derive.rotations import R_body
 
 Gamma = sp.Symbol("Gamma", positive=True)            # basic angle
 s_X, s_Y, s_Z = sp.symbols("s_X s_Y s_Z", real=True)  # star direction, ref frame
@@ -57,7 +57,7 @@ def scan_phase(k):
 
 def node_direction():
     """Ascending node of the scan plane on the ref XY-plane: R_z(phi)^T e_x (ref frame)."""
-    from derive.rotations import R_z
+    from symtop_gen.derive.rotations import R_z
     return R_z(S.phi).T * sp.Matrix([1, 0, 0])
 
 
@@ -91,7 +91,7 @@ def angle_between():
 
 def nutation_rate():
     """Torque-free coning rate phi' = I_z Omega_z / (I_xy cos theta_L), Omega_z = psi' + phi' cos theta."""
-    from derive.rigid_body import symmetric_top_accelerations
+    from symtop_gen.derive.rigid_body import symmetric_top_accelerations
     acc = symmetric_top_accelerations()
     th2 = acc[1].subs({S.K_x: 0, S.K_y: 0, S.K_z: 0, S.dtheta: 0})
     # eliminate psi' in favour of Omega_z
@@ -104,7 +104,7 @@ def nutation_rate():
 
 def check_rows():
     """Symbolic checks for `make check` (derive.verify.Row)."""
-    from derive.verify import statement as _st
+    from symtop_gen.derive.verify import statement as _st
 
     def statement(eq, q, res, what):
         return _st(eq, q, sp.Matrix(res), what)
@@ -136,7 +136,7 @@ def check_rows():
                            sp.simplify(st_dir.dot(st_dir) - 1)],
                           "asin(u_Y) = beta, |s| = 1"))
     w = nutation_rate()
-    from derive.rigid_body import symmetric_top_accelerations
+    from symtop_gen.derive.rigid_body import symmetric_top_accelerations
     th2 = symmetric_top_accelerations()[1].subs({S.K_x: 0, S.K_y: 0, S.K_z: 0, S.dtheta: 0})
     th2 = th2.subs(S.beta, (S.I_xy - S.I_z) / S.I_xy).subs(S.dpsi, S.Om_z - S.dphi * sp.cos(S.theta))
     rows.append(statement("issue 5", "torque-free coning rate is a steady solution of eq. (18)",

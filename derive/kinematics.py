@@ -8,8 +8,8 @@ from functools import lru_cache
 
 import sympy as sp
 
-from derive import symbols as S
-from derive.rotations import R_euler
+from symtop_gen.derive import symbols as S
+from symtop_gen.derive.rotations import R_euler
 
 _phi_t, _theta_t, _psi_t = (sp.Function(n, real=True)(S.t) for n in ("phi", "theta", "psi"))
 

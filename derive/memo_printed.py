@@ -30,7 +30,7 @@ import functools
 
 import sympy as sp
 
-from derive import symbols as S
+from symtop_gen.derive import symbols as S
 
 # the generic position vector r (conical components) of eq 41 -- the only stray symbols allowed
 R_RHO, R_GAMMA, R_ALPHA = sp.symbols("r_rho r_gamma r_alpha", real=True)

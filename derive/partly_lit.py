@@ -58,8 +58,8 @@ from functools import lru_cache
 
 import sympy as sp
 
-from derive import symbols as S
-from derive.cone_torque import (_trig_poly, cone_torque_full, cos_chi, lit_margin,
+from symtop_gen.derive import symbols as S
+from symtop_gen.derive.cone_torque import (_trig_poly, cone_torque_full, cos_chi, lit_margin,
                                 tidy_alpha, torque_rho_integrated)
 
 q = sp.Symbol("q_perp", positive=True)           # sqrt(p_x^2 + p_y^2), the transverse part
@@ -116,7 +116,7 @@ def partial_coefficient_raw(A=S.A_C, D=S.D_C):
 
 def full_coefficient(A=S.A_C, D=S.D_C):
     """k of the fully lit cone, K = k (z_hat x p_body) (memo eq. 47)."""
-    from derive.cone_torque import torque_scalar
+    from symtop_gen.derive.cone_torque import torque_scalar
     return torque_scalar(cone_torque_full(A, D))
 
 
@@ -196,7 +196,7 @@ def axial_symmetry_ok(A=S.A_C, D=S.D_C):
 
 def check_rows():
     """Symbolic checks of the partly lit derivation (rows of `make check`, 'Beyond the memo')."""
-    from derive.verify import Row
+    from symtop_gen.derive.verify import Row
     rows = []
     A, D = S.A_C, S.D_C
     v = lambda ok: "agrees" if ok else "erratum"  # noqa: E731

@@ -11,8 +11,8 @@ from functools import lru_cache
 
 import sympy as sp
 
-from derive import symbols as S
-from derive.equations_of_motion import G_total, g_functions
+from symtop_gen.derive import symbols as S
+from symtop_gen.derive.equations_of_motion import G_total, g_functions
 
 eps = sp.Symbol("epsilon", positive=True)
 _K1f, _K2f, _K3f = (sp.Function(n)(S.phi, S.theta) for n in ("K_1", "K_2", "K_3"))
@@ -21,7 +21,7 @@ _K1f, _K2f, _K3f = (sp.Function(n)(S.phi, S.theta) for n in ("K_1", "K_2", "K_3"
 @lru_cache(maxsize=None)
 def _flow():
     """State derivatives of eq. 51 with K_i as functions of (phi, theta)."""
-    from derive.equations_of_motion import accelerations_with_torque
+    from symtop_gen.derive.equations_of_motion import accelerations_with_torque
     acc = accelerations_with_torque()
     sub = {S.K1: _K1f, S.K2: _K2f, S.K3: _K3f}
     return dict(zip(S.ANGLES + S.RATES, tuple(S.RATES) + tuple(a.subs(sub) for a in acc)))

@@ -32,8 +32,8 @@ from functools import lru_cache
 
 import sympy as sp
 
-from derive import symbols as S
-from derive.rotations import R_body, frame_rotation
+from symtop_gen.derive import symbols as S
+from symtop_gen.derive.rotations import R_body, frame_rotation
 
 # quaternion (scalar first), its time derivative, and a generic vector
 q0, q1, q2, q3 = sp.symbols("q_0 q_1 q_2 q_3", real=True)
@@ -115,7 +115,7 @@ def euler_match_residual():
 @lru_cache(maxsize=None)
 def kinematics_solution():
     """Solve [omega]x = -R(q)' R(q)^T together with q . q' = 0 for q' (memo eq. 14's method)."""
-    from derive.kinematics import omega_from_rotation
+    from symtop_gen.derive.kinematics import omega_from_rotation
     qt = [sp.Function(f"q{i}", real=True)(S.t) for i in range(4)]
     Rt = R_quat(qt)
     w = omega_from_rotation(Rt)
@@ -138,7 +138,7 @@ def kinematics_residual():
 @lru_cache(maxsize=None)
 def body_rate_derivatives():
     """memo eq. (4) solved for Omega': any principal moments, body torque (K_x, K_y, K_z)."""
-    from derive.rigid_body import euler_equations
+    from symtop_gen.derive.rigid_body import euler_equations
     res = euler_equations()
     sol = sp.solve(list(res), list(DOMEGA), dict=True)
     assert len(sol) == 1
@@ -153,7 +153,7 @@ def body_direction_quat():
 @lru_cache(maxsize=None)
 def rhs_quaternion():
     """dy/dt for y = (q0, q1, q2, q3, Omega_x, Omega_y, Omega_z) with the fused shield torque."""
-    from derive.general_body import fused_torque_body
+    from symtop_gen.derive.general_body import fused_torque_body
     K = fused_torque_body(body_direction_quat())
     dw = body_rate_derivatives().subs({S.K_x: K[0], S.K_y: K[1], S.K_z: K[2]})
     return sp.Matrix(list(kinematics_solution()) + list(dw))
@@ -199,7 +199,7 @@ def euler_picks_residual():
 @lru_cache(maxsize=None)
 def rates_from_omega():
     """memo eq. (14) inverted: (phi', theta', psi') from Omega_body (singular at sin theta = 0)."""
-    from derive.kinematics import omega_body
+    from symtop_gen.derive.kinematics import omega_body
     w = omega_body()
     sol = sp.solve([w[i] - OMEGA[i] for i in range(3)], list(S.RATES), dict=True)
     assert len(sol) == 1
@@ -207,7 +207,7 @@ def rates_from_omega():
 
 
 def rates_roundtrip_residual():
-    from derive.kinematics import omega_body
+    from symtop_gen.derive.kinematics import omega_body
     w = omega_body()
     r = rates_from_omega().subs({OMEGA[i]: w[i] for i in range(3)})
     return (r - sp.Matrix(S.RATES)).applyfunc(sp.simplify)
@@ -225,7 +225,7 @@ def invariants_quaternion():
 
 def check_rows():
     """Rows for `make check` (derive/registry.py CHECK_ROWS)."""
-    from derive.verify import statement
+    from symtop_gen.derive.verify import statement
     return [
         statement("issue 4.5", "R(q) of (cos k/2, sin k/2 n) = memo eqs. 8, 9, 12",
                   axis_angle_residual(), "identical for n = x, y, z"),

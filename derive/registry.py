@@ -40,10 +40,10 @@ CHECK_ROWS = [
 ]
 
 NUMERIC_CHECKS = [
-    "symtop_gen.check_general:numeric_checks",
-    "symtop_gen.fluctuations:numeric_checks",
-    "symtop_gen.sunline:numeric_checks",
-    "symtop_gen.check_partly_lit:numeric_checks",
+    "symtop_gen.verify.general_body:numeric_checks",
+    "symtop_gen.analysis.fluctuations:numeric_checks",
+    "symtop_gen.models.sunline:numeric_checks",
+    "symtop_gen.verify.partly_lit:numeric_checks",
 ]
 
 

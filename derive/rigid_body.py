@@ -16,9 +16,9 @@ from functools import lru_cache
 
 import sympy as sp
 
-from derive import symbols as S
-from derive.kinematics import omega_body, omega_dot_body, time_functions, to_symbols
-from derive.rotations import R_euler, skew
+from symtop_gen.derive import symbols as S
+from symtop_gen.derive.kinematics import omega_body, omega_dot_body, time_functions, to_symbols
+from symtop_gen.derive.rotations import R_euler, skew
 
 r_vec = sp.Matrix([S.x, S.y, S.z])
 Omega_vec = sp.Matrix([S.Om_x, S.Om_y, S.Om_z])
@@ -57,7 +57,7 @@ def body_frame_balance():
 def rotating_frame_balance():
     """memo eq. (5): in a frame turning at zeta = lambda' about its eta (= Y) axis,
     R_y (d/dt)(R_y^T L) - (L' + zeta x L), which must vanish."""
-    from derive.rotations import R_y
+    from symtop_gen.derive.rotations import R_y
     lt = sp.Function("lambda", real=True)(S.t)
     Lr = sp.Matrix([sp.Function(f"L{i}", real=True)(S.t) for i in ("xi", "eta", "zeta")])
     Ry = R_y(lt)

@@ -9,7 +9,7 @@ from functools import lru_cache
 
 import sympy as sp
 
-from derive import symbols as S
+from symtop_gen.derive import symbols as S
 
 
 def skew(v):

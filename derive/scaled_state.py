@@ -15,7 +15,7 @@ substitution made in SymPy; nothing else changes.
 """
 import sympy as sp
 
-from derive import symbols as S
+from symtop_gen.derive import symbols as S
 
 W_phi, W_psi = sp.symbols("W_phi W_psi", real=True)
 v, u, dv, du = sp.symbols("v u dv du", real=True)
@@ -52,7 +52,7 @@ def scaled_rhs(plain_rhs):
 def spin_mean_rate():
     """W_psi from the axial integral (memo eq. 20): Omega_z = psi' + phi' cos(theta) with
     phi' = W_phi, solved for psi'."""
-    from derive.kinematics import omega_body
+    from symtop_gen.derive.kinematics import omega_body
     sol = sp.solve(sp.Eq(omega_body()[2].subs(S.dphi, W_phi), S.Om_z), S.dpsi)
     assert len(sol) == 1
     return sol[0]
@@ -61,7 +61,7 @@ def spin_mean_rate():
 def check_rows():
     """Symbolic checks: to_plain and from_plain are inverse; the scaled RHS is the time
     derivative of from_plain along the plain flow (for a generic plain RHS f)."""
-    from derive.verify import statement
+    from symtop_gen.derive.verify import statement
     f = sp.symbols("f_0:6", real=True)
     back = [e.xreplace(dict(zip(S.ANGLES + S.RATES, to_plain()))) for e in from_plain()]
     # d/dt from_plain(t, y(t)) = d from_plain/dt + J f, at y = to_plain(y_s)

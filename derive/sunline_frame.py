@@ -27,10 +27,10 @@ from functools import lru_cache
 
 import sympy as sp
 
-from derive import symbols as S
-from derive.kinematics import omega_body, omega_from_rotation, time_functions, to_symbols
-from derive.rigid_body import SYMMETRIC, euler_equations, symmetric_top_accelerations
-from derive.rotations import R_body, R_euler, R_y, active_rotation
+from symtop_gen.derive import symbols as S
+from symtop_gen.derive.kinematics import omega_body, omega_from_rotation, time_functions, to_symbols
+from symtop_gen.derive.rigid_body import SYMMETRIC, euler_equations, symmetric_top_accelerations
+from symtop_gen.derive.rotations import R_body, R_euler, R_y, active_rotation
 
 _lam_t = sp.Function("lambda", real=True)(S.t)
 Y_HAT = sp.Matrix([0, 1, 0])
@@ -134,7 +134,7 @@ def symmetric_top_accelerations_sunline():
 
 
 def _zero(e):
-    from derive.verify import trig_poly_zero
+    from symtop_gen.derive.verify import trig_poly_zero
     z = trig_poly_zero(e)
     return bool(z) if z is not None else sp.simplify(e) == 0
 
@@ -142,7 +142,7 @@ def _zero(e):
 def reduction_residual():
     """At lambda' = lambda'' = 0: (Sun-line residuals - memo eq. 17 residuals, Sun-line
     accelerations - memo eq. 18).  Both must vanish."""
-    from derive.rigid_body import symmetric_top_residuals
+    from symtop_gen.derive.rigid_body import symmetric_top_residuals
     z = {S.dlam: 0, S.ddlam: 0}
     r = symmetric_top_residuals_sunline().subs(z) - symmetric_top_residuals()
     a = symmetric_top_accelerations_sunline().subs(z) - symmetric_top_accelerations()
@@ -160,7 +160,7 @@ def accelerations_residual_check():
 def omega_rotation_residual():
     """[Omega]x + (R R_y)' (R R_y)^T with Omega = omega_sunline(): must vanish (the body rate
     is eq. 14 plus the frame's rate seen in the body)."""
-    from derive.rotations import skew
+    from symtop_gen.derive.rotations import skew
     Rt = R_euler(*time_functions()) * R_y(_lam_t)
     W = lam_to_symbols(Rt.diff(S.t) * Rt.T)
     d = skew(omega_sunline()) + W
@@ -241,7 +241,7 @@ def omega_p_function():
 
 def check_rows():
     """Symbolic checks for make check (derive/registry.py CHECK_ROWS)."""
-    from derive.verify import Row, statement
+    from symtop_gen.derive.verify import Row, statement
     rows = []
     for what, res in sun_line_checks().items():
         rows.append(statement("issue 4.1", what, res, "Sun-line frame sign: holds identically"))

@@ -10,7 +10,7 @@ rest is absorbed.  The force is what arrives minus what leaves.
 """
 import sympy as sp
 
-from derive import symbols as S
+from symtop_gen.derive import symbols as S
 
 # physical constants (SI) and the memo's numbers (section 3.2.2, 3.2.3, eq. 36)
 SPEED_OF_LIGHT = sp.Integer(299792458)                      # m/s, exact

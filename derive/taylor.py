@@ -42,10 +42,10 @@ from functools import lru_cache
 
 import sympy as sp
 
-from derive import symbols as S
-from derive.codegen import _src
-from derive.emit_scaled_state import SCALED_PARAM_NAMES, SCALED_PARAMS, scaled_rhs_outputs
-from derive.scaled_state import MEAN_RATES, SCALED_STATE
+from symtop_gen.derive import symbols as S
+from symtop_gen.derive.codegen import _src
+from symtop_gen.derive.emit_scaled_state import SCALED_PARAM_NAMES, SCALED_PARAMS, scaled_rhs_outputs
+from symtop_gen.derive.scaled_state import MEAN_RATES, SCALED_STATE
 
 N_STATE = len(SCALED_STATE)
 # the kernels emitted: name -> (parameter values substituted, what it is for).  The second is
@@ -152,7 +152,7 @@ def taylor_form(variant="taylor_scaled"):
 
 def check_rewrite(variant="taylor_scaled"):
     """True when every rewritten output equals rhs_scaled's (exactly, mod sin^2 + cos^2 = 1)."""
-    from derive.verify import trig_poly_zero
+    from symtop_gen.derive.verify import trig_poly_zero
     phi_dd, new = taylor_form(variant)
     old = outputs(variant)
     new = [e.xreplace({phi_dd: new[3]}) for e in new]
@@ -359,7 +359,7 @@ class TaylorKernel:
         self.counts = {}
 
     def render(self):
-        from symtop_gen.emitter import ArrayArgPrinter, _symbol_map
+        from symtop_gen.codegen.emitter import ArrayArgPrinter, _symbol_map
         d, outs = decomposition(self.name)
         self.n_rows = d.n_rows
         smap = _symbol_map([("t", S.t), ("y", SCALED_STATE), ("p", SCALED_PARAMS)])
@@ -549,8 +549,8 @@ def validity_margins_z():
     of derive.codegen.validity_margins (cone and top lit margins, |sin theta|) with
     phi = v + W_phi t substituted; they no longer depend on phi.  sin(alpha), cos(alpha) are
     the parameters S_ALPHA, C_ALPHA (computed once per run, ``alpha_trig``)."""
-    from derive.codegen import validity_margins
-    from derive.scaled_state import substitution
+    from symtop_gen.derive.codegen import validity_margins
+    from symtop_gen.derive.scaled_state import substitution
     sub = dict(VARIANTS["taylor_scaled_z"][0])
     out = [sp.sympify(e).xreplace(substitution()).xreplace(sub) for e in validity_margins()]
     out = [sp.simplify(e).xreplace({sp.sin(S.alpha): S_ALPHA, sp.cos(S.alpha): C_ALPHA})
@@ -563,8 +563,8 @@ def validity_margins_z():
 
 def module_taylor_scaled():
     """generated/taylor_scaled.py: the Taylor recurrences of the scaled RHS (issue 3)."""
-    from derive.codegen import GEOM, P_REF
-    from symtop_gen.emitter import Function
+    from symtop_gen.derive.codegen import GEOM, P_REF
+    from symtop_gen.codegen.emitter import Function
     ks = [TaylorKernel(v) for v in VARIANTS]
     for k in ks:
         k.render()                 # fixes n_rows and counts for the constants below
@@ -594,7 +594,7 @@ def module_taylor_scaled():
 
 def check_rows():
     """The rewrite used for the recurrences is exact (make check, beyond the memo)."""
-    from derive.verify import Row
+    from symtop_gen.derive.verify import Row
     res = {v: check_rewrite(v) for v in VARIANTS}
     ok = all(r[0] for r in res.values())
     return [Row("taylor-1", "Taylor form of the scaled RHS (memo eqs. 18, 51-54; psi'' via the "
@@ -620,7 +620,7 @@ class UnrolledTaylorKernel:
         self.op_count = 0
 
     def render(self):
-        from symtop_gen.emitter import ArrayArgPrinter, _symbol_map
+        from symtop_gen.codegen.emitter import ArrayArgPrinter, _symbol_map
         d, outs = decomposition(self.variant)
         N = self.order
         pr = ArrayArgPrinter(_symbol_map([("t", S.t), ("y", SCALED_STATE), ("p", SCALED_PARAMS)]))

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-from derive import symbols as S
+from symtop_gen.derive import symbols as S
 
 TOL = 1e-9
 N_POINTS = 6
@@ -285,16 +285,16 @@ def not_comparable(eq, quantity, reason):
 
 def rows():
     """Every row of the verdict table, in memo order."""
-    from derive import cone_geometry as CG
-    from derive import cone_torque as CT
-    from derive import equations_of_motion as EM
-    from derive import flattop_torque as FT
-    from derive import kinematics as KI
-    from derive import precession as PR
-    from derive import rigid_body as RB
-    from derive import rotations as RO
-    from derive import surface_force as SF
-    from derive.memo_printed import printed, R_ALPHA, R_GAMMA, R_RHO
+    from symtop_gen.derive import cone_geometry as CG
+    from symtop_gen.derive import cone_torque as CT
+    from symtop_gen.derive import equations_of_motion as EM
+    from symtop_gen.derive import flattop_torque as FT
+    from symtop_gen.derive import kinematics as KI
+    from symtop_gen.derive import precession as PR
+    from symtop_gen.derive import rigid_body as RB
+    from symtop_gen.derive import rotations as RO
+    from symtop_gen.derive import surface_force as SF
+    from symtop_gen.derive.memo_printed import printed, R_ALPHA, R_GAMMA, R_RHO
 
     M = printed()
     out = []

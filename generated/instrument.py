@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
-# Produced by `make derive` (python -m derive) from: derive/codegen.py, derive/emit_instrument.py, derive/instrument.py, derive/kinematics.py, derive/rigid_body.py, derive/rotations.py, symtop_gen/emitter.py
+# Produced by `make derive` (python -m symtop_gen.derive) from: derive/codegen.py, derive/emit_instrument.py, derive/instrument.py, derive/kinematics.py, derive/rigid_body.py, derive/rotations.py, symtop_gen/codegen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 149
-# Derivation source hash: abf265d606cceffd
+# Derivation source hash: 526407c1ff2e69be
 """Scan geometry of a two-viewport spinning instrument (beyond the memo, issue 5)."""
 import math
 

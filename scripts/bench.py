@@ -58,10 +58,10 @@ import numpy as np  # noqa: E402
 import sympy as sp  # noqa: E402
 
 import symtop_gen as st  # noqa: E402
-from generated import scaled_state as GX  # noqa: E402
-from generated import symtop_rhs as GR  # noqa: E402
-from generated.constants import RADIATION_PRESSURE_1AU  # noqa: E402
-from symtop_gen.dynamics import params_vector  # noqa: E402
+from symtop_gen.generated import scaled_state as GX  # noqa: E402
+from symtop_gen.generated import symtop_rhs as GR  # noqa: E402
+from symtop_gen.generated.constants import RADIATION_PRESSURE_1AU  # noqa: E402
+from symtop_gen.models.shield import params_vector  # noqa: E402
 
 DAY = 86400.0
 RTOL, ATOL = 1e-10, 1e-12
@@ -107,18 +107,18 @@ P_HAT = np.array([0.0, 0.0, -1.0])
 P = RADIATION_PRESSURE_1AU
 PARAMS = params_vector(SC, P_HAT, P)
 # mean rates: memo eq. (57) and the axial integral (eq. 20), as st.simulate_scaled's default
-from symtop_gen.scaled import default_mean_rates  # noqa: E402
+from symtop_gen.models.scaled import default_mean_rates  # noqa: E402
 W_PHI, W_PSI = default_mean_rates(SC, Y0, P_HAT, P)
 
 
 def derivation():
     """The derivation's accelerations with the full shield torque, the FAME numbers substituted
     (for lambdify and heyoka)."""
-    from derive import codegen as CG
-    from derive import symbols as S
-    from derive.cone_torque import cone_torque_full, to_ref
-    from derive.flattop_torque import top_torque
-    from derive.rigid_body import symmetric_top_accelerations
+    from symtop_gen.derive import codegen as CG
+    from symtop_gen.derive import symbols as S
+    from symtop_gen.derive.cone_torque import cone_torque_full, to_ref
+    from symtop_gen.derive.flattop_torque import top_torque
+    from symtop_gen.derive.rigid_body import symmetric_top_accelerations
     acc = symmetric_top_accelerations()
     Ks = (S.K_x, S.K_y, S.K_z)
     Kfull = to_ref(cone_torque_full(S.A_C, S.D_C) + top_torque(S.A_T, S.D_T))
@@ -134,7 +134,7 @@ def derivation():
 def scaled_system(S, full):
     """heyoka's scaled system: derive.scaled_state's substitution on the lambdified expressions,
     the mean rates as numbers."""
-    from derive.scaled_state import MEAN_RATES, SCALED_STATE, scaled_rhs
+    from symtop_gen.derive.scaled_state import MEAN_RATES, SCALED_STATE, scaled_rhs
     num = dict(zip(MEAN_RATES, (sp.Float(W_PHI, 17), sp.Float(W_PSI, 17))))
     return SCALED_STATE, [e.xreplace(num) for e in scaled_rhs(list(S.RATES) + full)]
 
@@ -163,9 +163,9 @@ SWEEP = (1e-12, 1e-13, 1e-14, 1e-15, EPS)
 def fused_scaled_system_for_heyoka(hy):
     """heyoka's system: generated rhs_scaled's own SymPy expressions (the fused, psi-free scaled
     RHS) with the FAME numbers (SCALED_PARAMS at P_HAT, P and the mean rates) substituted."""
-    from derive import symbols as S
-    from derive.emit_scaled_state import SCALED_PARAMS, scaled_rhs_outputs
-    from derive.scaled_state import SCALED_STATE
+    from symtop_gen.derive import symbols as S
+    from symtop_gen.derive.emit_scaled_state import SCALED_PARAMS, scaled_rhs_outputs
+    from symtop_gen.derive.scaled_state import SCALED_STATE
     pv = params_vector(SC, P_HAT, P)
     nums = np.concatenate([pv[:len(SCALED_PARAMS) - 2], [W_PHI, W_PSI]])
     sub = {s: sp.Float(float(v), 17) for s, v in zip(SCALED_PARAMS, nums)}
@@ -352,7 +352,7 @@ def main(argv=None):
     # (2) the generated numba RHS from Python
     buf = np.empty(6)
 
-    rhs_fn = st.dynamics.fully_lit_functions(P_HAT)[0]     # what st.simulate integrates here
+    rhs_fn = st.models.shield.fully_lit_functions(P_HAT)[0]     # what st.simulate integrates here
 
     def f_gen(t, y):
         rhs_fn(t, y, PARAMS, buf)

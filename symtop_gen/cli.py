@@ -23,7 +23,7 @@ class ConfigError(ValueError):
 def load_config(path):
     """Spacecraft, initial state, pressure from a TOML file (see README, 'Configuration')."""
     import symtop_gen as st
-    from generated.constants import RADIATION_PRESSURE_1AU
+    from symtop_gen.generated.constants import RADIATION_PRESSURE_1AU
     try:
         cfg = tomllib.loads(Path(path).read_text())
     except FileNotFoundError:
@@ -86,15 +86,15 @@ def main(argv=None):
                        "--full, --seed N, ...)", add_help=False)
     r.add_argument("rest", nargs=argparse.REMAINDER)
     argv = sys.argv[1:] if argv is None else list(argv)
-    if argv[:1] == ["results"]:     # its options go to symtop_gen.results unparsed
+    if argv[:1] == ["results"]:     # its options go to symtop_gen.analysis.report unparsed
         argv = ["results", "--"] + argv[1:]
     args = ap.parse_args(argv)
     try:
         if args.cmd == "check":
-            from symtop_gen.check import main as check_main
+            from symtop_gen.verify.check import main as check_main
             return check_main([])
         if args.cmd == "results":
-            from symtop_gen.results import main as results_main
+            from symtop_gen.analysis.report import main as results_main
             return results_main(args.rest[1:] if args.rest[:1] == ["--"] else args.rest)
         return cmd_simulate(args)
     except (ConfigError, ValueError, TypeError) as e:

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import symtop_gen as st
-from generated.constants import RADIATION_PRESSURE_1AU
+from symtop_gen.generated.constants import RADIATION_PRESSURE_1AU
 
 
 @pytest.fixture(scope="session")
@@ -16,5 +16,5 @@ def fame():
 
 @pytest.fixture(scope="session")
 def verdict_rows():
-    from derive.verify import rows
+    from symtop_gen.derive.verify import rows
     return rows()

@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 
 import symtop_gen as st
-from generated.constants import RADIATION_PRESSURE_1AU as P
-from symtop_gen.check import quadrature_torque
+from symtop_gen.generated.constants import RADIATION_PRESSURE_1AU as P
+from symtop_gen.verify.check import quadrature_torque
 
 W = 2 * math.pi / st.FAME_SPIN_PERIOD
 PH = np.array([0.0, 0.0, -1.0])
@@ -47,5 +47,5 @@ def test_diffuse_torque_matches_quadrature_and_reduces():
 
 
 def test_diffuse_rows_agree():
-    from derive.diffuse import check_rows
+    from symtop_gen.derive.diffuse import check_rows
     assert all(r.verdict == "agrees" for r in check_rows())

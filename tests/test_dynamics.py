@@ -59,7 +59,7 @@ def test_event_stops_run_when_shield_goes_partly_lit(fame):
     r = st.simulate(sc2, y, 3600.0, p, P, partly_lit="stop")
     assert r.status == 1 and r.stop_reason == "shield_partly_lit"
     pb = st.body_direction(*r.y_final[:3], p)
-    assert abs(st.dynamics.lit_margins(sc2, pb)[0]) < 1e-9
+    assert abs(st.models.shield.lit_margins(sc2, pb)[0]) < 1e-9
     rc = st.simulate(sc2, y, 3600.0, p, P)
     assert rc.status == 0 and rc.stop_reason is None and rc.t_final == 3600.0
     assert len(rc.crossings) >= 2 and rc.crossings[0] == (r.t_final, "partly_lit")

@@ -1,11 +1,11 @@
-"""Tests for symtop_gen.ensemble: parallel ensembles are bit-identical to
+"""Tests for symtop_gen.propagators.ensemble: parallel ensembles are bit-identical to
 member-by-member integrate() runs.  Generic ODEs only; no timings asserted."""
 import numpy as np
 import pytest
 from numba import njit
 
-from symtop_gen.ensemble import EnsembleResult, integrate_many, make_ensemble_solver
-from symtop_gen.integrator import integrate
+from symtop_gen.propagators.ensemble import EnsembleResult, integrate_many, make_ensemble_solver
+from symtop_gen.propagators.dop853 import integrate
 
 
 @njit

@@ -1,4 +1,4 @@
-"""Tests of symtop_gen.fields: radiation and solar-wind pressure series against their parameters.
+"""Tests of symtop_gen.environment.pressure: radiation and solar-wind pressure series against their parameters.
 
 Tolerances.  Means and variances: 4 sigma, with sigma from noise.sample_moment_errors (exact
 covariance of the synthesis; see tests/test_noise.py).  Percentiles: the standard error of the
@@ -14,12 +14,12 @@ import numpy as np
 import pytest
 from scipy.stats import norm
 
-from symtop_gen.fields import (AU, C_LIGHT, DAY, HOUR, M_PROTON, MINUTE, V_ORB, WEEK, CMEEvent,
+from symtop_gen.environment.pressure import (AU, C_LIGHT, DAY, HOUR, M_PROTON, MINUTE, V_ORB, WEEK, CMEEvent,
                                PressureSeries, RadiationField, SolarWindField,
                                default_tsi_spectrum, eval_packed, evaluate_fields, kepler_r_au,
                                lognormal_from_percentiles, pack_series, pressure_at,
                                wind_log_spectrum)
-from symtop_gen.noise import estimate_psd, fit_slope, sample_moment_errors, synthesis_variance
+from symtop_gen.environment.noise import estimate_psd, fit_slope, sample_moment_errors, synthesis_variance
 
 YEAR = 365.25 * DAY
 

@@ -4,7 +4,7 @@ import json
 import numpy as np
 import pytest
 
-from symtop_gen import fluctuations as FL
+from symtop_gen.analysis import fluctuations as FL
 
 CFG = FL.FluctuationConfig(n_members=3, days=0.25, seed=7)
 
@@ -50,7 +50,7 @@ def test_seeds_and_validation():
 
 
 def test_results_quick_smoke(tmp_path):
-    from symtop_gen.results import main
+    from symtop_gen.analysis.report import main
     assert main(["--quick", "--members", "1", "--days", "0.1", "--out", str(tmp_path)]) == 0
     rep = (tmp_path / "report.md").read_text()
     for png in ("precession", "nulling", "nutation", "torque_ratio", "fluctuations", "spectra"):

@@ -6,11 +6,11 @@ import pytest
 import sympy as sp
 
 import symtop_gen as st
-from symtop_gen import general as G
+from symtop_gen.models import general_body as G
 
 
 def test_reduces_to_symmetric_top_identically():
-    from derive.general_body import symmetric_reduction_residual, symmetric_rhs_residual
+    from symtop_gen.derive.general_body import symmetric_reduction_residual, symmetric_rhs_residual
     assert symmetric_reduction_residual() == sp.zeros(3, 1)
     assert symmetric_rhs_residual() == sp.zeros(3, 1)
 

@@ -9,7 +9,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 def test_generated_is_current(tmp_path):
     env = dict(os.environ, PYTHONHASHSEED="0")
-    subprocess.run([sys.executable, "-m", "derive", "--out", str(tmp_path)], cwd=ROOT, env=env,
+    subprocess.run([sys.executable, "-m", "symtop_gen.derive", "--out", str(tmp_path)], cwd=ROOT, env=env,
                    check=True, capture_output=True)
     committed = sorted(p.name for p in (ROOT / "generated").glob("*.py"))
     fresh = sorted(p.name for p in tmp_path.glob("*.py"))
@@ -36,7 +36,7 @@ def test_headers_say_what_produced_them():
 def test_stale_detection(tmp_path):
     """A hand edit in a copy of generated/ is reported as a diff."""
     import shutil
-    from derive.__main__ import stale_diff
+    from symtop_gen.derive.__main__ import stale_diff
     shutil.copytree(ROOT / "generated", tmp_path / "g")
     f = tmp_path / "g" / "symtop_rhs.py"
     f.write_text(f.read_text().replace("out[0] =", "out[0] = 2.0 *", 1))

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import symtop_gen as st
-from symtop_gen import instrument as INS
+from symtop_gen.analysis import instrument as INS
 
 W = 2 * math.pi / st.FAME_SPIN_PERIOD
 G = INS.FAME_BASIC_ANGLE

@@ -1,4 +1,4 @@
-"""Correctness tests for symtop_gen.integrator (DOP853) against SciPy and exact solutions.
+"""Correctness tests for symtop_gen.propagators.dop853 (DOP853) against SciPy and exact solutions.
 
 Generic ODEs only.  No timings are asserted.
 """
@@ -11,8 +11,8 @@ from scipy.integrate import solve_ivp
 from scipy.integrate._ivp import dop853_coefficients as scipy_coeffs
 from scipy.optimize import brentq
 
-from symtop_gen import integrator as I
-from symtop_gen.integrator import integrate, make_solver
+from symtop_gen.propagators import dop853 as I
+from symtop_gen.propagators.dop853 import integrate, make_solver
 
 RTOL, ATOL = 1e-10, 1e-12
 

@@ -1,8 +1,8 @@
 """Shape checks for derive.memo_printed (the memo as printed; no correctness checks)."""
 import sympy as sp
 
-from derive import memo_printed, symbols as S
-from derive.memo_printed import printed
+from symtop_gen.derive import memo_printed, symbols as S
+from symtop_gen.derive.memo_printed import printed
 
 L = ("line1", "line2", "line3")
 

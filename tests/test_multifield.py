@@ -1,13 +1,13 @@
-"""Issue 5: the time-dependent multi-field right-hand side (symtop_gen.multifield)."""
+"""Issue 5: the time-dependent multi-field right-hand side (symtop_gen.models.fields)."""
 import math
 
 import numpy as np
 import pytest
 
 import symtop_gen as st
-from generated import symtop_rhs as GR
-from symtop_gen import multifield as MF
-from symtop_gen.fields import DAY, PressureSeries, RadiationField, SolarWindField
+from symtop_gen.generated import symtop_rhs as GR
+from symtop_gen.models import fields as MF
+from symtop_gen.environment.pressure import DAY, PressureSeries, RadiationField, SolarWindField
 
 SC = st.FAME
 W = 2 * math.pi / st.FAME_SPIN_PERIOD

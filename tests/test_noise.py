@@ -1,4 +1,4 @@
-"""Tests of symtop_gen.noise: spectra, seeded synthesis statistics, PSD fitting, interpolation.
+"""Tests of symtop_gen.environment.noise: spectra, seeded synthesis statistics, PSD fitting, interpolation.
 
 Statistical tolerances are derived, not guessed: for a stationary Gaussian series with
 autocovariance C_m, Var(sample mean) = (1/n^2) sum_ij C_{i-j} and Var(mean x^2) =
@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
-from symtop_gen.noise import (GRID_TOL, PowerLawSpectrum, estimate_psd, fft_length, fit_slope,
+from symtop_gen.environment.noise import (GRID_TOL, PowerLawSpectrum, estimate_psd, fft_length, fit_slope,
                               gaussian_series, interp_uniform, interp_uniform_cubic,
                               interp_uniform_rows, interpolate, sample_moment_errors,
                               synthesis_variance)

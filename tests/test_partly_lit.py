@@ -6,17 +6,17 @@ import numpy as np
 import pytest
 
 import symtop_gen as st
-from generated import partly_lit as GPL
-from generated import shield_torque as GS
-from generated import symtop_rhs as GR
-from symtop_gen import check_partly_lit as CPL
-from symtop_gen.shadow import lit_state, shadow_arc
+from symtop_gen.generated import partly_lit as GPL
+from symtop_gen.generated import shield_torque as GS
+from symtop_gen.generated import symtop_rhs as GR
+from symtop_gen.verify import partly_lit as CPL
+from symtop_gen.models.partly_lit import lit_state, shadow_arc
 
 P = 4.5e-6
 
 
 def test_symbolic_rows_agree():
-    from derive.partly_lit import check_rows
+    from symtop_gen.derive.partly_lit import check_rows
     rows = check_rows()
     assert len(rows) == 7
     assert all(r.verdict == "agrees" for r in rows), [(r.quantity, r.detail) for r in rows]
@@ -130,7 +130,7 @@ def test_simulate_through_the_boundary(fame):
     assert np.all(np.isin(tb, n.t))
     for t in tb:
         yb = n.y[:, list(n.t).index(t)]
-        assert abs(st.dynamics.lit_margins(sc2, st.body_direction(*yb[:3], p))[0]) < 1e-9
+        assert abs(st.models.shield.lit_margins(sc2, st.body_direction(*yb[:3], p))[0]) < 1e-9
 
 
 def test_top_going_dark_still_stops_the_run(fame):

@@ -4,12 +4,12 @@ import pytest
 import sympy as sp
 
 import symtop_gen as st
-from symtop_gen import general as G
-from symtop_gen import check_general as CG
+from symtop_gen.models import general_body as G
+from symtop_gen.verify import general_body as CG
 
 
 def test_R_of_euler_quaternion_is_eq10_and_kinematics():
-    from derive import quaternion as DQ
+    from symtop_gen.derive import quaternion as DQ
     assert DQ.euler_match_residual() == sp.zeros(3, 3)
     assert DQ.kinematics_residual() == sp.zeros(4, 1)
     assert DQ.euler_picks_residual() == sp.zeros(5, 1)
@@ -33,7 +33,7 @@ def test_conversions_round_trip():
 def test_rhs_quat_matches_euler_rhs(fame):
     # Omega' from the quaternion form = d/dt of eq. 14 along the Euler-angle form
     sc, y0, p, P, w = fame
-    from generated import quaternion as GQ
+    from symtop_gen.generated import quaternion as GQ
     y = y0 + np.array([0.3, 0.1, 0.2, 1e-4, 2e-5, 0.0])
     dy = st.rhs(0.0, y, sc, p, P)
     h = 1e-3
@@ -69,7 +69,7 @@ def test_through_the_pole():
 
 def test_simulate_formulation_auto_reports_undefined_angles_as_nan():
     sc, ang, om, L, Rm = CG.pole_case()
-    from generated import quaternion as GQ
+    from symtop_gen.generated import quaternion as GQ
     yq0 = np.concatenate([np.empty(4), om])
     GQ.euler_to_quat(ang, yq0[:4])
     r = st.simulate(sc, yq0, 600.0, [0, 0, -1.0], 0.0, formulation="quaternion",

@@ -2,7 +2,7 @@
 import numpy as np
 
 import symtop_gen as st
-from symtop_gen.check import check_rhs_vs_sympy
+from symtop_gen.verify.check import check_rhs_vs_sympy
 
 
 def test_rhs_matches_sympy_evaluation():

@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 import symtop_gen as st
-from generated import scaled_state as GX
-from generated import symtop_rhs as GR
-from symtop_gen.dynamics import N_P, params_vector
+from symtop_gen.generated import scaled_state as GX
+from symtop_gen.generated import symtop_rhs as GR
+from symtop_gen.models.shield import N_P, params_vector
 
 
 def test_generated_rhs_is_the_plain_rhs_in_scaled_variables(fame):

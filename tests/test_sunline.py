@@ -6,36 +6,36 @@ import pytest
 import sympy as sp
 
 import symtop_gen as st
-from generated import sunline as GL
-from generated import symtop_rhs as GR
-from generated.constants import SIDEREAL_YEAR
-from symtop_gen import sunline as SLR
+from symtop_gen.generated import sunline as GL
+from symtop_gen.generated import symtop_rhs as GR
+from symtop_gen.generated.constants import SIDEREAL_YEAR
+from symtop_gen.models import sunline as SLR
 
 
 # ------------------------------------------------------------------ symbolic
 def test_reduces_to_eq18_identically():
-    from derive.sunline_frame import reduction_residual
+    from symtop_gen.derive.sunline_frame import reduction_residual
     assert all(e == 0 for e in reduction_residual())
 
 
 def test_frame_terms_vanish_term_by_term_without_rotation():
-    from derive import symbols as S
-    from derive.sunline_frame import frame_terms
+    from symtop_gen.derive import symbols as S
+    from symtop_gen.derive.sunline_frame import frame_terms
     for e in frame_terms():
         assert sp.expand(e.subs({S.dlam: 0, S.ddlam: 0})) == 0
         assert e != 0
 
 
 def test_sun_line_sign_and_omega():
-    from derive.sunline_frame import omega_rotation_residual, sun_line_checks
+    from symtop_gen.derive.sunline_frame import omega_rotation_residual, sun_line_checks
     for res in sun_line_checks().values():
         assert all(sp.simplify(x) == 0 for x in res)
     assert all(x == 0 for x in omega_rotation_residual())
 
 
 def test_first_order_precession_shift_formula():
-    from derive import symbols as S
-    from derive.sunline_frame import omega_p_function, phi_i, precession_shift, theta_i
+    from symtop_gen.derive import symbols as S
+    from symtop_gen.derive.sunline_frame import omega_p_function, phi_i, precession_shift, theta_i
     _, r1, r2 = precession_shift()
     O = omega_p_function()(theta_i)
     assert sp.simplify(r1 + S.dlam * sp.cos(phi_i) * O.diff(theta_i) / O) == 0
@@ -46,7 +46,7 @@ def test_first_order_precession_shift_formula():
 
 
 def test_emitter_parenthesizes_power_denominators():
-    from symtop_gen.emitter import ArrayArgPrinter
+    from symtop_gen.codegen.emitter import ArrayArgPrinter
     a, b, c = sp.symbols("a b c")
     p = ArrayArgPrinter({a: "a", b: "b", c: "c"})
     env = {"a": 1.3, "b": 1.7, "c": 0.4, "math": math}
@@ -57,8 +57,8 @@ def test_emitter_parenthesizes_power_denominators():
 
 # ------------------------------------------------------------------ generated vs SymPy
 def test_generated_accel_matches_sympy():
-    from derive import symbols as S
-    from derive.sunline_frame import symmetric_top_accelerations_sunline
+    from symtop_gen.derive import symbols as S
+    from symtop_gen.derive.sunline_frame import symmetric_top_accelerations_sunline
     acc = symmetric_top_accelerations_sunline().subs(S.beta, 1 - S.I_z / S.I_xy)
     args = list(S.ANGLES + S.RATES) + [S.K_x, S.K_y, S.K_z, S.I_xy, S.I_z, S.dlam, S.ddlam]
     f = sp.lambdify(args, list(acc), "mpmath")
@@ -77,7 +77,7 @@ def test_generated_accel_matches_sympy():
 def test_sunline_rhs_equals_fixed_rhs_without_rotation(fame):
     """n_orb -> 0: the fused Sun-line RHS is the fixed-frame rhs_symtop (memo eq. 18, 51)."""
     sc, y0, p, P, w = fame
-    pv = st.dynamics.params_vector(sc, p, P)
+    pv = st.models.shield.params_vector(sc, p, P)
     ps = SLR.params_vector_sunline(sc, p, P, np.array([0.0, 0.0, 0.0]))
     rng = np.random.default_rng(2)
     a, b = np.empty(6), np.empty(6)
@@ -113,7 +113,7 @@ def test_orbit_state_against_kepler():
 
 
 def test_newton_converges_to_roundoff():
-    from derive.earth_orbit import newton_convergence
+    from symtop_gen.derive.earth_orbit import newton_convergence
     assert newton_convergence(n=2001) < 8.0
 
 

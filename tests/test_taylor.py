@@ -13,10 +13,10 @@ import pytest
 import sympy as sp
 
 import symtop_gen as st
-from generated import scaled_state as GX
-from generated import taylor_scaled as GT
-from generated import taylor_unrolled as GU
-from symtop_gen.dynamics import N_P, params_vector
+from symtop_gen.generated import scaled_state as GX
+from symtop_gen.generated import taylor_scaled as GT
+from symtop_gen.generated import taylor_unrolled as GU
+from symtop_gen.models.shield import N_P, params_vector
 
 ORDER = 8
 
@@ -84,9 +84,9 @@ def _eval_series(e, env, n, memo):
 def sympy_series(exprs, t, y, p, order):
     """Normalized Taylor coefficients (6, order + 1) of the solution of x' = exprs(t, x; p)
     through y at time t, by Picard iteration on truncated series (mpmath, 40 digits)."""
-    from derive.emit_scaled_state import SCALED_PARAMS
-    from derive.scaled_state import SCALED_STATE
-    from derive import symbols as S
+    from symtop_gen.derive.emit_scaled_state import SCALED_PARAMS
+    from symtop_gen.derive.scaled_state import SCALED_STATE
+    from symtop_gen.derive import symbols as S
     n = order + 1
     with mpmath.workdps(40):
         x = [_const(v, n) for v in y]
@@ -104,7 +104,7 @@ def sympy_series(exprs, t, y, p, order):
 
 @pytest.fixture(scope="module")
 def scaled_exprs():
-    from derive.emit_scaled_state import scaled_rhs_outputs
+    from symtop_gen.derive.emit_scaled_state import scaled_rhs_outputs
     return scaled_rhs_outputs()
 
 

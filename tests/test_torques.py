@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import symtop_gen as st
-from symtop_gen.check import quadrature_torque, random_lit_case
+from symtop_gen.verify.check import quadrature_torque, random_lit_case
 
 
 @pytest.mark.parametrize("seed", range(5))

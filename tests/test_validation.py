@@ -47,8 +47,8 @@ def test_states_rejected(fame):
 def test_partly_lit_shield_detected():
     """Sun angle 35 deg > alpha = 30 deg: detected and given the partly lit closed form (issue
     4.2) instead of an error; what is derived only for the fully lit shield still refuses."""
-    from symtop_gen.check import quadrature_torque
-    from symtop_gen.shadow import lit_state
+    from symtop_gen.verify.check import quadrature_torque
+    from symtop_gen.models.partly_lit import lit_state
     sc = st.FAME.replace(alpha=math.radians(30))   # Sun angle 35 deg > alpha
     pb = st.body_direction(0, st.FAME_SUN_ANGLE, 0, PH)
     assert lit_state(sc, pb) == "partly_lit"

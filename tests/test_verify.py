@@ -40,8 +40,8 @@ def test_verdicts_are_from_the_allowed_set(verdict_rows):
 
 def test_edit_search_finds_a_planted_sign_error():
     import sympy as sp
-    from derive import symbols as S
-    from derive.verify import compare
+    from symtop_gen.derive import symbols as S
+    from symtop_gen.derive.verify import compare
     derived = S.a * sp.cos(S.alpha) + S.b * sp.sin(S.alpha) ** 2
     row = compare("x", "planted", derived, {"printed": S.a * sp.cos(S.alpha) - S.b * sp.sin(S.alpha) ** 2})
     assert row.verdict == "erratum" and re.search(r"sign of the term -b\*sin\(alpha\)\*\*2", row.detail)

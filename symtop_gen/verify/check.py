@@ -70,7 +70,7 @@ def random_lit_case(rng, along_z=False):
         if along_z:
             p = np.array([0.0, 0.0, math.copysign(1.0, v[2])])
         pb = st.body_direction(*ang, p)
-        m = st.dynamics.lit_margins(sc, pb)
+        m = st.models.shield.lit_margins(sc, pb)
         if m[0] > 0.02 and m[1] > 0.02:
             return sc, ang, p
 
@@ -96,10 +96,10 @@ def check_rhs_vs_sympy(n=50, seed=11):
     import sympy as sp
 
     import symtop_gen as st
-    from derive import symbols as S
-    from derive.cone_torque import cone_torque_full, to_ref
-    from derive.flattop_torque import top_torque
-    from derive.rigid_body import symmetric_top_accelerations
+    from symtop_gen.derive import symbols as S
+    from symtop_gen.derive.cone_torque import cone_torque_full, to_ref
+    from symtop_gen.derive.flattop_torque import top_torque
+    from symtop_gen.derive.rigid_body import symmetric_top_accelerations
     acc = symmetric_top_accelerations()
     K = to_ref(cone_torque_full(S.A_C, S.D_C) + top_torque(S.A_T, S.D_T))
     acc = acc.subs({S.K_x: K[0], S.K_y: K[1], S.K_z: K[2]}).subs(S.beta, 1 - S.I_z / S.I_xy)
@@ -122,7 +122,7 @@ def check_rhs_vs_sympy(n=50, seed=11):
 
 def fame_case():
     import symtop_gen as st
-    from generated.constants import RADIATION_PRESSURE_1AU
+    from symtop_gen.generated.constants import RADIATION_PRESSURE_1AU
     w = 2 * math.pi / st.FAME_SPIN_PERIOD
     y0 = np.array([0.0, st.FAME_SUN_ANGLE, 0.0, 0.0, 0.0, w])
     return st.FAME, y0, np.array([0.0, 0.0, -1.0]), RADIATION_PRESSURE_1AU, w
@@ -164,7 +164,7 @@ def main(argv=None):
     failures = []
     lines = ["# symtop-gen check report", ""]
     print("== generated/ is current?")
-    from derive.__main__ import stale_diff
+    from symtop_gen.derive.__main__ import stale_diff
     d = stale_diff()
     if d:
         print(d)
@@ -174,14 +174,14 @@ def main(argv=None):
         print("generated/ is current.")
         lines += ["generated/: current (regenerated into a temporary folder, byte-identical)", ""]
     print("== memo equations: derived vs printed")
-    from derive.verify import rows, table_markdown
+    from symtop_gen.derive.verify import rows, table_markdown
     rs = rows()
     table = table_markdown(rs)
     print(table)
     n = {k: sum(r.verdict == k for r in rs) for k in ("agrees", "erratum", "not comparable")}
     lines += ["## Memo equations", "", f"{len(rs)} rows: {n['agrees']} agree, {n['erratum']} "
               f"errata, {n['not comparable']} not comparable.", "", table]
-    from derive.registry import CHECK_ROWS, NUMERIC_CHECKS, resolve
+    from symtop_gen.derive.registry import CHECK_ROWS, NUMERIC_CHECKS, resolve
     if CHECK_ROWS:
         print("== beyond the memo: derived extensions")
         ext = [r for ref in CHECK_ROWS for r in resolve(ref)()]

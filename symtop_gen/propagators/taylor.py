@@ -33,11 +33,12 @@ import math
 import numpy as np
 from numba import njit
 
-from generated import scaled_state as GX
-from generated import taylor_scaled as GT
-from generated import taylor_unrolled as GU
-from symtop_gen.dynamics import EVENT_NAMES, N_P, SimulationResult, _drift
-from symtop_gen.spacecraft import THETA_MIN, _finite
+from symtop_gen.generated import scaled_state as GX
+from symtop_gen.generated import taylor_scaled as GT
+from symtop_gen.generated import taylor_unrolled as GU
+from symtop_gen.models.shield import EVENT_NAMES, N_P, _drift
+from symtop_gen.result import SimulationResult
+from symtop_gen.models.spacecraft import THETA_MIN, _finite
 
 __all__ = ["simulate_taylor", "make_taylor_solver", "taylor_order", "TOL_RANGE"]
 
@@ -294,7 +295,7 @@ def simulate_taylor(sc, y0, t_end, p_hat, P, tol=2.0 ** -52, t_eval=None, mean_r
     by it).  Stops where the fully lit model stops holding (stop_reason as simulate_scaled).
     Returns a SimulationResult in the plain state, method "taylor-scaled"; n_rhs counts
     coefficient-kernel calls; extra attributes mean_rates, order, h_range (s)."""
-    from symtop_gen.scaled import plain_columns, scaled_events, scaled_problem
+    from symtop_gen.models.scaled import plain_columns, scaled_events, scaled_problem
     y0, t_end, p_hat, P, t_eval, w, p, ys0 = scaled_problem(sc, y0, t_end, p_hat, P, t_eval,
                                                             mean_rates)
     tol = _check_tol(tol)

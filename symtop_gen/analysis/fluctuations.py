@@ -1,8 +1,8 @@
 """Monte Carlo of pressure fluctuations: attitude perturbation and along-scan timing error.
 
 Beyond the memo, issue 5.  For each member i of an ensemble, seeded series of the radiation
-field and the solar-wind field (symtop_gen.fields) drive the multi-field dynamics
-(symtop_gen.multifield); the same member is also run noise-free, and the instrument module
+field and the solar-wind field (symtop_gen.environment.pressure) drive the multi-field dynamics
+(symtop_gen.models.fields); the same member is also run noise-free, and the instrument module
 compares the two:
 
 * attitude perturbation (rad) = angle between the perturbed and the noise-free spin axes,
@@ -30,12 +30,12 @@ from typing import Optional
 
 import numpy as np
 
-from generated import instrument as GIN
-from symtop_gen import instrument as INS
-from symtop_gen import multifield as MF
-from symtop_gen.dynamics import invariants
-from symtop_gen.fields import DAY, PressureSeries, RadiationField, SolarWindField
-from symtop_gen.spacecraft import FAME, FAME_SPIN_PERIOD, FAME_SUN_ANGLE, Spacecraft
+from symtop_gen.generated import instrument as GIN
+from symtop_gen.analysis import instrument as INS
+from symtop_gen.models import fields as MF
+from symtop_gen.models.shield import invariants
+from symtop_gen.environment.pressure import DAY, PressureSeries, RadiationField, SolarWindField
+from symtop_gen.models.spacecraft import FAME, FAME_SPIN_PERIOD, FAME_SUN_ANGLE, Spacecraft
 
 SOURCES = ("radiation", "wind", "both")
 
@@ -118,7 +118,7 @@ def member_fields(cfg, source, i, radiation=None, wind=None):
 def initial_state(sc, cfg, P_rad):
     """Spin axis at the Sun angle, spinning at 2 pi / spin_period, node rate set to the
     closed-form steady precession rate (memo eq. 57) so that little nutation is excited."""
-    from symtop_gen.dynamics import precession_rate
+    from symtop_gen.design import precession_rate
     w = 2 * math.pi / cfg.spin_period
     dphi = precession_rate(sc, cfg.sun_angle, w, np.array([0.0, 0.0, -1.0]), P_rad)
     return np.array([0.0, cfg.sun_angle, 0.0, dphi, 0.0, w])
@@ -137,8 +137,8 @@ def _params(sc, cfg, source, members, radiation, wind):
 
 def _integrate_members(sc, cfg, source, members, radiation, wind, y0, use_many):
     """Sampled solutions (len(members), 6, k) and statuses of the given members."""
-    from symtop_gen.ensemble import integrate_many
-    from symtop_gen.integrator import integrate
+    from symtop_gen.propagators.ensemble import integrate_many
+    from symtop_gen.propagators.dop853 import integrate
     te = t_eval_of(cfg)
     T = te[-1]
     P = _params(sc, cfg, source, members, radiation, wind)
@@ -224,8 +224,8 @@ def run(sc=FAME, cfg: Optional[FluctuationConfig] = None, sources=SOURCES, runne
 
     runner "local" (integrate_many) or "dask" (needs ``client``, a dask.distributed.Client;
     ``chunk`` members per task, default 1/4 of them).  Returns an :class:`EnsembleReport`."""
-    from symtop_gen.ensemble import integrate_many  # noqa: F401  (fail early if missing)
-    from symtop_gen.integrator import integrate
+    from symtop_gen.propagators.ensemble import integrate_many  # noqa: F401  (fail early if missing)
+    from symtop_gen.propagators.dop853 import integrate
     if not isinstance(sc, Spacecraft):
         raise ValueError(f"sc must be a symtop_gen.Spacecraft, got {type(sc).__name__}")
     cfg = (cfg or FluctuationConfig()).check()
@@ -286,9 +286,10 @@ def characteristic_frequencies(sc, cfg, y0):
 def numeric_checks():
     """`make check` rows (issue 5): the compiled multi-field RHS against a Python evaluation of
     the same series and generated torques, and a transit on a torque-free scan at known phase."""
-    from generated import symtop_rhs as GR
-    from symtop_gen.dynamics import simulate, torque
-    from symtop_gen.fields import RadiationField, SolarWindField
+    from symtop_gen.generated import symtop_rhs as GR
+    from symtop_gen.models.fixed_sun import simulate
+    from symtop_gen.models.shield import torque
+    from symtop_gen.environment.pressure import RadiationField, SolarWindField
     sc = FAME
     series = [RadiationField().realize(0.0, 0.2 * DAY, 300.0, 1),
               SolarWindField().realize(0.0, 0.2 * DAY, 300.0, 2)]

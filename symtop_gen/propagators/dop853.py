@@ -496,7 +496,7 @@ def _build_kernels(rhs, n_state=None):
     this project's machines); nothing is reassociated, and ``rhs`` keeps its own flags."""
     ns = {"math": math, "rhs": rhs}
     src = _KERNEL_SOURCE if n_state is None else _kernel_source(n_state)
-    exec(compile(src, "<symtop_gen.integrator DOP853 kernels>", "exec"), ns)
+    exec(compile(src, "<symtop_gen.propagators.dop853 DOP853 kernels>", "exec"), ns)
     return njit(fastmath={"contract"})(ns["step_stages"]), njit(ns["dense_stages"])
 
 

@@ -46,7 +46,7 @@ from numba import njit
 from scipy.optimize import brentq
 from scipy.stats import norm
 
-from .noise import (PowerLawSpectrum, gaussian_series, interp_uniform, interp_uniform_cubic,
+from symtop_gen.environment.noise import (PowerLawSpectrum, gaussian_series, interp_uniform, interp_uniform_cubic,
                     interp_uniform_rows, interpolate, synthesis_variance)
 
 __all__ = [
@@ -217,7 +217,7 @@ def kepler_r_au(e: float = 0.0167086, t_perihelion: float = 0.0,
     returns (a/r)^2; valid for 0 <= e <= its ECCENTRICITY_MAX).  Defaults: the Earth's orbit
     (J2000 e, anomalistic year, a).
     """
-    from generated import sunline as GL
+    from symtop_gen.generated import sunline as GL
     _check("kepler_r_au", "e", e, 0.0, GL.ECCENTRICITY_MAX, lo_open=False)
     _check("kepler_r_au", "period", period, 0.0, 1e12, unit="s")
     _check("kepler_r_au", "a_au", a_au, 0.0, 1e3)
@@ -499,7 +499,7 @@ class SolarWindField:
     processes with PSD shape :func:`wind_log_spectrum` (flat below ``f_corr``, ``f^slope``
     above), drawn in that order from one ``Generator(PCG64(seed))``.  So ``V`` and ``N`` are
     exactly log-normal at every instant (the unit variance is that of the resolved band, see
-    :mod:`symtop_gen.noise`), ``n_w`` is the wind's direction in the Sun's frame (radial, -Z,
+    :mod:`symtop_gen.environment.noise`), ``n_w`` is the wind's direction in the Sun's frame (radial, -Z,
     plus non-radial flow angles ``th_x`` toward +X and ``th_y`` toward +Y) and ``p_hat`` is its
     direction relative to the spacecraft, which moves along -X at ``v_orb``: with no scatter
     the aberration angle is exactly ``atan(v_orb / V)`` toward +X (4.26 deg at 400 km/s).

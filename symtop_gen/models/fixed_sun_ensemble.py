@@ -9,16 +9,16 @@ differs.  Like that mode (the memo's fully lit model), a member stops where its 
 being fully lit; it does not continue through a partly lit phase.
 
 No physics here: the right-hand side, events and invariants are the generated functions used by
-:mod:`symtop_gen.dynamics`; this module validates, packs parameter vectors, and reports.
+:mod:`symtop_gen.models.fixed_sun`; this module validates, packs parameter vectors, and reports.
 """
 from dataclasses import dataclass, field
 from typing import List, Optional, Tuple
 
 import numpy as np
 
-from symtop_gen.dynamics import (EVENT_NAMES, SimulationResult, _drift, along_z,
-                                 body_direction, check_lit, fully_lit_pair, params_vector)
-from symtop_gen.spacecraft import (Spacecraft, check_pressure, check_state, check_t_end,
+from symtop_gen.models.shield import EVENT_NAMES, _drift, along_z, body_direction, check_lit, fully_lit_pair, params_vector
+from symtop_gen.result import SimulationResult
+from symtop_gen.models.spacecraft import (Spacecraft, check_pressure, check_state, check_t_end,
                                    check_t_eval, check_unit_vector)
 
 __all__ = ["EnsembleSimulation", "simulate_many"]
@@ -120,7 +120,7 @@ def simulate_many(sc, y0s, t_end, p_hat, P, t_eval=None, rtol=1e-10, atol=1e-12,
 
     Every member stops where the model stops being valid (shield not fully lit, top unlit,
     theta at 0 or pi), with its own stop_reason; the others go on."""
-    from symtop_gen.ensemble import integrate_many
+    from symtop_gen.propagators.ensemble import integrate_many
     y0s = np.asarray(y0s, dtype=np.float64)
     if y0s.ndim != 2 or y0s.shape[1] != 6 or y0s.shape[0] < 1:
         raise ValueError(f"y0s must have shape (N, 6) with N >= 1, got {y0s.shape}")

@@ -23,7 +23,7 @@ import math
 import numba
 import numpy as np
 
-from generated import instrument as GI
+from symtop_gen.generated import instrument as GI
 
 FAME_BASIC_ANGLE = math.radians(84.3)
 

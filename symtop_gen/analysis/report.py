@@ -14,7 +14,7 @@ Writes ``build/results/report.md`` with PNG plots and tables:
 Every section states the command and the seed that made it.  Sizes: default (a few minutes on
 2 cores), ``--full`` (larger ensembles, longer runs), ``--quick`` (a smoke test).
 
-    python -m symtop_gen.results [--quick | --full] [--out DIR] [--seed N] [--members N] [--days D]
+    python -m symtop_gen.analysis.report [--quick | --full] [--out DIR] [--seed N] [--members N] [--days D]
 """
 import argparse
 import json
@@ -191,8 +191,8 @@ def section_nutation(out, size, P, plt):
 
 def section_ratio(out, size, seed, plt):
     import symtop_gen as st
-    from symtop_gen import fluctuations as FL
-    from symtop_gen.fields import RadiationField, SolarWindField
+    from symtop_gen.analysis import fluctuations as FL
+    from symtop_gen.environment.pressure import RadiationField, SolarWindField
     sc = st.FAME
     wind = SolarWindField()
     rad = RadiationField(fluctuations=False)
@@ -243,7 +243,7 @@ def _fmt(x, unit):
 
 def section_fluctuations(out, size, seed, plt, runner, client, cmd):
     import symtop_gen as st
-    from symtop_gen import fluctuations as FL
+    from symtop_gen.analysis import fluctuations as FL
     cfg = FL.FluctuationConfig(n_members=size["n_members"], days=size["days"], seed=seed)
     t0 = time.time()
     rep = FL.run(st.FAME, cfg, runner=runner, client=client)
@@ -338,7 +338,7 @@ def section_fluctuations(out, size, seed, plt, runner, client, cmd):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="python -m symtop_gen.results",
+    ap = argparse.ArgumentParser(prog="python -m symtop_gen.analysis.report",
                                  description="Write build/results/report.md with plots and tables.")
     g = ap.add_mutually_exclusive_group()
     g.add_argument("--quick", action="store_true", help="tiny sizes (a smoke test)")
@@ -362,12 +362,12 @@ def main(argv=None):
         if not (0 < args.days <= 400):
             raise ValueError(f"--days must be in (0, 400], got {args.days}")
         size["days"] = args.days
-    cmd = "python -m symtop_gen.results " + " ".join(argv if argv is not None else sys.argv[1:])
+    cmd = "python -m symtop_gen.analysis.report " + " ".join(argv if argv is not None else sys.argv[1:])
     cmd = cmd.strip()
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     plt = _plt()
-    from symtop_gen.fields import RadiationField
+    from symtop_gen.environment.pressure import RadiationField
     P = float(RadiationField(fluctuations=False).P_1au)
     t0 = time.time()
     client = cluster = None

@@ -1,4 +1,4 @@
-"""Emit numba functions from SymPy expressions (used by ``python -m derive``).
+"""Emit numba functions from SymPy expressions (used by ``python -m symtop_gen.derive``).
 
 In the manner of PyDy's ``codegen/matrix_generator.py``: one common-subexpression pass over all
 outputs of a function together, a printer that prints every input symbol as an array element,
@@ -111,30 +111,29 @@ def render_function(fn: Function):
     return "\n".join(lines) + "\n"
 
 
-def source_hash(paths, root):
-    """sha256 over the given source files: their paths relative to root and their contents
-    (independent of where the checkout lives)."""
+def source_hash(sources):
+    """sha256 over the given (label, path) source files: their labels (repository paths) and
+    contents, independent of where the checkout or installation lives."""
     h = hashlib.sha256()
-    root = Path(root).resolve()
-    for p in sorted(Path(p).resolve() for p in paths):
-        h.update(p.relative_to(root).as_posix().encode())
+    for label, p in sorted(sources):
+        h.update(label.encode())
         h.update(b"\0")
-        h.update(p.read_bytes())
+        h.update(Path(p).read_bytes())
     return h.hexdigest()[:16]
 
 
-def render_module(doc, functions, sources, root, constants=None):
+def render_module(doc, functions, sources, constants=None):
     """A whole generated module: header, imports, constants, functions."""
     # an item with its own ``render()`` (returning source and setting ``op_count``) is emitted
     # as it renders itself, e.g. derive/taylor.py's recurrence kernels
     bodies = [f.render() if hasattr(f, "render") else render_function(f) for f in functions]
     total = sum(f.op_count for f in functions)
-    rel = sorted(Path(s).resolve().relative_to(Path(root).resolve()).as_posix() for s in sources)
+    rel = sorted(label for label, _ in sources)
     header = [
         "# GENERATED FILE -- DO NOT EDIT.",
-        "# Produced by `make derive` (python -m derive) from: " + ", ".join(rel),
+        "# Produced by `make derive` (python -m symtop_gen.derive) from: " + ", ".join(rel),
         "# SymPy %s; total operation count after CSE: %d" % (sp.__version__, total),
-        "# Derivation source hash: %s" % source_hash(sources, root),
+        "# Derivation source hash: %s" % source_hash(sources),
         '"""%s"""' % doc.strip(),
         "import math",
         "",

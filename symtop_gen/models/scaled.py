@@ -16,11 +16,12 @@ Any constant rates are exact (the substitution is an identity); good ones keep v
 import numba
 import numpy as np
 
-from generated import scaled_state as GX
-from symtop_gen.dynamics import (EVENT_NAMES, N_P, SimulationResult, _check_sc, _drift,
-                                 body_direction, check_lit, invariants, params_vector,
-                                 precession_rate, THETA_MIN)
-from symtop_gen.spacecraft import (_finite, check_pressure, check_state, check_t_end, check_t_eval,
+from symtop_gen.generated import scaled_state as GX
+from symtop_gen.models.shield import EVENT_NAMES, N_P, _check_sc, _drift, body_direction, check_lit, invariants, params_vector
+from symtop_gen.result import SimulationResult
+from symtop_gen.design import precession_rate
+from symtop_gen.models.spacecraft import THETA_MIN
+from symtop_gen.models.spacecraft import (_finite, check_pressure, check_state, check_t_end, check_t_eval,
                                    check_unit_vector)
 
 __all__ = ["simulate_scaled", "default_mean_rates"]
@@ -91,7 +92,7 @@ def simulate_scaled(sc, y0, t_end, p_hat, P, rtol=1e-13, atol=1e-15, t_eval=None
     this state can use); mean_rates = (W_phi, W_psi) in rad/s, default
     :func:`default_mean_rates`.  Returns a SimulationResult in the plain state, method
     "compiled-scaled"."""
-    from symtop_gen.integrator import integrate
+    from symtop_gen.propagators.dop853 import integrate
     y0, t_end, p_hat, P, t_eval, w, p, ys0 = scaled_problem(sc, y0, t_end, p_hat, P, t_eval,
                                                             mean_rates)
     r = integrate(GX.rhs_scaled, ys0, (0.0, t_end), p, rtol=rtol, atol=atol, t_eval=t_eval,

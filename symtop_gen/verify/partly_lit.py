@@ -41,7 +41,7 @@ def aligned_state(sc, k, n0=N0):
 
 
 def romberg_quadrature(sc, pb, P, part, n0=N0, levels=4):
-    from symtop_gen.check import quadrature_torque
+    from symtop_gen.verify.check import quadrature_torque
     T = [quadrature_torque(sc, pb, P, part, n_gamma=n0 * 2 ** j) for j in range(levels)]
     for m in range(1, levels):
         f = 4.0 ** m
@@ -52,7 +52,7 @@ def romberg_quadrature(sc, pb, P, part, n0=N0, levels=4):
 def check_vs_quadrature(n=40, seed=42):
     """max relative difference, generated partly lit torque vs Romberg-extrapolated quadrature:
     n states with the top lit (cone, total) and n/4 with the top dark (cone only)."""
-    from generated import partly_lit as GPL
+    from symtop_gen.generated import partly_lit as GPL
     rng = np.random.default_rng(seed)
     worst = 0.0
     out = np.empty(3)
@@ -71,7 +71,7 @@ def check_vs_quadrature(n=40, seed=42):
 
 def random_partly_lit_case(rng):
     import symtop_gen as st
-    from symtop_gen.shadow import lit_state
+    from symtop_gen.models.partly_lit import lit_state
     while True:
         sc = _random_sc(rng)
         ang = rng.uniform(0.05, 3.1, 3)
@@ -86,7 +86,7 @@ def check_vs_plain_quadrature(n=8, seed=5, n_gamma=2 ** 16):
     """max relative difference at random (unaligned) partly lit states, st.torque vs the
     quadrature with n_gamma plain azimuth nodes (its own error is O(h^2) at the shadow lines)."""
     import symtop_gen as st
-    from symtop_gen.check import quadrature_torque
+    from symtop_gen.verify.check import quadrature_torque
     rng = np.random.default_rng(seed)
     worst = 0.0
     for _ in range(n):
@@ -103,8 +103,8 @@ def check_continuity(n=200, seed=3, d=1e-9):
     and |K(alpha+d) - K_full(alpha+d)|/|K|, Sun angle from the body axis = theta, p_hat = -Z.
     K is st.torque (whichever form holds), K_full the fully lit eq. 47 past its range."""
     import symtop_gen as st
-    from generated import shield_torque as GS
-    from symtop_gen.shadow import lit_state
+    from symtop_gen.generated import shield_torque as GS
+    from symtop_gen.models.partly_lit import lit_state
     rng = np.random.default_rng(seed)
     ph = np.array([0.0, 0.0, -1.0])
     raw = excess = 0.0

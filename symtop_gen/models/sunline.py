@@ -13,12 +13,12 @@ import math
 import numba
 import numpy as np
 
-from generated import constants as C
-from generated import shield_torque as GS
-from generated import sunline as GL
-from symtop_gen.dynamics import (SimulationResult, _check_sc, body_direction, check_lit,
-                                 validity_events)
-from symtop_gen.spacecraft import (_finite, check_pressure, check_state, check_t_end, check_t_eval,
+from symtop_gen.generated import constants as C
+from symtop_gen.generated import shield_torque as GS
+from symtop_gen.generated import sunline as GL
+from symtop_gen.result import SimulationResult
+from symtop_gen.models.shield import _check_sc, body_direction, check_lit, validity_events
+from symtop_gen.models.spacecraft import (_finite, check_pressure, check_state, check_t_end, check_t_eval,
                                    check_unit_vector)
 
 ORBITS = ("circular", "kepler")
@@ -103,7 +103,7 @@ def precession_rate_sunline(sc, theta, spin_rate, p_hat, P, phi=0.0, orbit="circ
     frame for an axis starting at Sun angle theta, node phi: (eq. 57 rate, first-order,
     second-order in lamb').  lambda' is taken at t = 0 (constant on the circular orbit; on the
     Keplerian orbit the expectation is for the instantaneous lambda' and pressure)."""
-    from symtop_gen.dynamics import precession_rate
+    from symtop_gen.design import precession_rate
     precession_rate(sc, theta, spin_rate, p_hat, P, phi)      # validates everything
     st0 = orbit_state(0.0, orbit, eccentricity, mean_anomaly0, year)
     out = np.empty(5)
@@ -131,7 +131,7 @@ def simulate_sunline(sc, y0, t_end, p_hat, P, orbit="circular", eccentricity=Non
     orb = orbit_vector(orbit, eccentricity, mean_anomaly0, year)
     p = params_vector_sunline(sc, p_hat, P, orb)
     t_eval = check_t_eval(t_eval, t_end)
-    from symtop_gen.integrator import integrate
+    from symtop_gen.propagators.dop853 import integrate
     r = integrate(GL.rhs_symtop_sunline, y0, (0.0, t_end), p, rtol=rtol, atol=atol,
                   t_eval=t_eval, events=sunline_events, n_events=3, event_names=EVENT_NAMES,
                   max_steps=max_steps)
@@ -156,7 +156,7 @@ def momentum_azimuth(sc, t, y, orb=None):
     samples y (6, n) at times t: L = (sin th sin ph, -sin th cos ph, cos th) |L| as the spin
     axis (memo eq. 10, third row).  orb None: fixed-frame run (generated invariants), else a
     Sun-line run on that orbit vector (full body rate)."""
-    from generated import invariants as GI
+    from symtop_gen.generated import invariants as GI
     inv = np.empty(6)
     s = np.empty(5)
     az = np.empty(len(t))

@@ -2,7 +2,7 @@
 
 ``integrate_many`` runs N independent initial-value problems (one initial
 state and one parameter vector per member) with the compiled DOP853 core of
-:mod:`symtop_gen.integrator`, in parallel over the machine's cores with
+:mod:`symtop_gen.propagators.dop853`, in parallel over the machine's cores with
 ``numba.prange`` inside a single compiled function.  Each member is exactly the
 computation :func:`symtop_gen.integrator.integrate` performs (the same
 compiled core with the same inputs), so the results are bit-identical to a
@@ -14,7 +14,7 @@ members are handed out to threads one at a time (``parallel_chunksize(1)``),
 which balances members of very different cost.
 
 Method, error norm, step-size controller and references: see
-:mod:`symtop_gen.integrator` (Hairer, Nørsett & Wanner 1993, Sec. II.4-II.6;
+:mod:`symtop_gen.propagators.dop853` (Hairer, Nørsett & Wanner 1993, Sec. II.4-II.6;
 SciPy's ``scipy.integrate._ivp.rk.DOP853``).
 """
 from __future__ import annotations
@@ -27,7 +27,7 @@ import numba
 import numpy as np
 from numba import njit, prange
 
-from .integrator import (
+from symtop_gen.propagators.dop853 import (
     EVENT,
     IntegrationResult,
     _check_first_step,

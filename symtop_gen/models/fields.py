@@ -17,7 +17,7 @@ Flat parameter vector ``p`` (one per ensemble member, so that
          (P_f[n_f], p_hat_f[n_f, 3] row-major) for f in 0..m-1,  tail-padding]
 
 Stops: where the shield stops being fully lit for any field or the top is unlit
-(events ``shield_partly_lit``, ``top_unlit``, as in :mod:`symtop_gen.dynamics`), where theta
+(events ``shield_partly_lit``, ``top_unlit``, as in :mod:`symtop_gen.models.fixed_sun`), where theta
 reaches 0 or pi, and -- since series are never extrapolated -- the right-hand side is NaN
 outside a series' grid (the run then stops with a non-finite status, reported as
 ``left_series_grid``); :func:`simulate_fields` refuses a ``t_end`` beyond any grid up front.
@@ -29,10 +29,10 @@ from typing import Optional, Sequence
 import numba
 import numpy as np
 
-from generated import shield_torque as GS
-from generated import symtop_rhs as GR
-from symtop_gen.fields import PressureSeries, pressure_at
-from symtop_gen.spacecraft import THETA_MIN, Spacecraft, check_state, check_t_eval, _finite
+from symtop_gen.generated import shield_torque as GS
+from symtop_gen.generated import symtop_rhs as GR
+from symtop_gen.environment.pressure import PressureSeries, pressure_at
+from symtop_gen.models.spacecraft import THETA_MIN, Spacecraft, check_state, check_t_eval, _finite
 
 HEADER = 4          # I_xy, I_z, m, cubic
 PER_FIELD = 11      # geom (8), t0, dt, n
@@ -213,11 +213,11 @@ def simulate_fields(sc, y0, t_end, fields: Sequence[PressureSeries], t0=0.0, rto
                     atol=1e-12, t_eval=None, cubic=True, max_steps=10 ** 8):
     """Integrate memo eq. (18) under the summed torques of several time-dependent fields.
 
-    fields: PressureSeries (symtop_gen.fields), e.g. RadiationField().realize(...) and
+    fields: PressureSeries (symtop_gen.environment.pressure), e.g. RadiationField().realize(...) and
     SolarWindField().realize(...).  [t0, t_end] must lie within every series' grid
     (ValueError otherwise: series are not extrapolated).  cubic: Catmull-Rom (C1)
     interpolation of the series (default; linear has kinks the step control must resolve)."""
-    from symtop_gen.integrator import integrate
+    from symtop_gen.propagators.dop853 import integrate
     fields = _check_series(fields)
     y0 = check_state(y0)
     t0 = _finite("t0", t0)

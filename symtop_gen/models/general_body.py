@@ -29,12 +29,13 @@ from typing import Optional
 import numba
 import numpy as np
 
-from generated import general_body as GG
-from generated import quaternion as GQ
-from generated import shield_torque as GS
-from generated import symtop_rhs as GR
-from symtop_gen.dynamics import SimulationResult, check_lit, params_vector, validity_events
-from symtop_gen.spacecraft import (THETA_MIN, Spacecraft, _finite, check_positive, check_pressure,
+from symtop_gen.generated import general_body as GG
+from symtop_gen.generated import quaternion as GQ
+from symtop_gen.generated import shield_torque as GS
+from symtop_gen.generated import symtop_rhs as GR
+from symtop_gen.result import SimulationResult
+from symtop_gen.models.shield import check_lit, params_vector, validity_events
+from symtop_gen.models.spacecraft import (THETA_MIN, Spacecraft, _finite, check_positive, check_pressure,
                                    check_state, check_t_end, check_t_eval, check_unit_vector)
 
 FORMULATIONS = ("euler", "quaternion", "auto")
@@ -332,7 +333,7 @@ def simulate_general(sc, y0, t_end, p_hat, P, rtol=1e-10, atol=1e-12, t_eval=Non
     t_eval = check_t_eval(t_eval, t_end)
     if P > 0:
         check_lit(body, _pb_quat(yq0, p_hat))
-    from symtop_gen.integrator import integrate
+    from symtop_gen.propagators.dop853 import integrate
 
     if sym is not None:
         rhs_e, pe = GR.rhs_symtop, params_vector(sym, p_hat, P)

@@ -1,6 +1,6 @@
 """Seeded stationary Gaussian noise with a prescribed power spectral density.
 
-Everything here is generic (no solar physics); :mod:`symtop_gen.fields` builds the pressure
+Everything here is generic (no solar physics); :mod:`symtop_gen.environment.pressure` builds the pressure
 fields on top of it.  SI units: time in s, frequency in Hz, a PSD of a quantity ``x`` in
 ``[x]^2 / Hz``.
 

@@ -13,7 +13,7 @@ import numpy as np
 
 def fame():
     import symtop_gen as st
-    from generated.constants import RADIATION_PRESSURE_1AU
+    from symtop_gen.generated.constants import RADIATION_PRESSURE_1AU
     w = 2 * math.pi / st.FAME_SPIN_PERIOD
     y0 = np.array([0.0, st.FAME_SUN_ANGLE, 0.0, 0.0, 0.0, w])
     return st.FAME, y0, np.array([0.0, 0.0, -1.0]), RADIATION_PRESSURE_1AU
@@ -26,7 +26,7 @@ def _wrap(d):
 def quat_vs_euler(days=30.0, n_out=4001, rtol=1e-10, atol=1e-12):
     """FAME: Euler-angle run (st.simulate, memo eq. 18) vs the quaternion run, same t_eval."""
     import symtop_gen as st
-    from symtop_gen import general as G
+    from symtop_gen.models import general_body as G
     sc, y0, p, P = fame()
     T = days * 86400.0
     te = np.linspace(0.0, T, n_out)
@@ -47,7 +47,7 @@ def quat_vs_euler(days=30.0, n_out=4001, rtol=1e-10, atol=1e-12):
 def general_vs_symtop(days=5.0):
     """GeneralSpacecraft with I_x = I_y (rhs_general, memo eq. 15) vs st.simulate (eq. 18)."""
     import symtop_gen as st
-    from symtop_gen import general as G
+    from symtop_gen.models import general_body as G
     sc, y0, p, P = fame()
     T = days * 86400.0
     te = np.linspace(0.0, T, 501)
@@ -80,8 +80,8 @@ def pole_case(cone=0.3, incl=0.6, spin_period=1200.0):
 def pole_passage(t_end=3600.0, n_out=721, rtol=1e-10, atol=1e-12):
     """Through theta = 0: quaternion and auto runs vs the closed form; the Euler form stops."""
     import symtop_gen as st
-    from symtop_gen import general as G
-    from generated import quaternion as GQ
+    from symtop_gen.models import general_body as G
+    from symtop_gen.generated import quaternion as GQ
     sc, ang, om, L_ref, Rm = pole_case()
     yq0 = np.concatenate([np.empty(4), om])
     GQ.euler_to_quat(ang, yq0[:4])

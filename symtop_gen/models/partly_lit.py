@@ -21,9 +21,9 @@ from types import SimpleNamespace
 import numba
 import numpy as np
 
-from generated import partly_lit as GPL
-from generated import shield_torque as GS
-from symtop_gen.dynamics import N_P, validity_events
+from symtop_gen.generated import partly_lit as GPL
+from symtop_gen.generated import shield_torque as GS
+from symtop_gen.models.shield import N_P, validity_events
 
 PARTLY_LIT_EVENT_NAMES = ("shield_fully_lit", "top_unlit", "theta_singular")
 MAX_STALLED_RESTARTS = 100  # consecutive boundary events without progress in t: grazing
@@ -54,7 +54,7 @@ def partly_lit_events(t, y, p, out):
 
 
 def _segment_compiled(rhs, events, names, y0, t0, t_end, p, rtol, atol, t_eval, max_steps):
-    from symtop_gen.integrator import integrate
+    from symtop_gen.propagators.dop853 import integrate
     r = integrate(rhs, y0, (t0, t_end), p, rtol=rtol, atol=atol, t_eval=t_eval, events=events,
                   n_events=3, event_names=names, max_steps=max_steps)
     return SimpleNamespace(t=r.t, y=r.y, t_final=r.t_final, y_final=r.y_final, status=r.status,
@@ -96,7 +96,7 @@ def simulate_segments(sc, y0, t_end, p, rtol, atol, t_eval, method, max_steps):
     crossing (see the module docstring).  Returns a SimpleNamespace with the fields of
     SimulationResult (t, y, t_final, y_final, status, message, stop_reason, n_steps, n_rhs)
     and crossings [(t, state entered)]."""
-    from symtop_gen.dynamics import EVENT_NAMES, body_direction, fully_lit_functions
+    from symtop_gen.models.shield import EVENT_NAMES, body_direction, fully_lit_functions
     seg_run = _segment_compiled if method == "compiled" else _segment_scipy
     P, p_hat = float(p[5]), np.asarray(p[2:5])
     lit = P == 0.0 or lit_state(sc, body_direction(y0[0], y0[1], y0[2], p_hat)) == "fully_lit"

@@ -1,0 +1,179 @@
+"""What every symmetric-top model shares, over generated/: the pressure direction in body
+components (memo eq. 37), the lit margins (eq. 33) and the checks built on them, the torque
+(eqs. 47, 49, and the partly lit closed form), the fused right-hand side (eqs. 18, 51-54), its
+parameter vector and validity events, and the invariants (eqs. 14, 20).
+
+No physics is written here: every formula is a generated function (``make derive``).  Frames:
+``p_hat`` is the unit direction of momentum flow (away from the Sun) in reference-frame
+components; torques are in body components; y = (phi, theta, psi, phi', theta', psi').
+"""
+import math
+
+import numba
+import numpy as np
+
+from symtop_gen.generated import constants as C
+from symtop_gen.generated import invariants as GI
+from symtop_gen.generated import partly_lit as GPL
+from symtop_gen.generated import shield_torque as GS
+from symtop_gen.generated import symtop_rhs as GR
+from symtop_gen.models.spacecraft import (THETA_MIN, Spacecraft, check_pressure, check_state,
+                                          check_unit_vector, _finite)
+
+
+PARTS = ("cone", "top", "total")
+N_P = len(C.PARAMS)          # the fused RHS's own parameters; geom follows them
+EVENT_NAMES = ("shield_partly_lit", "top_unlit", "theta_singular")
+
+
+def _check_sc(sc):
+    if not isinstance(sc, Spacecraft):
+        raise ValueError(f"sc must be a symtop_gen.Spacecraft, got {type(sc).__name__}")
+    return sc
+
+
+def body_direction(phi, theta, psi, p_hat):
+    """memo eq. (37): p_hat in body components."""
+    out = np.empty(3)
+    GS.body_direction(np.array([phi, theta, psi], dtype=np.float64), p_hat, out)
+    return out
+
+
+def lit_margins(sc, pb):
+    """(min cos chi over the cone, cos chi of the top), memo eq. (33)."""
+    out = np.empty(2)
+    GS.lit_margins(pb, sc.geom, out)
+    return out
+
+
+def sun_angle(pb):
+    """Angle between the body z axis and the Sun (-p_hat), rad."""
+    return math.acos(max(-1.0, min(1.0, -float(pb[2]))))
+
+
+def check_lit(sc, pb, part="total"):
+    """Raise ValueError if the closed forms of memo eqs. (47), (49) do not hold at this state."""
+    m = lit_margins(sc, pb)
+    xi = sun_angle(pb)
+    if m[1] <= 0.0:
+        raise ValueError(
+            f"p_hat: the flat top is unlit (Sun angle {math.degrees(xi):.3f} deg >= 90 deg); the "
+            "model assumes the body is shielded, valid range: Sun angle in [0, 90) deg")
+    if part != "top" and m[0] <= 0.0:
+        raise ValueError(
+            f"p_hat: the shield is not fully lit (Sun angle {math.degrees(xi):.4f} deg >= cone "
+            f"angle alpha = {math.degrees(sc.alpha):.4f} deg); the fully lit closed form (memo "
+            "eqs. 33, 47) is valid for Sun angle < alpha")
+
+
+def torque(sc, phi, theta, psi, p_hat, P, part="total"):
+    """Body-frame torque (N m, shape (3,)) of pressure P (N/m^2) flowing along p_hat (ref frame).
+
+    part: "cone" (memo eq. 47), "top" (eq. 49) or "total".  A partly lit shield (Sun angle >
+    alpha) uses the lit-arc closed form (issue 4.2, generated/partly_lit.py).  Raises ValueError
+    where the model is invalid: the flat top unlit (the body is no longer shielded)."""
+    _check_sc(sc)
+    if part not in PARTS:
+        raise ValueError(f"part must be one of {PARTS}, got {part!r}")
+    phi, theta, psi = (_finite(n, v) for n, v in (("phi", phi), ("theta", theta), ("psi", psi)))
+    p_hat = check_unit_vector("p_hat", p_hat)
+    P = check_pressure(P)
+    pb = body_direction(phi, theta, psi, p_hat)
+    check_lit(sc, pb, "top")
+    out = np.empty(3)
+    fn = {"cone": GS.torque_cone, "top": GS.torque_top, "total": GS.torque_total}[part]
+    if part != "top" and lit_margins(sc, pb)[0] <= 0.0:        # partly lit (issue 4.2)
+        fn = {"cone": GPL.torque_cone_partial, "total": GPL.torque_total_any}[part]
+    fn(pb, sc.geom, P, out)
+    return out
+
+
+def params_vector(sc, p_hat, P):
+    """Parameters of generated rhs_symtop (constants.PARAMS) followed by geom (for events)."""
+    k = np.empty(2)
+    GS.torque_coefficients(sc.geom, k)
+    head = np.array([sc.I_xy, sc.I_z, p_hat[0], p_hat[1], p_hat[2], P, k[0], k[1]])
+    return np.concatenate([head, sc.geom])
+
+
+def rhs(t, y, sc, p_hat, P):
+    """dy/dt, shape (6,): memo eqs. (18), (51)-(54) with the shield and top (partly lit shield:
+    generated rhs_symtop_any, issue 4.2; the top must be lit)."""
+    _check_sc(sc)
+    _finite("t", t)
+    y = check_state(y)
+    p_hat = check_unit_vector("p_hat", p_hat)
+    P = check_pressure(P)
+    fn = fully_lit_functions(p_hat)[0]
+    if P > 0:
+        pb = body_direction(y[0], y[1], y[2], p_hat)
+        check_lit(sc, pb, "top")
+        if lit_margins(sc, pb)[0] <= 0.0:                      # partly lit (issue 4.2)
+            fn = GPL.rhs_symtop_any
+    out = np.empty(6)
+    fn(float(t), y, params_vector(sc, p_hat, P), out)
+    return out
+
+
+@numba.njit(cache=True)
+def validity_events(y, p_ref, P, geom, out):
+    """out = (min cos chi on the cone, cos chi of the top, |sin theta| - THETA_MIN): the fully
+    lit Euler-angle model holds while all three are > 0 (the lit ones only matter if P > 0)."""
+    GS.validity_margins(y, p_ref, geom, out)        # generated: memo eq. (33), |sin theta|
+    if not P > 0.0:
+        out[0] = 1.0
+        out[1] = 1.0
+    out[2] -= THETA_MIN
+
+
+@numba.njit(cache=True)
+def symtop_events(t, y, p, out):
+    """Validity events of the fully lit Euler-angle model (> 0 while valid), p as rhs_symtop's."""
+    validity_events(y, p[2:5], p[5], p[N_P:], out)
+
+
+@numba.njit(cache=True)
+def symtop_events_z(t, y, p, out):
+    """symtop_events for p_hat along Z (p[2] = p[3] = 0): the generated margins with
+    p_X = p_Y = 0 substituted (no phi, two libm calls fewer)."""
+    GS.validity_margins_z(y, p[2:5], p[N_P:], out)
+    if not p[5] > 0.0:
+        out[0] = 1.0
+        out[1] = 1.0
+    out[2] -= THETA_MIN
+
+
+def along_z(p_hat):
+    """True when p_hat is exactly along the reference Z axis (p_X = p_Y = 0)."""
+    return float(p_hat[0]) == 0.0 and float(p_hat[1]) == 0.0
+
+
+def fully_lit_functions(p_hat):
+    """(rhs, events) of the fully lit model (memo eqs. 18, 51-54) for this p_hat: generated
+    rhs_symtop_z / validity_margins_z (p_X = p_Y = 0 substituted: phi drops out, 41 operations
+    and two libm calls instead of 59 and four) when p_hat is along Z, else rhs_symtop.  Chosen
+    here, per run, not by a branch inside compiled code (which would keep the compiler from
+    inlining either)."""
+    return fully_lit_pair(along_z(p_hat))
+
+
+def fully_lit_pair(p_along_z):
+    """(rhs, events): the p_hat-along-Z pair if p_along_z, else the general one."""
+    return (GR.rhs_symtop_z, symtop_events_z) if p_along_z else (GR.rhs_symtop, symtop_events)
+
+
+def invariants(sc, y):
+    """(Omega_z, kinetic energy, |L|, L_ref x, y, z) at state y (memo eqs. 14, 20)."""
+    out = np.empty(6)
+    GI.invariants(np.asarray(y, dtype=np.float64), sc.inertia, out)
+    return out
+
+
+def _drift(sc, y0, y1, P):
+    i0, i1 = invariants(sc, y0), invariants(sc, y1)
+    rel = lambda a, b: abs(b - a) / max(abs(a), 1e-300)  # noqa: E731
+    d = {"axial_rate": rel(i0[0], i1[0])}          # K_z = 0 for the shield torques (eq. 20)
+    if P == 0.0:
+        d["energy"] = rel(i0[1], i1[1])
+        d["angular_momentum"] = rel(i0[2], i1[2])
+    return d
