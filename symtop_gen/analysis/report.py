@@ -25,7 +25,6 @@ from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parent.parent
 ARCSEC = math.degrees(1) * 3600.0
 
 SIZES = {
@@ -343,7 +342,8 @@ def main(argv=None):
     g = ap.add_mutually_exclusive_group()
     g.add_argument("--quick", action="store_true", help="tiny sizes (a smoke test)")
     g.add_argument("--full", action="store_true", help="larger ensembles and longer runs")
-    ap.add_argument("--out", default=str(ROOT / "build" / "results"))
+    ap.add_argument("--out", default="build/results",
+                    help="output folder, relative to the current one (default build/results)")
     ap.add_argument("--seed", type=int, default=2026)
     ap.add_argument("--members", type=int, default=None, help="members per source")
     ap.add_argument("--days", type=float, default=None, help="length of the ensemble runs")

@@ -11,8 +11,6 @@ from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parent.parent
-
 
 # ------------------------------------------------------------------ independent quadrature
 def quadrature_torque(sc, pb, P, part, n_rho=8, n_gamma=256):
@@ -160,6 +158,12 @@ def check_dynamics(days=30.0):
 
 
 def main(argv=None):
+    """Run every check; write ``<out>/check_report.md`` (``--out DIR``, default ``./build``,
+    relative to the current folder, never inside the installation)."""
+    import argparse
+    ap = argparse.ArgumentParser(prog="symtop check")
+    ap.add_argument("--out", default="build", help="folder for check_report.md (default ./build)")
+    args = ap.parse_args(argv)
     t0 = time.time()
     failures = []
     lines = ["# symtop-gen check report", ""]
@@ -221,10 +225,10 @@ def main(argv=None):
     lines += ["## Numerical checks", ""] + num + ["", "The precession bound is 3 |Omega_phi / ((1 - beta) "
               "Omega_psi)|: the fast-top result (eq 57) drops terms of relative order "
               "Omega_phi/Omega_psi.", "", f"Elapsed: {time.time() - t0:.0f} s."]
-    out = ROOT / "build" / "check_report.md"
-    out.parent.mkdir(exist_ok=True)
+    out = Path(args.out) / "check_report.md"
+    out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text("\n".join(lines) + "\n")
-    print(f"\nreport written to {out.relative_to(ROOT)}")
+    print(f"\nreport written to {out}")
     if failures:
         print("\nCHECK FAILED:\n" + "\n".join(failures))
         return 1
