@@ -1,26 +1,38 @@
 """symtop-gen: the spin dynamics of a conically shielded spinning spacecraft (Murison 1999).
 
-Everything numerical comes from generated/ (``make derive``); this package is the thin runtime.
+Everything numerical comes from ``symtop_gen.generated`` (written by ``make derive`` from
+``symtop_gen.derive``); this package is the thin runtime over it:
+
+* :func:`simulate` -- the one way in: a model (spacecraft + environment), a propagator, a
+  formulation; returns a :class:`SimulationResult`;
+* models: :class:`Spacecraft` (the memo's symmetric top), :class:`GeneralSpacecraft`, and the
+  environments :class:`FixedSun`, :class:`SunLine`, :class:`PressureFields`;
+* propagators: :class:`DOP853`, :class:`Taylor`, :class:`SciPy`, :class:`Exact`;
+* the memo's closed forms: :func:`torque`, :func:`rhs`, :func:`precession_rate` (eq. 57),
+  :func:`nulling_angle` (eq. 61), :func:`cone_angle_for`.
+
+Subpackages: ``models`` (runtime over generated code), ``propagators`` (physics-free numba
+cores), ``environment`` (pressure fields and noise), ``analysis`` (instrument, fluctuations,
+the ``make results`` report), ``verify`` (``make check``), ``codegen`` (the emitter),
+``derive`` and ``generated``.
 """
 from symtop_gen.models.spacecraft import FAME, FAME_SPIN_PERIOD, FAME_SUN_ANGLE, Spacecraft
-from symtop_gen.result import SimulationResult
+from symtop_gen.models.general_body import GeneralSpacecraft
+from symtop_gen.models.model import FixedSun, Model, PressureFields, SunLine
 from symtop_gen.models.shield import body_direction, invariants, rhs, torque
+from symtop_gen.models.sunline import orbit_state
 from symtop_gen.design import cone_angle_for, nulling_angle, precession_rate
-from symtop_gen.models.fixed_sun import simulate
+from symtop_gen.propagation import DOP853, Exact, Propagator, SciPy, Taylor
+from symtop_gen.result import EnsembleSimulation, SimulationResult
+from symtop_gen.simulation import (simulate, simulate_fields, simulate_general, simulate_many,
+                                   simulate_scaled, simulate_sunline, simulate_taylor)
 
-__all__ = ["FAME", "FAME_SPIN_PERIOD", "FAME_SUN_ANGLE", "Spacecraft", "SimulationResult",
-           "body_direction", "cone_angle_for", "invariants", "nulling_angle", "precession_rate", "rhs", "simulate",
-           "torque"]
-
-from symtop_gen.models.fixed_sun_ensemble import EnsembleSimulation, simulate_many  # issue 3
-__all__ += ["EnsembleSimulation", "simulate_many"]
-from symtop_gen.models.scaled import simulate_scaled  # issue 3
-__all__ += ["simulate_scaled"]
-from symtop_gen.propagators.taylor import simulate_taylor  # issue 3: Taylor recurrences from the derivation
-__all__ += ["simulate_taylor"]
-from symtop_gen.models.sunline import orbit_state, simulate_sunline  # issue 4.1
-__all__ += ["orbit_state", "simulate_sunline"]
-from symtop_gen.models.general_body import GeneralSpacecraft, simulate_general  # issue 4.4-4.5
-__all__ += ["GeneralSpacecraft", "simulate_general"]
-from symtop_gen.models.fields import simulate_fields  # issue 5
-__all__ += ["simulate_fields"]
+__all__ = ["FAME", "FAME_SPIN_PERIOD", "FAME_SUN_ANGLE", "Spacecraft", "GeneralSpacecraft",
+           "Model", "FixedSun", "SunLine", "PressureFields",
+           "DOP853", "Taylor", "SciPy", "Exact", "Propagator",
+           "SimulationResult", "EnsembleSimulation",
+           "simulate", "torque", "rhs", "body_direction", "invariants", "orbit_state",
+           "precession_rate", "nulling_angle", "cone_angle_for",
+           # kept for existing scripts: each is an alias of simulate(...)
+           "simulate_many", "simulate_scaled", "simulate_taylor", "simulate_sunline",
+           "simulate_general", "simulate_fields"]

@@ -23,8 +23,7 @@ outside a series' grid (the run then stops with a non-finite status, reported as
 ``left_series_grid``); :func:`simulate_fields` refuses a ``t_end`` beyond any grid up front.
 """
 import math
-from dataclasses import dataclass, field
-from typing import Optional, Sequence
+from typing import Sequence
 
 import numba
 import numpy as np
@@ -33,6 +32,7 @@ from symtop_gen.generated import shield_torque as GS
 from symtop_gen.generated import symtop_rhs as GR
 from symtop_gen.environment.pressure import PressureSeries, pressure_at
 from symtop_gen.models.spacecraft import THETA_MIN, Spacecraft, check_state, check_t_eval, _finite
+from symtop_gen.result import SimulationResult
 
 HEADER = 4          # I_xy, I_z, m, cubic
 PER_FIELD = 11      # geom (8), t0, dt, n
@@ -174,33 +174,6 @@ def grid_span(fields):
     return max(s.t0 for s in fields), min(s.t_end for s in fields)
 
 
-@dataclass
-class FieldsResult:
-    """t (s), y (6, len(t)), final state, status, stop reason, counters, the series used."""
-    t: np.ndarray
-    y: np.ndarray
-    t_final: float
-    y_final: np.ndarray
-    status: int
-    message: str
-    stop_reason: Optional[str]
-    n_steps: int
-    n_rhs: int
-    fields: list = field(default_factory=list)
-
-    @property
-    def success(self):
-        return self.status >= 0
-
-    def save(self, path):
-        """The trajectory (.npz) and, beside it, every series (<stem>.<field>.npz)."""
-        from pathlib import Path
-        path = Path(path)
-        np.savez(path, t=self.t, y=self.y, status=self.status, message=self.message)
-        for s in self.fields:
-            s.save(path.with_name(f"{path.stem}.{s.name}.npz"))
-
-
 def _stop_reason(status, event_name, t_final, t_hi):
     if event_name is not None:
         return event_name
@@ -210,14 +183,16 @@ def _stop_reason(status, event_name, t_final, t_hi):
 
 
 def simulate_fields(sc, y0, t_end, fields: Sequence[PressureSeries], t0=0.0, rtol=1e-10,
-                    atol=1e-12, t_eval=None, cubic=True, max_steps=10 ** 8):
+                    atol=1e-12, t_eval=None, cubic=True, max_steps=10 ** 8, integrate=None,
+                    method="compiled"):
     """Integrate memo eq. (18) under the summed torques of several time-dependent fields.
 
     fields: PressureSeries (symtop_gen.environment.pressure), e.g. RadiationField().realize(...) and
     SolarWindField().realize(...).  [t0, t_end] must lie within every series' grid
     (ValueError otherwise: series are not extrapolated).  cubic: Catmull-Rom (C1)
     interpolation of the series (default; linear has kinks the step control must resolve)."""
-    from symtop_gen.propagators.dop853 import integrate
+    if integrate is None:
+        from symtop_gen.propagators.dop853 import integrate
     fields = _check_series(fields)
     y0 = check_state(y0)
     t0 = _finite("t0", t0)
@@ -238,5 +213,7 @@ def simulate_fields(sc, y0, t_end, fields: Sequence[PressureSeries], t0=0.0, rto
     r = integrate(rhs_fields, y0, (t0, t_end), p, rtol=rtol, atol=atol, t_eval=t_eval,
                   events=events_fields, n_events=3, event_names=EVENT_NAMES, max_steps=max_steps)
     reason = _stop_reason(r.status, r.event_name, r.t_final, hi)
-    return FieldsResult(r.t, r.y, r.t_final, r.y_final, r.status, r.message, reason, r.n_steps,
-                        r.n_rhs, fields)
+    res = SimulationResult(r.t, r.y, r.t_final, r.y_final, r.status, r.message, reason,
+                           r.n_steps, r.n_rhs, f"{method}-fields")
+    res.fields = fields
+    return res

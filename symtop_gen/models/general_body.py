@@ -23,8 +23,7 @@ are genuinely discontinuous); where |sin(theta)| < THETA_MIN phi, psi and the ra
 reported as NaN (the quaternion state ``y_quat`` is always defined).
 """
 import math
-from dataclasses import dataclass, field, fields
-from typing import Optional
+from dataclasses import dataclass, fields
 
 import numba
 import numpy as np
@@ -287,20 +286,9 @@ def _pb_quat(yq, p_hat):
 
 
 # ---------------------------------------------------------------------------- simulation
-@dataclass
-class GeneralSimulationResult(SimulationResult):
-    """SimulationResult (y: Euler states, NaN where undefined) plus the quaternion states
-    y_quat (7, len(t)) (q projected onto |q| = 1), the formulation, the segments
-    [(t_start, t_end, "euler" | "quaternion")] and drift["quaternion_norm"], the largest
-    | |q| - 1 | seen before projection."""
-    y_quat: Optional[np.ndarray] = None
-    y_final_quat: Optional[np.ndarray] = None
-    formulation: str = "euler"
-    segments: list = field(default_factory=list)
-
-
 def simulate_general(sc, y0, t_end, p_hat, P, rtol=1e-10, atol=1e-12, t_eval=None,
-                     formulation="euler", switch_angle=0.1, max_steps=10 ** 8):
+                     formulation="euler", switch_angle=0.1, max_steps=10 ** 8, integrate=None,
+                     method="compiled"):
     """Integrate any rigid body with the fully lit shield torque from t = 0 to t_end (s).
 
     sc: GeneralSpacecraft (memo eq. 15, rhs_general) or Spacecraft (symmetric top: the Euler
@@ -333,7 +321,8 @@ def simulate_general(sc, y0, t_end, p_hat, P, rtol=1e-10, atol=1e-12, t_eval=Non
     t_eval = check_t_eval(t_eval, t_end)
     if P > 0:
         check_lit(body, _pb_quat(yq0, p_hat))
-    from symtop_gen.propagators.dop853 import integrate
+    if integrate is None:
+        from symtop_gen.propagators.dop853 import integrate
 
     if sym is not None:
         rhs_e, pe = GR.rhs_symtop, params_vector(sym, p_hat, P)
@@ -415,9 +404,9 @@ def simulate_general(sc, y0, t_end, p_hat, P, rtol=1e-10, atol=1e-12, t_eval=Non
         else:
             ye = ye_end
     t_out = np.concatenate(ts) if ts else np.empty(0)
-    res = GeneralSimulationResult(
+    res = SimulationResult(
         t_out, np.concatenate(yes, axis=1), r.t_final, ye_end, r.status,
-        r.message, r.event_name, n_steps, n_rhs, "compiled",
+        r.message, r.event_name, n_steps, n_rhs, method,
         y_quat=np.concatenate(yqs, axis=1), y_final_quat=yq_end, formulation=formulation,
         segments=segs)
     res.drift = _drift(body, sym, yq0, yq_end, P, norm_dev)

@@ -53,8 +53,7 @@ def partly_lit_events(t, y, p, out):
     out[0] = -out[0]
 
 
-def _segment_compiled(rhs, events, names, y0, t0, t_end, p, rtol, atol, t_eval, max_steps):
-    from symtop_gen.propagators.dop853 import integrate
+def _segment(integrate, rhs, events, names, y0, t0, t_end, p, rtol, atol, t_eval, max_steps):
     r = integrate(rhs, y0, (t0, t_end), p, rtol=rtol, atol=atol, t_eval=t_eval, events=events,
                   n_events=3, event_names=names, max_steps=max_steps)
     return SimpleNamespace(t=r.t, y=r.y, t_final=r.t_final, y_final=r.y_final, status=r.status,
@@ -62,42 +61,13 @@ def _segment_compiled(rhs, events, names, y0, t0, t_end, p, rtol, atol, t_eval, 
                            n_steps=r.n_steps, n_rhs=r.n_rhs)
 
 
-def _segment_scipy(rhs, events, names, y0, t0, t_end, p, rtol, atol, t_eval, max_steps):
-    from scipy.integrate import solve_ivp
-    buf = np.empty(6)
-    ev = np.empty(3)
-
-    def f(t, y):
-        rhs(t, y, p, buf)
-        return buf.copy()
-
-    def make_event(k):
-        def e(t, y):
-            events(t, y, p, ev)
-            return ev[k]
-        e.terminal = True
-        e.direction = -1
-        return e
-
-    sol = solve_ivp(f, (t0, t_end), y0, method="DOP853", rtol=rtol, atol=atol, t_eval=t_eval,
-                    events=[make_event(k) for k in range(3)], dense_output=True)
-    k, t_final = -1, float(t_end)
-    if sol.status == 1:
-        k = next(i for i, te in enumerate(sol.t_events) if len(te))
-        t_final = float(sol.t_events[k][0])
-    msg = sol.message if k < 0 else f"terminated by event '{names[k]}' at t={t_final}"
-    return SimpleNamespace(t=sol.t, y=sol.y, t_final=t_final, y_final=np.asarray(sol.sol(t_final)),
-                           status=int(sol.status), message=msg, event_index=k,
-                           n_steps=int(len(sol.t)), n_rhs=int(sol.nfev))
-
-
-def simulate_segments(sc, y0, t_end, p, rtol, atol, t_eval, method, max_steps):
+def simulate_segments(sc, y0, t_end, p, rtol, atol, t_eval, integrate, max_steps):
     """Integrate from t = 0 to t_end, switching the torque form at each lit / partly-lit
     crossing (see the module docstring).  Returns a SimpleNamespace with the fields of
     SimulationResult (t, y, t_final, y_final, status, message, stop_reason, n_steps, n_rhs)
-    and crossings [(t, state entered)]."""
+    and crossings [(t, state entered)].  ``integrate``: the integrator of each segment (the
+    compiled DOP853's or SciPy's :func:`integrate`)."""
     from symtop_gen.models.shield import EVENT_NAMES, body_direction, fully_lit_functions
-    seg_run = _segment_compiled if method == "compiled" else _segment_scipy
     P, p_hat = float(p[5]), np.asarray(p[2:5])
     lit = P == 0.0 or lit_state(sc, body_direction(y0[0], y0[1], y0[2], p_hat)) == "fully_lit"
     t0, y = 0.0, np.asarray(y0, dtype=np.float64)
@@ -111,7 +81,7 @@ def simulate_segments(sc, y0, t_end, p, rtol, atol, t_eval, method, max_steps):
         te = None
         if t_eval is not None:
             te = t_eval[t_eval >= t0] if first else t_eval[t_eval > t0]
-        s = seg_run(rhs, ev, names, y, t0, t_end, p, rtol, atol, te, max(max_steps - n_steps, 1))
+        s = _segment(integrate, rhs, ev, names, y, t0, t_end, p, rtol, atol, te, max(max_steps - n_steps, 1))
         n_steps += s.n_steps
         n_rhs += s.n_rhs
         k0 = 0 if (first or t_eval is not None) else 1     # drop the repeated restart point

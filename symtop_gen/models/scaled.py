@@ -85,14 +85,15 @@ def plain_columns(t, ys, w):
 
 
 def simulate_scaled(sc, y0, t_end, p_hat, P, rtol=1e-13, atol=1e-15, t_eval=None,
-                    mean_rates=None, max_steps=10 ** 8):
+                    mean_rates=None, max_steps=10 ** 8, integrate=None, method="compiled"):
     """Integrate memo eqs. (18), (51)-(54) from t = 0 to t_end (s) in the scaled state.
 
     Arguments as :func:`symtop_gen.simulate` (defaults tighter: rtol 1e-13, atol 1e-15, which
     this state can use); mean_rates = (W_phi, W_psi) in rad/s, default
     :func:`default_mean_rates`.  Returns a SimulationResult in the plain state, method
     "compiled-scaled"."""
-    from symtop_gen.propagators.dop853 import integrate
+    if integrate is None:
+        from symtop_gen.propagators.dop853 import integrate
     y0, t_end, p_hat, P, t_eval, w, p, ys0 = scaled_problem(sc, y0, t_end, p_hat, P, t_eval,
                                                             mean_rates)
     r = integrate(GX.rhs_scaled, ys0, (0.0, t_end), p, rtol=rtol, atol=atol, t_eval=t_eval,
@@ -103,7 +104,7 @@ def simulate_scaled(sc, y0, t_end, p_hat, P, rtol=1e-13, atol=1e-15, t_eval=None
     if t_eval is None:
         y[:, 0] = y0
     res = SimulationResult(r.t, y, r.t_final, y_final, r.status, r.message, r.event_name,
-                           r.n_steps, r.n_rhs, "compiled-scaled")
+                           r.n_steps, r.n_rhs, f"{method}-scaled")
     res.drift = _drift(sc, y0, y_final, P)
     res.mean_rates = (float(w[0]), float(w[1]))
     return res

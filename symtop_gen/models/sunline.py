@@ -120,23 +120,25 @@ def sunline_events(t, y, p, out):
 
 def simulate_sunline(sc, y0, t_end, p_hat, P, orbit="circular", eccentricity=None,
                      mean_anomaly0=0.0, year=None, rtol=1e-10, atol=1e-12, t_eval=None,
-                     max_steps=10 ** 8):
+                     max_steps=10 ** 8, integrate=None, method="compiled"):
     """Integrate the symmetric top with Euler angles measured from the Sun-line frame
     (issue 4.1) from t = 0 to t_end (s), compiled DOP853.  The Sun-line frame coincides with
     the fixed frame of st.simulate at t = 0.  Stops with a reason where the model is invalid
     (shield partly lit, top unlit, theta at 0 or pi).  result.drift["axial_rate"] is the
-    relative change of Omega_z (conserved: K_z = 0)."""
+    relative change of Omega_z (conserved: K_z = 0).  ``integrate``: the integrator (default
+    the compiled DOP853's)."""
     y0, p_hat, P = _common(sc, y0, p_hat, P)
     t_end = check_t_end(t_end)
     orb = orbit_vector(orbit, eccentricity, mean_anomaly0, year)
     p = params_vector_sunline(sc, p_hat, P, orb)
     t_eval = check_t_eval(t_eval, t_end)
-    from symtop_gen.propagators.dop853 import integrate
+    if integrate is None:
+        from symtop_gen.propagators.dop853 import integrate
     r = integrate(GL.rhs_symtop_sunline, y0, (0.0, t_end), p, rtol=rtol, atol=atol,
                   t_eval=t_eval, events=sunline_events, n_events=3, event_names=EVENT_NAMES,
                   max_steps=max_steps)
     res = SimulationResult(r.t, r.y, r.t_final, r.y_final, r.status, r.message, r.event_name,
-                           r.n_steps, r.n_rhs, "compiled-sunline-" + orbit)
+                           r.n_steps, r.n_rhs, f"{method}-sunline-{orbit}")
     s0 = np.empty(5)
     s1 = np.empty(5)
     GL.orbit_state(0.0, orb, s0)
