@@ -33,7 +33,7 @@ test: $(STAMP)
 bench: $(STAMP)
 	$(VPY) scripts/bench.py
 
-## build/results/report.md: plots and tables (issue 5); ARGS=--full for larger ensembles
+## build/results/report.md: plots and tables; ARGS=--full for larger ensembles
 results: $(STAMP)
 	$(VPY) -m symtop_gen.analysis.report $(ARGS)
 

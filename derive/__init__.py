@@ -14,12 +14,12 @@ cone_torque            (37)-(48)  torque on the cone frustum
 flattop_torque         (49)-(50)  torque on the flat top
 equations_of_motion    (51)-(54)  assembled equations, K_i = G g_i
 precession             (55)-(61)  fast-top precession and its nulling
-partly_lit             beyond the memo (issue 4.2): cone torque on a partly lit shield
-instrument             beyond the memo (issue 5): scan geometry, transits (emit_instrument)
-general_body           beyond the memo (issue 4.4): eq. (15) for any body (emit_general_body)
-quaternion             beyond the memo (issue 4.5): quaternion + body rates (emit_quaternion)
-sunline_frame          beyond the memo (issue 4.1): Euler angles from the Sun-line frame (emit_sunline)
-earth_orbit            beyond the memo (issue 4.1): lambda', lambda'', (1 AU/r)^2 of a Kepler orbit
+partly_lit             beyond the memo: cone torque on a partly lit shield
+instrument             beyond the memo: scan geometry, transits (emit_instrument)
+general_body           beyond the memo: eq. (15) for any body (emit_general_body)
+quaternion             beyond the memo: quaternion + body rates (emit_quaternion)
+sunline_frame          beyond the memo: Euler angles from the Sun-line frame (emit_sunline)
+earth_orbit            beyond the memo: lambda', lambda'', (1 AU/r)^2 of a Kepler orbit
 memo_printed           the memo's equations as printed (comparison only)
 verify                 derived vs printed: the verdict table
 codegen                what is emitted into generated/

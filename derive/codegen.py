@@ -178,7 +178,7 @@ def check_rows():
     proved = [trig_poly_zero(sp.together(d)) for d in spin_phase_free_residual()]
     ok = proved == [True, True, True]
     return [Row("spin-phase", "fused accelerations (memo eqs. 18, 51-54) independent of psi "
-                "(issue 3: generated RHS evaluated at psi = 0)", "agrees" if ok else "erratum",
+                "(generated RHS evaluated at psi = 0)", "agrees" if ok else "erratum",
                 "d/dpsi = 0 identically (mod sin^2 + cos^2 = 1)" if ok else f"not proved: {proved}")]
 
 

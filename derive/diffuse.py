@@ -1,4 +1,4 @@
-"""Diffuse (Lambertian) reflection, beyond the memo (issue 4, item 3).
+"""Diffuse (Lambertian) reflection, beyond the memo.
 
 The surface model of derive.surface_force already carries a Lambertian fraction D next to the
 specular fraction A (absorbed: 1 - A - D).  A Lambertian surface re-emits what it does not absorb

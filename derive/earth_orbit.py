@@ -1,5 +1,4 @@
-"""Earth's orbit for the Sun-line frame: lambda', lambda'' and (1 AU / r)^2 (beyond the memo,
-issue 4 item 1).
+"""Earth's orbit for the Sun-line frame: lambda', lambda'' and (1 AU / r)^2 (beyond the memo).
 
 A Keplerian ellipse of semi-major axis a = 1 AU and eccentricity e, mean motion n (2 pi per
 sidereal year; perihelion precession neglected), mean anomaly M = n t + M_0.  Everything is
@@ -119,30 +118,30 @@ def check_rows():
     rows = []
     r = a_orb * (1 - e_orb * sp.cos(E_an))
     p = position()
-    rows.append(statement("issue 4.1 orbit", "|position|^2 = a^2 (1 - e cos E)^2",
+    rows.append(statement("Kepler orbit", "|position|^2 = a^2 (1 - e cos E)^2",
                           sp.expand(sp.trigsimp(sp.expand(p.dot(p) - r ** 2))),
                           "holds identically"))
-    rows.append(statement("issue 4.1 orbit", "E' = n / (1 - e cos E) (Kepler's equation)",
+    rows.append(statement("Kepler orbit", "E' = n / (1 - e cos E) (Kepler's equation)",
                           eccentric_anomaly_rate() - n_orb / (1 - e_orb * sp.cos(E_an)),
                           "holds identically"))
-    rows.append(statement("issue 4.1 orbit", "r^2 lambda' = n a^2 sqrt(1 - e^2) (Kepler II)",
+    rows.append(statement("Kepler orbit", "r^2 lambda' = n a^2 sqrt(1 - e^2) (Kepler II)",
                           sp.simplify(r ** 2 * dlam - n_orb * a_orb ** 2 * sp.sqrt(1 - e_orb ** 2)),
                           "areal velocity constant"))
     nu = true_anomaly()
     dnu = sp.diff(nu, E_an)
     ok, how = equal(dnu, sp.sqrt(1 - e_orb ** 2) / (1 - e_orb * sp.cos(E_an)),
                     point_subs={e_orb: sp.Rational(1, 7)})
-    rows.append(Row("issue 4.1 orbit", "d nu/dE = sqrt(1 - e^2)/(1 - e cos E) (continuous nu; at e = 1/7)",
+    rows.append(Row("Kepler orbit", "d nu/dE = sqrt(1 - e^2)/(1 - e cos E) (continuous nu; at e = 1/7)",
                     "agrees" if ok else "erratum", how or "differs"))
     focal = a_orb * (1 - e_orb ** 2) / (1 + e_orb * sp.cos(nu))
     ok, how = equal(focal, r, point_subs={e_orb: sp.Rational(1, 5)})
-    rows.append(Row("issue 4.1 orbit", "r = a (1 - e^2)/(1 + e cos nu) (focal equation; at e = 1/5)",
+    rows.append(Row("Kepler orbit", "r = a (1 - e^2)/(1 + e cos nu) (focal equation; at e = 1/5)",
                     "agrees" if ok else "erratum", how or "differs"))
     circ = [sp.simplify(x.subs(e_orb, 0)) for x in (dlam, ddlam, scale)]
-    rows.append(statement("issue 4.1 orbit", "e = 0: lambda' = n, lambda'' = 0, (a/r)^2 = 1",
+    rows.append(statement("Kepler orbit", "e = 0: lambda' = n, lambda'' = 0, (a/r)^2 = 1",
                           sp.Matrix([circ[0] - n_orb, circ[1], circ[2] - 1]),
                           "circular orbit is the e = 0 case"))
-    rows.append(statement("issue 4.1 orbit", "e = 0: unrolled Newton gives E = M",
+    rows.append(statement("Kepler orbit", "e = 0: unrolled Newton gives E = M",
                           sp.simplify(eccentric_anomaly(M_an).subs(e_orb, 0) - M_an),
                           "holds identically"))
     return rows

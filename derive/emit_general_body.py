@@ -1,4 +1,4 @@
-"""What ``python -m symtop_gen.derive`` emits as generated/general_body.py (beyond the memo, issue 4 item 4).
+"""What ``python -m symtop_gen.derive`` emits as generated/general_body.py (beyond the memo).
 
 Parameter layout (written into the generated module as constants):
 
@@ -44,7 +44,7 @@ def module_general_body():
     ]
     consts = {"PARAMS_GENERAL": PARAMS_GENERAL_NAMES,
               "STATE": ("phi", "theta", "psi", "dphi", "dtheta", "dpsi")}
-    return ("Any rigid body with the shield torques, memo eq. (15) (beyond the memo, issue 4).",
+    return ("Any rigid body with the shield torques, memo eq. (15) (beyond the memo).",
             fns, _src("rotations", "kinematics", "rigid_body", "cone_geometry", "surface_force",
                       "cone_torque", "flattop_torque", "codegen", "general_body",
                       "emit_general_body"), consts)

@@ -1,4 +1,4 @@
-"""What ``python -m symtop_gen.derive`` emits into generated/partly_lit.py (issue 4, item 2).
+"""What ``python -m symtop_gen.derive`` emits into generated/partly_lit.py.
 
 Layouts as in derive/codegen.py: ``pb`` body components of p_hat, ``geom`` = GEOM,
 ``p`` = PARAMS followed by GEOM (what ``symtop_gen.dynamics.params_vector`` builds).
@@ -39,28 +39,28 @@ def module_partly_lit():
     K = to_ref(total_coefficient_any() * _zxp())
     acc_K = acc.subs({S.K_x: K[0], S.K_y: K[1], S.K_z: K[2]})
     fns = [
-        Function("shadow_arc", "issue 4 (beyond the memo): the cone's dark arc is gamma0 - "
+        Function("shadow_arc", "the cone's dark arc is gamma0 - "
                  "gamma_d < gamma < gamma0 + gamma_d; out = (gamma0, gamma_d, lit fraction of the "
                  "azimuth 1 - gamma_d/pi), rad.  gamma_d = 0: fully lit; pi: top side dark.",
                  [("pb", P_BODY), ("geom", GEOM)],
                  [sp.atan2(S.p_by, S.p_bx), gd, 1 - gd / sp.pi]),
-        Function("torque_cone_partial", "issue 4 (beyond the memo): torque on the cone frustum "
+        Function("torque_cone_partial", "torque on the cone frustum "
                  "for any lit fraction, body frame, N m: memo eq. (47) where fully lit, the "
                  "lit-arc closed form (derive/partly_lit.py) where partly lit, 0 where its top "
                  "side is dark.  Specular A_C, Lambertian D_C.",
                  [("pb", P_BODY), ("geom", GEOM), ("P", S.P)], list(Kc)),
-        Function("torque_total_any", "issue 4: torque_cone_partial + the flat top (memo eq. 49), "
+        Function("torque_total_any", "torque_cone_partial + the flat top (memo eq. 49), "
                  "body frame, N m.  The top term is valid only while p_z < 0 (top lit; the model "
                  "assumes the body is shielded): the caller must check.",
                  [("pb", P_BODY), ("geom", GEOM), ("P", S.P)], list(Kc + Kt)),
-        Function("rhs_symtop_any", "issue 4: dy/dt of the symmetric top (memo eq. 18) with the "
+        Function("rhs_symtop_any", "dy/dt of the symmetric top (memo eq. 18) with the "
                  "cone torque for any lit fraction plus the top; p = PARAMS followed by GEOM "
                  "(params_vector).  Fully lit: identical in form to rhs_symtop.  Valid while the "
                  "top is lit (p_z < 0).",
                  [("t", sp.Symbol("t_unused")), ("y", STATE), ("p", PARAMS + GEOM)],
                  list(S.RATES) + list(acc_K)),
     ]
-    return ("Partly lit shield (issue 4, item 2; beyond the memo): cone torque for any lit "
+    return ("Partly lit shield (beyond the memo): cone torque for any lit "
             "fraction and the right-hand side using it.", fns,
             _src("rotations", "kinematics", "rigid_body", "cone_geometry", "surface_force",
                  "cone_torque", "flattop_torque", "partly_lit", "emit_partly_lit", "codegen"))

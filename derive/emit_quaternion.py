@@ -1,4 +1,4 @@
-"""What ``python -m symtop_gen.derive`` emits as generated/quaternion.py (beyond the memo, issue 4 item 5).
+"""What ``python -m symtop_gen.derive`` emits as generated/quaternion.py (beyond the memo).
 
 * ``STATE_QUAT`` y = (q0, q1, q2, q3, Omega_x, Omega_y, Omega_z): the ref -> body quaternion
   (scalar first) and the body angular velocity (rad/s);
@@ -18,7 +18,7 @@ def module_quaternion():
     from symtop_gen.codegen.emitter import Function
     rhs = DQ.rhs_quaternion()
     fns = [
-        Function("rhs_quat", "issue 4.5: dy/dt, y = (q0..q3, Omega_x, Omega_y, Omega_z): "
+        Function("rhs_quat", "dy/dt, y = (q0..q3, Omega_x, Omega_y, Omega_z): "
                  "q' = (1/2) q (x) (0, Omega) and Euler's equations (memo eq. 4), any principal "
                  "moments, fully lit shield + top torque of p_body = R(q) p_ref (eqs. 37, 47, "
                  "49); p = PARAMS_GENERAL.  R(q) is divided by |q|^2 (exact for any q != 0).",
@@ -45,7 +45,7 @@ def module_quaternion():
     consts = {"PARAMS_GENERAL": PARAMS_GENERAL_NAMES,
               "STATE_QUAT": ("q0", "q1", "q2", "q3", "Omega_x", "Omega_y", "Omega_z")}
     return ("Quaternion + body-rate equations of motion, no Euler-angle singularity "
-            "(beyond the memo, issue 4).", fns,
+            "(beyond the memo).", fns,
             _src("rotations", "kinematics", "rigid_body", "cone_geometry", "surface_force",
                  "cone_torque", "flattop_torque", "codegen", "general_body", "quaternion",
                  "emit_general_body", "emit_quaternion"), consts)

@@ -1,4 +1,4 @@
-"""What ``python -m symtop_gen.derive`` emits into generated/scaled_state.py (issue 3, accuracy lever).
+"""What ``python -m symtop_gen.derive`` emits into generated/scaled_state.py (the accuracy lever).
 
 Layouts (written into the generated module as constants):
 
@@ -20,7 +20,7 @@ SCALED_PARAM_NAMES = PARAM_NAMES + ("W_phi", "W_psi")
 def scaled_rhs_outputs():
     """memo eqs. (18), (51)-(54) in the scaled state: the six expressions generated rhs_scaled
     emits (d/dt of SCALED_STATE in t, SCALED_STATE, SCALED_PARAMS), built from generated
-    rhs_symtop's own outputs; shared with derive/taylor.py (Taylor recurrences, issue 3)."""
+    rhs_symtop's own outputs; shared with derive/taylor.py (Taylor recurrences)."""
     from symtop_gen.derive.codegen import module_symtop_rhs
     plain = module_symtop_rhs()[1][0].outputs          # exactly generated rhs_symtop's outputs
     return tuple(scaled_rhs(plain))
@@ -29,8 +29,8 @@ def scaled_rhs_outputs():
 def module_scaled_state():
     from symtop_gen.codegen.emitter import Function
     fns = [
-        Function("rhs_scaled", "memo eqs. (18), (51)-(54) in the scaled state (beyond the memo, "
-                 "issue 3): d/dt (v, theta, u, v', theta', u'), phi = v + W_phi t, "
+        Function("rhs_scaled", "memo eqs. (18), (51)-(54) in the scaled state (beyond the memo): "
+                 "d/dt (v, theta, u, v', theta', u'), phi = v + W_phi t, "
                  "psi = u + W_psi t; p = SCALED_PARAMS.",
                  [("t", S.t), ("y", SCALED_STATE), ("p", SCALED_PARAMS)],
                  list(scaled_rhs_outputs())),
@@ -54,7 +54,7 @@ def module_scaled_state():
     consts = {"SCALED_STATE": ("v", "theta", "u", "dv", "dtheta", "du"),
               "SCALED_PARAMS": SCALED_PARAM_NAMES}
     return ("Better-scaled state for long runs: phi and psi with their mean rates taken out "
-            "(beyond the memo, issue 3).", fns,
+            "(beyond the memo).", fns,
             _src("rotations", "kinematics", "rigid_body", "cone_geometry", "surface_force",
                  "cone_torque", "flattop_torque", "codegen", "verify", "scaled_state", "emit_scaled_state"),
             consts)

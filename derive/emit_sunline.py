@@ -1,4 +1,4 @@
-"""What ``python -m symtop_gen.derive`` emits into generated/sunline.py (issue 4 item 1).
+"""What ``python -m symtop_gen.derive`` emits into generated/sunline.py.
 
 Parameter layouts (written into the generated module as constants):
 
@@ -63,22 +63,22 @@ def module_sunline():
                  "(n_orb, e_orb, M_0); E by %d unrolled Newton steps on Kepler's equation "
                  "(0 <= e_orb <= %g)." % (NEWTON_ITERATIONS, ECCENTRICITY_MAX),
                  [("t", S.t), ("orbit", ORBIT)], [E, lam, dlam, ddlam, scale]),
-        Function("accel_symtop_sunline", "Issue 4.1: (phi'', theta'', psi'') of the symmetric "
+        Function("accel_symtop_sunline", "(phi'', theta'', psi'') of the symmetric "
                  "top, Euler angles from the Sun-line frame turning at lambda' about its +Y axis; "
                  "K = body-frame torque (N m), lam_rates = (lambda', lambda''). lambda' = lambda'' "
                  "= 0 is memo eq. (18).",
                  [("y", STATE), ("K", Ks), ("inertia", INERTIA), ("lam_rates", (S.dlam, S.ddlam))],
                  list(acc)),
-        Function("rhs_symtop_sunline", "Issue 4.1: dy/dt of the symmetric top in the Sun-line "
+        Function("rhs_symtop_sunline", "dy/dt of the symmetric top in the Sun-line "
                  "frame with the fully lit shield and top, p_hat fixed in that frame, pressure "
                  "P (1 AU/r)^2, lambda', lambda'' and r from the orbit at t; p = SUNLINE_PARAMS.",
                  [("t", S.t), ("y", STATE), ("p", SUNLINE_PARAMS)], list(S.RATES) + list(acc_K)),
-        Function("invariants_sunline", "Issue 4.1: out = (Omega_z, kinetic energy (J), |L| "
+        Function("invariants_sunline", "out = (Omega_z, kinetic energy (J), |L| "
                  "(kg m^2/s), L in Sun-line components x, y, z) with the full body rate "
                  "(eq. 14 + R (0, lambda', 0)).",
                  [("y", STATE), ("inertia", INERTIA), ("dlam", S.dlam)],
                  [w[2], T, sp.sqrt(Lb.dot(Lb)), Lr[0], Lr[1], Lr[2]]),
-        Function("precession_rate_sunline", "Issue 4.1: out = (Omega_p of memo eq. 57, "
+        Function("precession_rate_sunline", "out = (Omega_p of memo eq. 57, "
                  "dOmega_p/dtheta, d2Omega_p/dtheta2, mean precession rate 2 pi/period in the "
                  "Sun-line frame to first order in lambda', the same to second order) for an axis "
                  "starting at Sun angle theta, node phi (derive.sunline_frame.precession_shift).",
@@ -89,7 +89,7 @@ def module_sunline():
     consts = {"ORBIT": ORBIT_NAMES, "SUNLINE_PARAMS": SUNLINE_PARAM_NAMES,
               "NEWTON_ITERATIONS": NEWTON_ITERATIONS, "ECCENTRICITY_MAX": ECCENTRICITY_MAX,
               "EARTH_ECCENTRICITY": EARTH_ECCENTRICITY}
-    return ("Sun-line frame and Earth's orbit (issue 4 item 1; beyond the memo).", fns,
+    return ("Sun-line frame and Earth's orbit (beyond the memo).", fns,
             _src("rotations", "kinematics", "rigid_body", "cone_geometry", "surface_force",
                  "cone_torque", "flattop_torque", "equations_of_motion", "precession",
                  "sunline_frame", "earth_orbit", "emit_sunline", "codegen"), consts)

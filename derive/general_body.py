@@ -1,4 +1,4 @@
-"""Any rigid body with the shield torques: memo eq. (15) with I_x != I_y (beyond the memo, issue 4).
+"""Any rigid body with the shield torques: memo eq. (15) with I_x != I_y (beyond the memo).
 
 The memo derives eq. (15) for principal moments (I_x, I_y, I_z) and then specialises at once to
 the symmetric top (eqs. 16-18).  Here eq. (15) itself, solved for (phi'', theta'', psi'')
@@ -125,12 +125,12 @@ def check_rows():
     """Rows for `make check` (derive/registry.py CHECK_ROWS)."""
     from symtop_gen.derive.verify import statement
     return [
-        statement("issue 4.4", "eq. 15 solved for (phi'', theta'', psi''): satisfies eq. 15",
+        statement("general body", "eq. 15 solved for (phi'', theta'', psi''): satisfies eq. 15",
                   general_solution_residual(), "identical, any I_x, I_y, I_z and K"),
-        statement("issue 4.4", "fused torque P (k1 p_z + k0)(z x p_body) = eqs. 47 + 49",
+        statement("general body", "fused torque P (k1 p_z + k0)(z x p_body) = eqs. 47 + 49",
                   fused_torque_residual(), "identical (cone + top, specular and diffuse)"),
-        statement("issue 4.4", "eq. 15 solved, I_x = I_y: = eq. 18 (any torque K)",
+        statement("general body", "eq. 15 solved, I_x = I_y: = eq. 18 (any torque K)",
                   symmetric_reduction_residual(), "identical for symbolic K_x, K_y, K_z"),
-        statement("issue 4.4", "rhs_general at I_x = I_y: = rhs_symtop expressions",
+        statement("general body", "rhs_general at I_x = I_y: = rhs_symtop expressions",
                   symmetric_rhs_residual(), "identical (fused shield torque)"),
     ]

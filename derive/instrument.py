@@ -1,6 +1,6 @@
 """What the instrument sees: scan geometry of a two-viewport spinning astrometric instrument.
 
-Beyond the memo, issue 5 (the memo's empty section 6).  Geometry only, no dynamics.
+Beyond the memo (the memo's empty section 6).  Geometry only, no dynamics.
 
 * The spin axis z_hat and the two viewports lie fixed in the body: the viewports are in the body
   xy-plane (perpendicular to the spin axis), at body azimuths +Gamma/2 (viewport 1, preceding)
@@ -111,27 +111,27 @@ def check_rows():
     z, v1, v2 = spin_axis(), viewport(0), viewport(1)
     s = sp.Matrix(STAR)
     rows = [
-        statement("issue 5", "viewports are unit vectors", [sp.simplify(v1.dot(v1) - 1),
+        statement("instrument", "viewports are unit vectors", [sp.simplify(v1.dot(v1) - 1),
                   sp.simplify(v2.dot(v2) - 1)], "|v_k| = 1"),
-        statement("issue 5", "viewports perpendicular to the spin axis",
+        statement("instrument", "viewports perpendicular to the spin axis",
                   [sp.simplify(z.dot(v1)), sp.simplify(z.dot(v2))], "v_k . z = 0"),
-        statement("issue 5", "viewports separated by the basic angle",
+        statement("instrument", "viewports separated by the basic angle",
                   [sp.simplify(v1.dot(v2) - sp.cos(Gamma))], "v_1 . v_2 = cos(Gamma)"),
-        statement("issue 5", "scan phase measured from the ascending node",
+        statement("instrument", "scan phase measured from the ascending node",
                   [sp.simplify(viewport(0).dot(node_direction()) - sp.cos(scan_phase(0))),
                    sp.simplify(node_direction().dot(z))],
                   "v_1 . n = cos(psi + Gamma/2), n . z = 0"),
-        statement("issue 5", "transit function vanishes for a star on the viewport",
+        statement("instrument", "transit function vanishes for a star on the viewport",
                   [sp.simplify(transit_functions()[0].subs(dict(zip(STAR, list(v1)))))],
                   "g_1(s = v_1) = 0"),
     ]
     # viewport 1 leads: d g_1 / d psi = -(s . v_1) < 0 at the transit of s = v_1
     dg = sp.diff(transit_functions()[0], S.psi)
-    rows.append(statement("issue 5", "transit function decreasing through the transit",
+    rows.append(statement("instrument", "transit function decreasing through the transit",
                           [sp.simplify(dg + s.dot(v1))], "d g_1/d psi = -s . v_1"))
     st_dir = sp.Matrix(star_direction())
     ll = ecliptic_lonlat()
-    rows.append(statement("issue 5", "ecliptic coordinates invert the star direction",
+    rows.append(statement("instrument", "ecliptic coordinates invert the star direction",
                           [sp.simplify(sp.sin(ll[1].subs(dict(zip(U, st_dir)))) - sp.sin(lat)),
                            sp.simplify(st_dir.dot(st_dir) - 1)],
                           "asin(u_Y) = beta, |s| = 1"))
@@ -139,7 +139,7 @@ def check_rows():
     from symtop_gen.derive.rigid_body import symmetric_top_accelerations
     th2 = symmetric_top_accelerations()[1].subs({S.K_x: 0, S.K_y: 0, S.K_z: 0, S.dtheta: 0})
     th2 = th2.subs(S.beta, (S.I_xy - S.I_z) / S.I_xy).subs(S.dpsi, S.Om_z - S.dphi * sp.cos(S.theta))
-    rows.append(statement("issue 5", "torque-free coning rate is a steady solution of eq. (18)",
+    rows.append(statement("instrument", "torque-free coning rate is a steady solution of eq. (18)",
                           [sp.simplify(th2.subs(S.dphi, w))],
                           "theta'' = 0 at phi' = I_z Omega_z/(I_xy cos theta)"))
     return rows

@@ -1,6 +1,6 @@
 """The partly lit shield: cone torque when part of its top side is in shade.
 
-Beyond the memo (issue 4, item 2).  The memo's eq. (47) integrates the element torque over the
+Beyond the memo.  The memo's eq. (47) integrates the element torque over the
 whole circle 0 <= gamma < 2 pi, which is right only while cos(chi) > 0 all round the cone
 (eq. 33): Sun angle xi (from body +z) below the cone angle alpha.  Past that, part of the top
 side faces away from the Sun and receives nothing.
@@ -200,33 +200,33 @@ def check_rows():
     rows = []
     A, D = S.A_C, S.D_C
     v = lambda ok: "agrees" if ok else "erratum"  # noqa: E731
-    rows.append(Row("issue 4.2", "axial symmetry: K(gamma+g0; Rz(g0)p') = Rz(g0) K(gamma; p')",
+    rows.append(Row("partly lit", "axial symmetry: K(gamma+g0; Rz(g0)p') = Rz(g0) K(gamma; p')",
                     v(axial_symmetry_ok(A, D)), "rho-integrated torque density, identically"))
     # the shadow line: cos chi = 0 at gamma = +-gamma_d when cos gamma_d = c*; lit side
     cc = [cos_chi_rotated(g).subs(sp.cos(gamma_d), c_star()) for g in (gamma_d, -gamma_d)]
     mid = sp.expand(cos_chi_rotated(sp.pi) - cos_chi_rotated(0) - 2 * ca * q)
-    rows.append(Row("issue 4.2", "shadow line cos chi(gamma0 +- arccos c*) = 0, "
+    rows.append(Row("partly lit", "shadow line cos chi(gamma0 +- arccos c*) = 0, "
                     "c* = -tan(alpha) p_z/q; lit arc centred on the Sun side (gamma0 + pi)",
                     v(all(_zero(e) for e in cc) and mid == 0),
                     "cos chi(gamma0 + pi) - cos chi(gamma0) = 2 cos(alpha) q >= 0"))
     K = lit_arc_torque_rotated(A, D)
-    rows.append(Row("issue 4.2", "lit-arc torque is along z_hat x p_body (x', z' components 0)",
+    rows.append(Row("partly lit", "lit-arc torque is along z_hat x p_body (x', z' components 0)",
                     v(K[0] == 0 and K[2] == 0), "identically in q, p_z, gamma_d, geometry"))
     raw = partial_coefficient_raw(A, D)
     red = (sp.Matrix([-S.p_by, S.p_bx, 0]) * raw.subs(gamma_d, 0)).subs(
         q, sp.sqrt(S.p_bx ** 2 + S.p_by ** 2)) - cone_torque_full(A, D)
-    rows.append(Row("issue 4.2 / 47", "partly lit cone torque at gamma_d = 0 (whole circle lit) "
+    rows.append(Row("partly lit / 47", "partly lit cone torque at gamma_d = 0 (whole circle lit) "
                     "== fully lit eq. 47", v(all(_zero(e) for e in red)),
                     "identically, all p_body (specular A_C and Lambertian D_C)"))
-    rows.append(Row("issue 4.2", "partly lit cone torque at gamma_d = pi (top side dark) == 0",
+    rows.append(Row("partly lit", "partly lit cone torque at gamma_d = pi (top side dark) == 0",
                     v(_zero(raw.subs(gamma_d, sp.pi))), "identically"))
     SD, CD = _sd_cd()
     diff = (partial_coefficient(A, D) - raw).subs({sp.sin(gamma_d): SD, sp.cos(gamma_d): CD})
-    rows.append(Row("issue 4.2", "k = (1 - gamma_d/pi) k_full + sin(gamma_d) (B0 + B1 cos gamma_d "
+    rows.append(Row("partly lit", "k = (1 - gamma_d/pi) k_full + sin(gamma_d) (B0 + B1 cos gamma_d "
                     "+ B2 sin^2 gamma_d)", v(_zero(diff)), "the emitted form == the arc integral"))
     fy = torque_rho_integrated(A, D).subs({S.p_bx: q, S.p_by: 0})[1].subs(S.gamma, gamma_d)
     fy = sp.expand(fy).subs(sp.cos(gamma_d), c_star())
-    rows.append(Row("issue 4.2", "integrand 0 on the shadow line, so dK/d(gamma_d) = 0 there: "
+    rows.append(Row("partly lit", "integrand 0 on the shadow line, so dK/d(gamma_d) = 0 there: "
                     "torque C^1 across the lit/partly-lit boundary", v(_zero(fy)),
                     "every element force is proportional to cos chi"))
     return rows

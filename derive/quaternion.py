@@ -1,5 +1,5 @@
 """Quaternion + body-rate equations of motion, free of the Euler-angle singularity at theta = 0, pi
-(beyond the memo, issue 4 item 5).
+(beyond the memo).
 
 The attitude is a quaternion q = (q0, q1, q2, q3), scalar first, with the quaternion product
 
@@ -227,14 +227,14 @@ def check_rows():
     """Rows for `make check` (derive/registry.py CHECK_ROWS)."""
     from symtop_gen.derive.verify import statement
     return [
-        statement("issue 4.5", "R(q) of (cos k/2, sin k/2 n) = memo eqs. 8, 9, 12",
+        statement("quaternion", "R(q) of (cos k/2, sin k/2 n) = memo eqs. 8, 9, 12",
                   axis_angle_residual(), "identical for n = x, y, z"),
-        statement("issue 4.5", "R(q_z(phi) q_x(theta) q_z(psi)) = R(phi, theta, psi), eq. 10",
+        statement("quaternion", "R(q_z(phi) q_x(theta) q_z(psi)) = R(phi, theta, psi), eq. 10",
                   euler_match_residual(), "identical, all 9 entries"),
-        statement("issue 4.5", "q' from [omega]x = -R' R^T, q.q' = 0: = (1/2) q (x) (0, omega)",
+        statement("quaternion", "q' from [omega]x = -R' R^T, q.q' = 0: = (1/2) q (x) (0, omega)",
                   kinematics_residual(), "identical for any q != 0"),
-        statement("issue 4.5", "quaternion -> Euler: picked entries of eq. 10",
+        statement("quaternion", "quaternion -> Euler: picked entries of eq. 10",
                   euler_picks_residual(), "R[2,0], -R[2,1], R[0,2], R[1,2], R[2,2]"),
-        statement("issue 4.5", "omega -> Euler rates inverts eq. 14",
+        statement("quaternion", "omega -> Euler rates inverts eq. 14",
                   rates_roundtrip_residual(), "identical (sin(theta) != 0)"),
     ]

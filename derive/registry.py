@@ -22,7 +22,7 @@ GENERATED = {
     "sunline": "derive.emit_sunline:module_sunline",
     "general_body": "derive.emit_general_body:module_general_body",
     "quaternion": "derive.emit_quaternion:module_quaternion",
-    "taylor_scaled": "derive.taylor:module_taylor_scaled",          # issue 3: Taylor recurrences
+    "taylor_scaled": "derive.taylor:module_taylor_scaled",          # Taylor recurrences
     "taylor_unrolled": "derive.taylor:module_taylor_unrolled",      # the same, fixed orders
 }
 

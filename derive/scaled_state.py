@@ -1,5 +1,4 @@
-"""A better-scaled state for long runs: the mean rates of phi and psi taken out (beyond the memo,
-issue 3).
+"""A better-scaled state for long runs: the mean rates of phi and psi taken out (beyond the memo).
 
 Over a mission year a 20-minute spinner's psi grows to ~1.6e5 rad and phi (10-day precession) to
 ~230 rad.  In the error norm of an adaptive integrator (atol + rtol |y_i|) such angles swamp the
@@ -69,10 +68,10 @@ def check_rows():
     st_ = S.ANGLES + S.RATES
     deriv = [sp.diff(e, S.t) + sum(sp.diff(e, s) * fi for s, fi in zip(st_, f)) for e in fp]
     return [
-        statement("scaled-1", "scaled state: from_plain(to_plain(y_s)) = y_s (issue 3)",
+        statement("scaled-1", "scaled state: from_plain(to_plain(y_s)) = y_s",
                   sp.Matrix([sp.expand(b - s) for b, s in zip(back, SCALED_STATE)]),
                   "identically"),
-        statement("scaled-2", "scaled RHS = d/dt of from_plain along the plain flow (issue 3)",
+        statement("scaled-2", "scaled RHS = d/dt of from_plain along the plain flow",
                   sp.Matrix([sp.expand(a - b) for a, b in zip(scaled_rhs(f), deriv)]),
                   "identically"),
         statement("scaled-3", "W_psi = Omega_z - W_phi cos(theta) from the axial integral "

@@ -1,4 +1,4 @@
-"""Euler angles measured from the Sun-line frame (beyond the memo, issue 4 item 1).
+"""Euler angles measured from the Sun-line frame (beyond the memo).
 
 The memo sets up a frame [xi, eta, zeta] turning with the spacecraft-Sun direction about the
 ecliptic normal (eqs. 5, 11-12: ``[xi, eta, zeta] = R_y(lambda) [X, Y, Z]``), but its equations
@@ -244,16 +244,16 @@ def check_rows():
     from symtop_gen.derive.verify import Row, statement
     rows = []
     for what, res in sun_line_checks().items():
-        rows.append(statement("issue 4.1", what, res, "Sun-line frame sign: holds identically"))
-    rows.append(statement("issue 4.1", "Omega = eq 14 + R (0, lambda', 0) vs -(R R_y)' (R R_y)^T",
+        rows.append(statement("Sun-line frame", what, res, "Sun-line frame sign: holds identically"))
+    rows.append(statement("Sun-line frame", "Omega = eq 14 + R (0, lambda', 0) vs -(R R_y)' (R R_y)^T",
                           omega_rotation_residual(), "holds identically"))
-    rows.append(statement("issue 4.1", "Sun-line accelerations satisfy eq 4 (back-substituted)",
+    rows.append(statement("Sun-line frame", "Sun-line accelerations satisfy eq 4 (back-substituted)",
                           accelerations_residual_check(), "holds identically"))
-    rows.append(statement("issue 4.1", "Sun-line EOM with lambda' = lambda'' = 0 == eq 18",
+    rows.append(statement("Sun-line frame", "Sun-line EOM with lambda' = lambda'' = 0 == eq 18",
                           reduction_residual(), "reduces to memo eq 18 identically"))
     _, r1, _ = precession_shift()
     expect = -S.dlam * sp.cos(phi_i) * _Om(theta_i).diff(theta_i) / _Om(theta_i)
-    rows.append(statement("issue 4.1", "first-order precession shift = -lambda' cos(phi_i) "
+    rows.append(statement("Sun-line frame", "first-order precession shift = -lambda' cos(phi_i) "
                           "Omega_p'/Omega_p", sp.simplify(r1.doit() - expect),
                           "derived from the averaged flow"))
     return rows

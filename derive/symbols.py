@@ -92,7 +92,7 @@ m_p, N_wind = sp.symbols("m_p N_wind", positive=True)
 
 # pressure direction in body components (p_body = R p_ref)
 p_bx, p_by, p_bz = sp.symbols("p_x p_y p_z", real=True)
-# Lambertian diffuse reflection fractions (issue 4; the memo's model has them zero)
+# Lambertian diffuse reflection fractions (; the memo's model has them zero)
 D_C, D_T, D = sp.symbols("D_C D_T D", nonnegative=True)
 # polar radius on the flat top
 r_top = sp.Symbol("r_top", nonnegative=True)

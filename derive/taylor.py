@@ -1,5 +1,5 @@
 """Taylor-mode recurrences of the scaled right-hand side (memo eqs. (18), (51)-(54) in the
-scaled state of derive/scaled_state.py; beyond the memo, issue 3).
+scaled state of derive/scaled_state.py; beyond the memo).
 
 A Taylor integrator needs the normalized derivatives x^[k] = x^(k)/k! of the solution at the
 start of each step.  They follow from the right-hand side f by automatic differentiation: write
@@ -502,7 +502,7 @@ class TaylorKernel:
             return L
 
         ops_desc = ", ".join(f"{n} {k}" for k, n in sorted(counts.items()) if k != "time")
-        doc = (f"memo eqs. (18), (51)-(54) in the scaled state (beyond the memo, issue 3): the "
+        doc = (f"memo eqs. (18), (51)-(54) in the scaled state (beyond the memo): the "
                "normalized Taylor coefficients C[i, k] = x_i^(k)(t)/k!, k = 0..order, of the "
                "state x = (v, theta, u, v', theta', u') at y, time t, p = SCALED_PARAMS; "
                f"{VARIANTS[self.name][1]}.\n\n"
@@ -562,7 +562,7 @@ def validity_margins_z():
 
 
 def module_taylor_scaled():
-    """generated/taylor_scaled.py: the Taylor recurrences of the scaled RHS (issue 3)."""
+    """generated/taylor_scaled.py: the Taylor recurrences of the scaled RHS."""
     from symtop_gen.derive.codegen import GEOM, P_REF
     from symtop_gen.codegen.emitter import Function
     ks = [TaylorKernel(v) for v in VARIANTS]
@@ -576,7 +576,7 @@ def module_taylor_scaled():
               "N_ROWS": max(k.n_rows for k in ks),
               "OPERATIONS": {k.name: tuple(sorted(k.counts.items())) for k in ks}}
     return ("Taylor-method recurrences of the scaled right-hand side: memo eqs. (18), (51)-(54) "
-            "(beyond the memo, issue 3); see derive/taylor.py.  N_ROWS rows of work space "
+            "(beyond the memo); see derive/taylor.py.  N_ROWS rows of work space "
             "serve every kernel.", ks + [
                 Function("validity_margins_z", "memo eq. (33) in the scaled state, p_hat along "
                          "Z (p_X = p_Y = 0): out = (cone lit margin, top lit margin, "
@@ -598,12 +598,12 @@ def check_rows():
     res = {v: check_rewrite(v) for v in VARIANTS}
     ok = all(r[0] for r in res.values())
     return [Row("taylor-1", "Taylor form of the scaled RHS (memo eqs. 18, 51-54; psi'' via the "
-                "axial integral, eq. 20) = rhs_scaled (issue 3)", "agrees" if ok else "erratum",
+                "axial integral, eq. 20) = rhs_scaled", "agrees" if ok else "erratum",
                 "identically (mod sin^2 + cos^2 = 1)" if ok else f"differs: {res}")]
 
 
 # ---------------------------------------------------------------------------------------------
-# the same recurrences unrolled for fixed orders (speed, issue 3)
+# the same recurrences unrolled for fixed orders (speed)
 # ---------------------------------------------------------------------------------------------
 # orders of the tolerances 1e-12, 1e-13, 1e-14, 1e-15 and machine eps (and 17 between them)
 UNROLLED = {"taylor_scaled_z": (15, 16, 17, 18, 19, 20)}
@@ -648,7 +648,7 @@ class UnrolledTaylorKernel:
              "error_model='numpy')",
              f"def {self.name}(t, y, p, order, C):",
              f'    """{self.variant} for order {N} unrolled (memo eqs. (18), (51)-(54) in the '
-             "scaled state; beyond the memo, issue 3): the same recurrences as straight-line "
+             "scaled state; beyond the memo): the same recurrences as straight-line "
              f"code; writes C[0:6, 0..{N}] only.  order must be {N}.\n\n"
              f"    Operation count (as {self.variant}): {self.op_count}.\n    \"\"\""]
         L += [f"    {s_} = {pr.doprint(e)}" for s_, e in crepl]
@@ -710,7 +710,7 @@ def module_taylor_unrolled():
     """generated/taylor_unrolled.py: taylor_scaled_z unrolled for the orders in UNROLLED."""
     ks = [UnrolledTaylorKernel(v, n) for v, orders in UNROLLED.items() for n in orders]
     return ("Taylor-method recurrences of the scaled right-hand side (memo eqs. (18), (51)-(54); "
-            "beyond the memo, issue 3) unrolled for fixed orders: the kernels of "
+            "beyond the memo) unrolled for fixed orders: the kernels of "
             "generated/taylor_scaled.py as straight-line code (see derive/taylor.py).", ks,
             _src("rotations", "kinematics", "rigid_body", "cone_geometry", "surface_force",
                  "cone_torque", "flattop_torque", "codegen", "verify", "scaled_state",

@@ -1,8 +1,8 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m symtop_gen.derive) from: derive/codegen.py, derive/emit_instrument.py, derive/instrument.py, derive/kinematics.py, derive/rigid_body.py, derive/rotations.py, symtop_gen/codegen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 149
-# Derivation source hash: 526407c1ff2e69be
-"""Scan geometry of a two-viewport spinning instrument (beyond the memo, issue 5)."""
+# Derivation source hash: 7a665ddfa5c53b39
+"""Scan geometry of a two-viewport spinning instrument (beyond the memo)."""
 import math
 
 import numba
@@ -10,7 +10,7 @@ import numba
 
 @numba.njit(cache=True, fastmath=False, error_model='numpy')
 def spin_axis(angles, out):
-    """Spin (body z) axis in reference-frame components, R^T e_z (memo eq. 10; issue 5).
+    """Spin (body z) axis in reference-frame components, R^T e_z (memo eq. 10).
 
     Operation count after CSE: 7.
     """
@@ -22,7 +22,7 @@ def spin_axis(angles, out):
 
 @numba.njit(cache=True, fastmath=False, error_model='numpy')
 def viewports(angles, basic, out):
-    """out = (v_1, v_2): the viewports at body azimuths +Gamma/2 (preceding) and -Gamma/2 (following), reference frame (issue 5).
+    """out = (v_1, v_2): the viewports at body azimuths +Gamma/2 (preceding) and -Gamma/2 (following), reference frame.
 
     Operation count after CSE: 40.
     """
@@ -53,7 +53,7 @@ def viewports(angles, basic, out):
 
 @numba.njit(cache=True, fastmath=False, error_model='numpy')
 def scan_phase(angles, basic, out):
-    """out = (psi + Gamma/2, psi - Gamma/2): viewport scan phases from the ascending node of the scan plane on the ref XY-plane, rad (issue 5).
+    """out = (psi + Gamma/2, psi - Gamma/2): viewport scan phases from the ascending node of the scan plane on the ref XY-plane, rad.
 
     Operation count after CSE: 3.
     """
@@ -64,7 +64,7 @@ def scan_phase(angles, basic, out):
 
 @numba.njit(cache=True, fastmath=False, error_model='numpy')
 def transit_functions(angles, star, basic, out):
-    """out = (g_1, g_2, s.v_1, s.v_2, s.z) with g_k = s.(z x v_k): a star s transits viewport k where g_k falls through 0 with s.v_k > 0; asin(s.z) is its across-scan angle (issue 5).
+    """out = (g_1, g_2, s.v_1, s.v_2, s.z) with g_k = s.(z x v_k): a star s transits viewport k where g_k falls through 0 with s.v_k > 0; asin(s.z) is its across-scan angle.
 
     Operation count after CSE: 65.
     """
@@ -96,7 +96,7 @@ def transit_functions(angles, star, basic, out):
 
 @numba.njit(cache=True, fastmath=False, error_model='numpy')
 def ecliptic_lonlat(u, out):
-    """out = (lambda - lambda_sun, beta) of a unit vector u in Sun-line-frame components, rad (issue 5).
+    """out = (lambda - lambda_sun, beta) of a unit vector u in Sun-line-frame components, rad.
 
     Operation count after CSE: 2.
     """
@@ -106,7 +106,7 @@ def ecliptic_lonlat(u, out):
 
 @numba.njit(cache=True, fastmath=False, error_model='numpy')
 def star_direction(lonlat, out):
-    """Unit vector (Sun-line frame) at ecliptic longitude lambda_sun + lonlat[0], latitude lonlat[1] (issue 5).
+    """Unit vector (Sun-line frame) at ecliptic longitude lambda_sun + lonlat[0], latitude lonlat[1].
 
     Operation count after CSE: 6.
     """
@@ -118,7 +118,7 @@ def star_direction(lonlat, out):
 
 @numba.njit(cache=True, fastmath=False, error_model='numpy')
 def angle_between(u, v):
-    """atan2(|u x v|, u.v), rad: e.g. the attitude perturbation between two spin axes (issue 5).
+    """atan2(|u x v|, u.v), rad: e.g. the attitude perturbation between two spin axes.
 
     Operation count after CSE: 22.
     """
@@ -127,7 +127,7 @@ def angle_between(u, v):
 
 @numba.njit(cache=True, fastmath=False, error_model='numpy')
 def nutation_rate(theta_L, Omega_z, inertia):
-    """Torque-free coning rate of the symmetry axis about L, I_z Omega_z / (I_xy cos theta_L), rad/s (memo eq. 18 with K = 0; issue 5).
+    """Torque-free coning rate of the symmetry axis about L, I_z Omega_z / (I_xy cos theta_L), rad/s (memo eq. 18 with K = 0).
 
     Operation count after CSE: 4.
     """

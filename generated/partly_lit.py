@@ -1,8 +1,8 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m symtop_gen.derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/emit_partly_lit.py, derive/flattop_torque.py, derive/kinematics.py, derive/partly_lit.py, derive/rigid_body.py, derive/rotations.py, derive/surface_force.py, symtop_gen/codegen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 1543
-# Derivation source hash: 435918c6ba1b12fe
-"""Partly lit shield (issue 4, item 2; beyond the memo): cone torque for any lit fraction and the right-hand side using it."""
+# Derivation source hash: cca07eac65b74d6d
+"""Partly lit shield (beyond the memo): cone torque for any lit fraction and the right-hand side using it."""
 import math
 
 import numba
@@ -10,7 +10,7 @@ import numba
 
 @numba.njit(cache=True, fastmath=False, error_model='numpy')
 def shadow_arc(pb, geom, out):
-    """issue 4 (beyond the memo): the cone's dark arc is gamma0 - gamma_d < gamma < gamma0 + gamma_d; out = (gamma0, gamma_d, lit fraction of the azimuth 1 - gamma_d/pi), rad.  gamma_d = 0: fully lit; pi: top side dark.
+    """the cone's dark arc is gamma0 - gamma_d < gamma < gamma0 + gamma_d; out = (gamma0, gamma_d, lit fraction of the azimuth 1 - gamma_d/pi), rad.  gamma_d = 0: fully lit; pi: top side dark.
 
     Operation count after CSE: 20.
     """
@@ -23,7 +23,7 @@ def shadow_arc(pb, geom, out):
 
 @numba.njit(cache=True, fastmath=False, error_model='numpy')
 def torque_cone_partial(pb, geom, P, out):
-    """issue 4 (beyond the memo): torque on the cone frustum for any lit fraction, body frame, N m: memo eq. (47) where fully lit, the lit-arc closed form (derive/partly_lit.py) where partly lit, 0 where its top side is dark.  Specular A_C, Lambertian D_C.
+    """torque on the cone frustum for any lit fraction, body frame, N m: memo eq. (47) where fully lit, the lit-arc closed form (derive/partly_lit.py) where partly lit, 0 where its top side is dark.  Specular A_C, Lambertian D_C.
 
     Operation count after CSE: 464.
     """
@@ -95,7 +95,7 @@ def torque_cone_partial(pb, geom, P, out):
 
 @numba.njit(cache=True, fastmath=False, error_model='numpy')
 def torque_total_any(pb, geom, P, out):
-    """issue 4: torque_cone_partial + the flat top (memo eq. 49), body frame, N m.  The top term is valid only while p_z < 0 (top lit; the model assumes the body is shielded): the caller must check.
+    """torque_cone_partial + the flat top (memo eq. 49), body frame, N m.  The top term is valid only while p_z < 0 (top lit; the model assumes the body is shielded): the caller must check.
 
     Operation count after CSE: 475.
     """
@@ -170,7 +170,7 @@ def torque_total_any(pb, geom, P, out):
 
 @numba.njit(cache=True, fastmath=False, error_model='numpy')
 def rhs_symtop_any(t, y, p, out):
-    """issue 4: dy/dt of the symmetric top (memo eq. 18) with the cone torque for any lit fraction plus the top; p = PARAMS followed by GEOM (params_vector).  Fully lit: identical in form to rhs_symtop.  Valid while the top is lit (p_z < 0).
+    """dy/dt of the symmetric top (memo eq. 18) with the cone torque for any lit fraction plus the top; p = PARAMS followed by GEOM (params_vector).  Fully lit: identical in form to rhs_symtop.  Valid while the top is lit (p_z < 0).
 
     Operation count after CSE: 584.
     """

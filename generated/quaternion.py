@@ -1,8 +1,8 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m symtop_gen.derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/emit_general_body.py, derive/emit_quaternion.py, derive/flattop_torque.py, derive/general_body.py, derive/kinematics.py, derive/quaternion.py, derive/rigid_body.py, derive/rotations.py, derive/surface_force.py, symtop_gen/codegen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 359
-# Derivation source hash: a526978e6be56619
-"""Quaternion + body-rate equations of motion, no Euler-angle singularity (beyond the memo, issue 4)."""
+# Derivation source hash: 2d31c1394b5e8185
+"""Quaternion + body-rate equations of motion, no Euler-angle singularity (beyond the memo)."""
 import math
 
 import numba
@@ -13,7 +13,7 @@ STATE_QUAT = ('q0', 'q1', 'q2', 'q3', 'Omega_x', 'Omega_y', 'Omega_z')
 
 @numba.njit(cache=True, fastmath=False, error_model='numpy')
 def rhs_quat(t, y, p, out):
-    """issue 4.5: dy/dt, y = (q0..q3, Omega_x, Omega_y, Omega_z): q' = (1/2) q (x) (0, Omega) and Euler's equations (memo eq. 4), any principal moments, fully lit shield + top torque of p_body = R(q) p_ref (eqs. 37, 47, 49); p = PARAMS_GENERAL.  R(q) is divided by |q|^2 (exact for any q != 0).
+    """dy/dt, y = (q0..q3, Omega_x, Omega_y, Omega_z): q' = (1/2) q (x) (0, Omega) and Euler's equations (memo eq. 4), any principal moments, fully lit shield + top torque of p_body = R(q) p_ref (eqs. 37, 47, 49); p = PARAMS_GENERAL.  R(q) is divided by |q|^2 (exact for any q != 0).
 
     Operation count after CSE: 110.
     """

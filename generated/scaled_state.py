@@ -1,8 +1,8 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m symtop_gen.derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/emit_scaled_state.py, derive/flattop_torque.py, derive/kinematics.py, derive/rigid_body.py, derive/rotations.py, derive/scaled_state.py, derive/surface_force.py, derive/verify.py, symtop_gen/codegen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 112
-# Derivation source hash: 9590cd30b5ed09e0
-"""Better-scaled state for long runs: phi and psi with their mean rates taken out (beyond the memo, issue 3)."""
+# Derivation source hash: d6ddae8ccd50b91e
+"""Better-scaled state for long runs: phi and psi with their mean rates taken out (beyond the memo)."""
 import math
 
 import numba
@@ -13,7 +13,7 @@ SCALED_PARAMS = ('I_xy', 'I_z', 'p_X', 'p_Y', 'p_Z', 'P', 'k1', 'k0', 'W_phi', '
 
 @numba.njit(cache=True, fastmath=False, error_model='numpy')
 def rhs_scaled(t, y, p, out):
-    """memo eqs. (18), (51)-(54) in the scaled state (beyond the memo, issue 3): d/dt (v, theta, u, v', theta', u'), phi = v + W_phi t, psi = u + W_psi t; p = SCALED_PARAMS.
+    """memo eqs. (18), (51)-(54) in the scaled state (beyond the memo): d/dt (v, theta, u, v', theta', u'), phi = v + W_phi t, psi = u + W_psi t; p = SCALED_PARAMS.
 
     Operation count after CSE: 63.
     """

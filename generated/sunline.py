@@ -1,8 +1,8 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m symtop_gen.derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/earth_orbit.py, derive/emit_sunline.py, derive/equations_of_motion.py, derive/flattop_torque.py, derive/kinematics.py, derive/precession.py, derive/rigid_body.py, derive/rotations.py, derive/sunline_frame.py, derive/surface_force.py, symtop_gen/codegen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 886
-# Derivation source hash: 6aecebe88030be0b
-"""Sun-line frame and Earth's orbit (issue 4 item 1; beyond the memo)."""
+# Derivation source hash: 2a566e7c0fa63ba8
+"""Sun-line frame and Earth's orbit (beyond the memo)."""
 import math
 
 import numba
@@ -68,7 +68,7 @@ def orbit_state(t, orbit, out):
 
 @numba.njit(cache=True, fastmath=False, error_model='numpy')
 def accel_symtop_sunline(y, K, inertia, lam_rates, out):
-    """Issue 4.1: (phi'', theta'', psi'') of the symmetric top, Euler angles from the Sun-line frame turning at lambda' about its +Y axis; K = body-frame torque (N m), lam_rates = (lambda', lambda''). lambda' = lambda'' = 0 is memo eq. (18).
+    """(phi'', theta'', psi'') of the symmetric top, Euler angles from the Sun-line frame turning at lambda' about its +Y axis; K = body-frame torque (N m), lam_rates = (lambda', lambda''). lambda' = lambda'' = 0 is memo eq. (18).
 
     Operation count after CSE: 167.
     """
@@ -104,7 +104,7 @@ def accel_symtop_sunline(y, K, inertia, lam_rates, out):
 
 @numba.njit(cache=True, fastmath=False, error_model='numpy')
 def rhs_symtop_sunline(t, y, p, out):
-    """Issue 4.1: dy/dt of the symmetric top in the Sun-line frame with the fully lit shield and top, p_hat fixed in that frame, pressure P (1 AU/r)^2, lambda', lambda'' and r from the orbit at t; p = SUNLINE_PARAMS.
+    """dy/dt of the symmetric top in the Sun-line frame with the fully lit shield and top, p_hat fixed in that frame, pressure P (1 AU/r)^2, lambda', lambda'' and r from the orbit at t; p = SUNLINE_PARAMS.
 
     Operation count after CSE: 268.
     """
@@ -183,7 +183,7 @@ def rhs_symtop_sunline(t, y, p, out):
 
 @numba.njit(cache=True, fastmath=False, error_model='numpy')
 def invariants_sunline(y, inertia, dlam, out):
-    """Issue 4.1: out = (Omega_z, kinetic energy (J), |L| (kg m^2/s), L in Sun-line components x, y, z) with the full body rate (eq. 14 + R (0, lambda', 0)).
+    """out = (Omega_z, kinetic energy (J), |L| (kg m^2/s), L in Sun-line components x, y, z) with the full body rate (eq. 14 + R (0, lambda', 0)).
 
     Operation count after CSE: 82.
     """
@@ -220,7 +220,7 @@ def invariants_sunline(y, inertia, dlam, out):
 
 @numba.njit(cache=True, fastmath=False, error_model='numpy')
 def precession_rate_sunline(theta, phi, spin_rate, dlam, geom, inertia, p_ref, P, out):
-    """Issue 4.1: out = (Omega_p of memo eq. 57, dOmega_p/dtheta, d2Omega_p/dtheta2, mean precession rate 2 pi/period in the Sun-line frame to first order in lambda', the same to second order) for an axis starting at Sun angle theta, node phi (derive.sunline_frame.precession_shift).
+    """out = (Omega_p of memo eq. 57, dOmega_p/dtheta, d2Omega_p/dtheta2, mean precession rate 2 pi/period in the Sun-line frame to first order in lambda', the same to second order) for an axis starting at Sun angle theta, node phi (derive.sunline_frame.precession_shift).
 
     Operation count after CSE: 232.
     """

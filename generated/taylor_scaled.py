@@ -1,8 +1,8 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m symtop_gen.derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/emit_scaled_state.py, derive/flattop_torque.py, derive/kinematics.py, derive/rigid_body.py, derive/rotations.py, derive/scaled_state.py, derive/surface_force.py, derive/taylor.py, derive/verify.py, symtop_gen/codegen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 78
-# Derivation source hash: 7d5bfd6c1fab1fb0
-"""Taylor-method recurrences of the scaled right-hand side: memo eqs. (18), (51)-(54) (beyond the memo, issue 3); see derive/taylor.py.  N_ROWS rows of work space serve every kernel."""
+# Derivation source hash: 9f68ae684c5b93c9
+"""Taylor-method recurrences of the scaled right-hand side: memo eqs. (18), (51)-(54) (beyond the memo); see derive/taylor.py.  N_ROWS rows of work space serve every kernel."""
 import math
 
 import numba
@@ -15,7 +15,7 @@ OPERATIONS = {'taylor_scaled': (('div', 1), ('lin', 16), ('mul', 12), ('sincos',
 
 @numba.njit(cache=True, fastmath={'reassoc', 'contract'}, error_model='numpy')
 def taylor_scaled(t, y, p, order, C):
-    """memo eqs. (18), (51)-(54) in the scaled state (beyond the memo, issue 3): the normalized Taylor coefficients C[i, k] = x_i^(k)(t)/k!, k = 0..order, of the state x = (v, theta, u, v', theta', u') at y, time t, p = SCALED_PARAMS; any p_hat.
+    """memo eqs. (18), (51)-(54) in the scaled state (beyond the memo): the normalized Taylor coefficients C[i, k] = x_i^(k)(t)/k!, k = 0..order, of the state x = (v, theta, u, v', theta', u') at y, time t, p = SCALED_PARAMS; any p_hat.
 
     C: float64[N_ROWS >= 40, >= order + 1], rows 0-5 the state, the rest the elementary operations' series (work space); order >= 1.  Nothing is allocated.
     Elementary operations per order: 1 div, 16 lin, 12 mul, 2 sincos; 8 operations on parameters once per call (op count 39).  The Cauchy-type sums of one level are fused into one loop.
@@ -215,7 +215,7 @@ def taylor_scaled(t, y, p, order, C):
 
 @numba.njit(cache=True, fastmath={'reassoc', 'contract'}, error_model='numpy')
 def taylor_scaled_z(t, y, p, order, C):
-    """memo eqs. (18), (51)-(54) in the scaled state (beyond the memo, issue 3): the normalized Taylor coefficients C[i, k] = x_i^(k)(t)/k!, k = 0..order, of the state x = (v, theta, u, v', theta', u') at y, time t, p = SCALED_PARAMS; p_hat along the reference Z axis (p_X = p_Y = 0, e.g. the Sun-line frame's (0, 0, -1)); p[2], p[3] are not read.
+    """memo eqs. (18), (51)-(54) in the scaled state (beyond the memo): the normalized Taylor coefficients C[i, k] = x_i^(k)(t)/k!, k = 0..order, of the state x = (v, theta, u, v', theta', u') at y, time t, p = SCALED_PARAMS; p_hat along the reference Z axis (p_X = p_Y = 0, e.g. the Sun-line frame's (0, 0, -1)); p[2], p[3] are not read.
 
     C: float64[N_ROWS >= 26, >= order + 1], rows 0-5 the state, the rest the elementary operations' series (work space); order >= 1.  Nothing is allocated.
     Elementary operations per order: 1 div, 10 lin, 7 mul, 1 sincos; 7 operations on parameters once per call (op count 26).  The Cauchy-type sums of one level are fused into one loop.

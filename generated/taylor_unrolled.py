@@ -1,8 +1,8 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m symtop_gen.derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/emit_scaled_state.py, derive/flattop_torque.py, derive/kinematics.py, derive/rigid_body.py, derive/rotations.py, derive/scaled_state.py, derive/surface_force.py, derive/taylor.py, derive/verify.py, symtop_gen/codegen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 156
-# Derivation source hash: 7d5bfd6c1fab1fb0
-"""Taylor-method recurrences of the scaled right-hand side (memo eqs. (18), (51)-(54); beyond the memo, issue 3) unrolled for fixed orders: the kernels of generated/taylor_scaled.py as straight-line code (see derive/taylor.py)."""
+# Derivation source hash: 9f68ae684c5b93c9
+"""Taylor-method recurrences of the scaled right-hand side (memo eqs. (18), (51)-(54); beyond the memo) unrolled for fixed orders: the kernels of generated/taylor_scaled.py as straight-line code (see derive/taylor.py)."""
 import math
 
 import numba
@@ -12,7 +12,7 @@ UNROLLED = {'taylor_scaled_z': (15, 16, 17, 18, 19, 20)}
 
 @numba.njit(cache=True, fastmath={'reassoc', 'contract', 'nsz', 'arcp'}, error_model='numpy')
 def taylor_scaled_z_15(t, y, p, order, C):
-    """taylor_scaled_z for order 15 unrolled (memo eqs. (18), (51)-(54) in the scaled state; beyond the memo, issue 3): the same recurrences as straight-line code; writes C[0:6, 0..15] only.  order must be 15.
+    """taylor_scaled_z for order 15 unrolled (memo eqs. (18), (51)-(54) in the scaled state; beyond the memo): the same recurrences as straight-line code; writes C[0:6, 0..15] only.  order must be 15.
 
     Operation count (as taylor_scaled_z): 26.
     """
@@ -526,7 +526,7 @@ def taylor_scaled_z_15(t, y, p, order, C):
 
 @numba.njit(cache=True, fastmath={'reassoc', 'contract', 'nsz', 'arcp'}, error_model='numpy')
 def taylor_scaled_z_16(t, y, p, order, C):
-    """taylor_scaled_z for order 16 unrolled (memo eqs. (18), (51)-(54) in the scaled state; beyond the memo, issue 3): the same recurrences as straight-line code; writes C[0:6, 0..16] only.  order must be 16.
+    """taylor_scaled_z for order 16 unrolled (memo eqs. (18), (51)-(54) in the scaled state; beyond the memo): the same recurrences as straight-line code; writes C[0:6, 0..16] only.  order must be 16.
 
     Operation count (as taylor_scaled_z): 26.
     """
@@ -1072,7 +1072,7 @@ def taylor_scaled_z_16(t, y, p, order, C):
 
 @numba.njit(cache=True, fastmath={'reassoc', 'contract', 'nsz', 'arcp'}, error_model='numpy')
 def taylor_scaled_z_17(t, y, p, order, C):
-    """taylor_scaled_z for order 17 unrolled (memo eqs. (18), (51)-(54) in the scaled state; beyond the memo, issue 3): the same recurrences as straight-line code; writes C[0:6, 0..17] only.  order must be 17.
+    """taylor_scaled_z for order 17 unrolled (memo eqs. (18), (51)-(54) in the scaled state; beyond the memo): the same recurrences as straight-line code; writes C[0:6, 0..17] only.  order must be 17.
 
     Operation count (as taylor_scaled_z): 26.
     """
@@ -1650,7 +1650,7 @@ def taylor_scaled_z_17(t, y, p, order, C):
 
 @numba.njit(cache=True, fastmath={'reassoc', 'contract', 'nsz', 'arcp'}, error_model='numpy')
 def taylor_scaled_z_18(t, y, p, order, C):
-    """taylor_scaled_z for order 18 unrolled (memo eqs. (18), (51)-(54) in the scaled state; beyond the memo, issue 3): the same recurrences as straight-line code; writes C[0:6, 0..18] only.  order must be 18.
+    """taylor_scaled_z for order 18 unrolled (memo eqs. (18), (51)-(54) in the scaled state; beyond the memo): the same recurrences as straight-line code; writes C[0:6, 0..18] only.  order must be 18.
 
     Operation count (as taylor_scaled_z): 26.
     """
@@ -2260,7 +2260,7 @@ def taylor_scaled_z_18(t, y, p, order, C):
 
 @numba.njit(cache=True, fastmath={'reassoc', 'contract', 'nsz', 'arcp'}, error_model='numpy')
 def taylor_scaled_z_19(t, y, p, order, C):
-    """taylor_scaled_z for order 19 unrolled (memo eqs. (18), (51)-(54) in the scaled state; beyond the memo, issue 3): the same recurrences as straight-line code; writes C[0:6, 0..19] only.  order must be 19.
+    """taylor_scaled_z for order 19 unrolled (memo eqs. (18), (51)-(54) in the scaled state; beyond the memo): the same recurrences as straight-line code; writes C[0:6, 0..19] only.  order must be 19.
 
     Operation count (as taylor_scaled_z): 26.
     """
@@ -2902,7 +2902,7 @@ def taylor_scaled_z_19(t, y, p, order, C):
 
 @numba.njit(cache=True, fastmath={'reassoc', 'contract', 'nsz', 'arcp'}, error_model='numpy')
 def taylor_scaled_z_20(t, y, p, order, C):
-    """taylor_scaled_z for order 20 unrolled (memo eqs. (18), (51)-(54) in the scaled state; beyond the memo, issue 3): the same recurrences as straight-line code; writes C[0:6, 0..20] only.  order must be 20.
+    """taylor_scaled_z for order 20 unrolled (memo eqs. (18), (51)-(54) in the scaled state; beyond the memo): the same recurrences as straight-line code; writes C[0:6, 0..20] only.  order must be 20.
 
     Operation count (as taylor_scaled_z): 26.
     """

@@ -1,5 +1,5 @@
 #!/usr/bin/env python
-"""`make bench` (issue 3): speed and accuracy of the simulation paths, measured in one run.
+"""`make bench`: speed and accuracy of the simulation paths, measured in one run.
 
 FAME-like spacecraft (st.FAME, 20-min spin, 35 deg Sun angle, 1 AU radiation pressure), rtol 1e-10,
 atol 1e-12, spans of 1, 30 and 365 days.  For each span and method: wall time (median of the
@@ -24,7 +24,7 @@ v = phi - W_phi t, u = psi - W_psi t, and their rates: st.simulate_scaled, whose
 generated/scaled_state.py is the same derivation with the substitution made in SymPy).  Its own error is
 estimated by the same run at rtol 1e-14 (row "reference uncertainty").
 
-Astrometry comparison (issue 3 target: after 365 days <= 1e-9 rad in phi and theta, <= 1e-8 rad
+Astrometry comparison (after 365 days <= 1e-9 rad in phi and theta, <= 1e-8 rad
 in psi, in less wall time than heyoka.py needs for the same accuracy): st.simulate_taylor (the
 Taylor integrator whose recurrences are generated from the derivation, generated/taylor_scaled.py)
 and heyoka.py on exactly the equations our generated code integrates (generated rhs_scaled's
@@ -152,7 +152,7 @@ def from_plain(y):
 
 
 # ----------------------------------------------------------------------------------------------
-# astrometry-grade accuracy: simulate_taylor vs heyoka.py on the same equations (issue 3)
+# astrometry-grade accuracy: simulate_taylor vs heyoka.py on the same equations
 # ----------------------------------------------------------------------------------------------
 TARGET = (1e-9, 1e-9, 1e-8)                       # rad: phi, theta, psi after 365 days
 TAYLOR_REF_TOL = 1e-19

@@ -59,7 +59,7 @@ def precession_rate(sc, theta, spin_rate, p_hat, P, phi=0.0):
 
 def cone_angle_for(sc, precession_period, theta, spin_rate, p_hat, P, phi=0.0):
     """The cone angle alpha (rad) giving a wanted precession period (s) by memo eq. (57)
-    (beyond the memo, issue 4): the inverse of precession_rate in alpha.
+    (beyond the memo): the inverse of precession_rate in alpha.
 
     precession_period is signed: > 0 for precession in the sense of the flat shield's
     (alpha = pi/2), < 0 for the opposite sense; the nulling angle is the infinite-period case.

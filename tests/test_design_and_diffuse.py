@@ -1,4 +1,4 @@
-"""Design inversion (cone_angle_for) and diffuse reflection (issue 4, items 3 and 6)."""
+"""Design inversion (cone_angle_for) and diffuse reflection."""
 import math
 
 import numpy as np

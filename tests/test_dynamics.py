@@ -50,7 +50,7 @@ def test_compiled_agrees_with_scipy(fame):
 
 def test_event_stops_run_when_shield_goes_partly_lit(fame):
     """A cone angle just above the Sun angle: nutation carries the Sun past alpha.  By default
-    (issue 4.2) the run goes on through the boundary with the partly lit torque and reports each
+    the run goes on through the boundary with the partly lit torque and reports each
     crossing; partly_lit="stop" keeps the memo's model and stops there."""
     sc, y0, p, P, w = fame
     sc2 = sc.replace(alpha=y0[1] + 1e-4, h=3.0)

@@ -1,4 +1,4 @@
-"""Issue 5: fluctuation ensembles (local == Dask for the same seeds) and the results report."""
+"""Fluctuation ensembles (local == Dask for the same seeds) and the results report."""
 import json
 
 import numpy as np

@@ -1,4 +1,4 @@
-"""Issue 4 item 4: any rigid body (memo eq. 15) with the shield torques."""
+"""Any rigid body (memo eq. 15) with the shield torques."""
 import math
 
 import numpy as np

@@ -1,4 +1,4 @@
-"""Issue 5: instrument geometry (viewports, scan phase, transits, timing and attitude errors)."""
+"""Instrument geometry (viewports, scan phase, transits, timing and attitude errors)."""
 import math
 
 import numpy as np

@@ -1,4 +1,4 @@
-"""Issue 5: the time-dependent multi-field right-hand side (symtop_gen.models.fields)."""
+"""The time-dependent multi-field right-hand side (symtop_gen.models.fields)."""
 import math
 
 import numpy as np

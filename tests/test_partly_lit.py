@@ -1,4 +1,4 @@
-"""The partly lit shield (issue 4, item 2): symbolic reduction, generated torque vs quadrature,
+"""The partly lit shield: symbolic reduction, generated torque vs quadrature,
 continuity at the boundary, runtime selection of the form, simulation through the boundary."""
 import math
 

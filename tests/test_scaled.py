@@ -1,4 +1,4 @@
-"""st.simulate_scaled (the state with the mean rates of phi, psi taken out, issue 3):
+"""st.simulate_scaled (the state with the mean rates of phi, psi taken out):
 same dynamics as st.simulate, same events, validation.  Correctness only."""
 import math
 

@@ -1,4 +1,4 @@
-"""Sun-line frame and Earth's orbit (issue 4 item 1)."""
+"""Sun-line frame and Earth's orbit."""
 import math
 
 import numpy as np

@@ -1,4 +1,4 @@
-"""st.simulate_taylor and the generated Taylor recurrences (issue 3).  Correctness only.
+"""st.simulate_taylor and the generated Taylor recurrences.  Correctness only.
 
 The recurrences (generated/taylor_scaled.py, from derive/taylor.py) are checked against the
 Taylor series of generated rhs_scaled's own SymPy expressions computed independently: Picard

@@ -1,6 +1,6 @@
 """Monte Carlo of pressure fluctuations: attitude perturbation and along-scan timing error.
 
-Beyond the memo, issue 5.  For each member i of an ensemble, seeded series of the radiation
+Beyond the memo.  For each member i of an ensemble, seeded series of the radiation
 field and the solar-wind field (symtop_gen.environment.pressure) drive the multi-field dynamics
 (symtop_gen.models.fields); the same member is also run noise-free, and the instrument module
 compares the two:
@@ -284,7 +284,7 @@ def characteristic_frequencies(sc, cfg, y0):
 
 
 def numeric_checks():
-    """`make check` rows (issue 5): the compiled multi-field RHS against a Python evaluation of
+    """`make check` rows: the compiled multi-field RHS against a Python evaluation of
     the same series and generated torques, and a transit on a torque-free scan at known phase."""
     from symtop_gen.generated import symtop_rhs as GR
     from symtop_gen.models.fixed_sun import simulate
@@ -320,5 +320,5 @@ def numeric_checks():
     vs = INS.viewport_directions(np.array([[0.4], [0.7], [2.0], [0.0], [0.0], [w]]))[0, 0]
     t1, _ = INS.transit_times(r.t, r.y, vs)
     err = float(abs(t1[0] - 1.8 / w)) if len(t1) else math.inf
-    return [("issue 5: rhs_fields vs Python reference (max rel)", worst, 1e-11, worst < 1e-11),
-            ("issue 5: transit time at known scan phase (s)", err, 1e-6, err < 1e-6)]
+    return [("pressure fields: rhs_fields vs Python reference (max rel)", worst, 1e-11, worst < 1e-11),
+            ("instrument: transit time at known scan phase (s)", err, 1e-6, err < 1e-6)]

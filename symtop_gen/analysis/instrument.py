@@ -1,6 +1,6 @@
 """What the instrument sees: viewports, scan phase, star transits, timing and attitude errors.
 
-Beyond the memo, issue 5.  The geometry (viewport directions, scan phase, the transit
+Beyond the memo.  The geometry (viewport directions, scan phase, the transit
 condition, ecliptic coordinates, the angle between two axes) is generated from
 derive/instrument.py into generated/instrument.py; this module only validates, samples and
 root-finds.

@@ -42,7 +42,7 @@ class ArrayArgPrinter(PythonCodePrinter):
 
     def _print_Mul(self, expr):
         # A lone denominator b**k (k = 2..4) is printed as the product b*b...; it needs
-        # parentheses: a/(b*b), not a/b*b (issue 4.1 found this; correct output is unchanged).
+        # parentheses: a/(b*b), not a/b*b (correct output is unchanged).
         s = super()._print_Mul(expr)
         for f in sp.Mul.make_args(expr):
             if f.is_Pow and f.exp.is_Integer and -4 <= int(f.exp) < -1:

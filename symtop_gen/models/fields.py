@@ -1,4 +1,4 @@
-"""Time-dependent multi-field dynamics: several seeded pressure series acting at once (issue 5).
+"""Time-dependent multi-field dynamics: several seeded pressure series acting at once.
 
 Composition only -- no formulas here.  ``rhs_fields`` evaluates every field's series at ``t``
 (:func:`symtop_gen.fields.pressure_at`), turns each field's direction into body components

@@ -1,5 +1,5 @@
-"""Any rigid body, and the quaternion formulation with no singularity at theta = 0, pi
-(issue 4 items 4 and 5).  Thin runtime over generated/general_body.py and generated/quaternion.py.
+"""Any rigid body, and the quaternion formulation with no singularity at theta = 0, pi.
+Thin runtime over generated/general_body.py and generated/quaternion.py.
 
 No physics is written here: the right-hand sides (``rhs_general``: memo eq. 15 solved for the
 Euler-angle accelerations; ``rhs_quat``: q' = 1/2 q (x) (0, Omega) and Euler's equations), the
@@ -260,7 +260,7 @@ def rhs_general(t, y, sc, p_hat, P):
 
 
 def rhs_quaternion(t, yq, sc, p_hat, P):
-    """dy/dt, shape (7,), for y = (q, Omega_body): issue 4.5, any rigid body."""
+    """dy/dt, shape (7,), for y = (q, Omega_body): any rigid body."""
     body, _ = _body(sc)
     _finite("t", t)
     yq = check_quat_state(yq, "y")

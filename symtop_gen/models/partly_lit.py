@@ -1,4 +1,4 @@
-"""Runtime for the partly lit shield (issue 4, item 2): which torque form holds at a state, and
+"""Runtime for the partly lit shield: which torque form holds at a state, and
 simulation across the lit / partly-lit boundary.
 
 No physics here: the torques and right-hand sides are generated (generated/partly_lit.py from

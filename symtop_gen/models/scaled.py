@@ -1,4 +1,4 @@
-"""Long, accurate runs in the better-scaled state (issue 3): ``simulate_scaled``.
+"""Long, accurate runs in the better-scaled state: ``simulate_scaled``.
 
 The compiled DOP853 integrates generated/scaled_state.py's ``rhs_scaled``: the state
 (v, theta, u, v', theta', u') with phi = v + W_phi t, psi = u + W_psi t (derive/scaled_state.py).

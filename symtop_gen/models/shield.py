@@ -70,7 +70,7 @@ def torque(sc, phi, theta, psi, p_hat, P, part="total"):
     """Body-frame torque (N m, shape (3,)) of pressure P (N/m^2) flowing along p_hat (ref frame).
 
     part: "cone" (memo eq. 47), "top" (eq. 49) or "total".  A partly lit shield (Sun angle >
-    alpha) uses the lit-arc closed form (issue 4.2, generated/partly_lit.py).  Raises ValueError
+    alpha) uses the lit-arc closed form (generated/partly_lit.py).  Raises ValueError
     where the model is invalid: the flat top unlit (the body is no longer shielded)."""
     _check_sc(sc)
     if part not in PARTS:
@@ -82,7 +82,7 @@ def torque(sc, phi, theta, psi, p_hat, P, part="total"):
     check_lit(sc, pb, "top")
     out = np.empty(3)
     fn = {"cone": GS.torque_cone, "top": GS.torque_top, "total": GS.torque_total}[part]
-    if part != "top" and lit_margins(sc, pb)[0] <= 0.0:        # partly lit (issue 4.2)
+    if part != "top" and lit_margins(sc, pb)[0] <= 0.0:        # partly lit
         fn = {"cone": GPL.torque_cone_partial, "total": GPL.torque_total_any}[part]
     fn(pb, sc.geom, P, out)
     return out
@@ -98,7 +98,7 @@ def params_vector(sc, p_hat, P):
 
 def rhs(t, y, sc, p_hat, P):
     """dy/dt, shape (6,): memo eqs. (18), (51)-(54) with the shield and top (partly lit shield:
-    generated rhs_symtop_any, issue 4.2; the top must be lit)."""
+    generated rhs_symtop_any; the top must be lit)."""
     _check_sc(sc)
     _finite("t", t)
     y = check_state(y)
@@ -108,7 +108,7 @@ def rhs(t, y, sc, p_hat, P):
     if P > 0:
         pb = body_direction(y[0], y[1], y[2], p_hat)
         check_lit(sc, pb, "top")
-        if lit_margins(sc, pb)[0] <= 0.0:                      # partly lit (issue 4.2)
+        if lit_margins(sc, pb)[0] <= 0.0:                      # partly lit
             fn = GPL.rhs_symtop_any
     out = np.empty(6)
     fn(float(t), y, params_vector(sc, p_hat, P), out)

@@ -1,4 +1,4 @@
-"""Runtime for the Sun-line frame (issue 4 item 1): Euler angles measured from the frame that
+"""Runtime for the Sun-line frame: Euler angles measured from the frame that
 turns with the Sun direction about the ecliptic normal, Earth on a circular or Keplerian orbit.
 
 Thin layer over generated/sunline.py (derive/sunline_frame.py, derive/earth_orbit.py): input
@@ -122,7 +122,7 @@ def simulate_sunline(sc, y0, t_end, p_hat, P, orbit="circular", eccentricity=Non
                      mean_anomaly0=0.0, year=None, rtol=1e-10, atol=1e-12, t_eval=None,
                      max_steps=10 ** 8, integrate=None, method="compiled"):
     """Integrate the symmetric top with Euler angles measured from the Sun-line frame
-    (issue 4.1) from t = 0 to t_end (s), compiled DOP853.  The Sun-line frame coincides with
+    from t = 0 to t_end (s), compiled DOP853.  The Sun-line frame coincides with
     the fixed frame of st.simulate at t = 0.  Stops with a reason where the model is invalid
     (shield partly lit, top unlit, theta at 0 or pi).  result.drift["axial_rate"] is the
     relative change of Omega_z (conserved: K_z = 0).  ``integrate``: the integrator (default
@@ -186,7 +186,7 @@ def mean_period(t, az, turns):
 
 
 def precession_period_shift(sc=None, y0=None, turns=3, days=31.0, dt=600.0, orbit="circular"):
-    """The frame rotation's effect on the precession period (issue 4.1 check).
+    """The frame rotation's effect on the precession period.
 
     Runs the FAME case (y0 = (0, 35 deg, 0, 0, 0, 2 pi/1200 s) by default) in the fixed frame
     (st.simulate, Sun fixed) and in the Sun-line frame, measures the mean period of the

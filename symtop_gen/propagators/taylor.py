@@ -1,4 +1,4 @@
-"""Adaptive Taylor integration of the scaled state (issue 3): ``simulate_taylor``.
+"""Adaptive Taylor integration of the scaled state: ``simulate_taylor``.
 
 The core (``make_taylor_solver``) is physics-free and compiled whole with numba (no Python per
 step).  It integrates dx/dt = f(t, x; p) given a kernel ``coeffs(t, x, p, order, C)`` that fills
@@ -287,7 +287,7 @@ def _check_tol(tol):
 def simulate_taylor(sc, y0, t_end, p_hat, P, tol=2.0 ** -52, t_eval=None, mean_rates=None,
                     max_steps=10 ** 8, time_unit=1.0):
     """Integrate memo eqs. (18), (51)-(54) from t = 0 to t_end (s) with an adaptive Taylor
-    method on the scaled state (phi = v + W_phi t, psi = u + W_psi t; beyond the memo, issue 3).
+    method on the scaled state (phi = v + W_phi t, psi = u + W_psi t; beyond the memo).
 
     The recurrences are generated from the derivation (generated/taylor_scaled.py).  Arguments
     as :func:`symtop_gen.simulate_scaled`; tol in TOL_RANGE sets the order

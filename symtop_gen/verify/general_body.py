@@ -1,4 +1,4 @@
-"""Numerical checks of issue 4 items 4-5 (``make check`` via derive/registry.py NUMERIC_CHECKS):
+"""Numerical checks of the general body and the quaternion form (``make check`` via derive/registry.py NUMERIC_CHECKS):
 the general body against the symmetric top, the quaternion form against the Euler-angle form,
 and a torque-free run through theta = 0 against the closed-form motion of a free symmetric top.
 

@@ -1,4 +1,4 @@
-"""Numerical checks of the partly lit shield (issue 4, item 2), for ``make check``.
+"""Numerical checks of the partly lit shield, for ``make check``.
 
 1. The generated lit-arc closed form against the independent quadrature
    ``symtop_gen.check.quadrature_torque`` (which masks unlit elements).  The masked integrand has
