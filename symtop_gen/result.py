@@ -91,6 +91,7 @@ class SimulationResult:
         """Write t, y, t_final, y_final, status, message, stop_reason, the drift and what ran
         (model, propagator, formulation as text) to ``path`` (.npz)."""
         path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
         extra = {f"drift_{k}": np.asarray(v) for k, v in self.drift.items()}
         if self.y_quat is not None:
             extra["y_quat"] = self.y_quat
@@ -109,6 +110,7 @@ class SimulationResult:
         (``t [s], phi [rad], ...``); an ensemble adds a leading ``member`` column (rows of
         each member up to where it stopped)."""
         path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
         head = ["t [s]"] + [f"{c} [{u}]" for c, u in STATE_COLUMNS]
         if self.is_ensemble:
             rows = []
@@ -142,7 +144,7 @@ class SimulationResult:
             ax[0, 1].plot(days, np.degrees(m.y[1]), lw=0.8)
             ax[1, 0].plot(days, m.y[5], lw=0.8)
             z = spin_axes(np.ascontiguousarray(m.y))
-            ax[1, 1].plot(z[0], z[1], lw=0.8)
+            ax[1, 1].plot(z[:, 0], z[:, 1], lw=0.8)
         ax[0, 0].set(xlabel="t (d)", ylabel="phi (deg)", title="node (precession)")
         ax[0, 1].set(xlabel="t (d)", ylabel="theta (deg)", title="inclination (nutation)")
         ax[1, 0].set(xlabel="t (d)", ylabel="psi' (rad/s)", title="spin rate")
@@ -152,6 +154,7 @@ class SimulationResult:
                      + ("" if not self.is_ensemble else "members"), fontsize=9)
         fig.tight_layout()
         if path is not None:
+            Path(path).parent.mkdir(parents=True, exist_ok=True)
             fig.savefig(path, dpi=110)
             plt.close(fig)
         return fig

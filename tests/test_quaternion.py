@@ -1,4 +1,4 @@
-"""Issue 4 item 5: the quaternion + body-rate formulation (no singularity at theta = 0, pi)."""
+"""The quaternion + body-rate formulation (no singularity at theta = 0, pi)."""
 import numpy as np
 import pytest
 import sympy as sp
@@ -87,6 +87,18 @@ def test_quaternion_state_validation(fame):
     with pytest.raises(ValueError, match="formulation"):
         st.simulate_general(sc, [1.0, 0, 0, 0, 0, 0, w], 10.0, p, 0.0)
     with pytest.raises(ValueError, match="method"):
-        st.simulate(sc, y0, 10.0, p, P, method="scipy", formulation="quaternion")
+        st.simulate(sc, y0, 10.0, p, P, method="rk4", formulation="quaternion")
     with pytest.raises(ValueError, match="shield"):
         st.simulate(sc, [0, 1.5, 0, 0, 0, w], 10.0, p, P, formulation="quaternion")
+
+
+def test_scipy_reference_runs_the_quaternion_form(fame):
+    """The SciPy propagator runs every model the compiled DOP853 runs: here the quaternion
+    formulation, step for step the same method, so the two agree to the tolerance."""
+    sc, y0, p, P, w = fame
+    te = np.linspace(0.0, 1800.0, 31)
+    rc = st.simulate(sc, y0, 1800.0, p, P, t_eval=te, formulation="quaternion")
+    rs = st.simulate(sc, y0, 1800.0, p, P, t_eval=te, formulation="quaternion",
+                     propagator=st.SciPy(rtol=1e-10, atol=1e-12))
+    assert rs.status == rc.status == 0 and rs.method == "scipy"
+    assert np.max(np.abs(rs.y_quat - rc.y_quat)) < 1e-8

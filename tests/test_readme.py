@@ -1,14 +1,36 @@
-"""The README's Python examples run, in order, in one namespace."""
+"""The README's and the guide's Python examples run: the README's in order in one namespace,
+then the guide's pages in reading order in another (they build on the first page's names)."""
+import os
 import re
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
+GUIDE_ORDER = ("using", "diffuse_reflection", "design_inversion", "speed_ensembles",
+               "partly_lit", "fluctuations", "sunline", "general_body")
 
 
-def test_readme_examples_run():
-    text = (ROOT / "README.md").read_text()
-    blocks = re.findall(r"```python\n(.*?)```", text, flags=re.S)
-    assert blocks
+def _run_blocks(paths, tmp_path):
     ns = {}
-    for b in blocks:
-        exec(compile(b, "README.md", "exec"), ns)
+    n = 0
+    cwd = os.getcwd()
+    os.chdir(tmp_path)          # examples that write files write them here
+    try:
+        for p in paths:
+            for b in re.findall(r"```python\n(.*?)```", p.read_text(), flags=re.S):
+                exec(compile(b, str(p.relative_to(ROOT)), "exec"), ns)
+                n += 1
+    finally:
+        os.chdir(cwd)
+    return n
+
+
+def test_readme_examples_run(tmp_path):
+    assert _run_blocks([ROOT / "README.md"], tmp_path) >= 1
+    assert (tmp_path / "build" / "fame.csv").exists()
+
+
+def test_guide_examples_run(tmp_path):
+    pages = sorted((ROOT / "docs" / "guide").glob("*.md"))
+    assert {p.stem for p in pages} >= set(GUIDE_ORDER)
+    ordered = [ROOT / "docs" / "guide" / f"{s}.md" for s in GUIDE_ORDER]
+    assert _run_blocks(ordered, tmp_path) >= 8

@@ -20,6 +20,17 @@ def _finite(name, v):
     return v
 
 
+def as_float_array(name, v):
+    """v as a float64 array, or ValueError naming the parameter (not numbers, ragged, ...)."""
+    if isinstance(v, (str, bytes)) or v is None or np.iscomplexobj(v):
+        raise ValueError(f"{name} must be an array of real numbers, got {v!r}")
+    try:
+        a = np.asarray(v, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be an array of real numbers, got {v!r}") from None
+    return a
+
+
 def check_positive(name, v):
     v = _finite(name, v)
     if not v > 0:
@@ -46,7 +57,7 @@ class Spacecraft:
     albedo_top   specular reflectance A_T of the flat top, [0, 1]
     I_xy         transverse principal moment, kg m^2, > 0
     I_z          axial principal moment, kg m^2, in (0, 2 I_xy] (triangle inequality)
-    diffuse_cone Lambertian fraction D_C of the shield (issue 4; memo: 0); A_C + D_C <= 1
+    diffuse_cone Lambertian fraction D_C of the shield (the memo's model: 0); A_C + D_C <= 1
     diffuse_top  Lambertian fraction D_T of the top; A_T + D_T <= 1
     """
     a: float
@@ -123,7 +134,7 @@ FAME = Spacecraft(a=0.8, b=1.6, h=0.5, alpha=math.radians(80.0), albedo_cone=0.3
 
 
 def check_unit_vector(name, p, tol=1e-9):
-    p = np.asarray(p, dtype=np.float64)
+    p = as_float_array(name, p)
     if p.shape != (3,):
         raise ValueError(f"{name} must be a 3-vector, got shape {p.shape}")
     if not np.all(np.isfinite(p)):
@@ -144,12 +155,13 @@ def check_pressure(P):
 THETA_MIN = 1e-6   # rad: the Euler form (memo eq. 18) divides by sin(theta)
 
 
-def check_state(y):
-    y = np.asarray(y, dtype=np.float64)
+def check_state(y, name="y"):
+    y = as_float_array(name, y)
     if y.shape != (6,):
-        raise ValueError(f"y must have shape (6,) = (phi, theta, psi, phi', theta', psi'), got {y.shape}")
+        raise ValueError(f"{name} must have shape (6,) = (phi, theta, psi, phi', theta', psi'), "
+                         f"got {y.shape}")
     if not np.all(np.isfinite(y)):
-        raise ValueError(f"y must be finite (no NaN/inf), got {y}")
+        raise ValueError(f"{name} must be finite (no NaN/inf), got {y}")
     check_theta(y[1])
     return y
 
@@ -174,7 +186,7 @@ def check_t_eval(t_eval, t_end, t0=0.0):
     """Output times: None, or a strictly increasing 1-D array within [t0, t_end]."""
     if t_eval is None:
         return None
-    t_eval = np.asarray(t_eval, dtype=np.float64)
+    t_eval = as_float_array("t_eval", t_eval)
     if (t_eval.ndim != 1 or not np.all(np.isfinite(t_eval)) or np.any(np.diff(t_eval) <= 0)
             or (t_eval.size and (t_eval[0] < t0 or t_eval[-1] > t_end))):
         raise ValueError(f"t_eval must be a strictly increasing 1-D array within [{t0}, t_end = {t_end}]")
