@@ -42,7 +42,7 @@ CHECK_ROWS = [
 NUMERIC_CHECKS = [
     "symtop_gen.verify.general_body:numeric_checks",
     "symtop_gen.analysis.fluctuations:numeric_checks",
-    "symtop_gen.models.sunline:numeric_checks",
+    "symtop_gen.verify.sunline:numeric_checks",
     "symtop_gen.verify.partly_lit:numeric_checks",
 ]
 

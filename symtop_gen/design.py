@@ -50,7 +50,7 @@ def precession_rate(sc, theta, spin_rate, p_hat, P, phi=0.0):
     P = check_pressure(P)
     phi = _finite("phi", phi)
     pb = body_direction(phi, theta, 0.0, p_hat)
-    check_lit(sc, pb)
+    check_lit(sc, pb, name="theta, phi / p_hat")
     if sc.diffuse_cone or sc.diffuse_top:
         raise ValueError("sc: precession_rate (memo eq. 57) is derived for the specular model; "
                          "diffuse_cone and diffuse_top must be 0")
@@ -76,6 +76,9 @@ def cone_angle_for(sc, precession_period, theta, spin_rate, p_hat, P, phi=0.0):
         raise ValueError("spin_rate must be nonzero")
     p_hat = check_unit_vector("p_hat", p_hat)
     P = check_pressure(P)
+    if P == 0.0:
+        raise ValueError("P must be > 0 N/m^2 for cone_angle_for: with no pressure there is no "
+                         "precession to set")
     pb = body_direction(phi, theta, 0.0, p_hat)
     xi = sun_angle(pb)
     if xi >= math.pi / 2:
@@ -103,6 +106,7 @@ def cone_angle_for(sc, precession_period, theta, spin_rate, p_hat, P, phi=0.0):
         prev = cur
     raise ValueError(
         f"precession_period: no cone angle alpha in ({math.degrees(xi):.3f}, 90] deg (fully lit at "
-        f"this Sun angle) gives a precession period of {T:.6g} s; reachable rates span "
+        f"this Sun angle) gives a precession period of {T:.6g} s; at this spin_rate, theta and P "
+        f"the reachable rates span "
         f"[{min(f(a) + want for a in grid):.4g}, {max(f(a) + want for a in grid):.4g}] rad/s "
         "(signed, flat-shield sense positive)")

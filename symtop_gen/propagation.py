@@ -278,11 +278,11 @@ class Taylor(Propagator):
 
     def propagate(self, model, y0, t_end, t_eval=None, formulation="euler"):
         self.check(model, formulation)
-        from symtop_gen.propagators.taylor import simulate_taylor
+        from symtop_gen.models.scaled import run_taylor
         env = model.environment
-        return simulate_taylor(model.spacecraft, y0, t_end, env.p_hat, env.P, tol=self.tol,
-                               t_eval=t_eval, mean_rates=self.mean_rates,
-                               max_steps=self.max_steps, time_unit=self.time_unit)
+        return run_taylor(model.spacecraft, y0, t_end, env.p_hat, env.P, tol=self.tol,
+                          t_eval=t_eval, mean_rates=self.mean_rates,
+                          max_steps=self.max_steps, time_unit=self.time_unit)
 
 
 class Exact(Propagator):

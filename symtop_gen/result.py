@@ -133,7 +133,7 @@ class SimulationResult:
         if path is not None:
             matplotlib.use("Agg")
         import matplotlib.pyplot as plt
-        from symtop_gen.analysis.instrument import spin_axes
+        from symtop_gen.generated.instrument import spin_axis      # memo eq. (10), third row
         runs = self.members if self.is_ensemble else [self]
         fig, ax = plt.subplots(2, 2, figsize=(10, 7))
         for m in runs:
@@ -143,7 +143,9 @@ class SimulationResult:
             ax[0, 0].plot(days, np.degrees(m.y[0]), lw=0.8)
             ax[0, 1].plot(days, np.degrees(m.y[1]), lw=0.8)
             ax[1, 0].plot(days, m.y[5], lw=0.8)
-            z = spin_axes(np.ascontiguousarray(m.y))
+            z = np.empty((m.t.size, 3))
+            for j in range(m.t.size):
+                spin_axis(np.ascontiguousarray(m.y[:3, j]), z[j])
             ax[1, 1].plot(z[:, 0], z[:, 1], lw=0.8)
         ax[0, 0].set(xlabel="t (d)", ylabel="phi (deg)", title="node (precession)")
         ax[0, 1].set(xlabel="t (d)", ylabel="theta (deg)", title="inclination (nutation)")

@@ -137,7 +137,8 @@ def test_torque_free_momentum_fixed_inertially(fame):
 
 
 def test_precession_period_shift_matches_expectation():
-    r = SLR.precession_period_shift()
+    from symtop_gen.verify.sunline import precession_period_shift
+    r = precession_period_shift()
     eps = r["eps"]
     assert 0.017 < r["shift_vs_fixed"] < 0.019          # the Sun-line period is ~1.8 % shorter
     assert abs(r["shift_vs_fixed"] - r["expected_1st"]) <= 3 * eps ** 2

@@ -27,7 +27,7 @@ def run(sc, y0, t_end, p_hat, P, integrate, rtol, atol, t_eval, max_steps, partl
         raise ValueError(f"partly_lit must be one of {PARTLY_LIT_MODES}, got {partly_lit!r}")
     if P > 0:
         check_lit(sc, body_direction(y0[0], y0[1], y0[2], p_hat),
-                  "top" if partly_lit == "continue" else "total")
+                  "top" if partly_lit == "continue" else "total", "y0 / p_hat")
     p = params_vector(sc, p_hat, P)
     t_eval = check_t_eval(t_eval, t_end)
     if partly_lit == "continue":

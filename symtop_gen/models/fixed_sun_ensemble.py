@@ -61,7 +61,8 @@ def run_many(scs, y0s, t_end, phs, Ps, t_eval, rtol, atol, progress=False, max_s
     for i in range(N):
         if Ps[i] > 0:
             try:
-                check_lit(scs[i], body_direction(y0s[i, 0], y0s[i, 1], y0s[i, 2], phs[i]))
+                check_lit(scs[i], body_direction(y0s[i, 0], y0s[i, 1], y0s[i, 2], phs[i]),
+                          name="y0s / p_hat")
             except ValueError as e:
                 raise ValueError(f"member {i}: {e}") from None
     params = np.stack([params_vector(scs[i], phs[i], Ps[i]) for i in range(N)])

@@ -253,7 +253,7 @@ def rhs_general(t, y, sc, p_hat, P):
     p_hat = check_unit_vector("p_hat", p_hat)
     P = check_pressure(P)
     if P > 0:
-        check_lit(body, _pb_euler(y, p_hat))
+        check_lit(body, _pb_euler(y, p_hat), name="y / p_hat")
     out = np.empty(6)
     GG.rhs_general(float(t), y, params_general(body, p_hat, P), out)
     return out
@@ -267,7 +267,7 @@ def rhs_quaternion(t, yq, sc, p_hat, P):
     p_hat = check_unit_vector("p_hat", p_hat)
     P = check_pressure(P)
     if P > 0:
-        check_lit(body, _pb_quat(yq, p_hat))
+        check_lit(body, _pb_quat(yq, p_hat), name="y / p_hat")
     out = np.empty(7)
     GQ.rhs_quat(float(t), yq, params_general(body, p_hat, P), out)
     return out
@@ -320,7 +320,7 @@ def simulate_general(sc, y0, t_end, p_hat, P, rtol=1e-10, atol=1e-12, t_eval=Non
         raise ValueError(f"switch_angle must be in [1e-3, pi/4] rad, got {switch_angle}")
     t_eval = check_t_eval(t_eval, t_end)
     if P > 0:
-        check_lit(body, _pb_quat(yq0, p_hat))
+        check_lit(body, _pb_quat(yq0, p_hat), name="y0 / p_hat")
     if integrate is None:
         from symtop_gen.propagators.dop853 import integrate
 

@@ -17,8 +17,8 @@ from symtop_gen.generated import invariants as GI
 from symtop_gen.generated import partly_lit as GPL
 from symtop_gen.generated import shield_torque as GS
 from symtop_gen.generated import symtop_rhs as GR
-from symtop_gen.models.spacecraft import (THETA_MIN, Spacecraft, check_pressure, check_state,
-                                          check_unit_vector, _finite)
+from symtop_gen.models.spacecraft import (THETA_MIN, Spacecraft, as_float_array, check_pressure,
+                                          check_state, check_unit_vector, _finite)
 
 
 PARTS = ("cone", "top", "total")
@@ -33,9 +33,11 @@ def _check_sc(sc):
 
 
 def body_direction(phi, theta, psi, p_hat):
-    """memo eq. (37): p_hat in body components."""
+    """memo eq. (37): p_hat (unit vector, reference components) in body components at the
+    Euler angles (phi, theta, psi), rad."""
+    angles = np.array([_finite("phi", phi), _finite("theta", theta), _finite("psi", psi)])
     out = np.empty(3)
-    GS.body_direction(np.array([phi, theta, psi], dtype=np.float64), p_hat, out)
+    GS.body_direction(angles, check_unit_vector("p_hat", p_hat), out)
     return out
 
 
@@ -51,17 +53,18 @@ def sun_angle(pb):
     return math.acos(max(-1.0, min(1.0, -float(pb[2]))))
 
 
-def check_lit(sc, pb, part="total"):
-    """Raise ValueError if the closed forms of memo eqs. (47), (49) do not hold at this state."""
+def check_lit(sc, pb, part="total", name="p_hat"):
+    """Raise ValueError if the closed forms of memo eqs. (47), (49) do not hold at this state.
+    ``name``: what sets the Sun angle at the caller (its state and p_hat), named in the error."""
     m = lit_margins(sc, pb)
     xi = sun_angle(pb)
     if m[1] <= 0.0:
         raise ValueError(
-            f"p_hat: the flat top is unlit (Sun angle {math.degrees(xi):.3f} deg >= 90 deg); the "
+            f"{name}: the flat top is unlit (Sun angle {math.degrees(xi):.3f} deg >= 90 deg); the "
             "model assumes the body is shielded, valid range: Sun angle in [0, 90) deg")
     if part != "top" and m[0] <= 0.0:
         raise ValueError(
-            f"p_hat: the shield is not fully lit (Sun angle {math.degrees(xi):.4f} deg >= cone "
+            f"{name}: the shield is not fully lit (Sun angle {math.degrees(xi):.4f} deg >= cone "
             f"angle alpha = {math.degrees(sc.alpha):.4f} deg); the fully lit closed form (memo "
             "eqs. 33, 47) is valid for Sun angle < alpha")
 
@@ -79,7 +82,7 @@ def torque(sc, phi, theta, psi, p_hat, P, part="total"):
     p_hat = check_unit_vector("p_hat", p_hat)
     P = check_pressure(P)
     pb = body_direction(phi, theta, psi, p_hat)
-    check_lit(sc, pb, "top")
+    check_lit(sc, pb, "top", "phi, theta, psi / p_hat")
     out = np.empty(3)
     fn = {"cone": GS.torque_cone, "top": GS.torque_top, "total": GS.torque_total}[part]
     if part != "top" and lit_margins(sc, pb)[0] <= 0.0:        # partly lit
@@ -107,7 +110,7 @@ def rhs(t, y, sc, p_hat, P):
     fn = fully_lit_functions(p_hat)[0]
     if P > 0:
         pb = body_direction(y[0], y[1], y[2], p_hat)
-        check_lit(sc, pb, "top")
+        check_lit(sc, pb, "top", "y / p_hat")
         if lit_margins(sc, pb)[0] <= 0.0:                      # partly lit
             fn = GPL.rhs_symtop_any
     out = np.empty(6)
@@ -164,13 +167,22 @@ def fully_lit_pair(p_along_z):
 
 def invariants(sc, y):
     """(Omega_z, kinetic energy, |L|, L_ref x, y, z) at state y (memo eqs. 14, 20)."""
+    _check_sc(sc)
+    y = as_float_array("y", y)
+    if y.shape != (6,) or not np.all(np.isfinite(y)):
+        raise ValueError(f"y must be a finite state of shape (6,) = (phi, theta, psi, phi', "
+                         f"theta', psi'), got {y!r}")
+    return _invariants(sc, y)
+
+
+def _invariants(sc, y):
     out = np.empty(6)
-    GI.invariants(np.asarray(y, dtype=np.float64), sc.inertia, out)
+    GI.invariants(np.ascontiguousarray(y, dtype=np.float64), sc.inertia, out)
     return out
 
 
 def _drift(sc, y0, y1, P):
-    i0, i1 = invariants(sc, y0), invariants(sc, y1)
+    i0, i1 = _invariants(sc, y0), _invariants(sc, y1)
     rel = lambda a, b: abs(b - a) / max(abs(a), 1e-300)  # noqa: E731
     d = {"axial_rate": rel(i0[0], i1[0])}          # K_z = 0 for the shield torques (eq. 20)
     if P == 0.0:

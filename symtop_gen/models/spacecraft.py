@@ -11,6 +11,8 @@ import numpy as np
 
 
 def _finite(name, v):
+    if isinstance(v, (bool, np.bool_)):
+        raise ValueError(f"{name} must be a real number, got {v!r}")
     try:
         v = float(v)
     except (TypeError, ValueError):
@@ -145,10 +147,19 @@ def check_unit_vector(name, p, tol=1e-9):
     return p
 
 
+#: the largest pressure accepted, N/m^2 (2000 times sunlight at 1 AU)
+P_MAX = 1e-2
+#: the largest |phi'|, |theta'|, |psi'| accepted, rad/s (160 turns a second)
+RATE_MAX = 1e3
+#: the longest run accepted, s (about 3000 years)
+T_END_MAX = 1e11
+
+
 def check_pressure(P):
     P = _finite("P", P)
-    if P < 0:
-        raise ValueError(f"P must be >= 0 N/m^2, got {P}")
+    if not 0.0 <= P <= P_MAX:
+        raise ValueError(f"P must be >= 0 N/m^2 and <= {P_MAX:g} (valid range [0, {P_MAX:g}]), "
+                         f"got {P}")
     return P
 
 
@@ -162,7 +173,10 @@ def check_state(y, name="y"):
                          f"got {y.shape}")
     if not np.all(np.isfinite(y)):
         raise ValueError(f"{name} must be finite (no NaN/inf), got {y}")
-    check_theta(y[1])
+    if np.any(np.abs(y[3:]) > RATE_MAX):
+        raise ValueError(f"{name}: the rates (phi', theta', psi') must be within "
+                         f"[-{RATE_MAX:g}, {RATE_MAX:g}] rad/s, got {y[3:]}")
+    check_theta(y[1], f"{name}[1] (theta)" if name != "y" else "theta")
     return y
 
 
@@ -177,8 +191,9 @@ def check_theta(theta, name="theta"):
 def check_t_end(t_end, t0=0.0):
     """A run's end time, s: finite and > t0."""
     t_end = _finite("t_end", t_end)
-    if not t_end > t0:
-        raise ValueError(f"t_end must be > {t0} s, got {t_end}")
+    if not t0 < t_end <= T_END_MAX:
+        raise ValueError(f"t_end must be > {t0} s and <= {T_END_MAX:g} s (valid range "
+                         f"({t0}, {T_END_MAX:g}]), got {t_end}")
     return t_end
 
 

@@ -1,4 +1,5 @@
-"""Adaptive Taylor integration of the scaled state: ``simulate_taylor``.
+"""The compiled adaptive Taylor integrator (physics-free; the model that runs on it is
+symtop_gen.models.scaled's ``run_taylor``).
 
 The core (``make_taylor_solver``) is physics-free and compiled whole with numba (no Python per
 step).  It integrates dx/dt = f(t, x; p) given a kernel ``coeffs(t, x, p, order, C)`` that fills
@@ -33,30 +34,12 @@ import math
 import numpy as np
 from numba import njit
 
-from symtop_gen.generated import scaled_state as GX
-from symtop_gen.generated import taylor_scaled as GT
-from symtop_gen.generated import taylor_unrolled as GU
-from symtop_gen.models.shield import EVENT_NAMES, N_P, _drift
-from symtop_gen.result import SimulationResult
-from symtop_gen.models.spacecraft import THETA_MIN, _finite
-
-__all__ = ["simulate_taylor", "make_taylor_solver", "taylor_order", "TOL_RANGE"]
+__all__ = ["make_taylor_solver", "taylor_order", "TOL_RANGE", "status_message", "SUCCESS", "EVENT"]
 
 SUCCESS, EVENT, STEP_TOO_SMALL, MAX_STEPS, NON_FINITE = 0, 1, -1, -2, -3
 TOL_RANGE = (1e-25, 1e-2)
 _EVENT_XTOL = 1e-12
 _EVENT_MAXITER = 200
-
-
-@njit(cache=True)
-def events_z(t, y, p, out):
-    """The validity events of symtop_gen.scaled.scaled_events for p_hat along Z, from generated
-    validity_margins_z; p = PARAMS + (W_phi, W_psi) + (sin alpha, cos alpha)."""
-    GT.validity_margins_z(y, p[2:5], p[N_P + 2:N_P + 4], out)
-    if not p[5] > 0.0:
-        out[0] = 1.0
-        out[1] = 1.0
-    out[2] -= THETA_MIN
 
 
 def taylor_order(tol):
@@ -276,7 +259,10 @@ def make_taylor_solver(coeffs, n_rows, events=None, n_events=0):
 
 
 def _check_tol(tol):
-    tol = _finite("tol", tol)
+    try:
+        tol = float(tol)
+    except (TypeError, ValueError):
+        raise ValueError(f"tol must be a real number, got {tol!r}") from None
     lo, hi = TOL_RANGE
     if not lo <= tol <= hi:
         raise ValueError(f"tol must be in [{lo:g}, {hi:g}] (Taylor order ceil(-ln(tol)/2 + 1)), "
@@ -284,70 +270,11 @@ def _check_tol(tol):
     return tol
 
 
-def simulate_taylor(sc, y0, t_end, p_hat, P, tol=2.0 ** -52, t_eval=None, mean_rates=None,
-                    max_steps=10 ** 8, time_unit=1.0):
-    """Integrate memo eqs. (18), (51)-(54) from t = 0 to t_end (s) with an adaptive Taylor
-    method on the scaled state (phi = v + W_phi t, psi = u + W_psi t; beyond the memo).
-
-    The recurrences are generated from the derivation (generated/taylor_scaled.py).  Arguments
-    as :func:`symtop_gen.simulate_scaled`; tol in TOL_RANGE sets the order
-    (``taylor_order``), time_unit (s, > 0) the time unit of the step-size norm (rates weighted
-    by it).  Stops where the fully lit model stops holding (stop_reason as simulate_scaled).
-    Returns a SimulationResult in the plain state, method "taylor-scaled"; n_rhs counts
-    coefficient-kernel calls; extra attributes mean_rates, order, h_range (s)."""
-    from symtop_gen.models.scaled import plain_columns, scaled_events, scaled_problem
-    y0, t_end, p_hat, P, t_eval, w, p, ys0 = scaled_problem(sc, y0, t_end, p_hat, P, t_eval,
-                                                            mean_rates)
-    tol = _check_tol(tol)
-    T = _finite("time_unit", time_unit)
-    if not T > 0:
-        raise ValueError(f"time_unit must be > 0 s (valid range (0, inf)), got {time_unit!r}")
-    if isinstance(max_steps, bool) or not isinstance(max_steps, (int, np.integer)) or max_steps < 1:
-        raise ValueError(f"max_steps must be an integer >= 1, got {max_steps!r}")
-    order = taylor_order(tol)
-    weights = np.array([1.0, 1.0, 1.0, T, T, T])
-    te = np.empty(0) if t_eval is None else np.ascontiguousarray(t_eval, dtype=np.float64)
-    # p_hat along Z (or no pressure): the kernel with p_X = p_Y = 0 substituted (fewer
-    # operations), unrolled when generated for this order
-    name = "taylor_scaled_z" if (P == 0.0 or p_hat[0] == p_hat[1] == 0.0) else "taylor_scaled"
-    kernel = (getattr(GU, f"{name}_{order}") if order in GU.UNROLLED.get(name, ())
-              else getattr(GT, name))
-    if name == "taylor_scaled_z" and p_hat[0] == p_hat[1] == 0.0:
-        events = events_z                 # the margins with p_X = p_Y = 0 (psi- and phi-free)
-        g = np.empty(2)
-        GT.alpha_trig(sc.geom, g)
-        p = np.concatenate([p[:N_P + 2], g])
-    else:
-        events = scaled_events
-    core = make_taylor_solver(kernel, GT.N_ROWS, events, 3)
-    y_eval = np.full((6, te.size), np.nan)
-    y_fin = np.empty(6)
-    status, t_final, n_filled, n_steps, ev, h_min, h_max = core(
-        ys0, 0.0, t_end, p, np.int64(order), weights, te, np.int64(max_steps), y_eval, y_fin)
-    status, t_final = int(status), float(t_final)
-    reason = EVENT_NAMES[ev] if status == EVENT else None
-    msg = {SUCCESS: f"reached t_end={t_final!r}",
-           EVENT: f"terminated by event '{reason}' at t={t_final!r}",
-           STEP_TOO_SMALL: f"step size too small at t={t_final!r}",
-           MAX_STEPS: f"max_steps={max_steps} steps taken without reaching t_end={t_end!r}; "
-                      f"stopped at t={t_final!r}",
-           NON_FINITE: f"non-finite Taylor coefficients or state near t={t_final!r}"}[status]
-    y_final = np.empty(6)
-    GX.to_plain(t_final, y_fin, w, y_final)
-    if t_eval is None:
-        t_out = np.array([0.0, t_final])
-        ys = np.stack([ys0, y_fin], axis=1)
-    else:
-        t_out = te[:n_filled].copy()
-        ys = y_eval[:, :n_filled]
-    y = plain_columns(t_out, ys, w)
-    if t_eval is None:
-        y[:, 0] = y0
-        y[:, 1] = y_final
-    res = SimulationResult(t_out, y, t_final, y_final, status, msg, reason, int(n_steps),
-                           int(n_steps), "taylor-scaled")
-    res.drift = _drift(sc, y0, y_final, P)
-    res.mean_rates = (float(w[0]), float(w[1]))
-    res.order = order
-    res.h_range = (float(h_min), float(h_max))
-    return res
+def status_message(status, t_final, event_name, max_steps, t_end):
+    """A Taylor run's stop reason in words."""
+    return {SUCCESS: f"reached t_end={t_final!r}",
+            EVENT: f"terminated by event '{event_name}' at t={t_final!r}",
+            STEP_TOO_SMALL: f"step size too small at t={t_final!r}",
+            MAX_STEPS: f"max_steps={max_steps} steps taken without reaching t_end={t_end!r}; "
+                       f"stopped at t={t_final!r}",
+            NON_FINITE: f"non-finite Taylor coefficients or state near t={t_final!r}"}[status]
