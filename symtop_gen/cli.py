@@ -33,7 +33,7 @@ def _real(lo=-math.inf, hi=math.inf, lo_open=False, hi_open=False):
                or (hi_open and v == hi))
         if bad:
             rng = f"{'(' if lo_open else '['}{lo:g}, {hi:g}{')' if hi_open else ']'}"
-            raise ConfigError(f"{key} must be a finite number in {rng}, got {v!r}")
+            raise ConfigError(f"{key} must be in {rng}, got {v!r}")
         return v
     return check
 

@@ -37,3 +37,91 @@ def test_invalid_parameter_exit_2(tmp_path):
     out = tmp_path / "o.npz"
     r = run("simulate", "--config", str(cfg), "--days", "1", "--out", str(out), cwd=ROOT)
     assert r.returncode == 2 and not out.exists() and "albedo_cone must be in [0, 1]" in r.stderr
+
+
+# ------------------------------------------------------------------ configs searched by Hypothesis
+from hypothesis import given  # noqa: E402
+from hypothesis import strategies as hs  # noqa: E402
+
+from symtop_gen.cli import SCHEMA, ConfigError, build_run, read_config  # noqa: E402
+
+TOML_VALUE = hs.one_of(hs.booleans(), hs.integers(-10 ** 6, 10 ** 12),
+                       hs.floats(allow_nan=False, allow_infinity=False, width=64),
+                       hs.text(alphabet="abcxyz_", max_size=8),
+                       hs.lists(hs.floats(-2, 2), max_size=4),
+                       hs.sampled_from(["fixed_sun", "sunline", "fields", "euler", "quaternion",
+                                        "kepler", "circular", "taylor", "exact", "scipy", "stop"]))
+
+
+def _toml(cfg):
+    def val(v):
+        if isinstance(v, bool):
+            return "true" if v else "false"
+        if isinstance(v, str):
+            return '"%s"' % v
+        if isinstance(v, list):
+            return "[" + ", ".join(val(x) for x in v) + "]"
+        return repr(v)
+    return "".join(f"[{t}]\n" + "".join(f"{k} = {val(v)}\n" for k, v in kv.items())
+                   for t, kv in cfg.items())
+
+
+@hs.composite
+def configs(draw):
+    tables = draw(hs.lists(hs.sampled_from(sorted(SCHEMA) + ["bogus"]), max_size=4, unique=True))
+    cfg = {}
+    for t in tables:
+        keys = sorted(SCHEMA.get(t, {})) + ["nonsense"]
+        cfg[t] = {k: draw(TOML_VALUE) for k in draw(hs.lists(hs.sampled_from(keys), max_size=3,
+                                                              unique=True))}
+    return cfg
+
+
+@given(configs())
+def test_any_config_is_accepted_or_names_the_key(tmp_path_factory, cfg):
+    """Any config either builds a run or raises ConfigError naming a table or key it has."""
+    path = tmp_path_factory.mktemp("cfg") / "c.toml"
+    path.write_text(_toml(cfg))
+    try:
+        build_run(read_config(path), 0.01)
+    except ConfigError as e:
+        msg = str(e)
+        named = [t for t in cfg if t in msg] + [k for kv in cfg.values() for k in kv if k in msg]
+        assert named, msg
+
+
+def test_hostile_config_values_exit_2_and_write_nothing(tmp_path):
+    out = tmp_path / "o.npz"
+    for body in ("[initial]\nspin_period = 0.0\n", "[integrator]\nn_out = 1e12\n",
+                 "[integrator]\nrtol = -1.0\n", "[pressure]\np_hat = [0, 0, 2.0]\n",
+                 "[model]\nenvironment = \"moon\"\n", "[orbit]\ntype = \"kepler\"\n",
+                 "[integrator]\npropagator = \"exact\"\nrtol = 1e-10\n", "[spacecraft]\nb = 0.1\n"):
+        cfg = tmp_path / "c.toml"
+        cfg.write_text(body)
+        r = run("simulate", "--config", str(cfg), "--days", "1", "--out", str(out), cwd=tmp_path)
+        assert r.returncode == 2 and not out.exists(), (body, r.stderr)
+        assert len(r.stderr.strip().splitlines()) == 1, r.stderr
+
+
+def test_csv_output_and_plot_and_sunline_model(tmp_path):
+    cfg = tmp_path / "c.toml"
+    cfg.write_text('[model]\nenvironment = "sunline"\n[orbit]\ntype = "kepler"\n'
+                   '[integrator]\nn_out = 21\n')
+    out, png = tmp_path / "o.csv", tmp_path / "o.png"
+    r = run("simulate", "--config", str(cfg), "--days", "2", "--out", str(out), "--plot",
+            str(png), cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    head = out.read_text().splitlines()[0]
+    assert head == "t [s],phi [rad],theta [rad],psi [rad],dphi [rad/s],dtheta [rad/s],dpsi [rad/s]"
+    assert np.loadtxt(out, delimiter=",", skiprows=1).shape == (21, 7)
+    assert png.stat().st_size > 10000
+
+
+def test_taylor_ensemble_from_config(tmp_path):
+    cfg = tmp_path / "c.toml"
+    cfg.write_text('[integrator]\npropagator = "taylor"\ntol = 1e-14\nn_out = 5\n'
+                   '[ensemble]\nmembers = 3\ntheta_sigma_deg = 0.01\n')
+    out = tmp_path / "o.npz"
+    r = run("simulate", "--config", str(cfg), "--days", "1", "--out", str(out), cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert np.load(out)["y"].shape == (3, 6, 5)

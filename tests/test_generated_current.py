@@ -8,7 +8,9 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 def test_generated_is_current(tmp_path):
-    env = dict(os.environ, PYTHONHASHSEED="0")
+    """Regenerated under another hash seed than `make derive`'s (0): the derivation is current
+    and deterministic (no set or dict order leaks into what it writes)."""
+    env = dict(os.environ, PYTHONHASHSEED="1")
     subprocess.run([sys.executable, "-m", "symtop_gen.derive", "--out", str(tmp_path)], cwd=ROOT, env=env,
                    check=True, capture_output=True)
     committed = sorted(p.name for p in (ROOT / "generated").glob("*.py"))

@@ -72,3 +72,24 @@ def test_hostile_argument(fn, kw, name, bad):
         assert any(n in str(e) for n in names), f"{fn.__name__}({name}={bad!r}): {e}"
         return
     assert _finite(out), f"{fn.__name__}({name}={bad!r}) returned a non-finite result: {out!r}"
+
+
+# ------------------------------------------------------------------ searched by Hypothesis
+from hypothesis import given  # noqa: E402
+from hypothesis import strategies as hs  # noqa: E402
+
+ANY_VALUE = hs.one_of(
+    hs.none(), hs.booleans(), hs.integers(-10 ** 20, 10 ** 20), hs.text(max_size=5),
+    hs.floats(allow_nan=True, allow_infinity=True), hs.complex_numbers(),
+    hs.lists(hs.floats(allow_nan=True, allow_infinity=True), max_size=8),
+    hs.lists(hs.integers(-3, 3), min_size=6, max_size=6),
+    hs.lists(hs.floats(-1e3, 1e3), min_size=3, max_size=3))
+FAST_CALLS = [(fn, kw) for fn, kw in CALLS
+              if fn not in (st.simulate_taylor, st.simulate_scaled, st.simulate_sunline)]
+
+
+@given(hs.sampled_from(FAST_CALLS), hs.data())
+def test_any_value_for_any_argument(call, data):
+    fn, kw = call
+    name = data.draw(hs.sampled_from(sorted(kw)))
+    test_hostile_argument(fn, kw, name, data.draw(ANY_VALUE))
