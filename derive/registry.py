@@ -1,7 +1,7 @@
 """What the project emits and checks, in one list each.
 
 GENERATED      generated/<name>.py  <-  "module:function" returning
-               (doc, [symtop_gen.emitter.Function], [source files], optional constants)
+               (doc, [symtop_gen.codegen.emitter.Function], [source files], optional constants)
 CHECK_ROWS     "module:function" returning [derive.verify.Row]: symbolic checks beyond the memo,
                printed by `make check` in the table "Beyond the memo"
 NUMERIC_CHECKS "module:function" returning [(name, value, limit, ok)]: numerical checks printed
@@ -11,32 +11,32 @@ This file is not among any generated module's hashed sources, so adding an entry
 touch the others.
 """
 GENERATED = {
-    "constants": "derive.codegen:module_constants",
-    "shield_torque": "derive.codegen:module_shield_torque",
-    "symtop_rhs": "derive.codegen:module_symtop_rhs",
-    "invariants": "derive.codegen:module_invariants",
-    "precession": "derive.codegen:module_precession",
-    "instrument": "derive.emit_instrument:module_instrument",
-    "partly_lit": "derive.emit_partly_lit:module_partly_lit",
-    "scaled_state": "derive.emit_scaled_state:module_scaled_state",
-    "sunline": "derive.emit_sunline:module_sunline",
-    "general_body": "derive.emit_general_body:module_general_body",
-    "quaternion": "derive.emit_quaternion:module_quaternion",
-    "taylor_scaled": "derive.taylor:module_taylor_scaled",          # Taylor recurrences
-    "taylor_unrolled": "derive.taylor:module_taylor_unrolled",      # the same, fixed orders
+    "constants": "symtop_gen.derive.codegen:module_constants",
+    "shield_torque": "symtop_gen.derive.codegen:module_shield_torque",
+    "symtop_rhs": "symtop_gen.derive.codegen:module_symtop_rhs",
+    "invariants": "symtop_gen.derive.codegen:module_invariants",
+    "precession": "symtop_gen.derive.codegen:module_precession",
+    "instrument": "symtop_gen.derive.emit_instrument:module_instrument",
+    "partly_lit": "symtop_gen.derive.emit_partly_lit:module_partly_lit",
+    "scaled_state": "symtop_gen.derive.emit_scaled_state:module_scaled_state",
+    "sunline": "symtop_gen.derive.emit_sunline:module_sunline",
+    "general_body": "symtop_gen.derive.emit_general_body:module_general_body",
+    "quaternion": "symtop_gen.derive.emit_quaternion:module_quaternion",
+    "taylor_scaled": "symtop_gen.derive.taylor:module_taylor_scaled",          # Taylor recurrences
+    "taylor_unrolled": "symtop_gen.derive.taylor:module_taylor_unrolled",      # the same, fixed orders
 }
 
 CHECK_ROWS = [
-    "derive.codegen:check_rows",
-    "derive.general_body:check_rows",
-    "derive.quaternion:check_rows",
-    "derive.scaled_state:check_rows",
-    "derive.taylor:check_rows",
-    "derive.partly_lit:check_rows",
-    "derive.instrument:check_rows",
-    "derive.diffuse:check_rows",
-    "derive.sunline_frame:check_rows",
-    "derive.earth_orbit:check_rows",
+    "symtop_gen.derive.codegen:check_rows",
+    "symtop_gen.derive.general_body:check_rows",
+    "symtop_gen.derive.quaternion:check_rows",
+    "symtop_gen.derive.scaled_state:check_rows",
+    "symtop_gen.derive.taylor:check_rows",
+    "symtop_gen.derive.partly_lit:check_rows",
+    "symtop_gen.derive.instrument:check_rows",
+    "symtop_gen.derive.diffuse:check_rows",
+    "symtop_gen.derive.sunline_frame:check_rows",
+    "symtop_gen.derive.earth_orbit:check_rows",
 ]
 
 NUMERIC_CHECKS = [

@@ -126,3 +126,15 @@ def test_wheel_has_one_top_level_package(tmp_path):
     tops = {n.split("/")[0] for n in names if not n.split("/")[0].endswith((".dist-info", ".data"))}
     assert tops == {"symtop_gen"}
     assert "symtop_gen/derive/codegen.py" in names and "symtop_gen/generated/symtop_rhs.py" in names
+
+
+def test_registry_names_installed_modules():
+    """Every module derive/registry.py names is found by its installed name (symtop_gen....),
+    so `make derive` and `symtop check` work from any folder, not only the repository's."""
+    import importlib.util
+    from symtop_gen.derive import registry
+    refs = list(registry.GENERATED.values()) + registry.CHECK_ROWS + registry.NUMERIC_CHECKS
+    for ref in refs:
+        mod, _, fn = ref.partition(":")
+        assert mod.startswith("symtop_gen.") and fn, ref
+        assert importlib.util.find_spec(mod) is not None, ref
