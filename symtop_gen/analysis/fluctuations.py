@@ -287,7 +287,7 @@ def numeric_checks():
     """`make check` rows: the compiled multi-field RHS against a Python evaluation of
     the same series and generated torques, and a transit on a torque-free scan at known phase."""
     from symtop_gen.generated import symtop_rhs as GR
-    from symtop_gen.models.fixed_sun import simulate
+    from symtop_gen.simulation import simulate
     from symtop_gen.models.shield import torque
     from symtop_gen.environment.pressure import RadiationField, SolarWindField
     sc = FAME
