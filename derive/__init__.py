@@ -20,6 +20,7 @@ general_body           beyond the memo (issue 4.4): eq. (15) for any body (emit_
 quaternion             beyond the memo (issue 4.5): quaternion + body rates (emit_quaternion)
 sunline_frame          beyond the memo (issue 4.1): Euler angles from the Sun-line frame (emit_sunline)
 earth_orbit            beyond the memo (issue 4.1): lambda', lambda'', (1 AU/r)^2 of a Kepler orbit
+exact                  beyond the memo: E = T + V, L . p_hat conserved; f(c), elliptic form
 memo_printed           the memo's equations as printed (comparison only)
 verify                 derived vs printed: the verdict table
 codegen                what is emitted into generated/

@@ -24,6 +24,7 @@ GENERATED = {
     "quaternion": "derive.emit_quaternion:module_quaternion",
     "taylor_scaled": "derive.taylor:module_taylor_scaled",          # issue 3: Taylor recurrences
     "taylor_unrolled": "derive.taylor:module_taylor_unrolled",      # the same, fixed orders
+    "exact": "derive.exact:module_exact",                           # exact solution: f(c), E, L.p
 }
 
 CHECK_ROWS = [
@@ -37,6 +38,7 @@ CHECK_ROWS = [
     "derive.diffuse:check_rows",
     "derive.sunline_frame:check_rows",
     "derive.earth_orbit:check_rows",
+    "derive.exact:check_rows",
 ]
 
 NUMERIC_CHECKS = [
@@ -44,6 +46,7 @@ NUMERIC_CHECKS = [
     "symtop_gen.analysis.fluctuations:numeric_checks",
     "symtop_gen.models.sunline:numeric_checks",
     "symtop_gen.verify.partly_lit:numeric_checks",
+    "symtop_gen.models.exact:numeric_checks",
 ]
 
 
