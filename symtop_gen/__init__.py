@@ -24,3 +24,4 @@ from symtop_gen.models.general_body import GeneralSpacecraft, simulate_general  
 __all__ += ["GeneralSpacecraft", "simulate_general"]
 from symtop_gen.models.fields import simulate_fields  # issue 5
 __all__ += ["simulate_fields"]
+from symtop_gen.models.exact import ExactMotion, exact_motion  # exact solution (fully lit, p_hat fixed)

@@ -1,0 +1,765 @@
+"""The exact solution of the memo's model with p_hat fixed: ``exact_motion(sc, y0, p_hat, P)``.
+
+Beyond the memo.  The derivation is derive/exact.py (summary in docs/exact_solution.md):
+
+* every shield torque is K = -V'(u) (z_hat x p_hat), u = z_hat . p_hat, so with p_hat fixed the
+  model is a generalised Lagrange top with the integrals Omega_z, L_p = L . p_hat and
+  E = T + V(u) (proved in `make check`);
+* in the pole frame (reference Z along p_hat) c = cos(theta) = u obeys (dc/dt)^2 = f(c); fully
+  lit, V(u) = -P (k1 u^2/2 + k0 u) and f is a quartic, emitted about the initial state as
+  f(c0 + x) = sum a_i x^i (generated/exact.py quartic_coefficients);
+* f = (x - x1)(x2 - x) g(x) with the bracketing roots x1 <= 0 <= x2 found as the quadratic
+  factor (Bairstow's Newton iteration on (s, p) = (x1 + x2, x1 x2), well conditioned even when
+  x1 -> x2, steady precession); then y = 1/(x - x1) and the standard cubic reductions give
+  c(t) in Jacobi functions (three real roots: sn^2, one real root: cn; see derive/exact.py);
+* phi' = (L_p/I_xy - (I_z/I_xy) Omega_z c)/(1 - c^2), psi' = Omega_z - c phi' are rational in
+  sn^2 (cn): phi, psi are elliptic integrals of the third kind.  They are evaluated as the
+  exact mean rate times t plus a periodic part, both from the Fourier series in u of the
+  integrands (analytic and periodic in u: the trapezoidal rule on N points is exact to
+  round-off once N exceeds the decay of the series; N is doubled until the tail is < 1e-16).
+  The three-real-roots case also has the closed form with Carlson's R_J
+  (``ExactMotion.closed_form_rates``), a cross-check.
+
+Time: t = n T + tau (T the nutation period); phi = phi0 + n Delta_phi + W_phi tau + periodic,
+with n Delta_phi formed exactly (Dekker's two-product) and added with a compensated sum, so the
+error does not grow with t beyond the round-off of t itself.
+
+The compiled elliptic functions: Jacobi sn, cn, dn by the descending Landen / AGM scheme
+(Cephes ellpj), Carlson's R_F, R_C, R_J by duplication (Carlson 1995); tested against
+scipy.special and mpmath (tests/test_exact.py).
+"""
+import math
+
+import numba
+import numpy as np
+
+from symtop_gen.generated import exact as GE
+from symtop_gen.generated import shield_torque as GS
+from symtop_gen.models.shield import _check_sc
+from symtop_gen.models.spacecraft import check_pressure, check_state, check_unit_vector
+
+MACHEP = 1.11022302462515654042e-16
+
+
+# ---------------------------------------------------------------------------- elliptic functions
+@numba.njit(cache=True)
+def ellpj(u, m):
+    """Jacobi elliptic functions (sn, cn, dn, am) of u, parameter m in [0, 1]: descending
+    Landen transformation / arithmetic-geometric mean (Cephes ellpj)."""
+    if m < 1e-9:
+        t = math.sin(u)
+        b = math.cos(u)
+        ai = 0.25 * m * (u - t * b)
+        return t - ai * b, b + ai * t, 1.0 - 0.5 * m * t * t, u - ai
+    if m >= 0.9999999999:
+        ai = 0.25 * (1.0 - m)
+        b = math.cosh(u)
+        t = math.tanh(u)
+        phi = 1.0 / b
+        twon = b * math.sinh(u)
+        sn = t + ai * (twon - u) / (b * b)
+        ph = 2.0 * math.atan(math.exp(u)) - math.pi / 2 + ai * (twon - u) / b
+        ai *= t * phi
+        return sn, phi - ai * (twon - u), phi + ai * (twon + u), ph
+    a = np.empty(10)
+    cc = np.empty(10)
+    a[0] = 1.0
+    b = math.sqrt(1.0 - m)
+    cc[0] = math.sqrt(m)
+    twon = 1.0
+    i = 0
+    while abs(cc[i] / a[i]) > MACHEP and i < 8:
+        ai = a[i]
+        i += 1
+        cc[i] = (ai - b) / 2.0
+        t = math.sqrt(ai * b)
+        a[i] = (ai + b) / 2.0
+        b = t
+        twon *= 2.0
+    phi = twon * a[i] * u
+    b = phi
+    while i > 0:
+        t = cc[i] * math.sin(phi) / a[i]
+        b = phi
+        phi = (math.asin(t) + phi) / 2.0
+        i -= 1
+    t = math.cos(phi)
+    sn = math.sin(phi)
+    if m < 0.9:      # dn = sqrt(1 - m sn^2): no cancellation where cn -> 0
+        return sn, t, math.sqrt(1.0 - m * sn * sn), phi
+    return sn, t, t / math.cos(phi - b), phi
+
+
+@numba.njit(cache=True)
+def carlson_rf(x, y, z):
+    """Carlson's R_F(x, y, z) = 1/2 int_0^inf dt / sqrt((t+x)(t+y)(t+z)), x, y, z >= 0, at most
+    one zero (duplication, Carlson 1995)."""
+    for _ in range(100):
+        sx, sy, sz = math.sqrt(x), math.sqrt(y), math.sqrt(z)
+        lam = sx * (sy + sz) + sy * sz
+        x, y, z = 0.25 * (x + lam), 0.25 * (y + lam), 0.25 * (z + lam)
+        mu = (x + y + z) / 3.0
+        dx, dy, dz = 1.0 - x / mu, 1.0 - y / mu, 1.0 - z / mu
+        if max(abs(dx), abs(dy), abs(dz)) < 1e-4:
+            break
+    e2 = dx * dy - dz * dz
+    e3 = dx * dy * dz
+    return (1.0 + (e2 / 24.0 - 0.1 - 3.0 * e3 / 44.0) * e2 + e3 / 14.0) / math.sqrt(mu)
+
+
+@numba.njit(cache=True)
+def carlson_rc(x, y):
+    """Carlson's R_C(x, y) = R_F(x, y, y), y > 0."""
+    for _ in range(100):
+        lam = 2.0 * math.sqrt(x) * math.sqrt(y) + y
+        x, y = 0.25 * (x + lam), 0.25 * (y + lam)
+        mu = (x + 2.0 * y) / 3.0
+        s = (y - mu) / mu
+        if abs(s) < 1e-4:
+            break
+    return (1.0 + s * s * (0.3 + s * (1.0 / 7.0 + s * (0.375 + s * 9.0 / 22.0)))) / math.sqrt(mu)
+
+
+@numba.njit(cache=True)
+def carlson_rj(x, y, z, p):
+    """Carlson's R_J(x, y, z, p) = 3/2 int_0^inf dt / ((t+p) sqrt((t+x)(t+y)(t+z))), p > 0
+    (duplication, Carlson 1995)."""
+    s = 0.0
+    fac = 1.0
+    for _ in range(100):
+        sx, sy, sz = math.sqrt(x), math.sqrt(y), math.sqrt(z)
+        lam = sx * (sy + sz) + sy * sz
+        alpha = (p * (sx + sy + sz) + sx * sy * sz) ** 2
+        beta = p * (p + lam) ** 2
+        s += fac * carlson_rc(alpha, beta)
+        fac *= 0.25
+        x, y, z, p = 0.25 * (x + lam), 0.25 * (y + lam), 0.25 * (z + lam), 0.25 * (p + lam)
+        mu = (x + y + z + 2.0 * p) / 5.0
+        dx, dy, dz, dp = 1.0 - x / mu, 1.0 - y / mu, 1.0 - z / mu, 1.0 - p / mu
+        if max(abs(dx), abs(dy), abs(dz), abs(dp)) < 1e-4:
+            break
+    ea = dx * (dy + dz) + dy * dz
+    eb = dx * dy * dz
+    ec = dp * dp
+    ed = ea - 3.0 * ec
+    ee = eb + 2.0 * dp * (ea - ec)
+    # Carlson's series: 1 + ed(-C1 + C5 ed - C6 ee) + eb(C7 + dp(-C8 + dp C4))
+    #                   + dp ea (C2 - dp C3) - C2 dp ec
+    c1, c2, c3, c4 = 3.0 / 14.0, 1.0 / 3.0, 3.0 / 22.0, 3.0 / 26.0
+    c5, c6, c7, c8 = 0.75 * c3, 1.5 * c4, 0.5 * c2, 2.0 * c3
+    sm = (1.0 + ed * (-c1 + c5 * ed - c6 * ee) + eb * (c7 + dp * (-c8 + dp * c4))
+          + dp * ea * (c2 - dp * c3) - c2 * dp * ec)
+    return 3.0 * s + fac * sm / (mu * math.sqrt(mu))
+
+
+@numba.njit(cache=True)
+def ellipk(m):
+    """Complete elliptic integral of the first kind K(m) = R_F(0, 1 - m, 1)."""
+    return carlson_rf(0.0, 1.0 - m, 1.0)
+
+
+@numba.njit(cache=True)
+def ellipf(phi, m):
+    """Incomplete F(phi | m) for phi in [0, pi]: sin(phi) R_F(cos^2, 1 - m sin^2, 1), reflected
+    about pi/2."""
+    if phi > math.pi / 2:
+        return 2.0 * ellipk(m) - ellipf(math.pi - phi, m)
+    s = math.sin(phi)
+    c = math.cos(phi)
+    return s * carlson_rf(c * c, 1.0 - m * s * s, 1.0)
+
+
+@numba.njit(cache=True)
+def ellippi(n, m):
+    """Complete Pi(n | m) = K(m) + n/3 R_J(0, 1 - m, 1, 1 - n), n < 1."""
+    return ellipk(m) + n / 3.0 * carlson_rj(0.0, 1.0 - m, 1.0, 1.0 - n)
+
+
+# ---------------------------------------------------------------------------- c(u)
+# pr layout (float64 vector built by ExactMotion)
+(I_CASE, I_M, I_NU, I_U0, I_PU, I_T, I_X1, I_D, I_Z3, I_C0, I_S0SQ, I_PHI0, I_PSI0, I_WPHI,
+ I_WPSI, I_DPHI, I_DPSI, I_PP0, I_PS0, I_LAM, I_MU, I_W3, I_SPHI, I_STH, I_OPHI, I_OTH, I_OPSI,
+ I_GEN, I_M0) = range(29)
+I_REF0 = I_M0 + 9          # reference-frame phi0, psi0 (branch of the general mapping)
+N_PR = I_REF0 + 2
+
+
+@numba.njit(cache=True)
+def x_of_u(u, pr):
+    """(x = c - c0, dx/du) on the exact orbit at Jacobi argument u."""
+    m = pr[I_M]
+    D = pr[I_D]
+    sn, cn, dn, _ = ellpj(u, m)
+    if pr[I_CASE] == 0.0:                     # three real roots of the cubic: sn^2
+        z3 = pr[I_Z3]
+        den = 1.0 - z3 * cn * cn
+        return pr[I_X1] + D * sn * sn / den, 2.0 * D * sn * cn * dn * (1.0 - z3) / (den * den)
+    rho = pr[I_Z3]                             # one real root: cn
+    den = (1.0 - cn) + rho * (1.0 + cn)
+    return pr[I_X1] + D * (1.0 - cn) / den, 2.0 * rho * D * sn * dn / (den * den)
+
+
+@numba.njit(cache=True)
+def rates_at_x(x, pr):
+    """(phi', psi') at c = c0 + x (pole frame): phi' = (L_p/I_xy - (I_z/I_xy) Omega_z c)/(1-c^2),
+    numerator phi0' s0^2 - mu x and 1 - c^2 = s0^2 - 2 c0 x - x^2 (no cancellation)."""
+    c0 = pr[I_C0]
+    one_m_c2 = pr[I_S0SQ] - 2.0 * c0 * x - x * x
+    dphi = (pr[I_LAM] - pr[I_MU] * x) / one_m_c2
+    return dphi, pr[I_W3] - (c0 + x) * dphi
+
+
+@numba.njit(cache=True)
+def sine_series(b, th):
+    """sum_{k=1}^{len(b)} b[k-1] sin(k th) (Clenshaw)."""
+    c2 = 2.0 * math.cos(th)
+    y1 = 0.0
+    y2 = 0.0
+    for k in range(b.size - 1, -1, -1):
+        y0 = b[k] + c2 * y1 - y2
+        y2 = y1
+        y1 = y0
+    return y1 * math.sin(th)
+
+
+@numba.njit(cache=True)
+def _two_prod(a, b):
+    """a*b = p + e exactly (Dekker)."""
+    p = a * b
+    sp_ = 134217729.0
+    ah = a * sp_
+    ah = ah - (ah - a)
+    al = a - ah
+    bh = b * sp_
+    bh = bh - (bh - b)
+    bl = b - bh
+    e = ((ah * bh - p) + ah * bl + al * bh) + al * bl
+    return p, e
+
+
+@numba.njit(cache=True)
+def _secular(a0, n, d, lin, per):
+    """a0 + n d + lin + per, with n d exact and the sum compensated (Kahan-Babuska)."""
+    p, e = _two_prod(n, d)
+    s = a0 + p
+    bb = s - a0
+    err = (a0 - (s - bb)) + (p - bb)
+    t = s + lin
+    bb = t - s
+    err += (s - (t - bb)) + (lin - bb)
+    s = t + per
+    bb = s - t
+    err += (t - (s - bb)) + (per - bb)
+    return s + (err + e)
+
+
+@numba.njit(cache=True)
+def exact_kernel(t, pr, bphi, bpsi, out):
+    """The exact state at times t (s): out[:, j] = (phi, theta, psi, phi', theta', psi') in the
+    caller's reference frame.  Pure function of (pr, bphi, bpsi), O(len(bphi)) per sample."""
+    T = pr[I_T]
+    nu = pr[I_NU]
+    Pu = pr[I_PU]
+    om = 2.0 * math.pi / Pu
+    for j in range(t.size):
+        tj = t[j]
+        n = math.floor(tj / T)
+        tau = tj - n * T
+        if tau < 0.0:
+            tau = 0.0
+        u = pr[I_U0] + nu * tau
+        if u >= Pu:
+            u -= Pu
+        x, dxdu = x_of_u(u, pr)
+        dphi, dpsi = rates_at_x(x, pr)
+        c = pr[I_C0] + x
+        s2 = pr[I_S0SQ] - 2.0 * pr[I_C0] * x - x * x
+        s = math.sqrt(s2)
+        th = math.atan2(s, c)
+        dth = -dxdu * nu / s
+        perphi = sine_series(bphi, om * u) - pr[I_PP0]
+        perpsi = sine_series(bpsi, om * u) - pr[I_PS0]
+        ph = _secular(pr[I_PHI0], n, pr[I_DPHI], pr[I_WPHI] * tau, perphi)
+        ps = _secular(pr[I_PSI0], n, pr[I_DPSI], pr[I_WPSI] * tau, perpsi)
+        if pr[I_GEN] == 0.0:                   # p_hat along +-Z: a linear map of the angles
+            out[0, j] = pr[I_SPHI] * ph + pr[I_OPHI]
+            out[1, j] = pr[I_STH] * th + pr[I_OTH]
+            out[2, j] = ps + pr[I_OPSI]
+            out[3, j] = pr[I_SPHI] * dphi
+            out[4, j] = pr[I_STH] * dth
+            out[5, j] = dpsi
+        else:
+            _to_reference(ph, th, ps, dphi, dth, dpsi, pr, out, j)
+
+
+@numba.njit(cache=True)
+def _euler_matrix(ph, th, ps):
+    """R = Rz(psi) Rx(theta) Rz(phi) (memo eq. 10)."""
+    cf, sf = math.cos(ph), math.sin(ph)
+    ct, st = math.cos(th), math.sin(th)
+    cp, sp_ = math.cos(ps), math.sin(ps)
+    R = np.empty((3, 3))
+    R[0, 0] = cp * cf - sp_ * ct * sf
+    R[0, 1] = cp * sf + sp_ * ct * cf
+    R[0, 2] = sp_ * st
+    R[1, 0] = -sp_ * cf - cp * ct * sf
+    R[1, 1] = -sp_ * sf + cp * ct * cf
+    R[1, 2] = cp * st
+    R[2, 0] = st * sf
+    R[2, 1] = -st * cf
+    R[2, 2] = ct
+    return R
+
+
+@numba.njit(cache=True)
+def _to_reference(ph, th, ps, dph, dth, dps, pr, out, j):
+    """Pole-frame Euler angles and rates -> reference frame (general p_hat): R_ref = R_pole M,
+    rates through the body angular velocity (memo eq. 14).  phi, psi on the branch nearest
+    phi0 + (phi_pole - phi0_pole), psi likewise."""
+    Rp = _euler_matrix(ph, th, ps)
+    M = pr[I_M0:I_M0 + 9].reshape((3, 3))
+    R = Rp @ M
+    st_ = math.sqrt(R[2, 0] ** 2 + R[2, 1] ** 2)
+    t2 = math.atan2(st_, R[2, 2])
+    f2 = math.atan2(R[2, 0], -R[2, 1])
+    p2 = math.atan2(R[0, 2], R[1, 2])
+    gf = pr[I_REF0] + (ph - pr[I_PHI0])
+    gp = pr[I_REF0 + 1] + (ps - pr[I_PSI0])
+    f2 += 2.0 * math.pi * round((gf - f2) / (2.0 * math.pi))
+    p2 += 2.0 * math.pi * round((gp - p2) / (2.0 * math.pi))
+    sps, cps, sth = math.sin(ps), math.cos(ps), math.sin(th)
+    wx = dph * sps * sth + dth * cps
+    wy = dph * cps * sth - dth * sps
+    wz = dph * math.cos(th) + dps
+    s2, c2 = math.sin(p2), math.cos(p2)
+    d_ph = (wx * s2 + wy * c2) / st_
+    out[0, j] = f2
+    out[1, j] = t2
+    out[2, j] = p2
+    out[3, j] = d_ph
+    out[4, j] = wx * c2 - wy * s2
+    out[5, j] = wz - d_ph * R[2, 2]
+
+
+@numba.njit(cache=True)
+def _sample_rates(pr, n):
+    """phi', psi', c on n equispaced points of one period in u (the Fourier sampling)."""
+    Pu = pr[I_PU]
+    hp = np.empty(n)
+    hs = np.empty(n)
+    for j in range(n):
+        x, _ = x_of_u(j * Pu / n, pr)
+        hp[j], hs[j] = rates_at_x(x, pr)
+    return hp, hs
+
+
+# ---------------------------------------------------------------------------- set-up
+def _rotation_to_pole(p_hat):
+    """M (3x3) with M p_hat = e_z, and (linear?, s_phi, s_theta, o_phi, o_theta, o_psi): for
+    p_hat = +-Z the pole-frame angles are a linear map of the reference ones."""
+    p = np.asarray(p_hat, dtype=np.float64)
+    if p[0] == 0.0 and p[1] == 0.0:
+        if p[2] > 0:
+            return np.eye(3), (True, 1.0, 1.0, 0.0, 0.0, 0.0)
+        # Rz(psi) Rx(theta) Rz(phi) Rx(pi) = Rz(psi + pi) Rx(pi - theta) Rz(pi - phi)
+        return np.diag([1.0, -1.0, -1.0]), (True, -1.0, -1.0, math.pi, math.pi, math.pi)
+    ez = p / np.linalg.norm(p)
+    a = np.array([0.0, 0.0, 1.0]) if abs(ez[2]) < 0.9 else np.array([1.0, 0.0, 0.0])
+    ex = np.cross(a, ez)
+    ex /= np.linalg.norm(ex)
+    ey = np.cross(ez, ex)
+    return np.array([ex, ey, ez]), (False, 1.0, 1.0, 0.0, 0.0, 0.0)
+
+
+def _euler_from_matrix(R):
+    th = math.atan2(math.hypot(R[2, 0], R[2, 1]), R[2, 2])
+    return math.atan2(R[2, 0], -R[2, 1]), th, math.atan2(R[0, 2], R[1, 2])
+
+
+def _omega_body(y):
+    ph, th, ps, dph, dth, dps = y
+    return np.array([dph * math.sin(ps) * math.sin(th) + dth * math.cos(ps),
+                     dph * math.cos(ps) * math.sin(th) - dth * math.sin(ps),
+                     dph * math.cos(th) + dps])
+
+
+def _rates_from_omega(w, th, ps):
+    d_ph = (w[0] * math.sin(ps) + w[1] * math.cos(ps)) / math.sin(th)
+    return d_ph, w[0] * math.cos(ps) - w[1] * math.sin(ps), w[2] - d_ph * math.cos(th)
+
+
+def _bairstow(a, s, p, iters=60):
+    """Quadratic factor x^2 - s x + p of the quartic sum a_i x^i (Newton on (s, p)), with
+    f = -(x^2 - s x + p)(g2 x^2 + g1 x + g0).  Returns (s, p, (g0, g1, g2), converged)."""
+    a0, a1, a2, a3, a4 = a
+    g2 = -a4
+    scale = max(abs(v) for v in a) or 1.0
+    ok = False
+    for _ in range(iters):
+        g1 = s * g2 - a3
+        g0 = s * g1 - p * g2 - a2
+        R1 = s * g0 - p * g1 - a1
+        R0 = p * g0 + a0
+        J = np.array([[g0 + s * (g1 + s * g2) - p * g2, -s * g2 - g1],
+                      [p * (g1 + s * g2), g0 - p * g2]])
+        try:
+            ds, dp = np.linalg.solve(J, [-R1, -R0])
+        except np.linalg.LinAlgError:
+            break
+        s += ds
+        p += dp
+        if abs(ds) <= 1e-17 * max(abs(s), 1e-300) + 1e-300 and abs(dp) <= 1e-17 * max(abs(p), 1e-300) + 1e-300:
+            ok = True
+            break
+        if abs(R1) + abs(R0) == 0.0:
+            ok = True
+            break
+    g1 = s * g2 - a3
+    g0 = s * g1 - p * g2 - a2
+    res = abs(s * g0 - p * g1 - a1) + abs(p * g0 + a0)
+    return s, p, (g0, g1, g2), ok or res <= 1e-13 * scale
+
+
+class ExactMotion:
+    """The exact motion of the fully lit shield with p_hat fixed (beyond the memo).
+
+    Attributes: nutation_period (s); mean_precession_rate, mean_spin_rate (rad/s: the exact
+    Delta phi / T, Delta psi / T per nutation period, in the caller's frame when p_hat is along
+    +-Z, else of the pole-frame angles); turning_points (theta_min, theta_max) in the caller's
+    frame (+-Z) or the pole frame; nutation_amplitude = (theta_max - theta_min)/2;
+    elliptic_parameter m; case ("three real roots" / "one real root"); stop_time (inf: the
+    closed form holds for all t -- construction refuses otherwise) and validity (a note).
+    ``state(t)`` -> (6, len(t)) array (phi, theta, psi, phi', theta', psi') at any times."""
+
+    def __init__(self, sc, y0, p_hat, P, _kind="fully lit"):
+        _check_sc(sc)
+        y0 = check_state(y0)
+        p_hat = check_unit_vector("p_hat", p_hat)
+        P = check_pressure(P)
+        self.sc, self.y0, self.p_hat, self.P = sc, y0.copy(), p_hat.copy(), P
+        M, (lin, sf, sth, of, oth, ops) = _rotation_to_pole(p_hat)
+        if lin:
+            yp = np.array([sf * y0[0] + of, sth * y0[1] + oth, y0[2] + ops,
+                           sf * y0[3], sth * y0[4], y0[5]])
+            # theta into (0, pi): Rz(psi) Rx(-th) Rz(phi) = Rz(psi + pi) Rx(th) Rz(phi + pi)
+            th = math.remainder(yp[1], 2 * math.pi)
+            ext = 0.0
+            if th < 0:
+                yp = np.array([yp[0] + math.pi, -th, yp[2] + math.pi, yp[3], -yp[4], yp[5]])
+                ext = math.pi
+            else:
+                yp[1] = th
+            self._lin = True
+        else:
+            R = _euler_matrix_py(y0[0], y0[1], y0[2]) @ M.T
+            ph, th, ps = _euler_from_matrix(R)
+            w = _omega_body(y0)
+            yp = np.array([ph, th, ps, *_rates_from_omega(w, th, ps)])
+            ext = 0.0
+            self._lin = False
+        self._yp0 = yp
+        ph0, th0, ps0, dph0, dth0, dps0 = yp
+        if not 0.0 < th0 < math.pi or math.sin(th0) < 1e-6:
+            raise ValueError("y0: the symmetry axis is along p_hat (theta = 0 or pi from the Sun "
+                             "line); the Euler-angle solution is singular there")
+        c0, s0 = math.cos(th0), math.sin(th0)
+        w3 = dps0 + dph0 * c0
+        I1, I3 = sc.I_xy, sc.I_z
+        k = np.empty(2)
+        GS.torque_coefficients(sc.geom, k)
+        self.k1, self.k0 = float(k[0]), float(k[1])
+        # lit checks at the initial state (top lit, shield fully lit)
+        self._check_lit_c(c0, "y0")
+        a = np.empty(5)
+        GE.quartic_coefficients(np.array([c0, s0, dth0, dph0, w3]), sc.inertia,
+                                np.array([P, self.k1, self.k0]), a)
+        self.quartic = a.copy()
+        x1, x2, g = self._bracket(a)
+        D = x2 - x1
+        g0, g1, g2 = g
+        gam0 = g0 + g1 * x1 + g2 * x1 * x1            # g(x1)
+        gam1 = g1 + 2 * g2 * x1                       # g'(x1)
+        gx2 = g0 + g1 * x2 + g2 * x2 * x2
+        if not (gam0 > 0 and gx2 > 0):
+            raise ValueError("y0: the motion is not a bounded nutation between two turning "
+                             "points (f(c) = (c-c1)(c2-c)g(c) with g <= 0 at a turning point)")
+        c1, c2 = c0 + x1, c0 + x2
+        for cc in (c1, c2):
+            if not -1.0 + 1e-12 < cc < 1.0 - 1e-12:
+                raise ValueError("y0: the nutation reaches theta = 0 or pi (the symmetry axis "
+                                 "along p_hat), where the Euler-angle solution is singular")
+        self._check_lit_c(c2, "y0", turning=True)
+        self._check_lit_c(c1, "y0", turning=True)
+        # Jacobi form
+        disc = gam1 * gam1 - 4 * gam0 * g2 * 1.0
+        pr = np.zeros(N_PR)
+        if disc >= 0.0:                              # three real roots of the cubic in y
+            # z = D e: roots of gam0 z^2 + gam1 D z + g2 D^2 (stable formula)
+            bq, cq = gam1 * D, g2 * D * D
+            dq = math.sqrt(max(bq * bq - 4 * gam0 * cq, 0.0))
+            qq = -0.5 * (bq + math.copysign(dq, bq) if bq != 0 else dq)
+            if qq != 0.0:
+                za, zb = qq / gam0, cq / qq
+            else:
+                za = zb = 0.0
+            z2, z3 = max(za, zb), min(za, zb)
+            if not z2 < 1.0:
+                raise ValueError("y0: unbounded motion (a root of the reduced cubic beyond the "
+                                 "turning point)")
+            m = (z2 - z3) / (1.0 - z3)
+            nu = math.sqrt(gam0 * (1.0 - z3)) / 2.0
+            case, zpar = 0.0, z3
+            self.case = "three real roots"
+        else:
+            rho2m1 = D * (gam1 + g2 * D) / gam0
+            rho = math.sqrt(1.0 + rho2m1)
+            m = (rho2m1 / (rho + 1.0) - D * gam1 / (2 * gam0)) / (2 * rho)
+            nu = (gam0 * gx2) ** 0.25
+            case, zpar = 1.0, rho
+            self.case = "one real root"
+        m = min(max(m, 0.0), 1.0)
+        if m > 1.0 - 1e-12:
+            raise ValueError("y0: the motion is (numerically) on a separatrix (elliptic "
+                             "parameter m -> 1, infinite nutation period)")
+        K = float(ellipk(m))
+        Pu = 2 * K if case == 0.0 else 4 * K
+        T = Pu / nu
+        # phase at t = 0
+        xi0, eta0 = -x1, x2
+        if D > 0:
+            if case == 0.0:
+                am = math.atan2(math.sqrt(max(xi0 * (1.0 - zpar), 0.0)), math.sqrt(max(eta0, 0.0)))
+            else:
+                am = 2.0 * math.atan2(math.sqrt(max(zpar * xi0, 0.0)), math.sqrt(max(eta0, 0.0)))
+            u0 = float(ellipf(am, m))
+            dc0 = -s0 * dth0
+            if dc0 < 0:
+                u0 = Pu - u0
+            if u0 >= Pu:
+                u0 -= Pu
+        else:
+            u0 = 0.0
+        pr[I_CASE], pr[I_M], pr[I_NU], pr[I_U0], pr[I_PU], pr[I_T] = case, m, nu, u0, Pu, T
+        pr[I_X1], pr[I_D], pr[I_Z3], pr[I_C0], pr[I_S0SQ] = x1, D, zpar, c0, s0 * s0
+        pr[I_PHI0], pr[I_PSI0] = ph0, ps0
+        pr[I_LAM], pr[I_MU], pr[I_W3] = dph0 * s0 * s0, I3 * w3 / I1, w3
+        # Fourier series in u of phi', psi' (even in u: cosine series -> sine series of the
+        # integrals); N doubled until the tail is below round-off
+        N = 16
+        while True:
+            hp, hs = _sample_rates(pr, N)
+            Fp = np.fft.rfft(hp) / N
+            Fs = np.fft.rfft(hs) / N
+            # round-off floor of the coefficients: a few eps times the samples' size
+            noise_p = 16 * MACHEP * np.abs(hp).max()
+            noise_s = 16 * MACHEP * np.abs(hs).max()
+            if ((np.abs(Fp[N // 4:]).max() <= noise_p and np.abs(Fs[N // 4:]).max() <= noise_s)
+                    or N >= 1 << 16):
+                break
+            N *= 2
+        self.n_fourier = N
+        om = 2 * math.pi / Pu
+        kk = np.arange(1, N // 2)
+        sig = (np.abs(Fp[1:N // 2]) > noise_p / 16) | (np.abs(Fs[1:N // 2]) > noise_s / 16)
+        keep = int(np.nonzero(sig)[0].max()) + 1 if sig.any() else 1
+        bphi = (2 * Fp[1:N // 2].real / (kk * om * nu))[:keep].copy()
+        bpsi = (2 * Fs[1:N // 2].real / (kk * om * nu))[:keep].copy()
+        wphi, wpsi = float(Fp[0].real), float(Fs[0].real)
+        pr[I_WPHI], pr[I_WPSI] = wphi, wpsi
+        pr[I_DPHI], pr[I_DPSI] = wphi * T, wpsi * T
+        pr[I_PP0] = sine_series(bphi, om * u0)
+        pr[I_PS0] = sine_series(bpsi, om * u0)
+        # mapping back to the caller's frame
+        if self._lin:
+            # pole angles yp came from y0 by: phi_p = sf phi + of (+ ext), theta_p = +-(sth theta
+            # + oth) mod 2 pi, psi_p = psi + ops (+ ext).  Invert with the y0 values themselves
+            # so that state(0) reproduces y0 exactly in phi and psi.
+            sgn_th = 1.0 if ext == 0.0 else -1.0
+            pr[I_SPHI] = sf
+            pr[I_OPHI] = y0[0] - sf * ph0
+            pr[I_STH] = sth * sgn_th
+            pr[I_OTH] = y0[1] - pr[I_STH] * th0
+            pr[I_OPSI] = y0[2] - ps0
+            pr[I_GEN] = 0.0
+        else:
+            pr[I_GEN] = 1.0
+            pr[I_M0:I_M0 + 9] = M.ravel()
+            pr[I_REF0], pr[I_REF0 + 1] = y0[0], y0[2]
+        self._pr, self._bphi, self._bpsi = pr, bphi, bpsi
+        self.nutation_period = T
+        self.elliptic_parameter = m
+        th_a, th_b = math.atan2(math.sqrt(1 - c1 * c1), c1), math.atan2(math.sqrt(1 - c2 * c2), c2)
+        if self._lin:
+            th_a, th_b = pr[I_STH] * th_a + pr[I_OTH], pr[I_STH] * th_b + pr[I_OTH]
+            self.mean_precession_rate = sf * wphi
+        else:
+            self.mean_precession_rate = wphi
+        self.turning_points = (min(th_a, th_b), max(th_a, th_b))
+        self.nutation_amplitude = (self.turning_points[1] - self.turning_points[0]) / 2
+        self.mean_spin_rate = wpsi
+        self.stop_time = math.inf
+        self.validity = ("fully lit for the whole nutation range (Sun angle between "
+                         f"{math.degrees(math.acos(min(1.0, -c1))):.6f} and "
+                         f"{math.degrees(math.acos(min(1.0, -c2))):.6f} deg < alpha = "
+                         f"{math.degrees(sc.alpha):.6f} deg): the closed form holds for all t")
+
+    # ------------------------------------------------------------------ helpers
+    def _check_lit_c(self, c, name, turning=False):
+        """The fully lit, top-lit model at u = c (pole frame): memo eq. (33) margins."""
+        pb = np.array([math.sqrt(max(1 - c * c, 0.0)), 0.0, c])
+        mg = np.empty(2)
+        GS.lit_margins(pb, self.sc.geom, mg)
+        xi = math.degrees(math.acos(max(-1.0, min(1.0, -c))))
+        where = "the nutation's turning point" if turning else "the initial state"
+        if mg[1] <= 0.0:
+            raise ValueError(f"{name}: the flat top is unlit at {where} (Sun angle {xi:.4f} deg "
+                             ">= 90 deg); exact_motion supports the fully lit shield only: Sun "
+                             f"angle < alpha = {math.degrees(self.sc.alpha):.4f} deg over the "
+                             "whole nutation")
+        if self.P > 0 and mg[0] <= 0.0:
+            raise ValueError(f"{name}: the shield is partly lit at {where} (Sun angle {xi:.4f} "
+                             f"deg >= alpha = {math.degrees(self.sc.alpha):.4f} deg); "
+                             "exact_motion supports the fully lit regime only (Sun angle < alpha "
+                             "over the whole nutation range, memo eqs. 33, 47); use st.simulate "
+                             "(partly_lit='continue') for this state")
+
+    @staticmethod
+    def _bracket(a):
+        """(x1, x2, g): the roots of f bracketing x = 0 and the quadratic cofactor."""
+        a = [float(v) for v in a]
+        coeffs = a[::-1]
+        while len(coeffs) > 1 and coeffs[0] == 0.0:
+            coeffs = coeffs[1:]
+        r = np.roots(coeffs) if len(coeffs) > 1 else np.array([])
+        scale = max(abs(v) for v in a[:3]) or 1.0
+        tol = 1e-7 * max(1.0, max((abs(z) for z in r), default=1.0))
+        real = sorted(z.real for z in r if abs(z.imag) <= tol * max(1.0, abs(z.real)))
+        if a[0] == 0.0 and a[1] == 0.0:
+            if a[2] >= 0.0:
+                raise ValueError("y0: an unstable steady precession (f(c) >= 0 on both sides of "
+                                 "a double root); the exact form needs a bounded nutation")
+            s, p = 0.0, 0.0
+        else:
+            lo = [z for z in real if z <= 0.0]
+            hi = [z for z in real if z >= 0.0]
+            if a[0] == 0.0:          # x = 0 is a turning point: the motion goes the way of f'(0)
+                if a[1] > 0:
+                    lo, hi = [0.0], [z for z in real if z > tol * 1e-3] or hi
+                else:
+                    lo, hi = [z for z in real if z < -tol * 1e-3] or lo, [0.0]
+            if not lo or not hi:
+                raise ValueError("y0: the motion is unbounded in theta (f(c) has no root on one "
+                                 "side of the initial state)")
+            x1, x2 = max(lo), min(hi)
+            s, p = x1 + x2, x1 * x2
+        s, p, g, ok = _bairstow(a, s, p)
+        if not ok:
+            raise ValueError("y0: could not resolve the turning points of the nutation")
+        d2 = s * s / 4 - p
+        d = math.sqrt(max(d2, 0.0))
+        if a[0] == 0.0:
+            # one root is x = 0 exactly (p = -a0/g0 = 0): keep it exact
+            if s >= 0:
+                return 0.0, s, g
+            return s, 0.0, g
+        x1 = s / 2 - d
+        x2 = s / 2 + d
+        # the product form is better conditioned for the smaller root
+        if abs(x1) < abs(x2) and x2 != 0:
+            x1 = p / x2
+        elif x1 != 0:
+            x2 = p / x1
+        return min(x1, 0.0), max(x2, 0.0), g
+
+    # ------------------------------------------------------------------ API
+    def state(self, t):
+        """(6, len(t)) array: (phi, theta, psi, phi', theta', psi') at times t (s, scalar or array,
+        any real t >= 0; t < 0 is accepted too: the motion is reversible)."""
+        ta = np.atleast_1d(np.asarray(t, dtype=np.float64))
+        if ta.ndim != 1 or not np.all(np.isfinite(ta)):
+            raise ValueError("t must be a finite scalar or 1-D array of times (s)")
+        out = np.empty((6, ta.size))
+        exact_kernel(ta, self._pr, self._bphi, self._bpsi, out)
+        return out
+
+    def invariants(self, y):
+        """(Omega_z, E = T + V, L . p_hat) at a state y (caller's frame)."""
+        from symtop_gen.models.shield import invariants
+        e = np.empty(2)
+        GE.energy_Lp(np.asarray(y, dtype=np.float64), self.sc.inertia, self.p_hat,
+                     np.array([self.P, self.k1, self.k0]), e)
+        return float(invariants(self.sc, y)[0]), float(e[0]), float(e[1])
+
+    def closed_form_rates(self):
+        """(W_phi, W_psi) of the pole-frame angles from complete elliptic integrals of the third
+        kind (Carlson R_J), three-real-roots case only (None otherwise): a cross-check of the
+        spectral mean rates.  1/(1 -+ c) = (1/kap)(1 +- (D/kap) w/(a + b w)), w = sn^2."""
+        pr = self._pr
+        if pr[I_CASE] != 0.0 or pr[I_D] == 0.0:
+            return None
+        m, nu, D, z3, x1, c0 = pr[I_M], pr[I_NU], pr[I_D], pr[I_Z3], pr[I_X1], pr[I_C0]
+        K = float(ellipk(m))
+        c1 = c0 + x1
+        a_ = 1.0 - z3
+        lam = pr[I_LAM] + pr[I_MU] * c0          # L_p / I_xy
+        mu = pr[I_MU]
+        tot = 0.0
+        for sgn, kap, coef in ((-1.0, 1.0 - c1, lam - mu), (1.0, 1.0 + c1, lam + mu)):
+            bprime = z3 + sgn * D / kap
+            n = -bprime / a_
+            rj = float(carlson_rj(0.0, 1.0 - m, 1.0, 1.0 - n))
+            integral = (2 * K - sgn * 2 * D / (kap * a_) * rj / 3.0) / kap
+            tot += 0.5 * coef * integral
+        wphi = tot / (2 * K)
+        # psi' = w3 - c phi' = w3 - (lam - mu c) c/(1 - c^2); c/(1-c^2) = (1/2)(1/(1-c) - 1/(1+c))
+        tot_c = 0.0
+        for sgn, kap, coef in ((-1.0, 1.0 - c1, 0.5 * (lam - mu)), (1.0, 1.0 + c1, -0.5 * (lam + mu))):
+            bprime = z3 + sgn * D / kap
+            n = -bprime / a_
+            rj = float(carlson_rj(0.0, 1.0 - m, 1.0, 1.0 - n))
+            tot_c += coef * (2 * K - sgn * 2 * D / (kap * a_) * rj / 3.0) / kap
+        # c phi' = (lam - mu c) c/(1-c^2) = mu + (lam - mu)/(2(1-c)) - (lam + mu)/(2(1+c))
+        wpsi = pr[I_W3] - (mu + tot_c / (2 * K))
+        return wphi, wpsi
+
+
+def _euler_matrix_py(ph, th, ps):
+    return np.asarray(_euler_matrix(ph, th, ps))
+
+
+def exact_motion(sc, y0, p_hat, P):
+    """The exact solution of the memo's fully lit model with p_hat fixed (beyond the memo):
+    an ExactMotion (nutation_period, mean_precession_rate, mean_spin_rate, turning_points,
+    state(t)).  Raises ValueError naming the parameter and the supported regime: the fully lit
+    shield over the whole nutation range (Sun angle < alpha, flat top lit), theta away from 0 and
+    pi, a bounded nutation.  The partly lit shield (Sun angle above alpha) is not supported by
+    the closed form: use st.simulate."""
+    return ExactMotion(sc, y0, p_hat, P)
+
+
+# ---------------------------------------------------------------------------- make check
+def numeric_checks():
+    """The compiled integrator over n nutation periods returns to theta0 with phi advanced by
+    n Delta_phi (FAME, 35 deg Sun angle, 20 min spin, theta' = phi' = 0 at t = 0)."""
+    import symtop_gen as st
+    from symtop_gen.generated.constants import RADIATION_PRESSURE_1AU
+    sc = st.FAME
+    y0 = np.array([0.0, st.FAME_SUN_ANGLE, 0.0, 0.0, 0.0, 2 * math.pi / st.FAME_SPIN_PERIOD])
+    p_hat = np.array([0.0, 0.0, -1.0])
+    P = RADIATION_PRESSURE_1AU
+    ex = exact_motion(sc, y0, p_hat, P)
+    n = 50
+    T = ex.nutation_period
+    r = st.simulate(sc, y0, n * T, p_hat, P, rtol=1e-13, atol=1e-15)
+    yf = r.y_final
+    dth = abs(yf[1] - y0[1])
+    dphi = abs(yf[0] - (y0[0] + n * ex.mean_precession_rate * T))
+    ye = ex.state(n * T)[:, 0]
+    dall = float(np.max(np.abs(ye[:3] - yf[:3])))
+    return [
+        (f"exact: compiled DOP853 (rtol 1e-13) after {n} nutation periods (T = {T:.6g} s): "
+         "|theta - theta0| (rad)", dth, 1e-10, dth <= 1e-10),
+        (f"exact: ... phi - (phi0 + {n} Delta_phi) (rad)", dphi, 1e-9, dphi <= 1e-9),
+        ("exact: max |exact state(n T) - DOP853| over phi, theta, psi (rad)", dall, 1e-8,
+         dall <= 1e-8),
+    ]
