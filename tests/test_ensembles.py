@@ -38,7 +38,8 @@ def test_bit_identical_to_simulate(fame):
     assert len(ens) == N and ens.y.shape == (N, 6, 25) and np.all(ens.status == 0)
     for i in range(N):
         _same(ens.member(i), st.simulate(scs[i], y0s[i], T, p, Ps[i], t_eval=te))
-    assert np.isnan(ens.drift["energy"][0]) and ens.drift["energy"][3] <= 1e-9
+    # energy: T + V(u) under torque, kinetic torque-free; both conserved (derive/exact.py)
+    assert np.all(ens.drift["energy"] <= 1e-9) and np.all(ens.drift["L_p"] <= 1e-9)
     assert np.all(ens.drift["axial_rate"] <= 1e-10)
 
 
@@ -46,7 +47,7 @@ def test_single_spacecraft_no_grid(fame):
     sc, y0, p, P, w = fame
     y0s = np.stack([y0, y0 + [0, 0.01, 0, 0, 0, 0]])
     ens = st.simulate_many(sc, y0s, 3600.0, p, P)
-    assert "energy" not in ens.drift
+    assert "angular_momentum" not in ens.drift and np.all(ens.drift["energy"] <= 1e-9)
     for i in range(2):
         _same(ens.member(i), st.simulate(sc, y0s[i], 3600.0, p, P))
 

@@ -66,7 +66,7 @@ def simulate(sc, y0, t_end, p_hat, P, rtol=1e-10, atol=1e-12, t_eval=None, metho
                                r.event_name, r.n_steps, r.n_rhs, method)
     else:
         res = _simulate_scipy(y0, t_end, p, rtol, atol, t_eval)
-    res.drift = _drift(sc, y0, res.y_final, P)
+    res.drift = _drift(sc, y0, res.y_final, P, p_hat)
     return res
 
 

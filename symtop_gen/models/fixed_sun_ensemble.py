@@ -174,11 +174,12 @@ def simulate_many(sc, y0s, t_end, p_hat, P, t_eval=None, rtol=1e-10, atol=1e-12,
                 event_names=EVENT_NAMES)))
     r = parts[0][1] if len(parts) == 1 else _merge(parts, N)
     members = [r.member(i) for i in range(N)]
-    drifts = tuple(_drift(scs[i], y0s[i], r.y_final[i], Ps[i]) for i in range(N))
-    keys = ("axial_rate", "energy", "angular_momentum")
+    drifts = tuple(_drift(scs[i], y0s[i], r.y_final[i], Ps[i], phs[i]) for i in range(N))
+    # energy: kinetic torque-free, T + V(u) under torque (exact integrals, derive/exact.py)
+    keys = ("axial_rate", "energy", "angular_momentum", "L_p")
     drift = {k: np.array([d.get(k, np.nan) for d in drifts]) for k in keys}
     if all(p > 0 for p in Ps):
-        del drift["energy"], drift["angular_momentum"]
+        del drift["angular_momentum"]
     out = EnsembleSimulation(r.t, r.y, r.n_filled, r.t_final, r.y_final, r.status,
                              [m.event_name for m in members], [m.message for m in members],
                              r.n_steps, r.n_rhs, drift, t_end, drifts, y0s.copy())

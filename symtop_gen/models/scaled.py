@@ -104,6 +104,6 @@ def simulate_scaled(sc, y0, t_end, p_hat, P, rtol=1e-13, atol=1e-15, t_eval=None
         y[:, 0] = y0
     res = SimulationResult(r.t, y, r.t_final, y_final, r.status, r.message, r.event_name,
                            r.n_steps, r.n_rhs, "compiled-scaled")
-    res.drift = _drift(sc, y0, y_final, P)
+    res.drift = _drift(sc, y0, y_final, P, p_hat)
     res.mean_rates = (float(w[0]), float(w[1]))
     return res

@@ -13,6 +13,7 @@ import numba
 import numpy as np
 
 from symtop_gen.generated import constants as C
+from symtop_gen.generated import exact as GE
 from symtop_gen.generated import invariants as GI
 from symtop_gen.generated import partly_lit as GPL
 from symtop_gen.generated import shield_torque as GS
@@ -169,11 +170,62 @@ def invariants(sc, y):
     return out
 
 
-def _drift(sc, y0, y1, P):
+def potential(sc, u, P):
+    """V(u) = -int k du (J), the potential of the shield torque K = -V'(u) (z_hat x p_hat),
+    u = z_hat . p_hat (beyond the memo; derive/exact.py proves K has this form and that
+    E = T + V is conserved).  Fully lit (u < -cos(alpha)): -P (k1 u^2/2 + k0 u) exactly (memo
+    eqs. 47, 49); partly lit: that value at the boundary u_b = -cos(alpha) plus
+    -int_{u_b}^{u} k_any du by 24-point Gauss-Legendre in s, u = u_b + (u - u_b) s^2 (k_any from
+    generated torque_total_any has a (u - u_b)^(3/2) term at the boundary, derive/partly_lit.py;
+    the substitution makes the integrand smooth).  Valid while the top is lit (u < 0)."""
+    k = np.empty(2)
+    GS.torque_coefficients(sc.geom, k)
+    ub = -math.cos(sc.alpha)
+    if u <= ub or P == 0.0:
+        return -P * (k[0] * u * u / 2 + k[1] * u)
+    v = -P * (k[0] * ub * ub / 2 + k[1] * ub)
+    xg, wg = np.polynomial.legendre.leggauss(24)
+    out = np.empty(3)
+    acc = 0.0
+    for xi, wi in zip(xg, wg):
+        sq = (xi + 1) / 2                         # s in (0, 1), weight wi / 2
+        uu = ub + (u - ub) * sq * sq
+        q = math.sqrt(max(1.0 - uu * uu, 0.0))
+        GPL.torque_total_any(np.array([q, 0.0, uu]), sc.geom, P, out)
+        acc += wi / 2 * (out[1] / q) * 2 * sq     # K = k (z x p): K_y = k p_x; du = 2 (u-u_b) s ds
+    return v - acc * (u - ub)
+
+
+def energy_invariants(sc, y, p_hat, P):
+    """(E = T + V(u), L . p_hat) at state y (J, kg m^2/s): conserved along every run with p_hat
+    fixed (beyond the memo, derive/exact.py; memo eqs. 14, 37, 47, 49)."""
+    y = np.asarray(y, dtype=np.float64)
+    p_hat = np.asarray(p_hat, dtype=np.float64)
+    k = np.empty(2)
+    GS.torque_coefficients(sc.geom, k)
+    out = np.empty(2)
+    GE.energy_Lp(y, sc.inertia, p_hat, np.array([P, k[0], k[1]]), out)
+    u = float(body_direction(y[0], y[1], y[2], p_hat)[2])
+    if P > 0 and u > -math.cos(sc.alpha):        # partly lit: V by quadrature
+        out[0] += potential(sc, u, P) + P * (k[0] * u * u / 2 + k[1] * u)
+    return float(out[0]), float(out[1])
+
+
+def _drift(sc, y0, y1, P, p_hat=None):
+    """Relative drifts of the run's integrals: axial_rate (Omega_z, eq. 20); torque-free:
+    energy (kinetic) and angular_momentum (|L|); under torque with p_hat given: energy
+    (T + V(u)) and L_p (L . p_hat, relative to |L|) -- exact integrals of the model
+    (derive/exact.py)."""
     i0, i1 = invariants(sc, y0), invariants(sc, y1)
     rel = lambda a, b: abs(b - a) / max(abs(a), 1e-300)  # noqa: E731
     d = {"axial_rate": rel(i0[0], i1[0])}          # K_z = 0 for the shield torques (eq. 20)
     if P == 0.0:
         d["energy"] = rel(i0[1], i1[1])
         d["angular_momentum"] = rel(i0[2], i1[2])
+    if p_hat is not None:
+        E0, L0 = energy_invariants(sc, y0, p_hat, P)
+        E1, L1 = energy_invariants(sc, y1, p_hat, P)
+        if P != 0.0:
+            d["energy"] = rel(E0, E1)
+        d["L_p"] = abs(L1 - L0) / max(abs(i0[2]), 1e-300)
     return d

@@ -346,7 +346,7 @@ def simulate_taylor(sc, y0, t_end, p_hat, P, tol=2.0 ** -52, t_eval=None, mean_r
         y[:, 1] = y_final
     res = SimulationResult(t_out, y, t_final, y_final, status, msg, reason, int(n_steps),
                            int(n_steps), "taylor-scaled")
-    res.drift = _drift(sc, y0, y_final, P)
+    res.drift = _drift(sc, y0, y_final, P, p_hat)
     res.mean_rates = (float(w[0]), float(w[1]))
     res.order = order
     res.h_range = (float(h_min), float(h_max))
