@@ -54,7 +54,7 @@ from functools import lru_cache
 import sympy as sp
 
 from symtop_gen.derive import symbols as S
-from symtop_gen.derive.codegen import INERTIA, KC0, KC1, P_BODY, P_REF, STATE, _src
+from symtop_gen.derive.codegen import GEOM, INERTIA, KC0, KC1, P_BODY, P_REF, STATE, _src
 
 # the torque scalar at the current state (K = k_u (z_hat x p_body)) and V'(u) = -k_u
 k_u = sp.Symbol("k_u", real=True)
@@ -231,6 +231,18 @@ def check_rows():
 
 
 # ---------------------------------------------------------------------------- emitted
+DESIGN_PARAMS = (S.a, S.b, S.h, S.alpha, S.A_C, S.A_T)
+
+
+def coefficient_gradients():
+    """d k1 / d(a, b, h, alpha, A_C, A_T) then d k0 / d(same): the torque's dependence on the
+    shield (k1, k0 from derive.codegen.torque_coefficients; the period depends on the geometry
+    only through P k1, P k0)."""
+    from symtop_gen.derive.codegen import torque_coefficients
+    k1, k0 = torque_coefficients()
+    return [sp.diff(k1, g) for g in DESIGN_PARAMS] + [sp.diff(k0, g) for g in DESIGN_PARAMS]
+
+
 def module_exact():
     from symtop_gen.codegen.emitter import Function
     a = quartic_in_x()
@@ -248,6 +260,11 @@ def module_exact():
                  "(memo eqs. 14, 37, 47, 49); J and kg m^2/s.",
                  [("y", STATE), ("inertia", INERTIA), ("p_ref", P_REF), ("k", (S.P, k1, k0))],
                  [E, Lp]),
+        Function("torque_coefficient_gradients", "beyond the memo (exact solution, design "
+                 "sensitivities): out = (dk1/dg for g in a, b, h, alpha, A_C, A_T, then dk0/dg), "
+                 "the derivatives of torque_coefficients (memo eqs. 47-50) by SymPy.",
+                 [("geom", GEOM)], coefficient_gradients()),
     ]
     return ("Exact solution of the memo's model (beyond the memo): the quartic f(c) and the "
-            "integrals E = T + V, L . p_hat.", fns, _src("rotations", "kinematics", "exact", "codegen"))
+            "integrals E = T + V, L . p_hat.", fns, _src("rotations", "kinematics", "cone_geometry", "surface_force", "cone_torque",
+                      "flattop_torque", "exact", "codegen"))

@@ -24,8 +24,13 @@ def nulling_angle(sc, tol=1e-13):
         return out[0], out[1]
 
     grid = np.linspace(math.pi / 2, 1e-6, 4001)
-    prev = f(grid[0])[0]
-    if prev == 0.0:
+    prev, dprev = f(grid[0])
+    # the closed end alpha = pi/2: a root there (e.g. h = 0 and a flat shield, G(pi/2) = 0
+    # exactly) shows as a residual at round-off level, whatever its sign; accept it when the
+    # Newton step to the root, |G/G'|, is within tol, or G is at round-off of its terms
+    # (G' = 0 too).  Scale of the terms: (b - a)(a + b) max(|h|, a) (memo eq. 61).
+    scale = (g[1] - g[0]) * (g[0] + g[1]) * max(abs(g[2]), g[0])
+    if prev == 0.0 or abs(prev) <= tol * abs(dprev) or abs(prev) <= 64 * np.finfo(float).eps * scale:
         return math.pi / 2
     for lo, hi in zip(grid[1:], grid[:-1]):
         cur = f(lo)[0]
@@ -57,14 +62,19 @@ def precession_rate(sc, theta, spin_rate, p_hat, P, phi=0.0):
     return float(GP.precession_rate(theta, phi, spin_rate, sc.geom, sc.inertia, p_hat, P))
 
 
-def cone_angle_for(sc, precession_period, theta, spin_rate, p_hat, P, phi=0.0):
+def cone_angle_for(sc, precession_period, theta, spin_rate, p_hat, P, phi=0.0, exact=False):
     """The cone angle alpha (rad) giving a wanted precession period (s) by memo eq. (57)
     (beyond the memo, issue 4): the inverse of precession_rate in alpha.
 
     precession_period is signed: > 0 for precession in the sense of the flat shield's
     (alpha = pi/2), < 0 for the opposite sense; the nulling angle is the infinite-period case.
     Only shields fully lit at this Sun angle are considered (alpha above the Sun angle); of
-    several solutions the one nearest pi/2 is returned.  ValueError when none exists."""
+    several solutions the one nearest pi/2 is returned.  ValueError when none exists.
+
+    exact=True: on exact_precession_rate (the exact mean rate of the motion started at
+    (phi, theta, 0, 0, 0, spin_rate)) instead of eq. (57); alpha is then also kept above the
+    largest Sun angle of the nutation (cone angles at which the motion leaves the fully lit
+    regime count as no solution)."""
     _check_sc(sc)
     T = _finite("precession_period", precession_period)
     if T == 0.0:
@@ -87,22 +97,166 @@ def cone_angle_for(sc, precession_period, theta, spin_rate, p_hat, P, phi=0.0):
     g = sc.geom.copy()
 
     def f(al):
+        if exact:
+            try:
+                return exact_precession_rate(sc.replace(alpha=float(al)), theta, spin_rate,
+                                             p_hat, P, phi) - want
+            except ValueError:
+                return math.nan
         g[3] = al
         return GP.precession_rate(theta, phi, spin_rate, g, sc.inertia, p_hat, P) - want
 
     lo_lim = xi + 1e-9
-    grid = np.linspace(math.pi / 2, lo_lim, 2001)
+    grid = np.linspace(math.pi / 2, lo_lim, 401 if exact else 2001)
     prev = f(grid[0])
     if prev == 0.0:
         return math.pi / 2
     from scipy.optimize import brentq
     for lo, hi in zip(grid[1:], grid[:-1]):
         cur = f(lo)
+        if math.isnan(cur) or math.isnan(prev):
+            prev = cur
+            continue
         if (cur > 0) != (prev > 0):
             return float(brentq(f, lo, hi, xtol=1e-14, rtol=4 * np.finfo(float).eps))
         prev = cur
     raise ValueError(
         f"precession_period: no cone angle alpha in ({math.degrees(xi):.3f}, 90] deg (fully lit at "
         f"this Sun angle) gives a precession period of {T:.6g} s; reachable rates span "
-        f"[{min(f(a) + want for a in grid):.4g}, {max(f(a) + want for a in grid):.4g}] rad/s "
+        f"[{np.nanmin([f(a) + want for a in grid]):.4g}, "
+        f"{np.nanmax([f(a) + want for a in grid]):.4g}] rad/s "
         "(signed, flat-shield sense positive)")
+
+
+# ---------------------------------------------------------------------------- exact figures
+def _exact_start(sc, theta, spin_rate, p_hat, P, phi):
+    _check_sc(sc)
+    theta = check_theta(theta)
+    spin_rate = _finite("spin_rate", spin_rate)
+    if spin_rate == 0.0:
+        raise ValueError("spin_rate must be nonzero (rad/s)")
+    p_hat = check_unit_vector("p_hat", p_hat)
+    P = check_pressure(P)
+    phi = _finite("phi", phi)
+    from symtop_gen.models.exact import exact_motion
+    return exact_motion(sc, np.array([phi, theta, 0.0, 0.0, 0.0, spin_rate]), p_hat, P)
+
+
+def exact_precession_rate(sc, theta, spin_rate, p_hat, P, phi=0.0):
+    """The exact mean precession rate (rad/s, beyond the memo): Delta phi / T per nutation
+    period of the exact motion (symtop_gen.models.exact) started at
+    y0 = (phi, theta, 0, 0, 0, spin_rate) -- axis at rest, spinning at psi' = spin_rate, the
+    start the memo's eq. (57) describes to first order (the axis then precesses on a cycloid
+    whose mean rate is eq. 57's plus O(Omega_phi / Omega_psi)).  phi is the node angle in the
+    caller's frame for p_hat along +-Z, else the node about p_hat.  Fully lit shield, specular
+    and diffuse; ValueError outside the fully lit regime."""
+    return float(_exact_start(sc, theta, spin_rate, p_hat, P, phi).mean_precession_rate)
+
+
+def exact_nutation(sc, theta, spin_rate, p_hat, P, phi=0.0):
+    """(nutation period T (s), amplitude (theta_max - theta_min)/2 (rad)) of the exact motion
+    started at (phi, theta, 0, 0, 0, spin_rate) (beyond the memo; cf. eq. 56's
+    2 pi / ((1 - beta) Omega_psi) to first order)."""
+    ex = _exact_start(sc, theta, spin_rate, p_hat, P, phi)
+    return float(ex.nutation_period), float(ex.nutation_amplitude)
+
+
+EQ57_SUN_ANGLES_DEG = (5.0, 15.0, 25.0, 35.0, 45.0, 55.0, 65.0, 75.0)
+EQ57_SPIN_PERIODS_MIN = (5.0, 20.0, 60.0, 240.0)
+
+
+def eq57_error_table(sc=None, P=None, sun_angles_deg=EQ57_SUN_ANGLES_DEG,
+                     spin_periods_min=EQ57_SPIN_PERIODS_MIN):
+    """Rows (Sun angle deg, spin period min, eq. 57 rate, exact rate, relative error of eq. 57,
+    Omega_phi/Omega_psi) for the spacecraft sc (default FAME) under pressure P (default 1 AU
+    radiation pressure), p_hat = -Z, start (0, theta, 0, 0, 0, Omega_psi): eq. 57 against
+    exact_precession_rate.  The memo's first-order claim: the relative error is of order
+    Omega_phi / Omega_psi.  Sun angles where the nutation leaves the fully lit range are
+    skipped."""
+    from symtop_gen.models.spacecraft import FAME
+    from symtop_gen.generated.constants import RADIATION_PRESSURE_1AU
+    sc = FAME if sc is None else sc
+    P = RADIATION_PRESSURE_1AU if P is None else P
+    p_hat = np.array([0.0, 0.0, -1.0])
+    rows = []
+    for xi in sun_angles_deg:
+        for Tm in spin_periods_min:
+            w = 2 * math.pi / (Tm * 60.0)
+            th = math.radians(xi)
+            try:
+                ex = exact_precession_rate(sc, th, w, p_hat, P)
+                e57 = precession_rate(sc, th, w, p_hat, P)
+            except ValueError:
+                continue
+            rows.append((xi, Tm, e57, ex, abs(e57 - ex) / abs(ex), abs(ex / w)))
+    return rows
+
+
+def eq57_error_markdown(rows=None):
+    """eq57_error_table as a markdown table (docs/exact_solution.md)."""
+    rows = eq57_error_table() if rows is None else rows
+    L = ["| Sun angle (deg) | spin period (min) | eq. 57 (rad/s) | exact (rad/s) | "
+         "rel. error of eq. 57 | Omega_phi/Omega_psi | ratio |",
+         "|---:|---:|---:|---:|---:|---:|---:|"]
+    for xi, Tm, e57, ex, rel, eps in rows:
+        L.append(f"| {xi:g} | {Tm:g} | {e57:.9e} | {ex:.9e} | {rel:.3e} | {eps:.3e} | "
+                 f"{rel / eps:.3f} |")
+    return "\n".join(L)
+
+
+SENSITIVITY_PARAMS = ("a", "b", "h", "alpha", "albedo_cone", "albedo_top", "I_xy", "I_z")
+
+
+def precession_period_sensitivities(sc, theta, spin_rate, p_hat, P, phi=0.0, rel_step=1e-4):
+    """{parameter: dT/dparameter} for the exact precession period T = 2 pi / |W_phi| (s per
+    unit of the parameter: m, rad, 1, kg m^2) of the motion started at (phi, theta, 0, 0, 0,
+    spin_rate), and T itself under "T".
+
+    The shield enters the equations of motion only through the torque coefficients P k1, P k0
+    (K = P (k1 u + k0)(z x p)), so dT/dg = dT/dk1 dk1/dg + dT/dk0 dk0/dg: dk/dg is symbolic
+    (derive/exact.py, generated torque_coefficient_gradients); dT/dk1, dT/dk0, dT/dI_xy,
+    dT/dI_z are central differences of the exact period (relative step rel_step: truncation
+    O(step^2) ~ 1e-8 relative, round-off ~ 1e-12 / step)."""
+    from symtop_gen.generated import exact as GE
+    from symtop_gen.models.exact import ExactMotion
+    ex0 = _exact_start(sc, theta, spin_rate, p_hat, P, phi)
+    T0 = 2 * math.pi / abs(ex0.mean_precession_rate)
+    y0 = np.array([phi, theta, 0.0, 0.0, 0.0, spin_rate])
+
+    def period(k1=None, k0=None, sc_=None):
+        m = ExactMotion.__new__(ExactMotion)
+        m._override_k = (k1, k0)
+        ExactMotion.__init__(m, sc_ or sc, y0, p_hat, P)
+        return 2 * math.pi / abs(m.mean_precession_rate)
+
+    out = {"T": T0}
+    k1, k0 = ex0.k1, ex0.k0
+    dTdk = []
+    for which, kv in (("k1", k1), ("k0", k0)):
+        h = rel_step * max(abs(k1), abs(k0))
+        if which == "k1":
+            dTdk.append((period(k1 + h, k0) - period(k1 - h, k0)) / (2 * h))
+        else:
+            dTdk.append((period(k1, k0 + h) - period(k1, k0 - h)) / (2 * h))
+    grad = np.empty(12)
+    GE.torque_coefficient_gradients(sc.geom, grad)
+    for i, name in enumerate(SENSITIVITY_PARAMS[:6]):
+        out[name] = float(dTdk[0] * grad[i] + dTdk[1] * grad[6 + i])
+    for name in ("I_xy", "I_z"):
+        v = getattr(sc, name)
+        h = rel_step * v
+        out[name] = (period(sc_=sc.replace(**{name: v + h})) -
+                     period(sc_=sc.replace(**{name: v - h}))) / (2 * h)
+    return out
+
+
+def period_tolerances(sens, fraction=0.01):
+    """{parameter: (one-at-a-time tolerance, equal-share RSS tolerance)} holding the precession
+    period to `fraction`: |dx| <= fraction T / |dT/dx|, resp. that over sqrt(n) for all n
+    parameters' errors combined in quadrature."""
+    T = sens["T"]
+    names = [k for k in sens if k != "T"]
+    n = len(names)
+    return {k: (fraction * T / abs(sens[k]) if sens[k] else math.inf,
+                fraction * T / (abs(sens[k]) * math.sqrt(n)) if sens[k] else math.inf)
+            for k in names}

@@ -468,6 +468,11 @@ class ExactMotion:
         k = np.empty(2)
         GS.torque_coefficients(sc.geom, k)
         self.k1, self.k0 = float(k[0]), float(k[1])
+        ov = getattr(self, "_override_k", (None, None))    # design sensitivities (design.py)
+        if ov[0] is not None:
+            self.k1 = float(ov[0])
+        if ov[1] is not None:
+            self.k0 = float(ov[1])
         # lit checks at the initial state (top lit, shield fully lit)
         self._check_lit_c(c0, "y0")
         a = np.empty(5)
@@ -605,7 +610,10 @@ class ExactMotion:
 
     # ------------------------------------------------------------------ helpers
     def _check_lit_c(self, c, name, turning=False):
-        """The fully lit, top-lit model at u = c (pole frame): memo eq. (33) margins."""
+        """The fully lit, top-lit model at u = c (pole frame): memo eq. (33) margins (no
+        pressure: no shield torque, nothing to check)."""
+        if self.P == 0.0:
+            return
         pb = np.array([math.sqrt(max(1 - c * c, 0.0)), 0.0, c])
         mg = np.empty(2)
         GS.lit_margins(pb, self.sc.geom, mg)

@@ -1,0 +1,235 @@
+"""st.exact_motion: the exact solution of the fully lit model (derive/exact.py), its elliptic
+functions, and the exact design figures (symtop_gen/design.py)."""
+import math
+import time
+
+import mpmath
+import numpy as np
+import pytest
+import scipy.special as ss
+
+import symtop_gen as st
+from symtop_gen import design
+from symtop_gen.generated.constants import RADIATION_PRESSURE_1AU as P1
+from symtop_gen.models import exact as X
+
+W = 2 * math.pi / st.FAME_SPIN_PERIOD
+MZ = np.array([0.0, 0.0, -1.0])
+
+
+def fame_y0(**kw):
+    y = dict(phi=0.3, theta=st.FAME_SUN_ANGLE, psi=0.2, dphi=0.0, dtheta=0.0, dpsi=W)
+    y.update(kw)
+    return np.array([y[k] for k in ("phi", "theta", "psi", "dphi", "dtheta", "dpsi")])
+
+
+# ---------------------------------------------------------------------------- elliptic functions
+def test_jacobi_against_mpmath():
+    rng = np.random.default_rng(3)
+    worst = 0.0
+    for _ in range(300):
+        m = float(rng.choice([rng.uniform(0, 1), 10 ** rng.uniform(-12, -1),
+                              1 - 10 ** rng.uniform(-9, -1)]))
+        u = float(rng.uniform(0, 4 * float(ss.ellipk(m))) if m < 0.999 else rng.uniform(0, 8))
+        sn, cn, dn, _ = X.ellpj(u, m)
+        with mpmath.workdps(30):
+            ref = [float(mpmath.ellipfun(f, u, m=m)) for f in ("sn", "cn", "dn")]
+        worst = max(worst, abs(sn - ref[0]), abs(cn - ref[1]), abs(dn - ref[2]))
+    assert worst < 5e-14
+
+
+def test_jacobi_against_scipy_and_amplitude():
+    u = np.linspace(0.0, 7.0, 101)
+    for m in (0.0, 1e-10, 1e-4, 0.3, 0.8, 0.99):
+        ref = ss.ellipj(u, m)
+        got = np.array([X.ellpj(float(v), m) for v in u]).T
+        assert np.max(np.abs(got - np.array(ref))) < 5e-14
+
+
+def test_carlson_and_complete_integrals():
+    rng = np.random.default_rng(4)
+    for _ in range(100):
+        x, y, z, p = rng.uniform(0.0, 3.0, 4) + [0, 0.01, 0.01, 0.01]
+        assert X.carlson_rf(x, y, z) == pytest.approx(float(mpmath.elliprf(x, y, z)), rel=2e-15)
+        assert X.carlson_rj(x, y, z, p) == pytest.approx(float(mpmath.elliprj(x, y, z, p)),
+                                                         rel=5e-15)
+        m, n, ph = rng.uniform(0, 0.99), rng.uniform(-3, 0.9), rng.uniform(0, math.pi)
+        assert X.ellipk(m) == pytest.approx(float(ss.ellipk(m)), rel=2e-15)
+        assert X.ellipf(ph, m) == pytest.approx(float(ss.ellipkinc(ph, m)), rel=2e-15, abs=1e-16)
+        assert X.ellippi(n, m) == pytest.approx(float(mpmath.ellippi(n, m)), rel=5e-15)
+
+
+# ---------------------------------------------------------------------------- the solution
+CASES = {
+    "fame, axis at rest": (st.FAME, fame_y0(), MZ, P1),
+    "theta' != 0": (st.FAME, fame_y0(dphi=2e-6, dtheta=3e-5), MZ, P1),
+    "general p_hat": (st.FAME, fame_y0(theta=0.9, dphi=1e-6, dtheta=1e-5),
+                      np.array([0.3, 0.2, -math.sqrt(1 - 0.13)]), P1),
+    "p_hat = +Z": (st.FAME, fame_y0(theta=math.pi - 0.6, dphi=1e-6, dtheta=1e-5),
+                   np.array([0.0, 0.0, 1.0]), P1),
+    "diffuse": (st.FAME.replace(diffuse_cone=0.2, diffuse_top=0.3), fame_y0(theta=0.5), MZ, P1),
+    "one real root (k1 > 0)": (st.FAME.replace(alpha=math.radians(45)),
+                               fame_y0(theta=0.5, dtheta=1e-5), MZ, P1),
+    "torque-free": (st.FAME, fame_y0(theta=0.5, dphi=1e-4, dtheta=1e-3), MZ, 0.0),
+    "slow top, large nutation": (st.FAME, fame_y0(theta=0.3, dpsi=W / 10), MZ, 5 * P1),
+}
+
+
+@pytest.mark.parametrize("name", list(CASES))
+def test_against_compiled_dop853(name):
+    sc, y0, p, P = CASES[name]
+    ex = st.exact_motion(sc, y0, p, P)
+    T = ex.nutation_period
+    tt = np.linspace(0.0, min(12 * T, 2 * 86400.0), 7)
+    r = st.simulate(sc, y0, tt[-1], p, P, rtol=1e-13, atol=1e-15, t_eval=tt)
+    assert r.status == 0
+    d = np.abs(ex.state(tt) - r.y)
+    scale = max(1.0, float(np.max(np.abs(r.y[2]))) * 1e-3)
+    assert np.max(d[:3]) < 1e-10 * scale, (name, d.max(axis=1))
+    assert np.max(d[3:]) < 1e-13, (name, d.max(axis=1))
+    assert np.max(np.abs(ex.state(0.0)[:, 0] - y0)) < 1e-15
+
+
+def test_against_taylor_reference_10_days():
+    sc, y0, p, P = CASES["fame, axis at rest"]
+    ex = st.exact_motion(sc, y0, p, P)
+    T = 10 * 86400.0
+    ref = st.simulate_taylor(sc, y0, T, p, P, tol=1e-19)
+    d = np.abs(ex.state(T)[:, 0] - ref.y_final)
+    assert d[0] < 1e-12 and d[1] < 1e-12 and d[2] < 1e-10, d
+
+
+def test_periodicity_and_secular_parts():
+    sc, y0, p, P = CASES["theta' != 0"]
+    ex = st.exact_motion(sc, y0, p, P)
+    T = ex.nutation_period
+    tau = np.linspace(0.0, T, 5)
+    n = 35000                                    # ~ a year of nutation periods
+    a, b = ex.state(tau), ex.state(tau + n * T)
+    assert np.max(np.abs(b[1] - a[1])) < 1e-12
+    assert np.max(np.abs(b[3:] - a[3:])) < 1e-15
+    dphi = ex.mean_precession_rate * T
+    assert np.max(np.abs(b[0] - a[0] - n * dphi)) < 1e-12 + 4e-16 * abs(n * dphi)
+    assert np.max(np.abs(b[2] - a[2] - n * ex.mean_spin_rate * T)) < 1e-10
+    # the turning points bound theta and are reached
+    th = ex.state(np.linspace(0, T, 2001))[1]
+    lo, hi = ex.turning_points
+    assert th.min() >= lo - 1e-13 and th.max() <= hi + 1e-13
+    assert th.min() - lo < 1e-9 and hi - th.max() < 1e-9
+
+
+@pytest.mark.parametrize("name", ["fame, axis at rest", "general p_hat", "diffuse",
+                                  "one real root (k1 > 0)", "slow top, large nutation"])
+def test_invariants_conserved(name):
+    sc, y0, p, P = CASES[name]
+    ex = st.exact_motion(sc, y0, p, P)
+    i0 = np.array(ex.invariants(y0))
+    ys = ex.state(np.random.default_rng(5).uniform(0, 365 * 86400.0, 50))
+    for y in ys.T:
+        i1 = np.array(ex.invariants(y))
+        assert np.all(np.abs(i1 - i0) <= 1e-11 * np.abs(i0) + 1e-18), (i0, i1)
+
+
+def test_closed_form_mean_rates_agree():
+    for name in ("fame, axis at rest", "theta' != 0", "diffuse"):
+        ex = st.exact_motion(*CASES[name])
+        wphi, wpsi = ex.closed_form_rates()
+        assert wphi == pytest.approx(ex._pr[X.I_WPHI], rel=1e-10)
+        assert wpsi == pytest.approx(ex._pr[X.I_WPSI], rel=1e-13)
+
+
+def test_mean_rate_against_eq57_and_speed():
+    sc, y0, p, P = CASES["fame, axis at rest"]
+    ex = st.exact_motion(sc, y0, p, P)
+    e57 = st.precession_rate(sc, y0[1], W, p, P)
+    rel = abs(e57 - ex.mean_precession_rate) / abs(ex.mean_precession_rate)
+    assert rel < 10 * abs(ex.mean_precession_rate / W)
+    t0 = time.perf_counter()
+    for _ in range(20):
+        st.exact_motion(sc, y0, p, P)
+    assert (time.perf_counter() - t0) / 20 < 10e-3
+    t = np.linspace(0.0, 365 * 86400.0, 100000)
+    ex.state(t)
+    t0 = time.perf_counter()
+    ex.state(t)
+    assert (time.perf_counter() - t0) / t.size < 2e-6      # ~0.3 us measured; slack for load
+
+
+def test_drift_reports_energy_and_L_p_under_torque():
+    sc, y0, p, P = CASES["fame, axis at rest"]
+    r = st.simulate(sc, y0, 86400.0, p, P)
+    assert {"axial_rate", "energy", "L_p"} <= set(r.drift)
+    assert r.drift["energy"] < 1e-10 and r.drift["L_p"] < 1e-10
+
+
+# ---------------------------------------------------------------------------- validation
+def test_validation_errors():
+    sc, y0, p, P = CASES["fame, axis at rest"]
+    with pytest.raises(ValueError, match="theta"):
+        st.exact_motion(sc, fame_y0(theta=0.0), p, P)
+    with pytest.raises(ValueError, match="p_hat"):
+        st.exact_motion(sc, y0, [0, 0, 2.0], P)
+    with pytest.raises(ValueError, match="P must be"):
+        st.exact_motion(sc, y0, p, -1.0)
+    with pytest.raises(ValueError, match="sc must be"):
+        st.exact_motion("FAME", y0, p, P)
+    with pytest.raises(ValueError, match="partly lit.*fully lit regime"):
+        st.exact_motion(sc, fame_y0(theta=math.radians(82)), p, P)
+    with pytest.raises(ValueError, match="flat top is unlit"):
+        st.exact_motion(sc, fame_y0(theta=math.radians(100)), p, P)
+    # the nutation itself leaves the fully lit range: refused, naming the supported regime
+    with pytest.raises(ValueError, match="fully lit"):
+        st.exact_motion(sc, fame_y0(theta=math.radians(79.9), dtheta=-1e-3), p, P)
+    with pytest.raises(ValueError, match="theta"):
+        st.exact_motion(sc, fame_y0(theta=math.pi), p, P)
+    # general p_hat along the symmetry axis: the pole-frame Euler angles are singular
+    with pytest.raises(ValueError, match="along p_hat"):
+        st.exact_motion(sc, fame_y0(theta=0.7, phi=0.0), [0.0, math.sin(0.7), -math.cos(0.7)],
+                        0.0)
+    ex = st.exact_motion(sc, y0, p, P)
+    with pytest.raises(ValueError, match="t must be"):
+        ex.state(np.array([0.0, np.nan]))
+    assert ex.stop_time == math.inf and "fully lit" in ex.validity
+
+
+# ---------------------------------------------------------------------------- design figures
+def test_exact_design_figures():
+    sc = st.FAME
+    th = st.FAME_SUN_ANGLE
+    rate = design.exact_precession_rate(sc, th, W, MZ, P1)
+    e57 = st.precession_rate(sc, th, W, MZ, P1)
+    assert abs(rate - e57) / abs(rate) < 10 * abs(rate / W)
+    T, amp = design.exact_nutation(sc, th, W, MZ, P1)
+    assert T == pytest.approx(2 * math.pi / ((1 - sc.beta) * W), rel=1e-2)
+    assert 0 < amp < 1e-3
+    rows = design.eq57_error_table(spin_periods_min=(20.0, 60.0), sun_angles_deg=(25.0, 35.0))
+    assert len(rows) == 4 and all(r[4] < 10 * r[5] for r in rows)
+    # cone angle for a 10-day period, exact: close to eq. 57's, and reproduces the period
+    Tp = 2 * math.pi / rate
+    al = st.cone_angle_for(sc, Tp, th, W, MZ, P1, exact=True)
+    assert al == pytest.approx(sc.alpha, abs=1e-9)
+    al57 = st.cone_angle_for(sc, Tp, th, W, MZ, P1)
+    assert abs(al57 - al) < 1e-3
+
+
+def test_period_sensitivities_against_finite_differences():
+    sc = st.FAME
+    th = st.FAME_SUN_ANGLE
+    sens = design.precession_period_sensitivities(sc, th, W, MZ, P1)
+    for name, h in (("h", 1e-4), ("alpha", 1e-6), ("albedo_cone", 1e-5)):
+        v = getattr(sc, name)
+        Tp = [2 * math.pi / abs(design.exact_precession_rate(sc.replace(**{name: v + s * h}),
+                                                            th, W, MZ, P1)) for s in (1, -1)]
+        fd = (Tp[0] - Tp[1]) / (2 * h)
+        assert sens[name] == pytest.approx(fd, rel=1e-5), name
+    tol = design.period_tolerances(sens)
+    assert set(tol) == set(design.SENSITIVITY_PARAMS)
+
+
+# ---------------------------------------------------------------------------- nulling at pi/2
+def test_nulling_angle_root_at_the_closed_end():
+    sc = st.FAME.replace(h=0.0, alpha=math.pi / 2)
+    assert st.nulling_angle(sc) == math.pi / 2
+    # an interior root is still found as before
+    al = st.nulling_angle(st.FAME)
+    assert 0 < al < math.pi / 2
