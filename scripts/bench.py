@@ -37,9 +37,16 @@ must be <= 1/5 of the target to certify it).
 Also: the cost of one generated RHS call inside a compiled loop (ns) and from Python (us), and a
 1000-member 30-day ensemble (st.simulate_many) on all cores.
 
+Exact solution (st.exact_motion, symtop_gen/models/exact.py): every propagator's error over a
+year against it (st.simulate DOP853, st.simulate_scaled, st.simulate_taylor, heyoka.py if
+installed), and its own cost -- set-up, per sample, 1e5 samples over a year -- next to heyoka.py's
+fastest astrometry-grade run on the same 1e5 samples (propagate_grid).
+
 Usage: scripts/bench.py [--quick] [--out build/bench.md] [--no-heyoka] [--ensemble N] [--astrometry]
+                        [--exact]
 --quick: tiny spans, one run each, a small ensemble, no heyoka (a smoke run).
 --astrometry: only the astrometry comparison (and its reference), about a minute.
+--exact: only the exact-solution section, about a minute.
 """
 import argparse
 import math
@@ -291,6 +298,124 @@ def astrometry(spans, ref2_by_span, quick, hy):
     return L
 
 
+# ----------------------------------------------------------------------------------------------
+# the exact solution as the reference, and its own speed
+# ----------------------------------------------------------------------------------------------
+N_SAMPLES = 100000
+
+
+def exact_section(hy, quick=False):
+    """Report lines: each propagator's error against st.exact_motion over a year (final state
+    and the max over 1e5 samples where the propagator gives dense output), and the exact
+    propagator's cost next to heyoka.py's fastest astrometry-grade run on the same samples."""
+    L = []
+    days = 30.0 if quick else 365.0
+    T = days * DAY
+    ex = st.exact_motion(SC, Y0, P_HAT, P)                   # JIT
+    t_setup, ex = timed(lambda: st.exact_motion(SC, Y0, P_HAT, P), 50)
+    grid = np.linspace(0.0, T, N_SAMPLES)
+    ex.state(grid)
+    t_eval_all, Ye = timed(lambda: ex.state(grid), 7)
+    t_one, _ = timed(lambda: ex.state(T), 200)
+    ye = Ye[:, -1]
+    log(f"exact: setup {t_setup * 1e3:.3f} ms, {N_SAMPLES} samples {t_eval_all * 1e3:.2f} ms")
+
+    def err(y):
+        return [abs(float(y[i] - ye[i])) for i in range(3)]
+
+    def grid_err(Y):
+        return [float(np.max(np.abs(Y[i] - Ye[i]))) for i in range(3)]
+
+    rows = []        # (name, wall s, final errors, grid errors or None)
+    for rtol, atol in ((1e-10, 1e-12), (1e-13, 1e-15)):
+        st.simulate(SC, Y0, 10.0, P_HAT, P, rtol=rtol, atol=atol)
+        tm, r = timed(lambda: st.simulate(SC, Y0, T, P_HAT, P, rtol=rtol, atol=atol), 1 if quick else 3)
+        rows.append((f"st.simulate (compiled DOP853), rtol {rtol:.0e}", tm, err(r.y_final), None))
+        log(rows[-1])
+    for rtol, atol in ((1e-12, 1e-14), (1e-13, 1e-15)):
+        st.simulate_scaled(SC, Y0, 10.0, P_HAT, P, rtol=rtol, atol=atol)
+        tm, r = timed(lambda: st.simulate_scaled(SC, Y0, T, P_HAT, P, rtol=rtol, atol=atol), 1)
+        rows.append((f"st.simulate_scaled (DOP853, scaled state), rtol {rtol:.0e}", tm,
+                     err(r.y_final), None))
+        log(rows[-1])
+    for tol in (1e-13, 1e-15, 1e-19):
+        st.simulate_taylor(SC, Y0, 10.0, P_HAT, P, tol=tol)
+        tm, r = timed(lambda: st.simulate_taylor(SC, Y0, T, P_HAT, P, tol=tol), 1 if quick else 3)
+        rows.append((f"st.simulate_taylor, tol {tol:.0e}", tm, err(r.y_final), None))
+        log(rows[-1])
+    hy_rows = []
+    if hy is not None:
+        sys_h = fused_scaled_system_for_heyoka(hy)
+        ys0 = from_plain(Y0)
+        for tol in (1e-13, 1e-14, 1e-15, EPS):
+            t0 = time.perf_counter()
+            ta = hy.taylor_adaptive(sys_h, list(ys0), tol=tol)
+            jit = time.perf_counter() - t0
+
+            def run():
+                ta.time = 0.0
+                ta.state[:] = ys0
+                return ta.propagate_grid(grid)
+
+            tm, res = timed(run, 1 if quick else 3)
+            Ys = np.asarray(res[-1])
+            Yp = np.empty((6, N_SAMPLES))
+            Yp[0] = Ys[:, 0] + W_PHI * grid
+            Yp[1] = Ys[:, 1]
+            Yp[2] = Ys[:, 2] + W_PSI * grid
+            ge = grid_err(Yp)
+            rows.append((f"heyoka.py (same equations, scaled state), tol {tol:.0e}, "
+                         f"{N_SAMPLES} samples", tm, err(Yp[:, -1]), ge))
+            hy_rows.append((tol, tm, ge, jit))
+            log(rows[-1])
+    L.append(f"### The exact solution as reference ({days:g} d)")
+    L.append("")
+    L.append(f"FAME, y0 = (0, 35 deg, 0, 0, 0, 2 pi/20 min), p_hat = -Z, 1 AU radiation pressure.  "
+             f"Reference: st.exact_motion (nutation period {ex.nutation_period:.6f} s, mean "
+             f"precession rate {ex.mean_precession_rate:.12e} rad/s = one turn in "
+             f"{2 * math.pi / ex.mean_precession_rate / DAY:.6f} d, elliptic parameter "
+             f"m = {ex.elliptic_parameter:.3e}, {ex._bphi.size} Fourier terms).  Errors "
+             f"|angle - exact| in rad at {days:g} d (and the max over the {N_SAMPLES} samples for "
+             "grid runs).")
+    L.append("")
+    L.append("| propagator | wall (s) | err phi | err theta | err psi | max over samples "
+             "(phi / theta / psi) | astrometry grade |")
+    L.append("|---|---:|---:|---:|---:|---:|:---:|")
+    for name, tm, e, ge in rows:
+        ok = e[0] <= TARGET[0] and e[1] <= TARGET[1] and e[2] <= TARGET[2]
+        if ge is not None:
+            ok = ok and ge[0] <= TARGET[0] and ge[1] <= TARGET[1] and ge[2] <= TARGET[2]
+        gs = "-" if ge is None else f"{ge[0]:.1e} / {ge[1]:.1e} / {ge[2]:.1e}"
+        L.append(f"| {name} | {tm:.4g} | {e[0]:.1e} | {e[1]:.1e} | {e[2]:.1e} | {gs} | "
+                 f"{'yes' if ok else 'no'} |")
+    L.append("")
+    per = t_eval_all / N_SAMPLES
+    L.append("| exact propagator (st.exact_motion) | cost |")
+    L.append("|---|---:|")
+    L.append(f"| set-up (roots, Jacobi form, Fourier series; median of 50) | "
+             f"{t_setup * 1e3:.3f} ms |")
+    L.append(f"| one state(t) call from Python (t = {days:g} d) | {t_one * 1e6:.2f} us |")
+    L.append(f"| {N_SAMPLES} samples over {days:g} d (numba kernel) | {t_eval_all * 1e3:.2f} ms "
+             f"= {per * 1e9:.0f} ns per sample |")
+    L.append(f"| set-up + {N_SAMPLES} samples | {(t_setup + t_eval_all) * 1e3:.2f} ms |")
+    L.append("")
+    good = [(tm, tol) for tol, tm, ge, _ in hy_rows
+            if ge[0] <= TARGET[0] and ge[1] <= TARGET[1] and ge[2] <= TARGET[2]]
+    if good:
+        tm, tol = min(good)
+        ratio = tm / (t_setup + t_eval_all)
+        L.append(f"**heyoka.py's fastest astrometry-grade run on the same {N_SAMPLES} samples: tol "
+                 f"{tol:.0e}, {tm:.3f} s (JIT not counted); st.exact_motion set-up + samples "
+                 f"{(t_setup + t_eval_all) * 1e3:.2f} ms: {ratio:.0f}x faster "
+                 f"({'meets' if ratio >= 10 else 'misses'} the >= 10x target).**")
+    elif hy is not None:
+        L.append("heyoka.py reached astrometry grade on no tolerance of the sweep.")
+    else:
+        L.append("heyoka.py not importable (pip install -e \".[bench]\"): no comparison.")
+    L.append("")
+    return L
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true", help="tiny spans, one run each (smoke run)")
@@ -299,6 +424,8 @@ def main(argv=None):
     ap.add_argument("--ensemble", type=int, default=None, help="ensemble members (default 1000)")
     ap.add_argument("--astrometry", action="store_true",
                     help="only the astrometry comparison (simulate_taylor vs heyoka), ~1 min")
+    ap.add_argument("--exact", action="store_true",
+                    help="only the exact-solution section (propagators vs st.exact_motion), ~1 min")
     a = ap.parse_args(argv)
     quick = a.quick
     if quick:
@@ -321,6 +448,17 @@ def main(argv=None):
     from scipy.integrate import solve_ivp
     machine_start = machine()
     log("machine:", machine_start)
+    if a.exact:
+        L = ["# `scripts/bench.py --exact`", "",
+             f"Machine: {machine_start}.  Date: {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}.",
+             ""]
+        L += exact_section(hy if not a.no_heyoka else None, quick)
+        L.append(f"Load average at the end: {os.getloadavg()[0]:.2f}.")
+        text = "\n".join(L)
+        print(text)
+        Path(a.out).parent.mkdir(parents=True, exist_ok=True)
+        Path(a.out).write_text(text)
+        return 0
     if a.astrometry:
         st.simulate_scaled(SC, Y0, 10.0, P_HAT, P)                # JIT
         ref2 = {}
@@ -560,6 +698,7 @@ def main(argv=None):
                 else "no row reaches it") + ".")
     L.append("")
     L += astro
+    L += exact_section(hy, quick)
     L.append("One-off costs: building the derivation's expressions in SymPy "
              f"{t_sym:.1f} s; sympy.lambdify {t_lam:.2f} s; numba JIT of the integrator cores "
              f"and the reference RHS {t_jit:.1f} s"

@@ -181,7 +181,45 @@ def ellippi(n, m):
  I_WPSI, I_DPHI, I_DPSI, I_PP0, I_PS0, I_LAM, I_MU, I_W3, I_SPHI, I_STH, I_OPHI, I_OTH, I_OPSI,
  I_GEN, I_M0) = range(29)
 I_REF0 = I_M0 + 9          # reference-frame phi0, psi0 (branch of the general mapping)
-N_PR = I_REF0 + 2
+I_AGM = I_REF0 + 2         # n, 2^n, then c_i / a_i, i = 1..n (the AGM of m, precomputed)
+N_PR = I_AGM + 2 + 9
+
+
+def agm_table(m):
+    """The descending Landen / AGM sequence of parameter m (Cephes ellpj's forward sweep):
+    (n, 2^n a_n, [c_i / a_i, i = 1..n]) -- constant for a motion, so computed once."""
+    a, b, c = 1.0, math.sqrt(1.0 - m), math.sqrt(m)
+    ratios = []
+    twon = 1.0
+    while abs(c / a) > MACHEP and len(ratios) < 8:
+        ai = a
+        c = (ai - b) / 2.0
+        t = math.sqrt(ai * b)
+        a = (ai + b) / 2.0
+        b = t
+        twon *= 2.0
+        ratios.append(c / a)
+    return len(ratios), twon * a, ratios
+
+
+@numba.njit(cache=True)
+def ellpj_pre(u, m, pr):
+    """(sn, cn, dn) of u with the AGM of m precomputed in pr[I_AGM:] (ellpj's backward sweep:
+    no square roots, no allocation)."""
+    n = int(pr[I_AGM])
+    if n == 0:
+        return math.sin(u), math.cos(u), 1.0
+    phi = pr[I_AGM + 1] * u
+    b = phi
+    for i in range(n, 0, -1):
+        t = pr[I_AGM + 1 + i] * math.sin(phi)
+        b = phi
+        phi = (math.asin(t) + phi) / 2.0
+    sn = math.sin(phi)
+    cn = math.cos(phi)
+    if m < 0.9:
+        return sn, cn, math.sqrt(1.0 - m * sn * sn)
+    return sn, cn, cn / math.cos(phi - b)
 
 
 @numba.njit(cache=True)
@@ -189,7 +227,10 @@ def x_of_u(u, pr):
     """(x = c - c0, dx/du) on the exact orbit at Jacobi argument u."""
     m = pr[I_M]
     D = pr[I_D]
-    sn, cn, dn, _ = ellpj(u, m)
+    if m < 1e-9 or m >= 0.9999999999:
+        sn, cn, dn, _ = ellpj(u, m)
+    else:
+        sn, cn, dn = ellpj_pre(u, m, pr)
     if pr[I_CASE] == 0.0:                     # three real roots of the cubic: sn^2
         z3 = pr[I_Z3]
         den = 1.0 - z3 * cn * cn
@@ -212,14 +253,19 @@ def rates_at_x(x, pr):
 @numba.njit(cache=True)
 def sine_series(b, th):
     """sum_{k=1}^{len(b)} b[k-1] sin(k th) (Clenshaw)."""
-    c2 = 2.0 * math.cos(th)
+    return sine_series_cs(b, 2.0 * math.cos(th), math.sin(th))
+
+
+@numba.njit(cache=True)
+def sine_series_cs(b, c2, s):
+    """sine_series with c2 = 2 cos(th), s = sin(th) given (shared between series)."""
     y1 = 0.0
     y2 = 0.0
     for k in range(b.size - 1, -1, -1):
         y0 = b[k] + c2 * y1 - y2
         y2 = y1
         y1 = y0
-    return y1 * math.sin(th)
+    return y1 * s
 
 
 @numba.njit(cache=True)
@@ -277,8 +323,10 @@ def exact_kernel(t, pr, bphi, bpsi, out):
         s = math.sqrt(s2)
         th = math.atan2(s, c)
         dth = -dxdu * nu / s
-        perphi = sine_series(bphi, om * u) - pr[I_PP0]
-        perpsi = sine_series(bpsi, om * u) - pr[I_PS0]
+        c2 = 2.0 * math.cos(om * u)
+        sw = math.sin(om * u)
+        perphi = sine_series_cs(bphi, c2, sw) - pr[I_PP0]
+        perpsi = sine_series_cs(bpsi, c2, sw) - pr[I_PS0]
         ph = _secular(pr[I_PHI0], n, pr[I_DPHI], pr[I_WPHI] * tau, perphi)
         ps = _secular(pr[I_PSI0], n, pr[I_DPSI], pr[I_WPSI] * tau, perpsi)
         if pr[I_GEN] == 0.0:                   # p_hat along +-Z: a linear map of the angles
@@ -523,6 +571,9 @@ class ExactMotion:
             case, zpar = 1.0, rho
             self.case = "one real root"
         m = min(max(m, 0.0), 1.0)
+        n_agm, ta, ratios = agm_table(m)
+        pr[I_AGM], pr[I_AGM + 1] = n_agm, ta
+        pr[I_AGM + 2:I_AGM + 2 + n_agm] = ratios
         if m > 1.0 - 1e-12:
             raise ValueError("y0: the motion is (numerically) on a separatrix (elliptic "
                              "parameter m -> 1, infinite nutation period)")
@@ -766,8 +817,9 @@ def numeric_checks():
     dall = float(np.max(np.abs(ye[:3] - yf[:3])))
     return [
         (f"exact: compiled DOP853 (rtol 1e-13) after {n} nutation periods (T = {T:.6g} s): "
-         "|theta - theta0| (rad)", dth, 1e-10, dth <= 1e-10),
-        (f"exact: ... phi - (phi0 + {n} Delta_phi) (rad)", dphi, 1e-9, dphi <= 1e-9),
-        ("exact: max |exact state(n T) - DOP853| over phi, theta, psi (rad)", dall, 1e-8,
-         dall <= 1e-8),
+         "|theta - theta0| (rad)", dth, 1e-11, dth <= 1e-11),
+        (f"exact: compiled DOP853 after {n} nutation periods: |phi - (phi0 + {n} Delta_phi)| "
+         "(rad)", dphi, 1e-10, dphi <= 1e-10),
+        ("exact: max |exact state(n T) - DOP853| over phi, theta, psi (rad)", dall, 1e-10,
+         dall <= 1e-10),
     ]
