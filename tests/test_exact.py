@@ -72,6 +72,8 @@ CASES = {
                                fame_y0(theta=0.5, dtheta=1e-5), MZ, P1),
     "torque-free": (st.FAME, fame_y0(theta=0.5, dphi=1e-4, dtheta=1e-3), MZ, 0.0),
     "slow top, large nutation": (st.FAME, fame_y0(theta=0.3, dpsi=W / 10), MZ, 5 * P1),
+    "partly lit, at rest": (st.FAME, fame_y0(theta=math.radians(82)), MZ, P1),
+    "partly lit, theta' != 0": (st.FAME, fame_y0(theta=math.radians(86), dtheta=2e-5), MZ, P1),
 }
 
 
@@ -99,8 +101,9 @@ def test_against_taylor_reference_10_days():
     assert d[0] < 1e-12 and d[1] < 1e-12 and d[2] < 1e-10, d
 
 
-def test_periodicity_and_secular_parts():
-    sc, y0, p, P = CASES["theta' != 0"]
+@pytest.mark.parametrize("name", ["theta' != 0", "partly lit, theta' != 0"])
+def test_periodicity_and_secular_parts(name):
+    sc, y0, p, P = CASES[name]
     ex = st.exact_motion(sc, y0, p, P)
     T = ex.nutation_period
     tau = np.linspace(0.0, T, 5)
@@ -119,7 +122,8 @@ def test_periodicity_and_secular_parts():
 
 
 @pytest.mark.parametrize("name", ["fame, axis at rest", "general p_hat", "diffuse",
-                                  "one real root (k1 > 0)", "slow top, large nutation"])
+                                  "one real root (k1 > 0)", "slow top, large nutation",
+                                  "partly lit, theta' != 0"])
 def test_invariants_conserved(name):
     sc, y0, p, P = CASES[name]
     ex = st.exact_motion(sc, y0, p, P)
@@ -173,12 +177,11 @@ def test_validation_errors():
         st.exact_motion(sc, y0, p, -1.0)
     with pytest.raises(ValueError, match="sc must be"):
         st.exact_motion("FAME", y0, p, P)
-    with pytest.raises(ValueError, match="partly lit.*fully lit regime"):
-        st.exact_motion(sc, fame_y0(theta=math.radians(82)), p, P)
+    assert st.exact_motion(sc, fame_y0(theta=math.radians(82)), p, P).regime == "partly lit"
     with pytest.raises(ValueError, match="flat top is unlit"):
         st.exact_motion(sc, fame_y0(theta=math.radians(100)), p, P)
-    # the nutation itself leaves the fully lit range: refused, naming the supported regime
-    with pytest.raises(ValueError, match="fully lit"):
+    # the nutation crosses alpha: refused, naming the supported regimes
+    with pytest.raises(ValueError, match="crosses the lit / partly lit boundary.*wholly fully lit"):
         st.exact_motion(sc, fame_y0(theta=math.radians(79.9), dtheta=-1e-3), p, P)
     with pytest.raises(ValueError, match="theta"):
         st.exact_motion(sc, fame_y0(theta=math.pi), p, P)

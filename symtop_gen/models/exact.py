@@ -34,6 +34,7 @@ import numba
 import numpy as np
 
 from symtop_gen.generated import exact as GE
+from symtop_gen.generated import partly_lit as GPL
 from symtop_gen.generated import shield_torque as GS
 from symtop_gen.models.shield import _check_sc
 from symtop_gen.models.spacecraft import check_pressure, check_state, check_unit_vector
@@ -364,15 +365,22 @@ def _to_reference(ph, th, ps, dph, dth, dps, pr, out, j):
     """Pole-frame Euler angles and rates -> reference frame (general p_hat): R_ref = R_pole M,
     rates through the body angular velocity (memo eq. 14).  phi, psi on the branch nearest
     phi0 + (phi_pole - phi0_pole), psi likewise."""
+    _to_reference_m(ph, th, ps, dph, dth, dps, pr[I_M0:I_M0 + 9], pr[I_PHI0], pr[I_PSI0],
+                    pr[I_REF0], pr[I_REF0 + 1], out, j)
+
+
+@numba.njit(cache=True)
+def _to_reference_m(ph, th, ps, dph, dth, dps, Mflat, phi0p, psi0p, phi0r, psi0r, out, j):
+    """_to_reference with the rotation and the branch references given explicitly."""
     Rp = _euler_matrix(ph, th, ps)
-    M = pr[I_M0:I_M0 + 9].reshape((3, 3))
+    M = np.ascontiguousarray(Mflat).reshape((3, 3))
     R = Rp @ M
     st_ = math.sqrt(R[2, 0] ** 2 + R[2, 1] ** 2)
     t2 = math.atan2(st_, R[2, 2])
     f2 = math.atan2(R[2, 0], -R[2, 1])
     p2 = math.atan2(R[0, 2], R[1, 2])
-    gf = pr[I_REF0] + (ph - pr[I_PHI0])
-    gp = pr[I_REF0 + 1] + (ps - pr[I_PSI0])
+    gf = phi0r + (ph - phi0p)
+    gp = psi0r + (ps - psi0p)
     f2 += 2.0 * math.pi * round((gf - f2) / (2.0 * math.pi))
     p2 += 2.0 * math.pi * round((gp - p2) / (2.0 * math.pi))
     sps, cps, sth = math.sin(ps), math.cos(ps), math.sin(th)
@@ -399,6 +407,179 @@ def _sample_rates(pr, n):
         x, _ = x_of_u(j * Pu / n, pr)
         hp[j], hs[j] = rates_at_x(x, pr)
     return hp, hs
+
+
+
+# ---------------------------------------------------------------------------- partly lit
+# V is no longer a polynomial: c(t) is represented through chi, x = x1 + D (1 - cos chi)/2, with
+# dt = h(chi) dchi, h = 1/sqrt(g), g = f/((x - x1)(x2 - x)) (the square-root end-point
+# singularities removed by the substitution); h, phi' h, psi' h are even, analytic and periodic
+# in chi: cosine series from the trapezoidal rule.  pq layout:
+(J_T, J_X1, J_D, J_C0, J_S0SQ, J_CHI0, J_HBAR, J_TCHI0, J_PHI0, J_PSI0, J_FBAR, J_GBAR, J_DPHI,
+ J_DPSI, J_SF0, J_SG0, J_LAM, J_MU, J_W3, J_SPHI, J_STH, J_OPHI, J_OTH, J_OPSI, J_GEN, J_M0) = range(26)
+J_REF0 = J_M0 + 9
+N_PQ = J_REF0 + 2
+GAUSS_X, GAUSS_W = np.polynomial.legendre.leggauss(24)
+
+
+@numba.njit(cache=True)
+def k_of_u(u, geom, P, k1, k0):
+    """The torque scalar k(u) of K = k (z x p_body) (N m): fully lit P (k1 u + k0) (memo eqs.
+    47, 49), partly lit the generated lit-arc closed form (torque_total_any)."""
+    if u <= -math.cos(geom[3]):
+        return P * (k1 * u + k0)
+    q = math.sqrt(max(1.0 - u * u, 0.0))
+    pb = np.array([q, 0.0, u])
+    out = np.empty(3)
+    GPL.torque_total_any(pb, geom, P, out)
+    return out[1] / q
+
+
+@numba.njit(cache=True)
+def _int_partly(w0, w1, geom, P, k1, k0, gx, gw):
+    """int k du over u = u_b + w^2, w in [w0, w1] (du = 2 w dw; k ~ (u - u_b)^(3/2) is smooth in
+    w): 24-point Gauss-Legendre."""
+    ub = -math.cos(geom[3])
+    acc = 0.0
+    for i in range(gx.size):
+        w = w0 + (w1 - w0) * (gx[i] + 1.0) / 2.0
+        acc += gw[i] * k_of_u(ub + w * w, geom, P, k1, k0) * 2.0 * w
+    return acc * (w1 - w0) / 2.0
+
+
+@numba.njit(cache=True)
+def delta_v(c0, x, geom, P, k1, k0, gx, gw):
+    """V(c0) - V(c0 + x) = int_{c0}^{c0+x} k du (J), without cancellation: polynomial on the
+    fully lit side, Gauss in w = sqrt(u - u_b) on the partly lit side."""
+    ub = -math.cos(geom[3])
+    a, b = c0, c0 + x
+    sgn = 1.0
+    if b < a:
+        a, b = b, a
+        sgn = -1.0
+    tot = 0.0
+    if a < ub:
+        hi = min(b, ub)
+        tot += P * (k1 * (hi * hi - a * a) / 2.0 + k0 * (hi - a))
+    if b > ub:
+        lo = max(a, ub)
+        tot += _int_partly(math.sqrt(lo - ub), math.sqrt(b - ub), geom, P, k1, k0, gx, gw)
+    return sgn * tot
+
+
+@numba.njit(cache=True)
+def f_general(x, st, inertia, geom, kk, gx, gw):
+    """(f(c0 + x), f'(c0 + x)) for any V (derive/exact.py's f(c) with the constant part
+    s0^2 A0 - (phi0' s0^2)^2 = s0^2 theta0'^2 cancelled exactly); st = (c0, s0, theta0', phi0',
+    Omega_z)."""
+    c0, s0, dth0, dph0, w3 = st[0], st[1], st[2], st[3], st[4]
+    I1, I3 = inertia[0], inertia[1]
+    P, k1, k0 = kk[0], kk[1], kk[2]
+    mu = I3 * w3 / I1
+    A0 = dth0 * dth0 + dph0 * dph0 * s0 * s0
+    W = 2.0 * delta_v(c0, x, geom, P, k1, k0, gx, gw) / I1
+    Wp = 2.0 * k_of_u(c0 + x, geom, P, k1, k0) / I1
+    s2 = s0 * s0
+    f = (s2 * dth0 * dth0 + s2 * W - (2.0 * c0 * x + x * x) * (A0 + W)
+         + 2.0 * dph0 * s2 * mu * x - mu * mu * x * x)
+    fp = s2 * Wp - (2.0 * c0 + 2.0 * x) * (A0 + W) - (2.0 * c0 * x + x * x) * Wp \
+        + 2.0 * dph0 * s2 * mu - 2.0 * mu * mu * x
+    return f, fp
+
+
+@numba.njit(cache=True)
+def cos_series_cs(a, c2, cs, ss):
+    """sum_{k=1}^{len(a)} a[k-1] cos(k th) with c2 = 2 cos th, cs = cos th (Clenshaw)."""
+    y1 = 0.0
+    y2 = 0.0
+    for k in range(a.size - 1, -1, -1):
+        y0 = a[k] + c2 * y1 - y2
+        y2 = y1
+        y1 = y0
+    return y1 * cs - y2
+
+
+@numba.njit(cache=True)
+def chi_kernel(t, pq, ah, bt, bf, bg, out):
+    """The partly lit exact state at times t: chi from t(chi) = tbar chi + sum bt_k sin(k chi)
+    by Newton (dt/dchi = h = hbar + sum ah_k cos(k chi)), then x(chi), and phi, psi from their
+    chi-series; secular parts carried as in exact_kernel."""
+    T = pq[J_T]
+    hbar = pq[J_HBAR]
+    for j in range(t.size):
+        tj = t[j]
+        n = math.floor(tj / T)
+        tau = tj - n * T
+        if tau < 0.0:
+            tau = 0.0
+        target = pq[J_TCHI0] + tau
+        chi = pq[J_CHI0] + tau / hbar
+        for _ in range(60):
+            cs, sn_ = math.cos(chi), math.sin(chi)
+            c2 = 2.0 * cs
+            tc = hbar * chi + sine_series_cs(bt, c2, sn_)
+            h = hbar + cos_series_cs(ah, c2, cs, sn_)
+            d = (tc - target) / h
+            chi -= d
+            if abs(d) <= 1e-15 * (1.0 + abs(chi)):
+                break
+        cs, sn_ = math.cos(chi), math.sin(chi)
+        c2 = 2.0 * cs
+        h = hbar + cos_series_cs(ah, c2, cs, sn_)
+        D = pq[J_D]
+        x = pq[J_X1] + D * (1.0 - cs) / 2.0
+        dxdt = D * sn_ / (2.0 * h)
+        c0 = pq[J_C0]
+        s2 = pq[J_S0SQ] - 2.0 * c0 * x - x * x
+        dphi = (pq[J_LAM] - pq[J_MU] * x) / s2
+        dpsi = pq[J_W3] - (c0 + x) * dphi
+        s = math.sqrt(s2)
+        th = math.atan2(s, c0 + x)
+        dth = -dxdt / s
+        dchi = chi - pq[J_CHI0]
+        perphi = sine_series_cs(bf, c2, sn_) - pq[J_SF0]
+        perpsi = sine_series_cs(bg, c2, sn_) - pq[J_SG0]
+        ph = _secular(pq[J_PHI0], n, pq[J_DPHI], pq[J_FBAR] * dchi, perphi)
+        ps = _secular(pq[J_PSI0], n, pq[J_DPSI], pq[J_GBAR] * dchi, perpsi)
+        if pq[J_GEN] == 0.0:
+            out[0, j] = pq[J_SPHI] * ph + pq[J_OPHI]
+            out[1, j] = pq[J_STH] * th + pq[J_OTH]
+            out[2, j] = ps + pq[J_OPSI]
+            out[3, j] = pq[J_SPHI] * dphi
+            out[4, j] = pq[J_STH] * dth
+            out[5, j] = dpsi
+        else:
+            _to_reference_m(ph, th, ps, dphi, dth, dpsi, pq[J_M0:J_M0 + 9], pq[J_PHI0],
+                            pq[J_PSI0], pq[J_REF0], pq[J_REF0 + 1], out, j)
+
+
+@numba.njit(cache=True)
+def _chi_samples(N, x1, D, st, inertia, geom, kk, gx, gw):
+    """h = 1/sqrt(g), phi', psi' at chi_j = 2 pi j / N (g at the end points from f'/D)."""
+    h = np.empty(N)
+    fp_ = np.empty(N)
+    gp_ = np.empty(N)
+    c0, s0, dph0, w3 = st[0], st[1], st[3], st[4]
+    mu = inertia[1] * w3 / inertia[0]
+    for j in range(N):
+        chi = 2.0 * math.pi * j / N
+        if j == 0:
+            x = x1
+            g = f_general(x1, st, inertia, geom, kk, gx, gw)[1] / D
+        elif 2 * j == N:
+            x = x1 + D
+            g = -f_general(x, st, inertia, geom, kk, gx, gw)[1] / D
+        else:
+            sn_ = math.sin(chi / 2.0)
+            x = x1 + D * sn_ * sn_
+            f = f_general(x, st, inertia, geom, kk, gx, gw)[0]
+            g = f / ((x - x1) * (x1 + D - x))
+        h[j] = 1.0 / math.sqrt(g)
+        s2 = s0 * s0 - 2.0 * c0 * x - x * x
+        dphi = (dph0 * s0 * s0 - mu * x) / s2
+        fp_[j] = dphi * h[j]
+        gp_[j] = (w3 - (c0 + x) * dphi) * h[j]
+    return h, fp_, gp_
 
 
 # ---------------------------------------------------------------------------- set-up
@@ -479,7 +660,7 @@ class ExactMotion:
     closed form holds for all t -- construction refuses otherwise) and validity (a note).
     ``state(t)`` -> (6, len(t)) array (phi, theta, psi, phi', theta', psi') at any times."""
 
-    def __init__(self, sc, y0, p_hat, P, _kind="fully lit"):
+    def __init__(self, sc, y0, p_hat, P):
         _check_sc(sc)
         y0 = check_state(y0)
         p_hat = check_unit_vector("p_hat", p_hat)
@@ -521,13 +702,23 @@ class ExactMotion:
             self.k1 = float(ov[0])
         if ov[1] is not None:
             self.k0 = float(ov[1])
-        # lit checks at the initial state (top lit, shield fully lit)
-        self._check_lit_c(c0, "y0")
+        self._st = np.array([c0, s0, dth0, dph0, w3])
+        self._map = (sf, sth, ext, M, ph0, th0, ps0)
         a = np.empty(5)
-        GE.quartic_coefficients(np.array([c0, s0, dth0, dph0, w3]), sc.inertia,
-                                np.array([P, self.k1, self.k0]), a)
+        GE.quartic_coefficients(self._st, sc.inertia, np.array([P, self.k1, self.k0]), a)
         self.quartic = a.copy()
-        x1, x2, g = self._bracket(a)
+        # the initial state: top lit (else ValueError); fully lit -> the closed form, unless the
+        # nutation reaches the partly lit side (then the quadrature representation)
+        if not self._check_lit_c(c0, "y0"):
+            self._init_partly_lit()
+            return
+        try:
+            x1, x2, g = self._bracket(a)
+        except ValueError:
+            if P > 0:
+                self._init_partly_lit()
+                return
+            raise
         D = x2 - x1
         g0, g1, g2 = g
         gam0 = g0 + g1 * x1 + g2 * x1 * x1            # g(x1)
@@ -541,8 +732,11 @@ class ExactMotion:
             if not -1.0 + 1e-12 < cc < 1.0 - 1e-12:
                 raise ValueError("y0: the nutation reaches theta = 0 or pi (the symmetry axis "
                                  "along p_hat), where the Euler-angle solution is singular")
-        self._check_lit_c(c2, "y0", turning=True)
-        self._check_lit_c(c1, "y0", turning=True)
+        if not (self._check_lit_c(c2, "y0", turning=True)
+                and self._check_lit_c(c1, "y0", turning=True)):
+            self._init_partly_lit()
+            return
+        self.regime = "fully lit"
         # Jacobi form
         disc = gam1 * gam1 - 4 * gam0 * g2 * 1.0
         pr = np.zeros(N_PR)
@@ -625,46 +819,166 @@ class ExactMotion:
         pr[I_DPHI], pr[I_DPSI] = wphi * T, wpsi * T
         pr[I_PP0] = sine_series(bphi, om * u0)
         pr[I_PS0] = sine_series(bpsi, om * u0)
-        # mapping back to the caller's frame
-        if self._lin:
-            # pole angles yp came from y0 by: phi_p = sf phi + of (+ ext), theta_p = +-(sth theta
-            # + oth) mod 2 pi, psi_p = psi + ops (+ ext).  Invert with the y0 values themselves
-            # so that state(0) reproduces y0 exactly in phi and psi.
-            sgn_th = 1.0 if ext == 0.0 else -1.0
-            pr[I_SPHI] = sf
-            pr[I_OPHI] = y0[0] - sf * ph0
-            pr[I_STH] = sth * sgn_th
-            pr[I_OTH] = y0[1] - pr[I_STH] * th0
-            pr[I_OPSI] = y0[2] - ps0
-            pr[I_GEN] = 0.0
-        else:
-            pr[I_GEN] = 1.0
-            pr[I_M0:I_M0 + 9] = M.ravel()
-            pr[I_REF0], pr[I_REF0 + 1] = y0[0], y0[2]
+        self._fill_mapping(pr, (I_GEN, I_SPHI, I_OPHI, I_STH, I_OTH, I_OPSI, I_M0, I_REF0))
         self._pr, self._bphi, self._bpsi = pr, bphi, bpsi
         self.nutation_period = T
         self.elliptic_parameter = m
-        th_a, th_b = math.atan2(math.sqrt(1 - c1 * c1), c1), math.atan2(math.sqrt(1 - c2 * c2), c2)
-        if self._lin:
-            th_a, th_b = pr[I_STH] * th_a + pr[I_OTH], pr[I_STH] * th_b + pr[I_OTH]
-            self.mean_precession_rate = sf * wphi
-        else:
-            self.mean_precession_rate = wphi
-        self.turning_points = (min(th_a, th_b), max(th_a, th_b))
-        self.nutation_amplitude = (self.turning_points[1] - self.turning_points[0]) / 2
-        self.mean_spin_rate = wpsi
-        self.stop_time = math.inf
+        self._finish(c1, c2, wphi, wpsi, pr[I_STH], pr[I_OTH])
         self.validity = ("fully lit for the whole nutation range (Sun angle between "
                          f"{math.degrees(math.acos(min(1.0, -c1))):.6f} and "
                          f"{math.degrees(math.acos(min(1.0, -c2))):.6f} deg < alpha = "
                          f"{math.degrees(sc.alpha):.6f} deg): the closed form holds for all t")
 
     # ------------------------------------------------------------------ helpers
+    def _fill_mapping(self, arr, idx):
+        """The pole -> caller frame map into arr at idx = (gen, s_phi, o_phi, s_theta, o_theta,
+        o_psi, M, ref0).  p_hat = +-Z: phi = s_phi phi_p + o_phi, theta = s_theta theta_p +
+        o_theta, psi = psi_p + o_psi, the offsets taken from y0 itself so that state(0)
+        reproduces y0; else the rotation M (R_ref = R_pole M)."""
+        sf, sth, ext, M, ph0, th0, ps0 = self._map
+        y0 = self.y0
+        i_gen, i_sf, i_of, i_st, i_ot, i_op, i_m, i_ref = idx
+        if self._lin:
+            arr[i_sf] = sf
+            arr[i_of] = y0[0] - sf * ph0
+            arr[i_st] = sth * (1.0 if ext == 0.0 else -1.0)
+            arr[i_ot] = y0[1] - arr[i_st] * th0
+            arr[i_op] = y0[2] - ps0
+            arr[i_gen] = 0.0
+        else:
+            arr[i_gen] = 1.0
+            arr[i_st], arr[i_ot] = 1.0, 0.0
+            arr[i_m:i_m + 9] = M.ravel()
+            arr[i_ref], arr[i_ref + 1] = y0[0], y0[2]
+
+    def _finish(self, c1, c2, wphi, wpsi, s_th, o_th):
+        th_a, th_b = math.atan2(math.sqrt(1 - c1 * c1), c1), math.atan2(math.sqrt(1 - c2 * c2), c2)
+        if self._lin:
+            th_a, th_b = s_th * th_a + o_th, s_th * th_b + o_th
+            self.mean_precession_rate = self._map[0] * wphi
+        else:
+            self.mean_precession_rate = wphi
+        self.turning_points = (min(th_a, th_b), max(th_a, th_b))
+        self.nutation_amplitude = (self.turning_points[1] - self.turning_points[0]) / 2
+        self.mean_spin_rate = wpsi
+        self.stop_time = math.inf
+
+    def _init_partly_lit(self):
+        """The partly lit shield (Sun angle above alpha over part of the nutation): V(u) is not
+        a polynomial; the turning points by Brent's method on f (generated torque_total_any
+        through k_of_u, V by Gauss quadrature), then the chi representation (chi_kernel)."""
+        from scipy.optimize import brentq
+        sc, P = self.sc, self.P
+        st_ = self._st
+        c0, s0, dth0, dph0, w3 = (float(v) for v in st_)
+        kk = np.array([P, self.k1, self.k0])
+        geom, inertia = sc.geom, sc.inertia
+
+        def f(x):
+            return f_general(x, st_, inertia, geom, kk, GAUSS_X, GAUSS_W)
+
+        f0, fp0 = f(0.0)
+        a = self.quartic
+        step0 = max(abs(a[1]) / max(abs(a[2]), 1e-300), math.sqrt(abs(a[0]) / max(abs(a[2]), 1e-300)),
+                    1e-12)
+        lim = {1.0: min(-c0 - 1e-12, 1.0 - c0 - 1e-12), -1.0: -1.0 - c0 + 1e-12}
+
+        def root(sgn):
+            if a[0] == 0.0 and (fp0 * sgn <= 0.0):
+                return 0.0
+            lo, step = 0.0, step0
+            while True:
+                x = sgn * min(step, abs(lim[sgn]))
+                if f(x)[0] < 0.0:
+                    return brentq(lambda v: f(v)[0], lo, x, xtol=1e-300, rtol=8.9e-16)
+                if abs(x) >= abs(lim[sgn]):
+                    if sgn > 0:
+                        raise ValueError("y0: the nutation reaches the Sun angle of 90 deg (the "
+                                         "flat top unlit); exact_motion supports the lit top "
+                                         "only (Sun angle < 90 deg over the whole nutation)")
+                    raise ValueError("y0: the nutation reaches theta = 0 or pi about p_hat, "
+                                     "where the Euler-angle solution is singular")
+                lo = x
+                step *= 2.0
+
+        x2, x1 = root(1.0), root(-1.0)
+        if a[0] == 0.0 and fp0 == 0.0:
+            raise ValueError("y0: a steady precession on the partly lit shield (a double root "
+                             "of f); the partly lit exact form needs a nutation (theta' != 0 or "
+                             "phi' off the steady value)")
+        D = x2 - x1
+        c1, c2 = c0 + x1, c0 + x2
+        for cc in (c1, c2):
+            if not -1.0 + 1e-12 < cc < 1.0 - 1e-12:
+                raise ValueError("y0: the nutation reaches theta = 0 or pi (the symmetry axis "
+                                 "along p_hat), where the Euler-angle solution is singular")
+            self._check_lit_c(cc, "y0", turning=True)
+        ub = -math.cos(sc.alpha)
+        if c1 < ub < c2:
+            raise ValueError(
+                "y0: the nutation crosses the lit / partly lit boundary (Sun angle from "
+                f"{math.degrees(math.acos(min(1.0, -c1))):.4f} to "
+                f"{math.degrees(math.acos(min(1.0, -c2))):.4f} deg across alpha = "
+                f"{math.degrees(sc.alpha):.4f} deg); exact_motion supports a nutation wholly "
+                "fully lit (closed form) or wholly partly lit (quadrature), not one crossing "
+                "alpha (the torque is only C^1 there); use st.simulate (partly_lit='continue')")
+        N = 32
+        while True:
+            h, F, G = _chi_samples(N, x1, D, st_, inertia, geom, kk, GAUSS_X, GAUSS_W)
+            if not np.all(np.isfinite(h)):
+                raise ValueError("y0: the motion is not a bounded nutation (f <= 0 inside the "
+                                 "turning points)")
+            H, FF, GG = (np.fft.rfft(v).real / N for v in (h, F, G))
+            # round-off floor: g = f/((x - x1)(x2 - x)) at the nodes next to the turning points
+            # amplifies f's round-off by ~ N^2
+            noise = [max(16 * MACHEP, 1e-16 * N * N) * np.abs(v).max() for v in (h, F, G)]
+            tail = [np.abs(v[N // 4:]).max() for v in (H, FF, GG)]
+            if all(t_ <= n_ for t_, n_ in zip(tail, noise)) or N >= 1 << 14:
+                break
+            N *= 2
+        self.n_fourier = N
+        kx = np.arange(1, N // 2)
+        sig = np.zeros(N // 2 - 1, dtype=bool)
+        for v, n_ in zip((H, FF, GG), noise):
+            sig |= np.abs(v[1:N // 2]) > n_ / 16
+        keep = int(np.nonzero(sig)[0].max()) + 1 if sig.any() else 1
+        ah = (2 * H[1:N // 2])[:keep].copy()
+        bt = (ah / kx[:keep]).copy()
+        bf = (2 * FF[1:N // 2] / kx)[:keep].copy()
+        bg = (2 * GG[1:N // 2] / kx)[:keep].copy()
+        hbar, fbar, gbar = float(H[0]), float(FF[0]), float(GG[0])
+        T = 2 * math.pi * hbar
+        chi0 = 2.0 * math.atan2(math.sqrt(max(-x1, 0.0)), math.sqrt(max(x2, 0.0)))
+        if -s0 * dth0 < 0:
+            chi0 = 2 * math.pi - chi0
+        pq = np.zeros(N_PQ)
+        pq[J_T], pq[J_X1], pq[J_D], pq[J_C0], pq[J_S0SQ] = T, x1, D, c0, s0 * s0
+        pq[J_CHI0], pq[J_HBAR] = chi0, hbar
+        pq[J_TCHI0] = hbar * chi0 + sine_series(bt, chi0)
+        pq[J_PHI0], pq[J_PSI0] = self._map[4], self._map[6]
+        pq[J_FBAR], pq[J_GBAR] = fbar, gbar
+        pq[J_DPHI], pq[J_DPSI] = 2 * math.pi * fbar, 2 * math.pi * gbar
+        pq[J_SF0], pq[J_SG0] = sine_series(bf, chi0), sine_series(bg, chi0)
+        pq[J_LAM], pq[J_MU], pq[J_W3] = dph0 * s0 * s0, sc.I_z * w3 / sc.I_xy, w3
+        self._fill_mapping(pq, (J_GEN, J_SPHI, J_OPHI, J_STH, J_OTH, J_OPSI, J_M0, J_REF0))
+        self._pq, self._chi_series = pq, (ah, bt, bf, bg)
+        self.regime = "partly lit"
+        self.case = "partly lit (quadrature, chi series)"
+        self.nutation_period = T
+        self.elliptic_parameter = math.nan
+        self._finish(c1, c2, fbar / hbar, gbar / hbar, pq[J_STH], pq[J_OTH])
+        self.validity = ("partly lit over part of the nutation (Sun angle between "
+                         f"{math.degrees(math.acos(min(1.0, -c1))):.6f} and "
+                         f"{math.degrees(math.acos(min(1.0, -c2))):.6f} deg, alpha = "
+                         f"{math.degrees(sc.alpha):.6f} deg; top lit throughout): the quadrature "
+                         "representation holds for all t")
+
     def _check_lit_c(self, c, name, turning=False):
-        """The fully lit, top-lit model at u = c (pole frame): memo eq. (33) margins (no
-        pressure: no shield torque, nothing to check)."""
+        """At u = c (pole frame): ValueError if the flat top is unlit (the model assumes the
+        body shielded); True if the shield is fully lit (memo eq. 33), False if partly lit.
+        No pressure: no torque, True."""
         if self.P == 0.0:
-            return
+            return True
         pb = np.array([math.sqrt(max(1 - c * c, 0.0)), 0.0, c])
         mg = np.empty(2)
         GS.lit_margins(pb, self.sc.geom, mg)
@@ -675,12 +989,7 @@ class ExactMotion:
                              ">= 90 deg); exact_motion supports the fully lit shield only: Sun "
                              f"angle < alpha = {math.degrees(self.sc.alpha):.4f} deg over the "
                              "whole nutation")
-        if self.P > 0 and mg[0] <= 0.0:
-            raise ValueError(f"{name}: the shield is partly lit at {where} (Sun angle {xi:.4f} "
-                             f"deg >= alpha = {math.degrees(self.sc.alpha):.4f} deg); "
-                             "exact_motion supports the fully lit regime only (Sun angle < alpha "
-                             "over the whole nutation range, memo eqs. 33, 47); use st.simulate "
-                             "(partly_lit='continue') for this state")
+        return bool(mg[0] > 0.0)
 
     @staticmethod
     def _bracket(a):
@@ -738,21 +1047,25 @@ class ExactMotion:
         if ta.ndim != 1 or not np.all(np.isfinite(ta)):
             raise ValueError("t must be a finite scalar or 1-D array of times (s)")
         out = np.empty((6, ta.size))
-        exact_kernel(ta, self._pr, self._bphi, self._bpsi, out)
+        if self.regime == "partly lit":
+            ah, bt, bf, bg = self._chi_series
+            chi_kernel(ta, self._pq, ah, bt, bf, bg, out)
+        else:
+            exact_kernel(ta, self._pr, self._bphi, self._bpsi, out)
         return out
 
     def invariants(self, y):
         """(Omega_z, E = T + V, L . p_hat) at a state y (caller's frame)."""
-        from symtop_gen.models.shield import invariants
-        e = np.empty(2)
-        GE.energy_Lp(np.asarray(y, dtype=np.float64), self.sc.inertia, self.p_hat,
-                     np.array([self.P, self.k1, self.k0]), e)
-        return float(invariants(self.sc, y)[0]), float(e[0]), float(e[1])
+        from symtop_gen.models.shield import energy_invariants, invariants
+        E, Lp = energy_invariants(self.sc, y, self.p_hat, self.P)
+        return float(invariants(self.sc, y)[0]), E, Lp
 
     def closed_form_rates(self):
         """(W_phi, W_psi) of the pole-frame angles from complete elliptic integrals of the third
         kind (Carlson R_J), three-real-roots case only (None otherwise): a cross-check of the
         spectral mean rates.  1/(1 -+ c) = (1/kap)(1 +- (D/kap) w/(a + b w)), w = sn^2."""
+        if self.regime != "fully lit":
+            return None
         pr = self._pr
         if pr[I_CASE] != 0.0 or pr[I_D] == 0.0:
             return None
