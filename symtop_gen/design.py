@@ -148,8 +148,8 @@ def exact_precession_rate(sc, theta, spin_rate, p_hat, P, phi=0.0):
     y0 = (phi, theta, 0, 0, 0, spin_rate) -- axis at rest, spinning at psi' = spin_rate, the
     start the memo's eq. (57) describes to first order (the axis then precesses on a cycloid
     whose mean rate is eq. 57's plus O(Omega_phi / Omega_psi)).  phi is the node angle in the
-    caller's frame for p_hat along +-Z, else the node about p_hat.  Fully lit shield, specular
-    and diffuse; ValueError outside the fully lit regime."""
+    caller's frame for p_hat along +-Z, else the node about p_hat.  Specular and diffuse; a
+    nutation wholly fully lit or wholly partly lit (ValueError otherwise, see exact_motion)."""
     return float(_exact_start(sc, theta, spin_rate, p_hat, P, phi).mean_precession_rate)
 
 

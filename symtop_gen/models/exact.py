@@ -19,6 +19,14 @@ Beyond the memo.  The derivation is derive/exact.py (summary in docs/exact_solut
   round-off once N exceeds the decay of the series; N is doubled until the tail is < 1e-16).
   The three-real-roots case also has the closed form with Carlson's R_J
   (``ExactMotion.closed_form_rates``), a cross-check.
+* partly lit (the whole nutation beyond alpha, top lit): V(u) is not a polynomial; f(c) from the
+  same integrals with V(c0) - V(c) = int k du by Gauss-Legendre in w = sqrt(u - u_b) (the torque's
+  (u - u_b)^(3/2) term made smooth), turning points by Brent's method, and the substitution
+  x = x1 + D (1 - cos chi)/2 removing the square-root end-point singularities: dt/dchi,
+  phi' dt/dchi, psi' dt/dchi are even, analytic and periodic in chi, so their cosine series from
+  the trapezoidal rule give the period and mean rates exactly and t(chi), phi(chi), psi(chi) to
+  round-off; chi(t) by Newton per sample.  A nutation crossing alpha is refused (the torque is
+  only C^1 there, the series would converge algebraically).
 
 Time: t = n T + tau (T the nutation period); phi = phi0 + n Delta_phi + W_phi tau + periodic,
 with n Delta_phi formed exactly (Dekker's two-product) and added with a compensated sum, so the
@@ -650,7 +658,8 @@ def _bairstow(a, s, p, iters=60):
 
 
 class ExactMotion:
-    """The exact motion of the fully lit shield with p_hat fixed (beyond the memo).
+    """The exact motion of the shielded top with p_hat fixed (beyond the memo); regime
+    "fully lit" (elliptic closed form) or "partly lit" (quadrature, see _init_partly_lit).
 
     Attributes: nutation_period (s); mean_precession_rate, mean_spin_rate (rad/s: the exact
     Delta phi / T, Delta psi / T per nutation period, in the caller's frame when p_hat is along
@@ -1100,12 +1109,16 @@ def _euler_matrix_py(ph, th, ps):
 
 
 def exact_motion(sc, y0, p_hat, P):
-    """The exact solution of the memo's fully lit model with p_hat fixed (beyond the memo):
-    an ExactMotion (nutation_period, mean_precession_rate, mean_spin_rate, turning_points,
-    state(t)).  Raises ValueError naming the parameter and the supported regime: the fully lit
-    shield over the whole nutation range (Sun angle < alpha, flat top lit), theta away from 0 and
-    pi, a bounded nutation.  The partly lit shield (Sun angle above alpha) is not supported by
-    the closed form: use st.simulate."""
+    """The exact solution of the memo's model with p_hat fixed (beyond the memo): an
+    ExactMotion (nutation_period, mean_precession_rate, mean_spin_rate, turning_points,
+    state(t), regime, stop_time, validity).
+
+    Supported: a nutation wholly fully lit (Sun angle < alpha at both turning points: the
+    elliptic closed form) or wholly partly lit (Sun angle between alpha and 90 deg: quadrature
+    representation), the flat top lit, theta away from 0 and pi about p_hat, a bounded
+    nutation; specular and diffuse optics; any fixed p_hat; P >= 0.  Otherwise ValueError naming
+    the parameter and what is supported -- in particular a nutation crossing the lit /
+    partly lit boundary (use st.simulate with partly_lit="continue")."""
     return ExactMotion(sc, y0, p_hat, P)
 
 
