@@ -74,7 +74,9 @@ CASES = {
     "slow top, large nutation": (st.FAME, fame_y0(theta=0.3, dpsi=W / 10), MZ, 5 * P1),
     "partly lit, at rest": (st.FAME, fame_y0(theta=math.radians(82)), MZ, P1),
     "partly lit, theta' != 0": (st.FAME, fame_y0(theta=math.radians(86), dtheta=2e-5), MZ, P1),
+    "crossing alpha": (st.FAME, fame_y0(theta=math.radians(79.99)), MZ, P1),
 }
+BIG_CROSSING = (st.FAME, fame_y0(theta=math.radians(79.9), dtheta=-1e-3), MZ, P1)
 
 
 @pytest.mark.parametrize("name", list(CASES))
@@ -101,31 +103,35 @@ def test_against_taylor_reference_10_days():
     assert d[0] < 1e-12 and d[1] < 1e-12 and d[2] < 1e-10, d
 
 
-@pytest.mark.parametrize("name", ["theta' != 0", "partly lit, theta' != 0"])
+@pytest.mark.parametrize("name", ["theta' != 0", "partly lit, theta' != 0", "big crossing"])
 def test_periodicity_and_secular_parts(name):
-    sc, y0, p, P = CASES[name]
+    sc, y0, p, P = BIG_CROSSING if name == "big crossing" else CASES[name]
     ex = st.exact_motion(sc, y0, p, P)
     T = ex.nutation_period
     tau = np.linspace(0.0, T, 5)
     n = 35000                                    # ~ a year of nutation periods
     a, b = ex.state(tau), ex.state(tau + n * T)
-    assert np.max(np.abs(b[1] - a[1])) < 1e-12
-    assert np.max(np.abs(b[3:] - a[3:])) < 1e-15
+    # "the round-off of t itself": t ~ 3e7 s is known to eps t, i.e. eps t |theta'| in theta
+    t_round = 4 * np.finfo(float).eps * (n * T) * np.max(np.abs(a[3:5]))
+    assert np.max(np.abs(b[1] - a[1])) < 1e-12 + t_round
+    assert np.max(np.abs(b[3:] - a[3:])) < 1e-15 + t_round
     dphi = ex.mean_precession_rate * T
-    assert np.max(np.abs(b[0] - a[0] - n * dphi)) < 1e-12 + 4e-16 * abs(n * dphi)
+    t_round_phi = 4 * np.finfo(float).eps * (n * T) * np.max(np.abs(a[3]))
+    assert np.max(np.abs(b[0] - a[0] - n * dphi)) < 1e-12 + 4e-16 * abs(n * dphi) + t_round_phi
     assert np.max(np.abs(b[2] - a[2] - n * ex.mean_spin_rate * T)) < 1e-10
     # the turning points bound theta and are reached
     th = ex.state(np.linspace(0, T, 2001))[1]
     lo, hi = ex.turning_points
     assert th.min() >= lo - 1e-13 and th.max() <= hi + 1e-13
-    assert th.min() - lo < 1e-9 and hi - th.max() < 1e-9
+    tol = 1e-9 + 1e-5 * (hi - lo)                # the 2001-point grid misses the extremes by ~ (pi/2000)^2/2
+    assert th.min() - lo < tol and hi - th.max() < tol
 
 
 @pytest.mark.parametrize("name", ["fame, axis at rest", "general p_hat", "diffuse",
                                   "one real root (k1 > 0)", "slow top, large nutation",
-                                  "partly lit, theta' != 0"])
+                                  "partly lit, theta' != 0", "crossing alpha", "big crossing"])
 def test_invariants_conserved(name):
-    sc, y0, p, P = CASES[name]
+    sc, y0, p, P = BIG_CROSSING if name == "big crossing" else CASES[name]
     ex = st.exact_motion(sc, y0, p, P)
     i0 = np.array(ex.invariants(y0))
     ys = ex.state(np.random.default_rng(5).uniform(0, 365 * 86400.0, 50))
@@ -180,9 +186,8 @@ def test_validation_errors():
     assert st.exact_motion(sc, fame_y0(theta=math.radians(82)), p, P).regime == "partly lit"
     with pytest.raises(ValueError, match="flat top is unlit"):
         st.exact_motion(sc, fame_y0(theta=math.radians(100)), p, P)
-    # the nutation crosses alpha: refused, naming the supported regimes
-    with pytest.raises(ValueError, match="crosses the lit / partly lit boundary.*wholly fully lit"):
-        st.exact_motion(sc, fame_y0(theta=math.radians(79.9), dtheta=-1e-3), p, P)
+    # the nutation crosses alpha: the piecewise representation
+    assert st.exact_motion(*BIG_CROSSING).regime == "crossing"
     with pytest.raises(ValueError, match="theta"):
         st.exact_motion(sc, fame_y0(theta=math.pi), p, P)
     # general p_hat along the symmetry axis: the pole-frame Euler angles are singular

@@ -25,8 +25,11 @@ Beyond the memo.  The derivation is derive/exact.py (summary in docs/exact_solut
   x = x1 + D (1 - cos chi)/2 removing the square-root end-point singularities: dt/dchi,
   phi' dt/dchi, psi' dt/dchi are even, analytic and periodic in chi, so their cosine series from
   the trapezoidal rule give the period and mean rates exactly and t(chi), phi(chi), psi(chi) to
-  round-off; chi(t) by Newton per sample.  A nutation crossing alpha is refused (the torque is
-  only C^1 there, the series would converge algebraically).
+  round-off; chi(t) by Newton per sample.
+* a nutation crossing alpha (_init_crossing): the torque is only C^1 at u_b, so one Fourier series
+  would converge algebraically; instead half a period is split at chi_b into a fully lit
+  Chebyshev piece in chi and a partly lit piece in s, chi = chi_b + (pi - chi_b) s^2 (analytic:
+  (u - u_b)^(3/2) -> s^3), integrated exactly as Chebyshev antiderivatives.
 
 Time: t = n T + tau (T the nutation period); phi = phi0 + n Delta_phi + W_phi tau + periodic,
 with n Delta_phi formed exactly (Dekker's two-product) and added with a compensated sum, so the
@@ -444,15 +447,15 @@ def k_of_u(u, geom, P, k1, k0):
 
 
 @numba.njit(cache=True)
-def _int_partly(w0, w1, geom, P, k1, k0, gx, gw):
-    """int k du over u = u_b + w^2, w in [w0, w1] (du = 2 w dw; k ~ (u - u_b)^(3/2) is smooth in
-    w): 24-point Gauss-Legendre."""
+def _int_partly(w0, dw, geom, P, k1, k0, gx, gw):
+    """int k du over u = u_b + w^2, w in [w0, w0 + dw] (du = 2 w dw; k ~ (u - u_b)^(3/2) is
+    smooth in w): 24-point Gauss-Legendre.  dw is passed, not w1 - w0 (no cancellation)."""
     ub = -math.cos(geom[3])
     acc = 0.0
     for i in range(gx.size):
-        w = w0 + (w1 - w0) * (gx[i] + 1.0) / 2.0
+        w = w0 + dw * (gx[i] + 1.0) / 2.0
         acc += gw[i] * k_of_u(ub + w * w, geom, P, k1, k0) * 2.0 * w
-    return acc * (w1 - w0) / 2.0
+    return acc * dw / 2.0
 
 
 @numba.njit(cache=True)
@@ -468,10 +471,14 @@ def delta_v(c0, x, geom, P, k1, k0, gx, gw):
     tot = 0.0
     if a < ub:
         hi = min(b, ub)
-        tot += P * (k1 * (hi * hi - a * a) / 2.0 + k0 * (hi - a))
+        d = (x if sgn > 0 else -x) if hi == b else hi - a
+        tot += P * d * (k1 * (hi + a) / 2.0 + k0)
     if b > ub:
         lo = max(a, ub)
-        tot += _int_partly(math.sqrt(lo - ub), math.sqrt(b - ub), geom, P, k1, k0, gx, gw)
+        w0 = math.sqrt(lo - ub)
+        wb = math.sqrt(b - ub)
+        d = (x if sgn > 0 else -x) if lo == a else b - lo
+        tot += _int_partly(w0, d / (wb + w0) if wb + w0 > 0 else 0.0, geom, P, k1, k0, gx, gw)
     return sgn * tot
 
 
@@ -493,6 +500,31 @@ def f_general(x, st, inertia, geom, kk, gx, gw):
     fp = s2 * Wp - (2.0 * c0 + 2.0 * x) * (A0 + W) - (2.0 * c0 * x + x * x) * Wp \
         + 2.0 * dph0 * s2 * mu - 2.0 * mu * mu * x
     return f, fp
+
+
+@numba.njit(cache=True)
+def g_of_x(x, x1, x2, st, inertia, geom, kk, gx, gw):
+    """g(x) = f/((x - x1)(x2 - x)) without the round-off amplification next to the turning
+    points: with r the nearer turning point (f(r) = 0), f(x) = (x - r) S(x, r) and
+    S = s0^2 M - (2 c0 + x + r)(A0 + W(x)) - (2 c0 r + r^2) M + 2 phi0' s0^2 mu - mu^2 (x + r),
+    M = (W(x) - W(r))/(x - r) = (2/I_xy) mean of k over [c0 + r, c0 + x] (a direct quadrature)."""
+    c0, s0, dth0, dph0, w3 = st[0], st[1], st[2], st[3], st[4]
+    I1, I3 = inertia[0], inertia[1]
+    P, k1, k0 = kk[0], kk[1], kk[2]
+    mu = I3 * w3 / I1
+    A0 = dth0 * dth0 + dph0 * dph0 * s0 * s0
+    s2 = s0 * s0
+    r = x1 if (x - x1) <= (x2 - x) else x2
+    if x == r:
+        M = 2.0 * k_of_u(c0 + r, geom, P, k1, k0) / I1
+    else:
+        M = 2.0 * delta_v(c0 + r, x - r, geom, P, k1, k0, gx, gw) / (I1 * (x - r))
+    W = 2.0 * delta_v(c0, x, geom, P, k1, k0, gx, gw) / I1
+    S = (s2 * M - (2.0 * c0 + x + r) * (A0 + W) - (2.0 * c0 * r + r * r) * M
+         + 2.0 * dph0 * s2 * mu - mu * mu * (x + r))
+    if r == x1:
+        return S / (x2 - x)
+    return -S / (x - x1)
 
 
 @numba.njit(cache=True)
@@ -573,15 +605,12 @@ def _chi_samples(N, x1, D, st, inertia, geom, kk, gx, gw):
         chi = 2.0 * math.pi * j / N
         if j == 0:
             x = x1
-            g = f_general(x1, st, inertia, geom, kk, gx, gw)[1] / D
         elif 2 * j == N:
             x = x1 + D
-            g = -f_general(x, st, inertia, geom, kk, gx, gw)[1] / D
         else:
             sn_ = math.sin(chi / 2.0)
             x = x1 + D * sn_ * sn_
-            f = f_general(x, st, inertia, geom, kk, gx, gw)[0]
-            g = f / ((x - x1) * (x1 + D - x))
+        g = g_of_x(x, x1, x1 + D, st, inertia, geom, kk, gx, gw)
         h[j] = 1.0 / math.sqrt(g)
         s2 = s0 * s0 - 2.0 * c0 * x - x * x
         dphi = (dph0 * s0 * s0 - mu * x) / s2
@@ -589,6 +618,152 @@ def _chi_samples(N, x1, D, st, inertia, geom, kk, gx, gw):
         gp_[j] = (w3 - (c0 + x) * dphi) * h[j]
     return h, fp_, gp_
 
+
+
+# ---------------------------------------------------------------------------- crossing alpha
+# A nutation crossing the lit / partly lit boundary u_b: h, phi' h, psi' h are analytic on the
+# fully lit side chi in [0, chi_b] (piece A, Chebyshev in chi) and, on the partly lit side, in
+# s with chi = chi_b + (pi - chi_b) s^2 (piece B: the torque's (u - u_b)^(3/2) becomes s^3).
+# Half a period is chi in [0, pi]; the other half by symmetry.  pc layout (after the shared
+# mapping slots, as pq):  T, x1, D, c0, s0^2, chi_b, t_A(chi_b), phi0, psi0, Phi(pi), Psi(pi),
+# t_off, Phi(chi0), Psi(chi0), lam, mu, w3, then the mapping.
+(K_T, K_X1, K_D, K_C0, K_S0SQ, K_CHIB, K_TAB, K_PHI0, K_PSI0, K_FPI, K_GPI, K_TOFF, K_F0, K_G0,
+ K_LAM, K_MU, K_W3, K_SPHI, K_STH, K_OPHI, K_OTH, K_OPSI, K_GEN, K_M0) = range(24)
+K_REF0 = K_M0 + 9
+N_PC = K_REF0 + 2
+
+
+@numba.njit(cache=True)
+def cheb_eval(c, a, b, x):
+    """sum c_k T_k(y), y = (2x - a - b)/(b - a) (Clenshaw)."""
+    y = (2.0 * x - a - b) / (b - a)
+    y2 = 2.0 * y
+    b1 = 0.0
+    b2 = 0.0
+    for k in range(c.size - 1, 0, -1):
+        b0 = c[k] + y2 * b1 - b2
+        b2 = b1
+        b1 = b0
+    return c[0] + y * b1 - b2
+
+
+@numba.njit(cache=True)
+def _half_state(tau, pc, hA, tA, fA, gA, hB, tB, fB, gB):
+    """chi in [0, pi], h(chi), Phi(chi), Psi(chi) at time tau in [0, T/2] from the turning point
+    x1 (bracketed Newton on the piece's t series)."""
+    chib = pc[K_CHIB]
+    tab = pc[K_TAB]
+    if tau <= tab:
+        lo, hi = 0.0, chib
+        v = chib * tau / tab if tab > 0 else 0.0
+        for _ in range(100):
+            fv = cheb_eval(tA, 0.0, chib, v) - tau
+            if fv > 0:
+                hi = v
+            else:
+                lo = v
+            d = cheb_eval(hA, 0.0, chib, v)
+            nv = v - fv / d
+            if not (lo < nv < hi):
+                nv = 0.5 * (lo + hi)
+            if abs(nv - v) <= 1e-16 * (1.0 + abs(v)):
+                v = nv
+                break
+            v = nv
+        return (v, cheb_eval(hA, 0.0, chib, v), cheb_eval(fA, 0.0, chib, v),
+                cheb_eval(gA, 0.0, chib, v))
+    L = math.pi - chib
+    lo, hi = 0.0, 1.0
+    v = math.sqrt(max((tau - tab) / (0.5 * pc[K_T] - tab), 0.0))
+    for _ in range(100):
+        fv = cheb_eval(tB, 0.0, 1.0, v) - tau
+        if fv > 0:
+            hi = v
+        else:
+            lo = v
+        d = cheb_eval(hB, 0.0, 1.0, v) * 2.0 * L * v
+        nv = v - fv / d if d > 0 else 0.5 * (lo + hi)
+        if not (lo < nv < hi):
+            nv = 0.5 * (lo + hi)
+        if abs(nv - v) <= 1e-16:
+            v = nv
+            break
+        v = nv
+    return (chib + L * v * v, cheb_eval(hB, 0.0, 1.0, v), cheb_eval(fB, 0.0, 1.0, v),
+            cheb_eval(gB, 0.0, 1.0, v))
+
+
+@numba.njit(cache=True)
+def cross_kernel(t, pc, hA, tA, fA, gA, hB, tB, fB, gB, out):
+    """The exact state at times t for a nutation crossing alpha (pieces A and B, see above)."""
+    T = pc[K_T]
+    for j in range(t.size):
+        trel = t[j] + pc[K_TOFF]
+        n = math.floor(trel / T)
+        tau = trel - n * T
+        if tau < 0.0:
+            tau = 0.0
+        back = tau > 0.5 * T
+        if back:
+            tau = T - tau
+        chi, h, Fi, Gi = _half_state(tau, pc, hA, tA, fA, gA, hB, tB, fB, gB)
+        if back:
+            Fi = 2.0 * pc[K_FPI] - Fi
+            Gi = 2.0 * pc[K_GPI] - Gi
+        D = pc[K_D]
+        x = pc[K_X1] + D * (1.0 - math.cos(chi)) / 2.0
+        dxdt = D * math.sin(chi) / (2.0 * h)
+        if back:
+            dxdt = -dxdt
+        c0 = pc[K_C0]
+        s2 = pc[K_S0SQ] - 2.0 * c0 * x - x * x
+        dphi = (pc[K_LAM] - pc[K_MU] * x) / s2
+        dpsi = pc[K_W3] - (c0 + x) * dphi
+        s = math.sqrt(s2)
+        th = math.atan2(s, c0 + x)
+        dth = -dxdt / s
+        ph = _secular(pc[K_PHI0], n, 2.0 * pc[K_FPI], 0.0, Fi - pc[K_F0])
+        ps = _secular(pc[K_PSI0], n, 2.0 * pc[K_GPI], 0.0, Gi - pc[K_G0])
+        if pc[K_GEN] == 0.0:
+            out[0, j] = pc[K_SPHI] * ph + pc[K_OPHI]
+            out[1, j] = pc[K_STH] * th + pc[K_OTH]
+            out[2, j] = ps + pc[K_OPSI]
+            out[3, j] = pc[K_SPHI] * dphi
+            out[4, j] = pc[K_STH] * dth
+            out[5, j] = dpsi
+        else:
+            _to_reference_m(ph, th, ps, dphi, dth, dpsi, pc[K_M0:K_M0 + 9], pc[K_PHI0],
+                            pc[K_PSI0], pc[K_REF0], pc[K_REF0 + 1], out, j)
+
+
+@numba.njit(cache=True)
+def _cross_points(y, piece, chib, x1, D, st, inertia, geom, kk, gx, gw):
+    """(h, phi' h, psi' h) at the Chebyshev nodes y of piece A (chi = chib (y + 1)/2) or B
+    (chi = chib + (pi - chib) s^2, s = (y + 1)/2)."""
+    out = np.empty((y.size, 3))
+    for i in range(y.size):
+        v = (y[i] + 1.0) / 2.0
+        chi = chib * v if piece == 0 else chib + (math.pi - chib) * v * v
+        out[i, 0], out[i, 1], out[i, 2] = _chi_point(chi, x1, D, st, inertia, geom, kk, gx, gw)
+    return out
+
+
+@numba.njit(cache=True)
+def _chi_point(chi, x1, D, st, inertia, geom, kk, gx, gw):
+    """(h, phi' h, psi' h) at one chi in (0, pi) (g = f/((x - x1)(x2 - x))), or at the ends
+    from f'/D."""
+    c0, s0, dph0, w3 = st[0], st[1], st[3], st[4]
+    mu = inertia[1] * w3 / inertia[0]
+    sn_ = math.sin(chi / 2.0)
+    x = x1 + D * sn_ * sn_
+    if chi <= 0.0:
+        x = x1
+    elif chi >= math.pi:
+        x = x1 + D
+    h = 1.0 / math.sqrt(g_of_x(x, x1, x1 + D, st, inertia, geom, kk, gx, gw))
+    s2 = s0 * s0 - 2.0 * c0 * x - x * x
+    dphi = (dph0 * s0 * s0 - mu * x) / s2
+    return h, dphi * h, (w3 - (c0 + x) * dphi) * h
 
 # ---------------------------------------------------------------------------- set-up
 def _rotation_to_pole(p_hat):
@@ -659,7 +834,8 @@ def _bairstow(a, s, p, iters=60):
 
 class ExactMotion:
     """The exact motion of the shielded top with p_hat fixed (beyond the memo); regime
-    "fully lit" (elliptic closed form) or "partly lit" (quadrature, see _init_partly_lit).
+    "fully lit" (elliptic closed form), "partly lit" (quadrature, see _init_partly_lit) or
+    "crossing" (piecewise Chebyshev, _init_crossing).
 
     Attributes: nutation_period (s); mean_precession_rate, mean_spin_rate (rad/s: the exact
     Delta phi / T, Delta psi / T per nutation period, in the caller's frame when p_hat is along
@@ -924,13 +1100,8 @@ class ExactMotion:
             self._check_lit_c(cc, "y0", turning=True)
         ub = -math.cos(sc.alpha)
         if c1 < ub < c2:
-            raise ValueError(
-                "y0: the nutation crosses the lit / partly lit boundary (Sun angle from "
-                f"{math.degrees(math.acos(min(1.0, -c1))):.4f} to "
-                f"{math.degrees(math.acos(min(1.0, -c2))):.4f} deg across alpha = "
-                f"{math.degrees(sc.alpha):.4f} deg); exact_motion supports a nutation wholly "
-                "fully lit (closed form) or wholly partly lit (quadrature), not one crossing "
-                "alpha (the torque is only C^1 there); use st.simulate (partly_lit='continue')")
+            self._init_crossing(x1, x2, c1, c2, ub)
+            return
         N = 32
         while True:
             h, F, G = _chi_samples(N, x1, D, st_, inertia, geom, kk, GAUSS_X, GAUSS_W)
@@ -938,9 +1109,8 @@ class ExactMotion:
                 raise ValueError("y0: the motion is not a bounded nutation (f <= 0 inside the "
                                  "turning points)")
             H, FF, GG = (np.fft.rfft(v).real / N for v in (h, F, G))
-            # round-off floor: g = f/((x - x1)(x2 - x)) at the nodes next to the turning points
-            # amplifies f's round-off by ~ N^2
-            noise = [max(16 * MACHEP, 1e-16 * N * N) * np.abs(v).max() for v in (h, F, G)]
+            # round-off floor of the coefficients (g_of_x: no amplification at the ends)
+            noise = [16 * MACHEP * np.abs(v).max() for v in (h, F, G)]
             tail = [np.abs(v[N // 4:]).max() for v in (H, FF, GG)]
             if all(t_ <= n_ for t_, n_ in zip(tail, noise)) or N >= 1 << 14:
                 break
@@ -981,6 +1151,83 @@ class ExactMotion:
                          f"{math.degrees(math.acos(min(1.0, -c2))):.6f} deg, alpha = "
                          f"{math.degrees(sc.alpha):.6f} deg; top lit throughout): the quadrature "
                          "representation holds for all t")
+
+    def _init_crossing(self, x1, x2, c1, c2, ub):
+        """A nutation crossing alpha: Chebyshev pieces A (fully lit, in chi) and B (partly lit,
+        in s, chi = chi_b + (pi - chi_b) s^2); their antiderivatives give t, Phi, Psi."""
+        from numpy.polynomial import chebyshev as Ch
+        sc, P = self.sc, self.P
+        st_ = self._st
+        c0, s0, dth0, dph0, w3 = (float(v) for v in st_)
+        kk = np.array([P, self.k1, self.k0])
+        geom, inertia = sc.geom, sc.inertia
+        D = x2 - x1
+        xb = ub - c0
+        chib = 2.0 * math.asin(math.sqrt(min(max((xb - x1) / D, 0.0), 1.0)))
+        L = math.pi - chib
+
+        def fit(piece):
+            for deg in (16, 32, 64, 128, 256):
+                k = np.arange(deg + 1)
+                y = np.cos(math.pi * (k + 0.5) / (deg + 1))          # Chebyshev-Gauss nodes
+                v = _cross_points(y, piece, chib, x1, D, st_, inertia, geom, kk, GAUSS_X,
+                                  GAUSS_W)
+                cs = [Ch.chebfit(y, v[:, i], deg) for i in range(3)]
+                # round-off floor: f's round-off amplified ~ deg^2 next to the turning points
+                tail = max(np.abs(c[-deg // 4:]).max() / max(np.abs(c).max(), 1e-300) for c in cs)
+                if tail < 2e-14:      # the torque's own round-off floor is ~5e-15
+                    break
+            return cs
+
+        hA, FA, GA = fit(0)
+        hB, FB, GB = fit(1)
+        # antiderivatives: d/dchi on A; d/ds = (.)(chi(s)) 2 L s on B
+        sc_A = chib / 2.0
+        tA = Ch.chebint(hA, lbnd=-1, scl=sc_A)
+        fA = Ch.chebint(FA, lbnd=-1, scl=sc_A)
+        gA = Ch.chebint(GA, lbnd=-1, scl=sc_A)
+        # 2 L s as a Chebyshev series in y (s = (y + 1)/2): L (y + 1)
+        two_ls = np.array([L, L])
+        tB0 = Ch.chebint(Ch.chebmul(hB, two_ls), lbnd=-1, scl=0.5)
+        fB0 = Ch.chebint(Ch.chebmul(FB, two_ls), lbnd=-1, scl=0.5)
+        gB0 = Ch.chebint(Ch.chebmul(GB, two_ls), lbnd=-1, scl=0.5)
+        tab, fab, gab = (float(Ch.chebval(1.0, c)) for c in (tA, fA, gA))
+        tB = Ch.chebadd(tB0, [tab])
+        fB = Ch.chebadd(fB0, [fab])
+        gB = Ch.chebadd(gB0, [gab])
+        half_T, fpi, gpi = (float(Ch.chebval(1.0, c)) for c in (tB, fB, gB))
+        T = 2.0 * half_T
+        pc = np.zeros(N_PC)
+        pc[K_T], pc[K_X1], pc[K_D], pc[K_C0], pc[K_S0SQ] = T, x1, D, c0, s0 * s0
+        pc[K_CHIB], pc[K_TAB] = chib, tab
+        pc[K_PHI0], pc[K_PSI0] = self._map[4], self._map[6]
+        pc[K_FPI], pc[K_GPI] = fpi, gpi
+        pc[K_LAM], pc[K_MU], pc[K_W3] = dph0 * s0 * s0, sc.I_z * w3 / sc.I_xy, w3
+        ser = tuple(np.ascontiguousarray(c, dtype=np.float64)
+                    for c in (hA, tA, fA, gA, hB, tB, fB, gB))
+        # the initial phase: chi0 on [0, pi] and the time since the turning point x1
+        chi0 = 2.0 * math.atan2(math.sqrt(max(-x1, 0.0)), math.sqrt(max(x2, 0.0)))
+        if chi0 <= chib:
+            t0, f0, g0 = (float(cheb_eval(c, 0.0, chib, chi0)) for c in (ser[1], ser[2], ser[3]))
+        else:
+            sv = math.sqrt((chi0 - chib) / L)
+            t0, f0, g0 = (float(cheb_eval(c, 0.0, 1.0, sv)) for c in (ser[5], ser[6], ser[7]))
+        if -s0 * dth0 < 0:                              # on the way back: chi = 2 pi - chi0
+            t0, f0, g0 = T - t0, 2 * fpi - f0, 2 * gpi - g0
+        pc[K_TOFF], pc[K_F0], pc[K_G0] = t0, f0, g0
+        self._fill_mapping(pc, (K_GEN, K_SPHI, K_OPHI, K_STH, K_OTH, K_OPSI, K_M0, K_REF0))
+        self._pc, self._cross_series = pc, ser
+        self.n_fourier = max(len(c) for c in ser)
+        self.regime = "crossing"
+        self.case = "crossing alpha (piecewise Chebyshev)"
+        self.nutation_period = T
+        self.elliptic_parameter = math.nan
+        self._finish(c1, c2, 2 * fpi / T, 2 * gpi / T, pc[K_STH], pc[K_OTH])
+        self.validity = ("the nutation crosses the lit / partly lit boundary (Sun angle between "
+                         f"{math.degrees(math.acos(min(1.0, -c1))):.6f} and "
+                         f"{math.degrees(math.acos(min(1.0, -c2))):.6f} deg, alpha = "
+                         f"{math.degrees(sc.alpha):.6f} deg; top lit throughout): piecewise "
+                         "Chebyshev representation, valid for all t")
 
     def _check_lit_c(self, c, name, turning=False):
         """At u = c (pole frame): ValueError if the flat top is unlit (the model assumes the
@@ -1059,6 +1306,8 @@ class ExactMotion:
         if self.regime == "partly lit":
             ah, bt, bf, bg = self._chi_series
             chi_kernel(ta, self._pq, ah, bt, bf, bg, out)
+        elif self.regime == "crossing":
+            cross_kernel(ta, self._pc, *self._cross_series, out)
         else:
             exact_kernel(ta, self._pr, self._bphi, self._bpsi, out)
         return out
@@ -1114,11 +1363,11 @@ def exact_motion(sc, y0, p_hat, P):
     state(t), regime, stop_time, validity).
 
     Supported: a nutation wholly fully lit (Sun angle < alpha at both turning points: the
-    elliptic closed form) or wholly partly lit (Sun angle between alpha and 90 deg: quadrature
-    representation), the flat top lit, theta away from 0 and pi about p_hat, a bounded
+    elliptic closed form), wholly partly lit (Sun angle between alpha and 90 deg: quadrature
+    representation) or crossing alpha (piecewise Chebyshev), the flat top lit, theta away from 0 and pi about p_hat, a bounded
     nutation; specular and diffuse optics; any fixed p_hat; P >= 0.  Otherwise ValueError naming
-    the parameter and what is supported -- in particular a nutation crossing the lit /
-    partly lit boundary (use st.simulate with partly_lit="continue")."""
+    the parameter and what is supported.  A nutation crossing the lit / partly lit boundary
+    is represented piecewise (regime "crossing")."""
     return ExactMotion(sc, y0, p_hat, P)
 
 
