@@ -72,9 +72,10 @@ def cone_angle_for(sc, precession_period, theta, spin_rate, p_hat, P, phi=0.0, e
     several solutions the one nearest pi/2 is returned.  ValueError when none exists.
 
     exact=True: on exact_precession_rate (the exact mean rate of the motion started at
-    (phi, theta, 0, 0, 0, spin_rate)) instead of eq. (57); alpha is then also kept above the
-    largest Sun angle of the nutation (cone angles at which the motion leaves the fully lit
-    regime count as no solution)."""
+    (phi, theta, 0, 0, 0, spin_rate)) instead of eq. (57); the search range is the same
+    (alpha above the initial Sun angle), the nutation may reach the partly lit side (the exact
+    motion handles it); cone angles where exact_motion refuses the motion count as no
+    solution."""
     _check_sc(sc)
     T = _finite("precession_period", precession_period)
     if T == 0.0:
@@ -148,8 +149,8 @@ def exact_precession_rate(sc, theta, spin_rate, p_hat, P, phi=0.0):
     y0 = (phi, theta, 0, 0, 0, spin_rate) -- axis at rest, spinning at psi' = spin_rate, the
     start the memo's eq. (57) describes to first order (the axis then precesses on a cycloid
     whose mean rate is eq. 57's plus O(Omega_phi / Omega_psi)).  phi is the node angle in the
-    caller's frame for p_hat along +-Z, else the node about p_hat.  Specular and diffuse; a
-    nutation wholly fully lit or wholly partly lit (ValueError otherwise, see exact_motion)."""
+    caller's frame for p_hat along +-Z, else the node about p_hat.  Specular and diffuse; any lit
+    regime exact_motion supports (fully lit, partly lit, crossing alpha; the top lit)."""
     return float(_exact_start(sc, theta, spin_rate, p_hat, P, phi).mean_precession_rate)
 
 
@@ -220,6 +221,10 @@ def precession_period_sensitivities(sc, theta, spin_rate, p_hat, P, phi=0.0, rel
     from symtop_gen.generated import exact as GE
     from symtop_gen.models.exact import ExactMotion
     ex0 = _exact_start(sc, theta, spin_rate, p_hat, P, phi)
+    if ex0.regime != "fully lit":
+        raise ValueError("theta/p_hat: precession_period_sensitivities is derived for a nutation "
+                         "wholly fully lit (the period depends on the shield through k1, k0 "
+                         f"only there); this motion is {ex0.regime}")
     T0 = 2 * math.pi / abs(ex0.mean_precession_rate)
     y0 = np.array([phi, theta, 0.0, 0.0, 0.0, spin_rate])
 

@@ -193,17 +193,19 @@ def ellippi(n, m):
  I_WPSI, I_DPHI, I_DPSI, I_PP0, I_PS0, I_LAM, I_MU, I_W3, I_SPHI, I_STH, I_OPHI, I_OTH, I_OPSI,
  I_GEN, I_M0) = range(29)
 I_REF0 = I_M0 + 9          # reference-frame phi0, psi0 (branch of the general mapping)
-I_AGM = I_REF0 + 2         # n, 2^n, then c_i / a_i, i = 1..n (the AGM of m, precomputed)
-N_PR = I_AGM + 2 + 9
+I_AGM = I_REF0 + 2         # n, 2^n a_n, m_n, then c_i / a_i, i = 1..n (agm_table)
+N_PR = I_AGM + 3 + 9
 
 
 def agm_table(m):
-    """The descending Landen / AGM sequence of parameter m (Cephes ellpj's forward sweep):
-    (n, 2^n a_n, [c_i / a_i, i = 1..n]) -- constant for a motion, so computed once."""
+    """The descending Landen / AGM sequence of parameter m (Cephes ellpj's forward sweep),
+    stopped as soon as the parameter m_n = (c_n/a_n)^2 is below 1e-9, where the amplitude is
+    v - m_n (v - sin v cos v)/4 to O(m_n^2) < 1e-18: (n, 2^n a_n, m_n, [c_i / a_i, i = 1..n]) --
+    constant for a motion, so computed once."""
     a, b, c = 1.0, math.sqrt(1.0 - m), math.sqrt(m)
     ratios = []
     twon = 1.0
-    while abs(c / a) > MACHEP and len(ratios) < 8:
+    while (c / a) ** 2 >= 1e-9 and len(ratios) < 8:
         ai = a
         c = (ai - b) / 2.0
         t = math.sqrt(ai * b)
@@ -211,35 +213,44 @@ def agm_table(m):
         b = t
         twon *= 2.0
         ratios.append(c / a)
-    return len(ratios), twon * a, ratios
+    return len(ratios), twon * a, (c / a) ** 2, ratios
 
 
 @numba.njit(cache=True)
 def ellpj_pre(u, m, pr):
-    """(sn, cn, dn) of u with the AGM of m precomputed in pr[I_AGM:] (ellpj's backward sweep:
-    no square roots, no allocation)."""
+    """(sn, cn, dn) of u with the AGM of m precomputed in pr[I_AGM:] (agm_table): the
+    amplitude at the last level from the small-parameter expansion, then ellpj's backward
+    sweep phi_{i-1} = (asin((c_i/a_i) sin phi_i) + phi_i)/2; no allocation, n + 4 libm calls."""
     n = int(pr[I_AGM])
+    mn = pr[I_AGM + 2]
+    v = pr[I_AGM + 1] * u
+    sv = math.sin(v)
+    cv = math.cos(v)
+    ai = 0.25 * mn * (v - sv * cv)
     if n == 0:
-        return math.sin(u), math.cos(u), 1.0
-    phi = pr[I_AGM + 1] * u
+        return sv - ai * cv, cv + ai * sv, 1.0 - 0.5 * m * sv * sv
+    phi = v - ai
+    sphi = sv - ai * cv                        # sin(v - ai) to O(ai^2)
     b = phi
     for i in range(n, 0, -1):
-        t = pr[I_AGM + 1 + i] * math.sin(phi)
+        if i < n:
+            sphi = math.sin(phi)
+        t = pr[I_AGM + 2 + i] * sphi
         b = phi
-        phi = (math.asin(t) + phi) / 2.0
+        # asin(t) = t (1 + t^2/6 + ...): exact in double precision for |t| < 1e-8
+        phi = ((math.asin(t) if abs(t) > 1e-8 else t) + phi) / 2.0
     sn = math.sin(phi)
     cn = math.cos(phi)
     if m < 0.9:
         return sn, cn, math.sqrt(1.0 - m * sn * sn)
     return sn, cn, cn / math.cos(phi - b)
 
-
 @numba.njit(cache=True)
 def x_of_u(u, pr):
     """(x = c - c0, dx/du) on the exact orbit at Jacobi argument u."""
     m = pr[I_M]
     D = pr[I_D]
-    if m < 1e-9 or m >= 0.9999999999:
+    if m >= 0.9999999999:
         sn, cn, dn, _ = ellpj(u, m)
     else:
         sn, cn, dn = ellpj_pre(u, m, pr)
@@ -950,9 +961,9 @@ class ExactMotion:
             case, zpar = 1.0, rho
             self.case = "one real root"
         m = min(max(m, 0.0), 1.0)
-        n_agm, ta, ratios = agm_table(m)
-        pr[I_AGM], pr[I_AGM + 1] = n_agm, ta
-        pr[I_AGM + 2:I_AGM + 2 + n_agm] = ratios
+        n_agm, ta, m_n, ratios = agm_table(m)
+        pr[I_AGM], pr[I_AGM + 1], pr[I_AGM + 2] = n_agm, ta, m_n
+        pr[I_AGM + 3:I_AGM + 3 + n_agm] = ratios
         if m > 1.0 - 1e-12:
             raise ValueError("y0: the motion is (numerically) on a separatrix (elliptic "
                              "parameter m -> 1, infinite nutation period)")
