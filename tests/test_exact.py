@@ -46,6 +46,21 @@ def test_jacobi_against_scipy_and_amplitude():
         assert np.max(np.abs(got - np.array(ref))) < 5e-14
 
 
+def test_truncated_agm_jacobi_used_by_the_kernel():
+    rng = np.random.default_rng(6)
+    for _ in range(300):
+        m = float(rng.choice([rng.uniform(0, 0.999), 10 ** rng.uniform(-14, -1)]))
+        pr = np.zeros(X.N_PR)
+        n, ta, mn, r = X.agm_table(m)
+        pr[X.I_AGM], pr[X.I_AGM + 1], pr[X.I_AGM + 2] = n, ta, mn
+        pr[X.I_AGM + 3:X.I_AGM + 3 + n] = r
+        u = float(rng.uniform(0, 4 * X.ellipk(m)))
+        got = X.ellpj_pre(u, m, pr)
+        with mpmath.workdps(30):
+            ref = [float(mpmath.ellipfun(f, u, m=m)) for f in ("sn", "cn", "dn")]
+        assert max(abs(g - r_) for g, r_ in zip(got, ref)) < 5e-14
+
+
 def test_carlson_and_complete_integrals():
     rng = np.random.default_rng(4)
     for _ in range(100):
