@@ -24,6 +24,7 @@ GENERATED = {
     "quaternion": "symtop_gen.derive.emit_quaternion:module_quaternion",
     "taylor_scaled": "symtop_gen.derive.taylor:module_taylor_scaled",          # Taylor recurrences
     "taylor_unrolled": "symtop_gen.derive.taylor:module_taylor_unrolled",      # the same, fixed orders
+    "exact": "symtop_gen.derive.exact:module_exact",                # exact solution: f(c), E, L.p
 }
 
 CHECK_ROWS = [
@@ -37,6 +38,7 @@ CHECK_ROWS = [
     "symtop_gen.derive.diffuse:check_rows",
     "symtop_gen.derive.sunline_frame:check_rows",
     "symtop_gen.derive.earth_orbit:check_rows",
+    "symtop_gen.derive.exact:check_rows",
 ]
 
 NUMERIC_CHECKS = [
@@ -44,6 +46,7 @@ NUMERIC_CHECKS = [
     "symtop_gen.analysis.fluctuations:numeric_checks",
     "symtop_gen.verify.sunline:numeric_checks",
     "symtop_gen.verify.partly_lit:numeric_checks",
+    "symtop_gen.verify.exact:numeric_checks",
 ]
 
 

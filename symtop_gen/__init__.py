@@ -21,7 +21,10 @@ from symtop_gen.models.general_body import GeneralSpacecraft
 from symtop_gen.models.model import FixedSun, Model, PressureFields, SunLine
 from symtop_gen.models.shield import body_direction, invariants, rhs, torque
 from symtop_gen.models.sunline import orbit_state
-from symtop_gen.design import cone_angle_for, nulling_angle, precession_rate
+from symtop_gen.design import (cone_angle_for, eq57_error_table, exact_nutation,
+                               exact_precession_rate, nulling_angle,
+                               precession_period_sensitivities, precession_rate)
+from symtop_gen.models.exact import ExactMotion, exact_motion
 from symtop_gen.propagation import DOP853, Exact, Propagator, SciPy, Taylor
 from symtop_gen.result import EnsembleSimulation, SimulationResult
 from symtop_gen.simulation import (simulate, simulate_fields, simulate_general, simulate_many,
@@ -33,6 +36,8 @@ __all__ = ["FAME", "FAME_SPIN_PERIOD", "FAME_SUN_ANGLE", "Spacecraft", "GeneralS
            "SimulationResult", "EnsembleSimulation",
            "simulate", "torque", "rhs", "body_direction", "invariants", "orbit_state",
            "precession_rate", "nulling_angle", "cone_angle_for",
+           "exact_motion", "ExactMotion", "exact_precession_rate", "exact_nutation",
+           "precession_period_sensitivities", "eq57_error_table",
            # kept for existing scripts: each is an alias of simulate(...)
            "simulate_many", "simulate_scaled", "simulate_taylor", "simulate_sunline",
            "simulate_general", "simulate_fields"]

@@ -308,7 +308,7 @@ class Exact(Propagator):
         y_final = motion.state(np.array([t_end]))[:, 0]
         res = SimulationResult(t, y, t_end, y_final, 0, f"reached t_end={t_end!r} (closed form)",
                                None, 0, 0, self.method)
-        res.drift = _drift(model.spacecraft, np.asarray(y0, float), y_final, env.P)
+        res.drift = _drift(model.spacecraft, np.asarray(y0, float), y_final, env.P, env.p_hat)
         res.motion = motion
         return res
 

@@ -42,5 +42,5 @@ def run(sc, y0, t_end, p_hat, P, integrate, rtol, atol, t_eval, max_steps, partl
                       max_steps=max_steps)
         res = SimulationResult(r.t, r.y, r.t_final, r.y_final, r.status, r.message,
                                r.event_name, r.n_steps, r.n_rhs, method)
-    res.drift = _drift(sc, y0, res.y_final, P)
+    res.drift = _drift(sc, y0, res.y_final, P, p_hat)
     return res

@@ -91,7 +91,7 @@ def run_many(scs, y0s, t_end, phs, Ps, t_eval, rtol, atol, progress=False, max_s
         members.append(SimulationResult(
             t, y, float(r.t_final[i]), r.y_final[i].copy(), int(r.status[i]), m.message,
             m.event_name, int(r.n_steps[i]), int(r.n_rhs[i]), "compiled",
-            _drift(scs[i], y0s[i], r.y_final[i], Ps[i])))
+            _drift(scs[i], y0s[i], r.y_final[i], Ps[i], phs[i])))
     keys = sorted({k for m in members for k in m.drift})
     drift = {k: np.array([m.drift.get(k, np.nan) for m in members]) for k in keys}
     return SimulationResult(r.t, r.y, r.t_final, r.y_final, r.status,

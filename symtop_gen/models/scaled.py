@@ -109,7 +109,7 @@ def simulate_scaled(sc, y0, t_end, p_hat, P, rtol=1e-13, atol=1e-15, t_eval=None
         y[:, 0] = y0
     res = SimulationResult(r.t, y, r.t_final, y_final, r.status, r.message, r.event_name,
                            r.n_steps, r.n_rhs, f"{method}-scaled")
-    res.drift = _drift(sc, y0, y_final, P)
+    res.drift = _drift(sc, y0, y_final, P, p_hat)
     res.mean_rates = (float(w[0]), float(w[1]))
     return res
 
@@ -181,7 +181,7 @@ def run_taylor(sc, y0, t_end, p_hat, P, tol=2.0 ** -52, t_eval=None, mean_rates=
         y[:, 1] = y_final
     res = SimulationResult(t_out, y, t_final, y_final, status, msg, reason, int(n_steps),
                            int(n_steps), "taylor-scaled")
-    res.drift = _drift(sc, y0, y_final, P)
+    res.drift = _drift(sc, y0, y_final, P, p_hat)
     res.mean_rates = (float(w[0]), float(w[1]))
     res.order = order
     res.h_range = (float(h_min), float(h_max))
