@@ -24,6 +24,7 @@ GENERATED = {
     "quaternion": "derive.emit_quaternion:module_quaternion",
     "taylor_scaled": "derive.taylor:module_taylor_scaled",          # issue 3: Taylor recurrences
     "taylor_unrolled": "derive.taylor:module_taylor_unrolled",      # the same, fixed orders
+    "dop853_kernels": "derive.dop853_kernels:module_dop853_kernels",  # DOP853 step kernels
 }
 
 CHECK_ROWS = [
