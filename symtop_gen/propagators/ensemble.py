@@ -25,7 +25,6 @@ from typing import Tuple
 
 import numba
 import numpy as np
-from numba import njit, prange
 
 from symtop_gen.propagators.dop853 import (
     EVENT,
@@ -51,7 +50,8 @@ _ENSEMBLE_CACHE: dict = {}
 def make_ensemble_solver(rhs, events=None, n_events=0, n_state=None):
     """Return the compiled parallel ensemble kernel for ``rhs``/``events``.
 
-    Cached per ``(rhs, events, n_events, n_state)``; ``n_state`` as for
+    Cached per ``(rhs, events, n_events, n_state)`` in the process, and on disk
+    when the DOP853 core is (symtop_gen.propagators.specialise); ``n_state`` as for
     :func:`~symtop_gen.integrator.make_solver`.  The kernel signature is
     ``run(y0s, params, start, stop, t0, t_end, t_eval, rtol, atol, max_steps,
     first_step, keep_steps, Y, YF, status, t_final, n_filled, n_steps, n_rhs,
@@ -64,28 +64,34 @@ def make_ensemble_solver(rhs, events=None, n_events=0, n_state=None):
     core = make_solver(rhs, events, n_events, n_state)
     key = (rhs, events, n_events, n_state)
     run = _ENSEMBLE_CACHE.get(key)
-    if run is not None:
-        return run
-
-    @njit(parallel=True)
-    def run(y0s, params, start, stop, t0, t_end, t_eval, rtol, atol, max_steps,
-            first_step, keep_steps, Y, YF, status, t_final, n_filled, n_steps, n_rhs,
-            n_rejected, event_index, t_event):
-        for k in prange(stop - start):
-            i = start + k
-            r = core(y0s[i], t0, t_end, params[i], t_eval, rtol, atol,
-                     max_steps, first_step, keep_steps, Y[i], YF[i])
-            status[i] = r[0]
-            t_final[i] = r[1]
-            n_filled[i] = r[2]
-            n_steps[i] = r[3]
-            n_rhs[i] = r[4]
-            n_rejected[i] = r[5]
-            event_index[i] = r[6]
-            t_event[i] = r[7]
-
-    _ENSEMBLE_CACHE[key] = run
+    if run is None:
+        from symtop_gen.propagators.specialise import specialise
+        run = specialise("ensemble", "from numba import prange\n", {"core": core}, {},
+                         _RUN_TEMPLATE).run
+        _ENSEMBLE_CACHE[key] = run
     return run
+
+
+# The parallel kernel, specialised per DOP853 core by symtop_gen.propagators.specialise into a
+# module that numba caches on disk (it calls ``core`` as a module global).
+_RUN_TEMPLATE = """\
+@numba.njit(parallel=True, cache=True)
+def run(y0s, params, start, stop, t0, t_end, t_eval, rtol, atol, max_steps,
+        first_step, keep_steps, Y, YF, status, t_final, n_filled, n_steps, n_rhs,
+        n_rejected, event_index, t_event):
+    for k in prange(stop - start):
+        i = start + k
+        r = core(y0s[i], t0, t_end, params[i], t_eval, rtol, atol,
+                 max_steps, first_step, keep_steps, Y[i], YF[i])
+        status[i] = r[0]
+        t_final[i] = r[1]
+        n_filled[i] = r[2]
+        n_steps[i] = r[3]
+        n_rhs[i] = r[4]
+        n_rejected[i] = r[5]
+        event_index[i] = r[6]
+        t_event[i] = r[7]
+"""
 
 
 @dataclass

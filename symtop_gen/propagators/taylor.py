@@ -35,7 +35,6 @@ from numba import njit
 
 from symtop_gen.generated import scaled_state as GX
 from symtop_gen.generated import taylor_scaled as GT
-from symtop_gen.generated import taylor_unrolled as GU
 from symtop_gen.models.shield import EVENT_NAMES, N_P, _drift
 from symtop_gen.result import SimulationResult
 from symtop_gen.models.spacecraft import THETA_MIN, _finite
@@ -110,168 +109,185 @@ def _step_size(C, x, n, order, w, rhofac):
     return math.exp(min(l1, l2)) * rhofac
 
 
-def _build_core(coeffs, events, n_events, n_rows):
-    has_events = n_events > 0
-    n_ev = max(n_events, 1)
+# The core is specialised per (coeffs, events, n_events, n_rows) by
+# symtop_gen.propagators.specialise into a module that numba caches on disk; it reads its
+# configuration as module globals: coeffs, events, has_events (n_events > 0), n_events,
+# n_ev = max(n_events, 1) (the size of the event buffers) and n_rows (rows of C).
+_CORE_PROLOGUE = """\
+from symtop_gen.propagators.taylor import (
+    EVENT, MAX_STEPS, NON_FINITE, STEP_TOO_SMALL, SUCCESS, _EVENT_MAXITER, _EVENT_XTOL,
+    _horner_delta, _state_at, _step_size, _two_sum)
+"""
 
-    @njit
-    def locate(k, fa, fb, h, t_hi, t_lo, C, n, order, x_hi, x_lo, p, ybuf, gbuf):
-        """Root in tau of event k on the step polynomial over [0, h] (Brent, as SciPy's
-        brentq); requires fa > 0 >= fb."""
-        if fb == 0.0:
-            return h
-        xtol = _EVENT_XTOL * max(1.0, abs(t_hi)) / 2.0
-        xpre, xcur = 0.0, h
-        fpre, fcur = fa, fb
-        xblk = fblk = spre = scur = 0.0
-        for _ in range(_EVENT_MAXITER):
-            if fpre != 0.0 and fcur != 0.0 and ((fpre < 0.0) != (fcur < 0.0)):
-                xblk, fblk = xpre, fpre
-                spre = scur = xcur - xpre
-            if abs(fblk) < abs(fcur):
-                xpre, xcur, xblk = xcur, xblk, xcur
-                fpre, fcur, fblk = fcur, fblk, fcur
-            delta = xtol
-            sbis = 0.5 * (xblk - xcur)
-            if fcur == 0.0 or abs(sbis) < delta:
-                return xcur
-            if abs(spre) > delta and abs(fcur) < abs(fpre):
-                if xpre == xblk:
-                    stry = -fcur * (xcur - xpre) / (fcur - fpre)
-                else:
-                    dpre = (fpre - fcur) / (xpre - xcur)
-                    dblk = (fblk - fcur) / (xblk - xcur)
-                    stry = -fcur * (fblk * dblk - fpre * dpre) / (dblk * dpre * (fblk - fpre))
-                if 2.0 * abs(stry) < min(abs(spre), 3.0 * abs(sbis) - delta):
-                    spre, scur = scur, stry
-                else:
-                    spre = scur = sbis
+_CORE_TEMPLATE = '''\
+@numba.njit(cache=True)
+def locate(k, fa, fb, h, t_hi, t_lo, C, n, order, x_hi, x_lo, p, ybuf, gbuf):
+    """Root in tau of event k on the step polynomial over [0, h] (Brent, as SciPy's
+    brentq); requires fa > 0 >= fb."""
+    if fb == 0.0:
+        return h
+    xtol = _EVENT_XTOL * max(1.0, abs(t_hi)) / 2.0
+    xpre, xcur = 0.0, h
+    fpre, fcur = fa, fb
+    xblk = fblk = spre = scur = 0.0
+    for _ in range(_EVENT_MAXITER):
+        if fpre != 0.0 and fcur != 0.0 and ((fpre < 0.0) != (fcur < 0.0)):
+            xblk, fblk = xpre, fpre
+            spre = scur = xcur - xpre
+        if abs(fblk) < abs(fcur):
+            xpre, xcur, xblk = xcur, xblk, xcur
+            fpre, fcur, fblk = fcur, fblk, fcur
+        delta = xtol
+        sbis = 0.5 * (xblk - xcur)
+        if fcur == 0.0 or abs(sbis) < delta:
+            return xcur
+        if abs(spre) > delta and abs(fcur) < abs(fpre):
+            if xpre == xblk:
+                stry = -fcur * (xcur - xpre) / (fcur - fpre)
+            else:
+                dpre = (fpre - fcur) / (xpre - xcur)
+                dblk = (fblk - fcur) / (xblk - xcur)
+                stry = -fcur * (fblk * dblk - fpre * dpre) / (dblk * dpre * (fblk - fpre))
+            if 2.0 * abs(stry) < min(abs(spre), 3.0 * abs(sbis) - delta):
+                spre, scur = scur, stry
             else:
                 spre = scur = sbis
-            xpre, fpre = xcur, fcur
-            if abs(scur) > delta:
-                xcur += scur
-            else:
-                xcur += delta if sbis > 0.0 else -delta
-            _state_at(C, n, order, xcur, x_hi, x_lo, ybuf)
-            tt, _ = _two_sum(t_hi, xcur + t_lo)
-            events(tt, ybuf, p, gbuf)
-            fcur = gbuf[k]
-        return xcur
+        else:
+            spre = scur = sbis
+        xpre, fpre = xcur, fcur
+        if abs(scur) > delta:
+            xcur += scur
+        else:
+            xcur += delta if sbis > 0.0 else -delta
+        _state_at(C, n, order, xcur, x_hi, x_lo, ybuf)
+        tt, _ = _two_sum(t_hi, xcur + t_lo)
+        events(tt, ybuf, p, gbuf)
+        fcur = gbuf[k]
+    return xcur
 
-    @njit
-    def core(y0, t0, t_end, p, order, w, t_eval, max_steps, y_eval, y_final):
-        """Integrate from t0 to t_end (> t0).  Returns (status, t_final, n_filled, n_steps,
-        event_index, h_min, h_max)."""
-        n = y0.shape[0]
-        rhofac = math.exp(-0.7 / (order - 1)) / math.e ** 2
-        C = np.empty((n_rows, order + 1))
-        x_hi = y0.copy()
-        x_lo = np.zeros(n)
-        x_new = np.empty(n)
-        d = np.empty(n)
-        ybuf = np.empty(n)
-        g_old = np.empty(n_ev)
-        g_new = np.empty(n_ev)
-        gbuf = np.empty(n_ev)
-        t_hi, t_lo = t0, 0.0
-        n_eval = t_eval.shape[0]
-        j_eval = 0
-        while j_eval < n_eval and t_eval[j_eval] <= t0:
-            for i in range(n):
-                y_eval[i, j_eval] = y0[i]
-            j_eval += 1
-        status = SUCCESS
-        event_index = -1
-        n_steps = 0
-        h_min, h_max = math.inf, 0.0
-        if has_events:
-            events(t0, x_hi, p, g_old)
-        while True:
-            rem = (t_end - t_hi) - t_lo
-            if rem <= 0.0:
-                break
-            if n_steps >= max_steps:
-                status = MAX_STEPS
-                break
-            coeffs(t_hi, x_hi, p, order, C)
-            h = _step_size(C, x_hi, n, order, w, rhofac)
-            if math.isnan(h):
-                status = NON_FINITE
-                break
-            if h >= rem:                    # also h = inf: all coefficients vanish
-                h = rem
-            if h <= 0.0 or t_hi + (h + t_lo) == t_hi and t_lo + h == t_lo:
-                status = STEP_TOO_SMALL
-                break
-            n_steps += 1
-            h_min = min(h_min, h)
-            h_max = max(h_max, h)
-            _horner_delta(C, n, order, h, d)
-            finite = True
-            for i in range(n):
-                x_new[i] = x_hi[i] + (d[i] + x_lo[i])
-                if not math.isfinite(x_new[i]):
-                    finite = False
-            if not finite:
-                status = NON_FINITE
-                break
-            tau_stop = h
-            fired = -1
-            if has_events:
-                t_new, _ = _two_sum(t_hi, h + t_lo)
-                events(t_new, x_new, p, g_new)
-                for k in range(n_events):
-                    if g_old[k] > 0.0 and g_new[k] <= 0.0:
-                        tr = locate(k, g_old[k], g_new[k], h, t_hi, t_lo, C, n, order,
-                                    x_hi, x_lo, p, ybuf, gbuf)
-                        if fired < 0 or tr < tau_stop:
-                            fired = k
-                            tau_stop = tr
-            while j_eval < n_eval:
-                tau = (t_eval[j_eval] - t_hi) - t_lo
-                if tau > tau_stop:
-                    break
-                _state_at(C, n, order, tau, x_hi, x_lo, ybuf)
-                for i in range(n):
-                    y_eval[i, j_eval] = ybuf[i]
-                j_eval += 1
-            if fired >= 0:
-                _state_at(C, n, order, tau_stop, x_hi, x_lo, ybuf)
-                x_hi[:] = ybuf
-                x_lo[:] = 0.0
-                t_hi, t_lo = _two_sum(t_hi, tau_stop + t_lo)
-                event_index = fired
-                status = EVENT
-                break
-            for i in range(n):
-                x_hi[i], x_lo[i] = _two_sum(x_hi[i], d[i] + x_lo[i])
-            if h == rem:
-                t_hi, t_lo = t_end, 0.0
-            else:
-                t_hi, t_lo = _two_sum(t_hi, h + t_lo)
-            if has_events:
-                g_old[:] = g_new
+@numba.njit(cache=True)
+def core(y0, t0, t_end, p, order, w, t_eval, max_steps, y_eval, y_final):
+    """Integrate from t0 to t_end (> t0).  Returns (status, t_final, n_filled, n_steps,
+    event_index, h_min, h_max)."""
+    n = y0.shape[0]
+    rhofac = math.exp(-0.7 / (order - 1)) / math.e ** 2
+    C = np.empty((n_rows, order + 1))
+    x_hi = y0.copy()
+    x_lo = np.zeros(n)
+    x_new = np.empty(n)
+    d = np.empty(n)
+    ybuf = np.empty(n)
+    g_old = np.empty(n_ev)
+    g_new = np.empty(n_ev)
+    gbuf = np.empty(n_ev)
+    t_hi, t_lo = t0, 0.0
+    n_eval = t_eval.shape[0]
+    j_eval = 0
+    while j_eval < n_eval and t_eval[j_eval] <= t0:
         for i in range(n):
-            y_final[i] = x_hi[i] + x_lo[i]
-        return status, t_hi + t_lo, j_eval, n_steps, event_index, h_min, h_max
+            y_eval[i, j_eval] = y0[i]
+        j_eval += 1
+    status = SUCCESS
+    event_index = -1
+    n_steps = 0
+    h_min, h_max = math.inf, 0.0
+    if has_events:
+        events(t0, x_hi, p, g_old)
+    while True:
+        rem = (t_end - t_hi) - t_lo
+        if rem <= 0.0:
+            break
+        if n_steps >= max_steps:
+            status = MAX_STEPS
+            break
+        coeffs(t_hi, x_hi, p, order, C)
+        h = _step_size(C, x_hi, n, order, w, rhofac)
+        if math.isnan(h):
+            status = NON_FINITE
+            break
+        if h >= rem:                    # also h = inf: all coefficients vanish
+            h = rem
+        if h <= 0.0 or t_hi + (h + t_lo) == t_hi and t_lo + h == t_lo:
+            status = STEP_TOO_SMALL
+            break
+        n_steps += 1
+        h_min = min(h_min, h)
+        h_max = max(h_max, h)
+        _horner_delta(C, n, order, h, d)
+        finite = True
+        for i in range(n):
+            x_new[i] = x_hi[i] + (d[i] + x_lo[i])
+            if not math.isfinite(x_new[i]):
+                finite = False
+        if not finite:
+            status = NON_FINITE
+            break
+        tau_stop = h
+        fired = -1
+        if has_events:
+            t_new, _ = _two_sum(t_hi, h + t_lo)
+            events(t_new, x_new, p, g_new)
+            for k in range(n_events):
+                if g_old[k] > 0.0 and g_new[k] <= 0.0:
+                    tr = locate(k, g_old[k], g_new[k], h, t_hi, t_lo, C, n, order,
+                                x_hi, x_lo, p, ybuf, gbuf)
+                    if fired < 0 or tr < tau_stop:
+                        fired = k
+                        tau_stop = tr
+        while j_eval < n_eval:
+            tau = (t_eval[j_eval] - t_hi) - t_lo
+            if tau > tau_stop:
+                break
+            _state_at(C, n, order, tau, x_hi, x_lo, ybuf)
+            for i in range(n):
+                y_eval[i, j_eval] = ybuf[i]
+            j_eval += 1
+        if fired >= 0:
+            _state_at(C, n, order, tau_stop, x_hi, x_lo, ybuf)
+            x_hi[:] = ybuf
+            x_lo[:] = 0.0
+            t_hi, t_lo = _two_sum(t_hi, tau_stop + t_lo)
+            event_index = fired
+            status = EVENT
+            break
+        for i in range(n):
+            x_hi[i], x_lo[i] = _two_sum(x_hi[i], d[i] + x_lo[i])
+        if h == rem:
+            t_hi, t_lo = t_end, 0.0
+        else:
+            t_hi, t_lo = _two_sum(t_hi, h + t_lo)
+        if has_events:
+            g_old[:] = g_new
+    for i in range(n):
+        y_final[i] = x_hi[i] + x_lo[i]
+    return status, t_hi + t_lo, j_eval, n_steps, event_index, h_min, h_max
+'''
 
-    return core
+
+@njit(cache=True)
+def _no_events(t, y, p, out):  # pragma: no cover - placeholder, never called without events
+    pass
+
+
+def _build_core(coeffs, events, n_events, n_rows):
+    from symtop_gen.propagators.specialise import specialise
+    consts = {"has_events": n_events > 0, "n_events": n_events, "n_ev": max(n_events, 1),
+              "n_rows": n_rows}
+    return specialise("taylor", _CORE_PROLOGUE, {"coeffs": coeffs, "events": events}, consts,
+                      _CORE_TEMPLATE).core
 
 
 _CACHE = {}
 
 
 def make_taylor_solver(coeffs, n_rows, events=None, n_events=0):
-    """The compiled core for a coefficient kernel (cached per (kernel, events))."""
+    """The compiled core for a coefficient kernel (cached per (kernel, events, n_events,
+    n_rows) in the process, and on disk when the kernel and events can be imported by module
+    and name: symtop_gen.propagators.specialise)."""
     key = (coeffs, events, n_events, n_rows)
     if key not in _CACHE:
-        ev = events
-        if ev is None:
-            @njit
-            def ev(t, y, p, out):  # pragma: no cover - never called without events
-                pass
-        _CACHE[key] = _build_core(coeffs, ev, n_events, n_rows)
+        _CACHE[key] = _build_core(coeffs, _no_events if events is None else events, n_events,
+                                  n_rows)
     return _CACHE[key]
 
 
@@ -310,6 +326,7 @@ def simulate_taylor(sc, y0, t_end, p_hat, P, tol=2.0 ** -52, t_eval=None, mean_r
     # p_hat along Z (or no pressure): the kernel with p_X = p_Y = 0 substituted (fewer
     # operations), unrolled when generated for this order
     name = "taylor_scaled_z" if (P == 0.0 or p_hat[0] == p_hat[1] == 0.0) else "taylor_scaled"
+    from symtop_gen.generated import taylor_unrolled as GU   # ~200 kB: only when used
     kernel = (getattr(GU, f"{name}_{order}") if order in GU.UNROLLED.get(name, ())
               else getattr(GT, name))
     if name == "taylor_scaled_z" and p_hat[0] == p_hat[1] == 0.0:
