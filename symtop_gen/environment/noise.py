@@ -50,8 +50,6 @@ import math
 from typing import Sequence
 
 import numpy as np
-import scipy.fft
-import scipy.signal
 from numba import njit
 
 __all__ = [
@@ -270,6 +268,7 @@ def fft_length(n: int, dt: float, spectrum: PowerLawSpectrum | None = None, *,
     if spectrum is not None and spectrum.lowest_break is not None:
         N = max(N, n + int(math.ceil(pad_cycles / (spectrum.lowest_break * dt))))
     N = max(N, 2)
+    import scipy.fft      # scipy.fft and scipy.signal are imported where used (import time)
     return int(scipy.fft.next_fast_len(N, real=True))
 
 
@@ -324,6 +323,7 @@ def gaussian_series(spectrum: PowerLawSpectrum, n: int, dt: float, rng: np.rando
     X[0] = N * math.sqrt(v[0]) * z[0, 0]      # DC: real, variance v_0
     if N % 2 == 0:                            # Nyquist bin: real, carries the full v_M
         X[M] = N * math.sqrt(v[M]) * z[0, M]
+    import scipy.fft
     x = scipy.fft.irfft(X, N)
     return np.ascontiguousarray(x[:n])
 
@@ -350,6 +350,7 @@ def sample_moment_errors(spectrum: PowerLawSpectrum, n: int, dt: float, *,
     V[0] *= 2.0                         # irfft weights bins 0 (and N/2) once, others twice
     if N % 2 == 0:
         V[-1] *= 2.0
+    import scipy.fft
     C = scipy.fft.irfft(V, N) * (N / 2.0)    # C_m = v_0 + sum_{k>=1} v_k cos(2 pi k m / N)
     C = C[:n]
     w = 2.0 * (n - np.arange(n, dtype=float))
@@ -367,6 +368,7 @@ def estimate_psd(x, dt: float, nperseg: int | None = None, *, detrend: str = "li
     x = np.asarray(x, dtype=float)
     if nperseg is None:
         nperseg = min(len(x), max(256, len(x) // 16))
+    import scipy.signal
     return scipy.signal.welch(x, fs=1.0 / dt, window="hann", nperseg=nperseg,
                               detrend=detrend, scaling="density", return_onesided=True)
 

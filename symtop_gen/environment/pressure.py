@@ -43,8 +43,6 @@ from typing import Callable, ClassVar, NamedTuple, Optional, Sequence
 
 import numpy as np
 from numba import njit
-from scipy.optimize import brentq
-from scipy.stats import norm
 
 from symtop_gen.environment.noise import (PowerLawSpectrum, gaussian_series, interp_uniform, interp_uniform_cubic,
                     interp_uniform_rows, interpolate, synthesis_variance)
@@ -172,6 +170,7 @@ def default_tsi_spectrum(rms_long: float = 1e-3,
         hi_rms = build(q_lo).band_rms(*short_band)
         raise ValueError(f"{owner}.rms_short must be in ({lo_rms:.3g}, {hi_rms:.3g}) for this "
                          f"rms_long and these bands (floor slope in (-8, 0)), got {rms_short!r}")
+    from scipy.optimize import brentq     # here, not at import: scipy.optimize costs ~0.25 s
     q = brentq(resid, q_lo, q_hi, xtol=1e-12)
     return build(q)
 
@@ -201,6 +200,7 @@ def lognormal_from_percentiles(x_lo: float, x_hi: float, q_lo: float = 0.05,
     if not (0 < q_lo < q_hi < 1):
         raise ValueError(f"lognormal_from_percentiles: need 0 < q_lo < q_hi < 1, "
                          f"got {q_lo}, {q_hi}")
+    from scipy.stats import norm          # here, not at import: scipy.stats costs ~0.3 s
     z_lo, z_hi = norm.ppf(q_lo), norm.ppf(q_hi)
     sigma = (math.log(x_hi) - math.log(x_lo)) / (z_hi - z_lo)
     mu = (z_hi * math.log(x_lo) - z_lo * math.log(x_hi)) / (z_hi - z_lo)
