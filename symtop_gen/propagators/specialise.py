@@ -69,22 +69,24 @@ def _package_roots():
     for name in _PACKAGES:
         spec = importlib.util.find_spec(name)
         for loc in (spec.submodule_search_locations or []) if spec else []:
-            roots.append((name, Path(loc).resolve()))
+            roots.append((name, os.path.realpath(loc)))
     return roots
 
 
 @functools.lru_cache(maxsize=None)
 def _package_files():
     """{path: label} of every .py file of the installed symtop_gen tree (subpackages included;
-    a subpackage's folder inside another root is listed under both, harmlessly)."""
+    a subpackage's folder inside another root is listed under both, harmlessly).  Plain
+    strings, not pathlib: this runs in every process before its first core."""
     files = {}
     for name, root in _package_roots():
         for dirpath, dirnames, filenames in os.walk(root):
             dirnames[:] = sorted(d for d in dirnames if d != "__pycache__" and not d.startswith("."))
+            rel = os.path.relpath(dirpath, root).replace(os.sep, "/")
+            prefix = name + "/" if rel == "." else name + "/" + rel + "/"
             for f in filenames:
                 if f.endswith(".py"):
-                    p = Path(dirpath) / f
-                    files.setdefault(p, name + "/" + p.relative_to(root).as_posix())
+                    files.setdefault(os.path.join(dirpath, f), prefix + f)
     return files
 
 
@@ -97,7 +99,8 @@ def package_hash():
     for p, label in sorted(_package_files().items(), key=lambda kv: kv[1]):
         h.update(label.encode())
         h.update(b"\0")
-        h.update(p.read_bytes())
+        with open(p, "rb") as f:
+            h.update(f.read())
         h.update(b"\0")
     return h.hexdigest()[:16]
 
@@ -152,10 +155,11 @@ def _external_sources(fns):
         mod = sys.modules.get(fn.py_func.__module__)
         f = getattr(mod, "__file__", None)
         if f and not fn.py_func.__module__.startswith(_MODULE_PREFIX):
-            p = Path(f).resolve()
+            p = os.path.realpath(f)
             if p not in inside and p not in files:
                 try:
-                    files[p] = p.read_bytes()
+                    with open(p, "rb") as fh:
+                        files[p] = fh.read()
                 except OSError:
                     files[p] = b"<unreadable>"
         stack.extend(_callee_dispatchers(fn))
@@ -220,7 +224,7 @@ def specialise(kind, prologue, funcs, consts, body):
         for part in (numba.__version__, sys.version.split()[0], package_hash()):
             h.update(b"\0" + part.encode())
         for p, data in _external_sources(funcs.values()):
-            h.update(b"\0" + str(p).encode() + b"\0" + data)
+            h.update(b"\0" + p.encode() + b"\0" + data)
         mod_name = "%s%s_%s" % (_MODULE_PREFIX, kind, h.hexdigest()[:20])
         mod = sys.modules.get(mod_name)
         if mod is not None:
