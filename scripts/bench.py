@@ -37,9 +37,17 @@ must be <= 1/5 of the target to certify it).
 Also: the cost of one generated RHS call inside a compiled loop (ns) and from Python (us), and a
 1000-member 30-day ensemble (st.simulate_many) on all cores.
 
+Cold start: what a new process costs before its first result, each in fresh subprocesses
+(median of 5 wall times, the specialised cores already in the disk cache, plus one run with an
+empty SYMTOP_GEN_CACHE_DIR and NUMBA_CACHE_DIR): `import symtop_gen` + a first 30-day
+st.simulate, the same with st.simulate_taylor, and `symtop simulate --config run.toml --days 30
+--out x.npz`.
+
 Usage: scripts/bench.py [--quick] [--out build/bench.md] [--no-heyoka] [--ensemble N] [--astrometry]
+                        [--cold-start]
 --quick: tiny spans, one run each, a small ensemble, no heyoka (a smoke run).
 --astrometry: only the astrometry comparison (and its reference), about a minute.
+--cold-start: only the cold-start section, about a minute (more with a cold cache).
 """
 import argparse
 import math
@@ -291,6 +299,105 @@ def astrometry(spans, ref2_by_span, quick, hy):
     return L
 
 
+# ----------------------------------------------------------------------------------------------
+# cold start: fresh processes
+# ----------------------------------------------------------------------------------------------
+_FIRST_RUN = """\
+import time
+t0 = time.perf_counter()
+import math
+import symtop_gen as st
+t1 = time.perf_counter()
+fn = st.simulate_taylor if {taylor} else st.simulate
+r = fn(st.FAME, [0, math.radians(35), 0, 0, 0, 2 * math.pi / 1200], 30 * 86400.0, [0, 0, -1.0],
+       4.514e-6)
+t2 = time.perf_counter()
+assert r.status == 0, r.message
+print(t1 - t0, t2 - t1)
+"""
+_RUN_TOML = """\
+[spacecraft]
+preset = "FAME"
+
+[initial]
+theta_deg = 35.0
+spin_period = 1200.0
+
+[pressure]
+p_hat = [0.0, 0.0, -1.0]
+P = 4.514e-6
+"""
+
+
+def _fresh_process(cmd, env):
+    """(wall s, child's own figures) of one subprocess."""
+    import subprocess
+    t0 = time.perf_counter()
+    out = subprocess.run(cmd, env=env, capture_output=True, text=True)
+    wall = time.perf_counter() - t0
+    if out.returncode != 0:
+        raise RuntimeError(f"{cmd[:3]} failed: {out.stderr[-2000:]}")
+    return wall, out.stdout.split()
+
+
+def cold_start(n=5):
+    """Markdown lines: the three cold-start targets, warm disk cache (median of n fresh
+    processes) and one run each with empty caches."""
+    import tempfile
+    cli = Path(sys.executable).parent / "symtop"
+    tmp = Path(tempfile.mkdtemp(prefix="symtop-bench-"))
+    (tmp / "run.toml").write_text(_RUN_TOML)
+    # Python's defaults (bytecode cached in __pycache__), whatever this shell sets; the last row
+    # repeats the first with PYTHONDONTWRITEBYTECODE=1 (every symtop_gen module compiled from
+    # source at each import), as some environments set it
+    base = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+    simulate = [sys.executable, "-c", _FIRST_RUN.format(taylor=False)]
+    targets = [
+        ("`import symtop_gen` + first 30-day `st.simulate` (FAME)", "1.0", simulate, True, {}),
+        ("`import symtop_gen` + first 30-day `st.simulate_taylor` (FAME)", "1.0",
+         [sys.executable, "-c", _FIRST_RUN.format(taylor=True)], True, {}),
+        ("`symtop simulate --config run.toml --days 30 --out x.npz`", "2.0",
+         ([str(cli)] if cli.exists() else [sys.executable, "-m", "symtop_gen.cli"])
+         + ["simulate", "--config", str(tmp / "run.toml"), "--days", "30",
+            "--out", str(tmp / "x.npz")], False, {}),
+        ("the first row with PYTHONDONTWRITEBYTECODE=1", "1.0", simulate, True,
+         {"PYTHONDONTWRITEBYTECODE": "1"}),
+    ]
+    rows = []
+    for name, target, cmd, split, extra in targets:
+        env0 = dict(base, **extra)
+        _fresh_process(cmd, env0)                       # fills the disk cache if it is empty
+        walls, imports, firsts = [], [], []
+        for _ in range(n):
+            wall, out = _fresh_process(cmd, env0)
+            walls.append(wall)
+            if split:
+                imports.append(float(out[0]))
+                firsts.append(float(out[1]))
+        cold_dir = Path(tempfile.mkdtemp(prefix="cold-", dir=tmp))
+        env = dict(env0, SYMTOP_GEN_CACHE_DIR=str(cold_dir / "symtop_gen"),
+                   NUMBA_CACHE_DIR=str(cold_dir / "numba"))
+        cold, _ = _fresh_process(cmd, env)
+        med = statistics.median(walls)
+        rows.append(f"| {name} | {med:.2f} s | "
+                    + (f"{statistics.median(imports):.2f} s + {statistics.median(firsts):.2f} s"
+                       if split else "-")
+                    + f" | {min(walls):.2f} - {max(walls):.2f} s | {cold:.1f} s | <= {target} s |")
+        log("cold start:", rows[-1])
+    L = ["## Cold start (fresh processes)", "",
+         f"`scripts/bench.py --cold-start`, {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}; "
+         f"load average {os.getloadavg()[0]:.2f} at the end (2 cores shared with other work).  "
+         f"Wall time of the whole subprocess (interpreter start included): median of {n} with "
+         f"the specialised cores in the disk cache, then one run with an empty "
+         f"SYMTOP_GEN_CACHE_DIR and NUMBA_CACHE_DIR (everything compiled, and written to the "
+         f"cache).  Python's default bytecode caching unless the row says otherwise.",
+         "", "| fresh process | warm cache, median | of which: import + first run (in the child) "
+         "| range | cold cache | target |", "|---|---:|---:|---:|---:|---:|"]
+    import shutil
+    shutil.rmtree(tmp, ignore_errors=True)
+    return L + rows + [""]
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true", help="tiny spans, one run each (smoke run)")
@@ -299,7 +406,18 @@ def main(argv=None):
     ap.add_argument("--ensemble", type=int, default=None, help="ensemble members (default 1000)")
     ap.add_argument("--astrometry", action="store_true",
                     help="only the astrometry comparison (simulate_taylor vs heyoka), ~1 min")
+    ap.add_argument("--cold-start", action="store_true",
+                    help="only the cold-start section (fresh processes), ~1 min")
     a = ap.parse_args(argv)
+    if a.cold_start:
+        text = "\n".join(["# `scripts/bench.py --cold-start`", "", f"Machine: {machine()}.", ""]
+                         + cold_start())
+        print(text)
+        out = Path(a.out if a.out != str(ROOT / "build" / "bench.md")
+                   else ROOT / "build" / "bench_cold_start.md")
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(text)
+        return 0
     quick = a.quick
     if quick:
         spans = [0.02, 0.1]
@@ -583,6 +701,7 @@ def main(argv=None):
              f"total steps {int(ens.n_steps.sum())}; JIT of the parallel kernel (first call, "
              f"not in the figure) {t_ens_jit:.1f} s.")
     L.append("")
+    L += cold_start(1 if quick else 5)
     text = "\n".join(L)
     print(text)
     out = Path(a.out)
