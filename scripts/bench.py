@@ -330,14 +330,20 @@ P = 4.514e-6
 
 
 def _fresh_process(cmd, env):
-    """(wall s, child's own figures) of one subprocess."""
+    """(wall s, CPU s (user + sys), child's own figures) of one subprocess.  The CPU time is
+    what the process itself costs, much less sensitive than the wall time to other processes
+    on the same cores."""
+    import resource
     import subprocess
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
     out = subprocess.run(cmd, env=env, capture_output=True, text=True)
     wall = time.perf_counter() - t0
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
     if out.returncode != 0:
         raise RuntimeError(f"{cmd[:3]} failed: {out.stderr[-2000:]}")
-    return wall, out.stdout.split()
+    cpu = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
+    return wall, cpu, out.stdout.split()
 
 
 def cold_start(n=5):
@@ -367,22 +373,24 @@ def cold_start(n=5):
     for name, target, cmd, split, extra in targets:
         env0 = dict(base, **extra)
         _fresh_process(cmd, env0)                       # fills the disk cache if it is empty
-        walls, imports, firsts = [], [], []
+        walls, cpus, imports, firsts = [], [], [], []
         for _ in range(n):
-            wall, out = _fresh_process(cmd, env0)
+            wall, cpu, out = _fresh_process(cmd, env0)
             walls.append(wall)
+            cpus.append(cpu)
             if split:
                 imports.append(float(out[0]))
                 firsts.append(float(out[1]))
         cold_dir = Path(tempfile.mkdtemp(prefix="cold-", dir=tmp))
         env = dict(env0, SYMTOP_GEN_CACHE_DIR=str(cold_dir / "symtop_gen"),
                    NUMBA_CACHE_DIR=str(cold_dir / "numba"))
-        cold, _ = _fresh_process(cmd, env)
+        cold, cold_cpu, _ = _fresh_process(cmd, env)
         med = statistics.median(walls)
-        rows.append(f"| {name} | {med:.2f} s | "
+        rows.append(f"| {name} | {med:.2f} s | {statistics.median(cpus):.2f} s | "
                     + (f"{statistics.median(imports):.2f} s + {statistics.median(firsts):.2f} s"
                        if split else "-")
-                    + f" | {min(walls):.2f} - {max(walls):.2f} s | {cold:.1f} s | <= {target} s |")
+                    + f" | {min(walls):.2f} - {max(walls):.2f} s | {cold:.1f} s "
+                    f"({cold_cpu:.1f} s CPU) | <= {target} s |")
         log("cold start:", rows[-1])
     L = ["## Cold start (fresh processes)", "",
          f"`scripts/bench.py --cold-start`, {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}; "
@@ -391,8 +399,9 @@ def cold_start(n=5):
          f"the specialised cores in the disk cache, then one run with an empty "
          f"SYMTOP_GEN_CACHE_DIR and NUMBA_CACHE_DIR (everything compiled, and written to the "
          f"cache).  Python's default bytecode caching unless the row says otherwise.",
-         "", "| fresh process | warm cache, median | of which: import + first run (in the child) "
-         "| range | cold cache | target |", "|---|---:|---:|---:|---:|---:|"]
+         "", "| fresh process | warm cache: wall, median | CPU (user + sys), median | of which "
+         "(wall, in the child): import + first run | wall range | cold cache: wall | target |",
+         "|---|---:|---:|---:|---:|---:|---:|"]
     import shutil
     shutil.rmtree(tmp, ignore_errors=True)
     return L + rows + [""]
