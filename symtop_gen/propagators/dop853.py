@@ -506,7 +506,24 @@ def _build_core(rhs, events, n_events, n_state):
               "n_fixed": -1 if n_state is None else n_state}
     ns = specialise("dop853", _CORE_PROLOGUE, {"rhs": rhs, "events": events}, consts,
                     _kernel_text(n_state) + "\n\n" + _CORE_TEMPLATE)
+    if hasattr(ns, "__file__"):
+        _load_kernels(ns)
     return ns.core
+
+
+def _load_kernels(ns):
+    """Load (or compile) the two step kernels for the argument types the core passes them,
+    before the core itself.  The core calls them by symbol; in the process that compiles the
+    core those symbols resolve to these separately compiled kernels, and a core loaded from
+    numba's cache into a fresh process would otherwise use its own copies of them, whose machine
+    code can differ (fused multiply-adds formed differently: a last-bit difference in some
+    dense-output points).  Loading them first makes a cached core compute exactly what a freshly
+    compiled one does (~5 ms from the cache)."""
+    from numba import float64
+    a1, a2 = float64[::1], float64[:, ::1]
+    stages = (a1,) * _N_STAGES_EXTENDED
+    ns.step_stages.compile((float64, float64, a1, a1, float64, a1) + stages + (a1, a1))
+    ns.dense_stages.compile((float64, float64, a1, a1, a1) + stages + (a1, a2))
 
 
 def make_solver(rhs, events=None, n_events=0, n_state=None):

@@ -66,10 +66,22 @@ def make_ensemble_solver(rhs, events=None, n_events=0, n_state=None):
     run = _ENSEMBLE_CACHE.get(key)
     if run is None:
         from symtop_gen.propagators.specialise import specialise
-        run = specialise("ensemble", "from numba import prange\n", {"core": core}, {},
-                         _RUN_TEMPLATE).run
-        _ENSEMBLE_CACHE[key] = run
+        ns = specialise("ensemble", "from numba import prange\n", {"core": core}, {},
+                        _RUN_TEMPLATE)
+        if hasattr(ns, "__file__"):
+            _load_core(core)
+        run = _ENSEMBLE_CACHE[key] = ns.run
     return run
+
+
+def _load_core(core):
+    """Load (or compile) the DOP853 core for the argument types the parallel kernel passes it
+    (those integrate() passes), before the kernel: as for the step kernels in
+    dop853._load_kernels, a kernel loaded from numba's cache then calls the same machine code
+    as integrate() instead of its own copy of the core, so members stay bit-identical."""
+    from numba import boolean, float64, int64
+    a1, a2 = float64[::1], float64[:, ::1]
+    core.compile((a1, float64, float64, a1, a1, float64, a1, int64, float64, boolean, a2, a1))
 
 
 # The parallel kernel, specialised per DOP853 core by symtop_gen.propagators.specialise into a
