@@ -11,7 +11,6 @@ import textwrap
 from pathlib import Path
 
 import numba
-import numpy as np
 import pytest
 
 from symtop_gen.propagators import dop853
@@ -39,11 +38,21 @@ def test_runtime_reads_the_generated_kernels():
 
 def _probe_module(dirpath, name, rate):
     (dirpath / (name + ".py")).write_text(textwrap.dedent(f"""\
+        import math
+
         import numba
 
         @numba.njit(cache=True)
         def decay(t, y, p, out):
             out[0] = -{rate} * p[0] * y[0]
+
+        @numba.njit(cache=True)
+        def kepler(t, y, p, out):
+            r = math.sqrt(y[0] * y[0] + y[1] * y[1])
+            out[0] = y[2]
+            out[1] = y[3]
+            out[2] = -p[0] * y[0] / (r * r * r)
+            out[3] = -p[0] * y[1] / (r * r * r)
         """))
 
 
@@ -110,34 +119,37 @@ def test_package_hash_is_stable_and_covers_generated():
 
 
 _RUN = """\
-import sys
+import hashlib
+import math
 import numpy as np
-from symtop_gen.propagators.dop853 import integrate, make_solver
-from probe_process import decay
-r = integrate(decay, [1.0], (0.0, 2.0), [0.5], rtol=1e-10, atol=1e-12)
-core = make_solver(decay, n_state=1)
+import symtop_gen as st
+from symtop_gen.models.shield import fully_lit_functions
+from symtop_gen.propagators.dop853 import make_solver
+te = np.linspace(0.0, 30 * 86400.0, 1001)
+r = st.simulate(st.FAME, [0, math.radians(35), 0, 0, 0, 2 * math.pi / 1200], 30 * 86400.0,
+                [0, 0, -1.0], 4.514e-6, t_eval=te)
+core = make_solver(*fully_lit_functions(np.array([0, 0, -1.0])), 3, 6)
 print(core.py_func.__globals__["__file__"])
 print(sum(core.stats.cache_hits.values()))
-print(repr(float(r.y_final[0])))
+print(hashlib.sha256(r.y.tobytes() + r.y_final.tobytes()).hexdigest(), r.n_steps)
 """
 
 
 def test_second_process_reuses_the_specialisation(tmp_path):
     """A fresh process finds the specialisation file the first one wrote, and numba loads the
-    core from its cache instead of compiling it; both give the same result."""
-    _probe_module(tmp_path, "probe_process", 1.0)
-    env = dict(os.environ, SYMTOP_GEN_CACHE_DIR=str(tmp_path / "cache"),
-               NUMBA_CACHE_DIR=str(tmp_path / "numba"),
-               PYTHONPATH=os.pathsep.join([str(tmp_path), os.environ.get("PYTHONPATH", "")]))
+    core from its cache instead of compiling it; the loaded core gives, bit for bit, what the
+    freshly compiled one gave at every dense-output point (the FAME case: with the core's own
+    copies of the step kernels, a few points differed in the last bit)."""
+    env = dict(os.environ, SYMTOP_GEN_CACHE_DIR=str(tmp_path / "cache"))
     runs = []
     for _ in range(2):
         out = subprocess.run([sys.executable, "-c", _RUN], env=env, capture_output=True,
                              text=True, check=True, cwd=tmp_path).stdout.split()
         runs.append(out)
-    (file1, hits1, y1), (file2, hits2, y2) = runs
+    (file1, hits1, y1, n1), (file2, hits2, y2, n2) = runs
     assert Path(file1).parent == tmp_path / "cache" and file1 == file2
     assert int(hits1) == 0 and int(hits2) >= 1
-    assert y1 == y2 and abs(float(y1) - np.exp(-1.0)) < 1e-9
+    assert (y1, n1) == (y2, n2)
     assert len(list((tmp_path / "cache").glob("dop853_*.py"))) == 1
 
 
