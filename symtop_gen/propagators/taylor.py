@@ -273,8 +273,16 @@ def _build_core(coeffs, events, n_events, n_rows):
     from symtop_gen.propagators.specialise import specialise
     consts = {"has_events": n_events > 0, "n_events": n_events, "n_ev": max(n_events, 1),
               "n_rows": n_rows}
-    return specialise("taylor", _CORE_PROLOGUE, {"coeffs": coeffs, "events": events}, consts,
-                      _CORE_TEMPLATE).core
+    ns = specialise("taylor", _CORE_PROLOGUE, {"coeffs": coeffs, "events": events}, consts,
+                    _CORE_TEMPLATE)
+    if hasattr(ns, "__file__"):
+        # as symtop_gen.propagators.dop853._load_kernels: a core loaded from numba's cache then
+        # calls the separately compiled kernel and events, as a freshly compiled core does
+        from numba import float64, int64
+        a1, a2 = float64[::1], float64[:, ::1]
+        coeffs.compile((float64, a1, a1, int64, a2))
+        events.compile((float64, a1, a1, a1))
+    return ns.core
 
 
 _CACHE = {}
