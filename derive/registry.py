@@ -25,6 +25,7 @@ GENERATED = {
     "taylor_scaled": "symtop_gen.derive.taylor:module_taylor_scaled",          # Taylor recurrences
     "taylor_unrolled": "symtop_gen.derive.taylor:module_taylor_unrolled",      # the same, fixed orders
     "exact": "symtop_gen.derive.exact:module_exact",                # exact solution: f(c), E, L.p
+    "dop853_kernels": "symtop_gen.derive.dop853_kernels:module_dop853_kernels",  # DOP853 step kernels
 }
 
 CHECK_ROWS = [

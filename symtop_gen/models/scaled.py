@@ -18,7 +18,6 @@ import numpy as np
 
 from symtop_gen.generated import scaled_state as GX
 from symtop_gen.generated import taylor_scaled as GT
-from symtop_gen.generated import taylor_unrolled as GU
 from symtop_gen.models.shield import EVENT_NAMES, N_P, _check_sc, _drift, body_direction, check_lit, invariants, params_vector
 from symtop_gen.result import SimulationResult
 from symtop_gen.design import precession_rate
@@ -150,6 +149,7 @@ def run_taylor(sc, y0, t_end, p_hat, P, tol=2.0 ** -52, t_eval=None, mean_rates=
     # p_hat along Z (or no pressure): the kernel with p_X = p_Y = 0 substituted (fewer
     # operations), unrolled when generated for this order
     name = "taylor_scaled_z" if (P == 0.0 or p_hat[0] == p_hat[1] == 0.0) else "taylor_scaled"
+    from symtop_gen.generated import taylor_unrolled as GU   # ~200 kB: only when used
     kernel = (getattr(GU, f"{name}_{order}") if order in GU.UNROLLED.get(name, ())
               else getattr(GT, name))
     if name == "taylor_scaled_z" and p_hat[0] == p_hat[1] == 0.0:
