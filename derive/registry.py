@@ -24,6 +24,7 @@ GENERATED = {
     "quaternion": "derive.emit_quaternion:module_quaternion",
     "taylor_scaled": "derive.taylor:module_taylor_scaled",          # issue 3: Taylor recurrences
     "taylor_unrolled": "derive.taylor:module_taylor_unrolled",      # the same, fixed orders
+    "linear_response": "derive.linear_response:module_linear_response",  # section 6: variational equations
 }
 
 CHECK_ROWS = [
@@ -37,6 +38,7 @@ CHECK_ROWS = [
     "derive.diffuse:check_rows",
     "derive.sunline_frame:check_rows",
     "derive.earth_orbit:check_rows",
+    "derive.linear_response:check_rows",
 ]
 
 NUMERIC_CHECKS = [
