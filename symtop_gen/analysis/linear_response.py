@@ -1,0 +1,467 @@
+"""Linear response of the attitude to pressure and direction fluctuations (memo section 6).
+
+Beyond the memo.  No Monte Carlo: the derivation's variational equations
+(derive/linear_response.py -> generated/linear_response.py: ``jacobian_symtop_z``,
+``sensitivity_symtop``, ``attitude_error_jacobian``) about the steady precession give the
+transfer functions, and the fields' own spectra give the PSDs of the attitude and along-scan
+perturbations and the residual a cubic-spline attitude model leaves.
+
+Linearisation point.  p_hat along the Sun line (-Z, momentum flowing away from the Sun), every
+field at its mean pressure: the fused right-hand side with P = 1, k1 = sum_f P_f k1_f,
+k0 = sum_f P_f k0_f (exact for collinear fields: the fully lit torque of each field is
+P_f (k1_f p_z + k0_f)(z x p_body), memo eqs. 47-50).  The steady state keeps theta = theta_0,
+theta' = 0 and the axial rate Omega_z of the run's initial state (memo eq. 14, conserved
+exactly) and solves theta'' = 0 for the node rate (Newton on the generated right-hand side and
+Jacobian; the memo's eq. 57 is its fast-top approximation).  There J and df/dP are constant
+(J has zero phi and psi columns; proved: `make check` rows "linear response"), so
+
+    dy' = J dy + sum_f [ b_P,f dP_f + b_1,f u_1,f + b_2,f u_2,f ],    eps = C dy,
+
+with u_f = d(P_f p_hat_f)_transverse / P_f in the *precessing node frame* (R_z(phi(t)) of the
+reference-frame components; the sensitivities rotate with the node, also proved), eps = (spin
+axis about the line of nodes, spin axis about node y, along-scan) from the generated attitude
+error's Jacobian.  The linearisation uses the pressure *vector* q_f = P_f p_hat_f: to first
+order dP = -dq_Z and u = (dq_X, dq_Y)/P_f, which keeps the wind's 4.3 deg mean aberration in
+the inputs (a fluctuation of its pressure along the tilted direction is partly a transverse
+input) rather than in the linearisation point.
+
+Input spectra (one-sided PSDs, from the field models themselves, environment/pressure.py):
+
+* radiation: dP = P_1au delta, delta with the TSI spectrum (f^-2 between 1/week and 1/(12 h),
+  f^-1.71 floor); its 20" aberration tilt (a transverse input 1e-4 of dP) is neglected;
+* solar wind: P = m N V^2 exactly log-normal, ln V, ln N Gaussian with a common normalised
+  autocorrelation r(tau) (the -5/3 spectrum, flat below f_corr):
+  Cov P = <P>^2 (exp(s_P^2 r) - 1), s_P^2 = s_N^2 + 4 s_V^2 + 4 rho s_N s_V (exact for
+  log-normals); transverse q_X = P theta_x + m N V v_orb, q_Y = P theta_y (first order in the
+  flow angles and v_orb/V), Cov(P theta) = <P>^2 exp(s_P^2 r) sigma_dir^2 r,
+  Cov(m N V) = <m N V>^2 (exp(s_Q^2 r) - 1), s_Q^2 = s_N^2 + s_V^2 + 2 rho s_N s_V.
+  In the node frame each transverse component gets (S_X + S_Y)/2, and the cross-spectra of
+  dP with the transverse inputs average out over a precession period (the node turns the
+  reference X, Y into the node axes; the 1.2e-6 Hz frequency shift this causes is neglected).
+
+Two versions of every input spectrum: ``"physical"`` (the continuous spectra, the answer for
+FAME) and ``"simulated"`` (what the Monte Carlo actually applies: the series synthesised on the
+dt_series grid with its FFT length -- spectral lines at k/(N dt), nothing above the grid's
+Nyquist frequency -- and interpolated by Catmull-Rom, whose kernel response |H_CR(f dt)|^2 and
+images are applied; the kernel is measured from the project's own interpolator).  The latter is
+what the Monte Carlo comparison uses.
+
+Undamped modes.  A rigid body has no damping: J's eigenvalues are 0 (node, spin phase, axial
+integral) and two imaginary pairs, the nutation (coning, ~I_z/I_xy x spin rate) and the slow
+precession mode.  A stationary input drives an undamped mode's amplitude as a random walk, so
+its variance grows ~ t and has no stationary PSD.  The transfer function is split by partial
+fractions, H = H_rest + sum_pairs R/(i omega - lambda): H_rest gives a stationary PSD; each pair
+contributes E[eps^2](t) = |C v|^2 t sum_i |w.b_i|^2 S_i(f_mode) (started at rest, w, v left
+and right eigenvectors), time-averaged over a run of length T: T/2, of which a spline leaves
+the fraction W(f_mode Delta).  Cross terms between the two parts are neglected.
+
+Spline residual: var = integral S_rest(f) W(f Delta) df + sum_modes E[eps^2] W(f_mode Delta),
+with W the time-averaged rejection of the least-squares cubic spline of a dense record
+(:mod:`symtop_gen.analysis.attitude_model`).
+"""
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from symtop_gen.generated import linear_response as GL
+from symtop_gen.generated import shield_torque as GS
+from symtop_gen.generated import symtop_rhs as GR
+
+OUTPUTS = ("spin_axis_1", "spin_axis_2", "along_scan")
+INPUTS = ("P", "u1", "u2")
+
+
+def _params(sc, P, k1, k0):
+    return np.array([sc.I_xy, sc.I_z, 0.0, 0.0, -1.0, P, k1, k0])
+
+
+def torque_coeffs(geom):
+    out = np.empty(2)
+    GS.torque_coefficients(np.ascontiguousarray(geom, dtype=float), out)
+    return float(out[0]), float(out[1])
+
+
+def steady_state(sc, theta, omega_z, k1_tot, k0_tot, dphi0):
+    """(0, theta, 0, Omega, 0, Omega_z - Omega cos theta) with theta'' = 0 (Newton on the
+    generated rhs_symtop_z / jacobian_symtop_z), P = 1, (k1, k0) the summed coefficients."""
+    p = _params(sc, 1.0, k1_tot, k0_tot)
+    om = float(dphi0)
+    out = np.empty(6)
+    Jf = np.empty(36)
+    c = math.cos(theta)
+    for _ in range(50):
+        y = np.array([0.0, theta, 0.0, om, 0.0, omega_z - om * c])
+        GR.rhs_symtop_z(0.0, y, p, out)
+        GL.jacobian_symtop_z(y, p, Jf)
+        J = Jf.reshape(6, 6)
+        d = J[4, 3] - c * J[4, 5]
+        step = out[4] / d
+        om -= step
+        if abs(step) <= 1e-15 * abs(om):
+            break
+    y = np.array([0.0, theta, 0.0, om, 0.0, omega_z - om * c])
+    GR.rhs_symtop_z(0.0, y, p, out)
+    return y, float(abs(out[4]))
+
+
+@dataclass
+class FieldInput:
+    """One field at the linearisation point: mean pressure, its (k1, k0), and the columns
+    b_P (per N/m^2), b_1, b_2 (per rad of transverse direction, node frame)."""
+    name: str
+    P0: float
+    k1: float
+    k0: float
+    b: np.ndarray = None          # (6, 3): columns P, u1, u2
+
+
+@dataclass
+class LinearModel:
+    y_s: np.ndarray
+    J: np.ndarray
+    C: np.ndarray                 # (3, 6)
+    fields: dict = field(default_factory=dict)
+    theta_residual: float = 0.0
+    modes: list = field(default_factory=list)   # (f_mode Hz, v (6,), w (6,), lam)
+
+    def transfer(self, f, name):
+        """H(f) (len(f), 3 outputs, 3 inputs) for field ``name``, complex; and the modal part
+        (same shape) whose poles are the undamped oscillatory modes."""
+        f = np.asarray(f, dtype=float)
+        s = 2j * math.pi * f
+        B = self.fields[name].b
+        A = s[:, None, None] * np.eye(6)[None] - self.J[None]
+        X = np.linalg.solve(A, np.broadcast_to(B, (f.size, 6, 3)))
+        H = np.einsum("oj,fji->foi", self.C, X)
+        Hm = np.zeros_like(H)
+        for fm, v, w, lam in self.modes:
+            for ll, vv, ww in ((lam, v, w), (np.conj(lam), np.conj(v), np.conj(w))):
+                R = np.outer(self.C @ vv, ww @ B)            # (3, 3)
+                Hm += R[None] / (s - ll)[:, None, None]
+        return H, Hm
+
+
+def build(sc, theta, omega_z, dphi0, fields_mean):
+    """The linear model about the steady precession.  fields_mean: [(name, P0, geom)]."""
+    ks = [(n, P0) + torque_coeffs(g) for n, P0, g in fields_mean]
+    k1t = sum(P0 * k1 for _, P0, k1, _ in ks)
+    k0t = sum(P0 * k0 for _, P0, _, k0 in ks)
+    y_s, res = steady_state(sc, theta, omega_z, k1t, k0t, dphi0)
+    Jf = np.empty(36)
+    GL.jacobian_symtop_z(y_s, _params(sc, 1.0, k1t, k0t), Jf)
+    J = Jf.reshape(6, 6).copy()
+    Cf = np.empty(9)
+    GL.attitude_error_jacobian(y_s[:3].copy(), Cf)
+    C = np.zeros((3, 6))
+    C[:, :3] = Cf.reshape(3, 3)
+    m = LinearModel(y_s, J, C, theta_residual=res)
+    Bf = np.empty(36)
+    for n, P0, k1, k0 in ks:
+        GL.sensitivity_symtop(y_s, _params(sc, P0, k1, k0), Bf)
+        Bm = Bf.reshape(6, 6)
+        m.fields[n] = FieldInput(n, P0, k1, k0, np.stack([Bm[:, 0], Bm[:, 1], Bm[:, 2]], axis=1))
+    lam, V = np.linalg.eig(J)
+    lamT, W = np.linalg.eig(J.T)
+    scale = np.max(np.abs(lam))
+    for j in np.argsort(-lam.imag):
+        if lam[j].imag > 1e-9 * scale:
+            k = int(np.argmin(np.abs(lamT - lam[j])))
+            v, w = V[:, j], W[:, k]
+            w = w / (w @ v)
+            m.modes.append((lam[j].imag / (2 * math.pi), v, w, lam[j]))
+    return m
+
+
+# ------------------------------------------------------------------------- input spectra
+def _cr_response(x):
+    """|H_CR(x)|, x = f dt: Fourier transform of the Catmull-Rom kernel, measured by
+    interpolating a unit impulse with the project's interpolator (environment.noise)."""
+    from symtop_gen.environment.noise import interp_uniform_cubic
+    global _CR
+    if _CR is None:
+        imp = np.zeros(9)
+        imp[4] = 1.0
+        s = np.linspace(-2.0, 2.0, 513)
+        h = np.array([interp_uniform_cubic(4.0 + si, 0.0, 1.0, imp) for si in s])
+        xs = np.linspace(0.0, 40.0, 8001)
+        ds = s[1] - s[0]
+        w = np.full(s.size, ds)
+        w[0] = w[-1] = ds / 2
+        Hx = (np.cos(2 * math.pi * xs[:, None] * s[None]) * (w * h)[None]).sum(axis=1)
+        _CR = (xs, Hx)
+    xs, Hx = _CR
+    return np.interp(np.abs(x), xs, Hx, right=0.0)
+
+
+_CR = None
+
+
+def _lines_to_density(lines_var, df):
+    """Periodic-stationary line variances (one-sided, k = 0..N/2) -> density on k df."""
+    return lines_var / df
+
+
+def _fold(f, dt):
+    """Frequency folded into [0, 1/(2 dt)] (the sampled sequence's spectrum is even and
+    periodic with period 1/dt)."""
+    fs = 1.0 / dt
+    g = np.mod(f, fs)
+    return np.where(g > fs / 2, fs - g, g)
+
+
+def _periodic_lines(C):
+    """One-sided line variances of a periodic stationary sequence with covariance C (N,)."""
+    N = C.size
+    X = np.fft.rfft(C).real / N
+    w = X.copy()
+    w[1:] *= 2.0
+    if N % 2 == 0:
+        w[-1] = X[-1]
+    return np.maximum(w, 0.0)
+
+
+def _lognormal_covs(r, wind):
+    """Autocovariances (same lags as r) of P, of P theta_x (= P theta_y), of m N V v_orb."""
+    mv, sv = wind.speed_lognormal
+    mn, sn = wind.density_lognormal
+    rho = wind.rho_ln
+    sP2 = sn * sn + 4 * sv * sv + 4 * rho * sn * sv
+    sQ2 = sn * sn + sv * sv + 2 * rho * sn * sv
+    EP = wind.pressure_mean
+    EQ = wind.mean_ion_mass * math.exp(mn + mv + 0.5 * sQ2)
+    CP = EP * EP * np.expm1(sP2 * r)
+    CPt = EP * EP * np.exp(sP2 * r) * wind.direction_sigma ** 2 * r
+    CQ = (EQ * wind.v_orb) ** 2 * np.expm1(sQ2 * r)
+    return CP, CPt, CQ
+
+
+@dataclass
+class InputSpectra:
+    """One-sided PSDs of each field's inputs (dP in (N/m^2)^2/Hz, u1 = u2 in rad^2/Hz) as
+    callables of f (Hz)."""
+    funcs: dict           # field name -> (S_P(f), S_u(f))
+    kind: str
+
+
+def input_spectra(radiation, wind, kind="physical", n=None, dt_series=300.0):
+    """Input PSDs (module docstring).  kind "simulated" needs the series length n (samples on
+    the dt_series grid) to reproduce the synthesis' FFT length."""
+    from symtop_gen.environment.noise import fft_length, synthesis_bin_variances
+    from symtop_gen.environment.pressure import wind_log_spectrum
+    wspec = wind_log_spectrum(wind.f_corr, wind.slope)
+    tsi = radiation.tsi_spectrum
+    P1 = radiation.P_1au
+    out = {}
+    if kind == "physical":
+        dtf = 2.0
+        N = 2 ** 21
+        df = 1.0 / (N * dtf)
+        fk = df * np.arange(N // 2 + 1)
+        G = np.empty(fk.size)
+        G[1:] = wspec(fk[1:])
+        G[0] = wspec(fk[1])
+        var = wspec.band_variance(0.0, math.inf)
+        r = np.fft.irfft(G * df / var * (N / 2.0), N)    # autocorrelation on lags m dtf
+        r = r / r[0]
+        CP, CPt, CQ = _lognormal_covs(r, wind)
+        SP = _periodic_lines(CP) / df
+        SU = (_periodic_lines(CPt) + 0.5 * _periodic_lines(CQ)) / df / wind.pressure_mean ** 2
+
+        def rad_P(f):
+            return P1 * P1 * tsi(np.maximum(np.asarray(f, float), 1e-12))
+        out[radiation.name] = (rad_P, lambda f: np.zeros(np.shape(f)))
+        out[wind.name] = (lambda f: np.interp(f, fk, SP), lambda f: np.interp(f, fk, SU))
+        return InputSpectra(out, kind)
+    if kind != "simulated":
+        raise ValueError(f"kind must be 'physical' or 'simulated', got {kind!r}")
+    if n is None:
+        raise ValueError("kind='simulated' needs n, the number of series samples")
+    dt = float(dt_series)
+    Nt = fft_length(n, dt, tsi)
+    ft, vt = synthesis_bin_variances(tsi, Nt, dt)
+    dft = 1.0 / (Nt * dt)
+    Dt = P1 * P1 * vt / dft
+    Nw = fft_length(n, dt, wspec)
+    fw, vw = synthesis_bin_variances(wspec, Nw, dt)
+    vw = vw / vw.sum()
+    dfw = 1.0 / (Nw * dt)
+    X = vw * (Nw / 2.0)
+    X[0] = vw[0] * Nw
+    if Nw % 2 == 0:
+        X[-1] = vw[-1] * Nw
+    r = np.fft.irfft(X, Nw)
+    CP, CPt, CQ = _lognormal_covs(r, wind)
+    DP = _periodic_lines(CP) / dfw
+    DU = (_periodic_lines(CPt) + 0.5 * _periodic_lines(CQ)) / dfw / wind.pressure_mean ** 2
+
+    def shaped(fgrid, D):
+        def S(f):
+            f = np.asarray(f, float)
+            return np.interp(_fold(f, dt), fgrid, D) * _cr_response(f * dt) ** 2
+        return S
+    out[radiation.name] = (shaped(ft, Dt), lambda f: np.zeros(np.shape(f)))
+    out[wind.name] = (shaped(fw, DP), shaped(fw, DU))
+    return InputSpectra(out, kind)
+
+
+# ------------------------------------------------------------------------- predictions
+DELTAS = (10.0, 20.0, 30.0, 60.0, 120.0, 300.0, 600.0, 1200.0, 1800.0, 3600.0)
+
+
+@dataclass
+class Prediction:
+    f: np.ndarray                     # (nf,) Hz
+    psd: dict                         # source -> (nf, 3) one-sided PSD of eps, rad^2/Hz (H_rest)
+    psd_full: dict                    # source -> (nf, 3) with the modes' poles (for plots)
+    mode_var: dict                    # source -> (n_modes, 3) E[eps^2] of each mode over T
+    mode_f: list                      # mode frequencies, Hz
+    deltas: np.ndarray
+    residual_rms: dict                # source -> (n_delta, 3) rad
+    model: LinearModel
+    T: float
+
+
+def _field_psd(model, name, spec, f, T):
+    SPf, SUf = spec.funcs[name]
+    SP, SU = SPf(f), SUf(f)
+    H, Hm = model.transfer(f, name)
+    Hr = H - Hm
+    ps = (np.abs(Hr[:, :, 0]) ** 2 * SP[:, None]
+          + (np.abs(Hr[:, :, 1]) ** 2 + np.abs(Hr[:, :, 2]) ** 2) * SU[:, None])
+    pf = (np.abs(H[:, :, 0]) ** 2 * SP[:, None]
+          + (np.abs(H[:, :, 1]) ** 2 + np.abs(H[:, :, 2]) ** 2) * SU[:, None])
+    B = model.fields[name].b
+    mv = []
+    for fm, v, w, lam in model.modes:
+        Cv = np.abs(model.C @ v) ** 2
+        fm_a = np.array([fm])
+        wb = np.abs(w @ B) ** 2
+        drive = wb[0] * SPf(fm_a)[0] + (wb[1] + wb[2]) * SUf(fm_a)[0]
+        mv.append(Cv * drive * T / 2.0)
+    return ps, pf, np.array(mv).reshape(len(model.modes), 3)
+
+
+def frequency_grid(f_lo=1e-7, f_hi=0.25, n=6000):
+    return np.geomspace(f_lo, f_hi, n)
+
+
+SOURCE_FIELDS = {"radiation": ("radiation",), "wind": ("solar_wind",),
+                 "both": ("radiation", "solar_wind")}
+
+
+def predict(model, spec, T, deltas=DELTAS, f=None):
+    """Predicted PSDs and spline residual RMS (rad) of eps for the sources radiation, wind,
+    both (module docstring).  T: run length (s) for the undamped modes' growth."""
+    f = frequency_grid() if f is None else np.asarray(f, float)
+    per = {n: _field_psd(model, n, spec, f, T) for n in model.fields}
+    psd, psd_full, mode_var, res = {}, {}, {}, {}
+    W = {d: None for d in deltas}
+    from symtop_gen.analysis.attitude_model import rejection
+    for d in deltas:
+        W[d] = rejection(f, d)
+    fm = np.array([m[0] for m in model.modes])
+    for s, names in SOURCE_FIELDS.items():
+        psd[s] = sum(per[n][0] for n in names)
+        psd_full[s] = sum(per[n][1] for n in names)
+        mode_var[s] = sum(per[n][2] for n in names)
+        rr = []
+        for d in deltas:
+            v = np.trapezoid(psd[s] * W[d][:, None], f, axis=0)
+            v = v + (mode_var[s] * rejection(fm, d)[:, None]).sum(axis=0)
+            rr.append(np.sqrt(v))
+        res[s] = np.array(rr)
+    return Prediction(f, psd, psd_full, mode_var, list(fm), np.array(deltas, float), res,
+                      model, T)
+
+
+def model_for(sc, cfg, radiation=None, wind=None):
+    """The linear model of a fluctuation run's configuration (analysis.fluctuations)."""
+    from symtop_gen.analysis import fluctuations as FL
+    from symtop_gen.environment.pressure import RadiationField, SolarWindField
+    from symtop_gen.models.fields import field_geom
+    from symtop_gen.models.shield import invariants
+    radiation = radiation or RadiationField()
+    wind = wind or SolarWindField()
+    ref = FL.member_fields(cfg, None, 0, radiation, wind)
+    y0 = FL.initial_state(sc, cfg, float(ref[0].P[0]))
+    omz = float(invariants(sc, y0)[0])
+    fm = [(radiation.name, radiation.P_1au, field_geom(sc, ref[0])),
+          (wind.name, wind.pressure_mean, field_geom(sc, ref[1]))]
+    return build(sc, cfg.sun_angle, omz, y0[3], fm)
+
+
+def predict_for(sc, cfg, kind="physical", radiation=None, wind=None, deltas=DELTAS):
+    """model_for + input_spectra + predict for a fluctuation configuration."""
+    from symtop_gen.environment.pressure import DAY, RadiationField, SolarWindField
+    radiation = radiation or RadiationField()
+    wind = wind or SolarWindField()
+    m = model_for(sc, cfg, radiation, wind)
+    T = cfg.days * DAY
+    n = int(math.ceil(T / cfg.dt_series - 1e-9)) + 1
+    spec = input_spectra(radiation, wind, kind, n=n, dt_series=cfg.dt_series)
+    return predict(m, spec, T, deltas)
+
+
+# ------------------------------------------------------------------------- make check rows
+def numeric_checks():
+    """`make check` rows: the emitted Jacobian and sensitivities against central finite
+    differences of the generated rhs_symtop, and against the SymPy expressions (lambdified)."""
+    from symtop_gen.models.spacecraft import FAME
+    rng = np.random.default_rng(11)
+    k1, k0 = torque_coeffs(FAME.geom)
+    worst_fd, worst_sym = 0.0, 0.0
+    out_p, out_m = np.empty(6), np.empty(6)
+    Jf, Bf = np.empty(36), np.empty(36)
+    pts = []
+    for _ in range(8):
+        y = np.array([rng.uniform(-3, 3), rng.uniform(0.3, 0.9), rng.uniform(-3, 3),
+                      rng.normal() * 1e-4, rng.normal() * 1e-4, 2 * math.pi / 1200])
+        ph = rng.normal(size=3) * 0.1
+        ph[2] = -1.0
+        ph /= np.linalg.norm(ph)
+        p = np.array([FAME.I_xy, FAME.I_z, ph[0], ph[1], ph[2], 4.5e-6, k1, k0])
+        pts.append((y, p))
+        GL.jacobian_symtop(y, p, Jf)
+        GL.sensitivity_symtop(y, p, Bf)
+        J, B = Jf.reshape(6, 6), Bf.reshape(6, 6)
+        for j in range(6):
+            h = 1e-6 * (abs(y[j]) if j >= 3 else 1.0)
+            yp, ym = y.copy(), y.copy()
+            yp[j] += h
+            ym[j] -= h
+            GR.rhs_symtop(0.0, yp, p, out_p)
+            GR.rhs_symtop(0.0, ym, p, out_m)
+            fd = (out_p - out_m) / (2 * h)
+            sc_ = np.max(np.abs(J[3:, j])) + 1e-300
+            worst_fd = max(worst_fd, float(np.max(np.abs(fd[3:] - J[3:, j])) / sc_))
+        for j, pi in enumerate((5, 2, 3, 4, 6, 7)):
+            h = 1e-6 * (abs(p[6]) if pi == 7 else max(1e-6, abs(p[pi])))   # k0 = 0: k1's scale
+            pp, pm = p.copy(), p.copy()
+            pp[pi] += h
+            pm[pi] -= h
+            GR.rhs_symtop(0.0, y, pp, out_p)
+            GR.rhs_symtop(0.0, y, pm, out_m)
+            fd = (out_p - out_m) / (2 * h)
+            sc_ = np.max(np.abs(B[3:, j])) + 1e-300
+            worst_fd = max(worst_fd, float(np.max(np.abs(fd[3:] - B[3:, j])) / sc_))
+    import sympy as sp
+    from symtop_gen.derive import linear_response as DL
+    from symtop_gen.derive import symbols as S
+    from symtop_gen.derive.codegen import PARAMS, STATE
+    syms = list(STATE) + list(PARAMS)
+    fJ = sp.lambdify(syms, DL.jacobian_state(), "numpy")
+    fB = sp.lambdify(syms, DL.jacobian_params(), "numpy")
+    del S
+    for y, p in pts[:3]:
+        GL.jacobian_symtop(y, p, Jf)
+        GL.sensitivity_symtop(y, p, Bf)
+        Js = np.array(fJ(*y, *p), float)
+        Bs = np.array(fB(*y, *p), float)
+        worst_sym = max(worst_sym,
+                        float(np.max(np.abs(Js - Jf.reshape(6, 6))) / np.max(np.abs(Js))),
+                        float(np.max(np.abs(Bs - Bf.reshape(6, 6))) / np.max(np.abs(Bs))))
+    return [("section 6: emitted Jacobian/sensitivities vs finite differences of rhs_symtop "
+             "(max rel)", worst_fd, 1e-6, worst_fd < 1e-6),
+            ("section 6: emitted Jacobian/sensitivities vs the SymPy expressions (max rel)",
+             worst_sym, 1e-12, worst_sym < 1e-12)]
