@@ -46,6 +46,7 @@ NUMERIC_CHECKS = [
     "symtop_gen.analysis.fluctuations:numeric_checks",
     "symtop_gen.models.sunline:numeric_checks",
     "symtop_gen.verify.partly_lit:numeric_checks",
+    "symtop_gen.analysis.linear_response:numeric_checks",
 ]
 
 

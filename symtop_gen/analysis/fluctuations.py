@@ -322,3 +322,243 @@ def numeric_checks():
     err = float(abs(t1[0] - 1.8 / w)) if len(t1) else math.inf
     return [("issue 5: rhs_fields vs Python reference (max rel)", worst, 1e-11, worst < 1e-11),
             ("issue 5: transit time at known scan phase (s)", err, 1e-6, err < 1e-6)]
+
+
+# ---------------------------------------------------------------------------------------------
+# Section 6 as an attitude analyst would do it: secular vs stochastic, what a spline absorbs
+# ---------------------------------------------------------------------------------------------
+DELTAS = (10.0, 20.0, 30.0, 60.0, 120.0, 300.0, 600.0, 1200.0, 1800.0, 3600.0)
+EPS_NAMES = ("spin axis (about the line of nodes)", "spin axis (about node y)", "along-scan")
+
+
+@dataclass
+class AttitudeConfig:
+    """Dense sampling for the attitude-model analysis (SI).  dt_dense <= min(deltas)/5 (Gaia's
+    >= 5 samples per knot interval); rtol tight enough that the integrator's own error in the
+    spin phase psi (~ rtol |psi|, |psi| ~ 450 rad/day) stays far below the residuals."""
+    dt_dense: float = 2.0
+    rtol: float = 1e-13
+    atol: float = 1e-14
+    deltas: tuple = DELTAS
+    welch_nperseg: int = 2 ** 15
+
+    def check(self):
+        if not (math.isfinite(self.dt_dense) and self.dt_dense > 0):
+            raise ValueError(f"dt_dense must be > 0 s, got {self.dt_dense!r}")
+        if min(self.deltas) < 5 * self.dt_dense * (1 - 1e-9):
+            raise ValueError(f"deltas must be >= 5 dt_dense = {5 * self.dt_dense} s "
+                             f"(>= 5 samples per knot interval), got {min(self.deltas)}")
+        return self
+
+
+def own_mean_series(s):
+    """The member's own mean of one series: constant pressure <P>, constant direction
+    <P p_hat>/|<P p_hat>| (the pressure-weighted mean direction, the one the mean torque sees),
+    on the same grid and with the same optics."""
+    q = (s.P[:, None] * s.p_hat).mean(axis=0)
+    ph = q / np.linalg.norm(q)
+    return PressureSeries(s.t0, s.dt, np.full(s.n, float(s.P.mean())), np.tile(ph, (s.n, 1)),
+                          s.name, {"own_mean_of": s.params, "seed": s.seed}, s.seed,
+                          absorbed=s.absorbed, albedo_override=s.albedo_override)
+
+
+def attitude_errors(y_ref, y):
+    """(3, k): the generated attitude error (node frame of y_ref; along-scan last) between two
+    sampled solutions (6, k)."""
+    return _attitude_errors(np.ascontiguousarray(y_ref[:3]), np.ascontiguousarray(y[:3]))
+
+
+def _njit_attitude_errors():
+    import numba
+    from symtop_gen.generated import linear_response as GLR
+
+    @numba.njit(cache=True)
+    def f(a_ref, a):
+        k = a_ref.shape[1]
+        out = np.empty((3, k))
+        buf = np.empty(3)
+        ar = np.empty(3)
+        ap = np.empty(3)
+        for j in range(k):
+            for i in range(3):
+                ar[i] = a_ref[i, j]
+                ap[i] = a[i, j]
+            GLR.attitude_error(ar, ap, buf)
+            out[0, j] = buf[0]
+            out[1, j] = buf[1]
+            out[2, j] = buf[2]
+        return out
+    return f
+
+
+_attitude_errors = _njit_attitude_errors()
+
+
+def _dense_run(sc, fields, y0, te, acfg):
+    from symtop_gen.propagators.dop853 import integrate
+    p = MF.pack_params(sc, fields)
+    r = integrate(MF.rhs_fields, y0, (0.0, te[-1]), p, acfg.rtol, acfg.atol, t_eval=te,
+                  events=MF.events_fields, n_events=3, event_names=MF.EVENT_NAMES)
+    if r.status != 0 or r.y.shape[1] != te.size:
+        raise ValueError(f"a dense run stopped early: {r.message}")
+    return r.y
+
+
+@dataclass
+class AttitudeStats:
+    """Per source: the three attitude-error series split into secular and stochastic parts.
+
+    raw[j]        eps(perturbed vs the ensemble's noise-free run), RMS over time (N, 3)
+    secular[j]    eps(member's own-mean run vs the ensemble's noise-free run), RMS (N, 3)
+    stochastic[j] eps(perturbed vs the member's own-mean run), RMS (N, 3)
+    resid_raw / resid_stoch (N, n_delta, 3): RMS after the cubic-spline attitude model
+    secular_t (N, 3, m) the secular series on a coarse time grid t_coarse; stoch_acf_time (N,)
+    the 1/e time of the stochastic along-scan remainder's autocorrelation (after removing a
+    quadratic); psd_f, psd (n_f, 3): Welch PSD of the stochastic remainder, member average."""
+    source: str
+    raw: np.ndarray
+    secular: np.ndarray
+    stochastic: np.ndarray
+    resid_raw: np.ndarray
+    resid_stoch: np.ndarray
+    t_coarse: np.ndarray
+    secular_t: np.ndarray
+    stoch_t: np.ndarray
+    stoch_acf_time: np.ndarray
+    psd_f: np.ndarray
+    psd: np.ndarray
+
+
+@dataclass
+class AttitudeReport:
+    config: FluctuationConfig
+    acfg: AttitudeConfig
+    deltas: np.ndarray
+    stats: dict = field(default_factory=dict)
+    elapsed: float = 0.0
+
+
+def _acf_time(x, dt):
+    """1/e time (s) of the autocorrelation of x after removing a quadratic (FFT estimate)."""
+    n = x.size
+    tt = np.linspace(-1, 1, n)
+    x = x - np.polyval(np.polyfit(tt, x, 2), tt)
+    F = np.fft.rfft(x, 2 * n)
+    ac = np.fft.irfft(np.abs(F) ** 2)[:n]
+    if ac[0] <= 0:
+        return math.nan
+    ac /= ac[0]
+    below = np.nonzero(ac < math.exp(-1))[0]
+    return float(below[0] * dt) if below.size else math.nan
+
+
+def _attitude_member(sc, cfg, acfg, s, i, radiation, wind, y0, y_ref, te, fits, ic, nper):
+    """One member of one source: (raw, sec, sto RMS (3,) each, resid_raw, resid_stoch
+    (n_delta, 3), secular and stochastic series at ic (3, m), acf time, (f, psd (n_f, 3)))."""
+    from scipy.signal import welch
+    from symtop_gen.analysis.attitude_model import SplineFit
+    if fits is None or not isinstance(fits[0], SplineFit):
+        fits = [SplineFit(te, d) for d in fits]
+    flds = member_fields(cfg, s, i, radiation, wind)
+    own = [own_mean_series(f) for f in flds]
+    y_p = _dense_run(sc, flds, y0, te, acfg)
+    y_m = _dense_run(sc, own, y0, te, acfg)
+    e_raw = attitude_errors(y_ref, y_p)
+    e_sec = attitude_errors(y_ref, y_m)
+    e_sto = attitude_errors(y_m, y_p)
+    rms = [np.sqrt(np.mean(e ** 2, axis=1)) for e in (e_raw, e_sec, e_sto)]
+    rr = np.empty((len(fits), 3))
+    rs = np.empty((len(fits), 3))
+    for k, sf in enumerate(fits):
+        m = sf.interior(1)
+        r = sf.residual(np.vstack([e_raw, e_sto]))
+        q = np.sqrt(np.mean(r[:, m] ** 2, axis=1))
+        rr[k], rs[k] = q[:3], q[3:]
+    acf = _acf_time(e_sto[2], acfg.dt_dense)
+    fw, pw = welch(e_sto, fs=1.0 / acfg.dt_dense, nperseg=nper, detrend="linear", axis=-1)
+    return rms[0], rms[1], rms[2], rr, rs, e_sec[:, ic], e_sto[:, ic], acf, fw, pw.T
+
+
+def run_attitude(sc=FAME, cfg: Optional[FluctuationConfig] = None, sources=SOURCES,
+                 acfg: Optional[AttitudeConfig] = None, radiation=None, wind=None,
+                 n_coarse=200, client=None):
+    """For every member of every source: the perturbed run, a run with the member's own mean
+    pressure and direction (:func:`own_mean_series`, every field), and the ensemble's
+    noise-free run, all from the same initial state, sampled every ``acfg.dt_dense``; the
+    generated attitude error between them; cubic-spline attitude-model residuals for every
+    knot interval in ``acfg.deltas`` (analysis.attitude_model).  ``client``: a
+    dask.distributed Client to run the members on (one task per member; the same compiled
+    core on the same inputs, so the same numbers).  Returns an AttitudeReport."""
+    import time as _time
+    from symtop_gen.analysis.attitude_model import SplineFit
+    t_start = _time.time()
+    cfg = (cfg or FluctuationConfig()).check()
+    acfg = (acfg or AttitudeConfig()).check()
+    radiation = radiation or RadiationField()
+    wind = wind or SolarWindField()
+    T = cfg.days * DAY
+    te = np.linspace(0.0, T, int(round(T / acfg.dt_dense)) + 1)
+    ref_fields = member_fields(cfg, None, 0, radiation, wind)
+    y0 = initial_state(sc, cfg, float(ref_fields[0].P[0]))
+    y_ref = _dense_run(sc, ref_fields, y0, te, acfg)
+    deltas = np.array([d for d in acfg.deltas if d <= T / 2], float)
+    ic = np.linspace(0, te.size - 1, n_coarse).astype(int)
+    rep = AttitudeReport(cfg, acfg, deltas)
+    N = cfg.n_members
+    nper = min(acfg.welch_nperseg, te.size)
+    fits = None if client is not None else [SplineFit(te, d) for d in deltas]
+    for s in sources:
+        if client is None:
+            parts = [_attitude_member(sc, cfg, acfg, s, i, radiation, wind, y0, y_ref, te, fits,
+                                      ic, nper) for i in range(N)]
+        else:
+            futs = [client.submit(_attitude_member, sc, cfg, acfg, s, i, radiation, wind, y0,
+                                  y_ref, te, list(deltas), ic, nper, pure=False)
+                    for i in range(N)]
+            parts = client.gather(futs)
+        col = list(zip(*parts))
+        rep.stats[s] = AttitudeStats(s, np.array(col[0]), np.array(col[1]), np.array(col[2]),
+                                     np.array(col[3]), np.array(col[4]), te[ic],
+                                     np.array(col[5]), np.array(col[6]), np.array(col[7]),
+                                     col[8][0], np.mean(np.array(col[9]), axis=0))
+    rep.elapsed = _time.time() - t_start
+    return rep
+
+
+def cme_case(sc=FAME, cfg: Optional[FluctuationConfig] = None, acfg=None, event=None,
+             member=0, radiation=None):
+    """One CME-like event (environment.pressure.CMEEvent, default: starting at 40 % of the run,
+    12 h, 1000 km/s, density x 4) on member ``member``'s wind ("both" fields): the attitude
+    error of the run with the event against the same member without it (same seeds), sampled
+    densely, and its spline residual for every knot interval.  Returns a dict."""
+    from symtop_gen.analysis.attitude_model import SplineFit
+    from symtop_gen.environment.pressure import CMEEvent
+    cfg = (cfg or FluctuationConfig()).check()
+    acfg = (acfg or AttitudeConfig()).check()
+    T = cfg.days * DAY
+    ev = event or CMEEvent(t_start=0.4 * T, duration=min(12 * 3600.0, 0.3 * T))
+    te = np.linspace(0.0, T, int(round(T / acfg.dt_dense)) + 1)
+    w0 = SolarWindField()
+    w1 = SolarWindField(events=(ev,))
+    base = member_fields(cfg, "both", member, radiation, w0)
+    withe = member_fields(cfg, "both", member, radiation, w1)
+    y0 = initial_state(sc, cfg, float(member_fields(cfg, None, 0)[0].P[0]))
+    y_b = _dense_run(sc, base, y0, te, acfg)
+    y_e = _dense_run(sc, withe, y0, te, acfg)
+    e = attitude_errors(y_b, y_e)
+    deltas = np.array([d for d in acfg.deltas if d <= T / 2], float)
+    res = np.empty((deltas.size, 3))
+    during = (te >= ev.t_start) & (te <= ev.t_start + ev.duration)
+    res_during = np.empty((deltas.size, 3))
+    for k, d in enumerate(deltas):
+        sf = SplineFit(te, d)
+        r = sf.residual(e)
+        m = sf.interior(1)
+        res[k] = np.sqrt(np.mean(r[:, m] ** 2, axis=1))
+        res_during[k] = np.sqrt(np.mean(r[:, during & m] ** 2, axis=1))
+    Pb = base[1].P
+    Pe = withe[1].P
+    return {"event": ev, "t": te, "eps": e, "deltas": deltas, "residual_rms": res,
+            "residual_rms_during": res_during, "series_t": base[1].t, "P_wind": Pe,
+            "P_wind_base": Pb, "max_eps": np.max(np.abs(e), axis=1),
+            "end_eps": e[:, -1].copy()}

@@ -240,100 +240,299 @@ def _fmt(x, unit):
     return f"{x:.3g} {unit}"
 
 
-def section_fluctuations(out, size, seed, plt, runner, client, cmd):
+def _q(x, p):
+    return float(np.nanpercentile(x, p)) if np.size(x) else math.nan
+
+
+HEADLINE_DELTA = 60.0     # s: the knot interval the headline is stated at
+MAS = ARCSEC * 1e3
+
+
+def _rms_members(x, axis=0):
+    """Ensemble RMS over members and its standard error (from the spread of the squares)."""
+    x2 = np.asarray(x, float) ** 2
+    n = x2.shape[axis]
+    m = np.nanmean(x2, axis=axis)
+    se = np.nanstd(x2, axis=axis, ddof=1) / math.sqrt(n) if n > 1 else np.full(np.shape(m), np.nan)
+    r = np.sqrt(m)
+    return r, se / (2 * np.maximum(r, 1e-300))
+
+
+def _growth_exponent(t, rms):
+    """Slope of log RMS against log t over the run's second half (secular growth law)."""
+    m = (t > 0.5 * t[-1]) & (rms > 0)
+    if m.sum() < 3:
+        return math.nan
+    return float(np.polyfit(np.log(t[m]), np.log(rms[m]), 1)[0])
+
+
+def section_attitude(out, size, seed, plt, cmd, client=None):
+    """Sections 5-7: secular vs stochastic, the attitude-model residual against the knot
+    interval (Monte Carlo and linear response), and a CME."""
     import symtop_gen as st
     from symtop_gen.analysis import fluctuations as FL
+    from symtop_gen.analysis import linear_response as LR
+    sc = st.FAME
     cfg = FL.FluctuationConfig(n_members=size["n_members"], days=size["days"], seed=seed)
+    acfg = FL.AttitudeConfig()
+    rep = FL.run_attitude(sc, cfg, acfg=acfg, client=client)
     t0 = time.time()
-    rep = FL.run(st.FAME, cfg, runner=runner, client=client)
-    elapsed = time.time() - t0
+    pred_sim = LR.predict_for(sc, cfg, "simulated")
+    t_sim = time.time() - t0
+    t0 = time.time()
+    pred_phys = LR.predict_for(sc, cfg, "physical")
+    t_phys = time.time() - t0
+    deltas = rep.deltas
+    di = {float(d): k for k, d in enumerate(deltas)}
+    kh = di.get(HEADLINE_DELTA, 0)
     w = 2 * math.pi / cfg.spin_period
+    cols = {"radiation": "C1", "wind": "C0", "both": "C3"}
     (out / "series").mkdir(exist_ok=True)
     for s in FL.SOURCES:
         for f in FL.member_fields(cfg, s, 0):
             f.save(out / "series" / f"member0_{s}_{f.name}.npz")
-    tab = ["| source | RMS attitude perturbation | 95 % attitude at end | RMS along-scan timing "
-           "error | as along-scan angle | 95 % abs timing error at end | members ok |",
-           "|---|---|---|---|---|---|---|"]
+    # ---- section 5: secular and stochastic
+    tab5 = ["| source | part | spin axis RMS | along-scan RMS | along-scan RMS at end | time scale |",
+            "|---|---|---|---|---|---|"]
     headline = {}
-    for s, v in rep.stats.items():
-        a, tm = v.over_time()
-        ra, rtm = v.rms_attitude(), v.rms_timing()
-        headline[s] = {"rms_attitude_arcsec": ra * ARCSEC, "rms_timing_s": rtm,
-                       "rms_along_scan_mas": rtm * w * ARCSEC * 1e3}
-        tab.append(f"| {s} | {ra * ARCSEC:.3g} arcsec | {a['p95'][-1] * ARCSEC:.3g} arcsec | "
-                   f"{rtm * 1e3:.3g} ms | {rtm * w * ARCSEC * 1e3:.3g} mas | "
-                   f"{np.nanmax(tm['p95'][-5:]) * 1e3:.3g} ms | "
-                   f"{int(np.sum(v.status == 0))}/{len(v.status)} |")
-    # over time
     fig, ax = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
-    cols = {"radiation": "C1", "wind": "C0", "both": "C3"}
     for s, v in rep.stats.items():
-        a, tm = v.over_time()
-        td = v.t / 86400.0
-        ax[0].plot(td, a["rms"] * ARCSEC, color=cols[s], label=f"{s}: RMS")
-        ax[0].fill_between(td, a["p5"] * ARCSEC, a["p95"] * ARCSEC, color=cols[s], alpha=0.15)
-        ts = v.t_stars / 86400.0
-        ax[1].semilogy(ts, tm["rms"] * 1e3, color=cols[s], lw=0.7, label=f"{s}: RMS")
-        ax[1].fill_between(ts, np.maximum(tm["p5"], 1e-9) * 1e3, tm["p95"] * 1e3, color=cols[s],
-                           alpha=0.12)
-    ax[0].set_ylabel("attitude perturbation (arcsec)")
-    ax[0].legend(fontsize=8)
-    ax[1].set_ylabel("|along-scan timing error| (ms)")
+        ax_sec = np.hypot(v.secular_t[:, 0], v.secular_t[:, 1])
+        ax_sto = np.hypot(v.stoch_t[:, 0], v.stoch_t[:, 1])
+        rs_sec = np.sqrt(np.mean(ax_sec ** 2, axis=0))
+        rs_sto = np.sqrt(np.mean(ax_sto ** 2, axis=0))
+        ra_sec = np.sqrt(np.mean(v.secular_t[:, 2] ** 2, axis=0))
+        ra_sto = np.sqrt(np.mean(v.stoch_t[:, 2] ** 2, axis=0))
+        td = v.t_coarse / 86400.0
+        ax[0].semilogy(td[1:], rs_sec[1:] * ARCSEC, color=cols[s], label=f"{s}: secular")
+        ax[0].semilogy(td[1:], rs_sto[1:] * ARCSEC, color=cols[s], ls="--", label=f"{s}: stochastic")
+        ax[1].semilogy(td[1:], ra_sec[1:] * MAS, color=cols[s], label=f"{s}: secular")
+        ax[1].semilogy(td[1:], ra_sto[1:] * MAS, color=cols[s], ls="--", label=f"{s}: stochastic")
+        g_sec = _growth_exponent(v.t_coarse, ra_sec)
+        acf = float(np.nanmedian(v.stoch_acf_time))
+        axis_raw = np.sqrt(np.mean(v.raw[:, 0] ** 2 + v.raw[:, 1] ** 2))
+        axis_sec = np.sqrt(np.mean(v.secular[:, 0] ** 2 + v.secular[:, 1] ** 2))
+        axis_sto = np.sqrt(np.mean(v.stochastic[:, 0] ** 2 + v.stochastic[:, 1] ** 2))
+        a_raw = np.sqrt(np.mean(v.raw[:, 2] ** 2))
+        a_sec = np.sqrt(np.mean(v.secular[:, 2] ** 2))
+        a_sto = np.sqrt(np.mean(v.stochastic[:, 2] ** 2))
+        tab5.append(f"| {s} | raw (vs the ensemble's noise-free run) | {axis_raw * ARCSEC:.3g}\" | "
+                    f"{a_raw * MAS:.3g} mas | | |")
+        tab5.append(f"| {s} | secular (own-mean run vs noise-free) | {axis_sec * ARCSEC:.3g}\" | "
+                    f"{a_sec * MAS:.3g} mas | {ra_sec[-1] * MAS:.3g} mas | grows ~ t^{g_sec:.2f}: "
+                    f"the node drifts at the member's own precession rate (period "
+                    f"{2 * math.pi / abs(rep_prec(pred_sim)) / 86400:.1f} d) |")
+        tab5.append(f"| {s} | stochastic (perturbed vs own-mean run) | {axis_sto * ARCSEC:.3g}\" | "
+                    f"{a_sto * MAS:.3g} mas | {ra_sto[-1] * MAS:.3g} mas | along-scan "
+                    f"autocorrelation 1/e time {acf / 3600:.2g} h (median over members, "
+                    "quadratic removed) |")
+        rr, se = _rms_members(v.resid_stoch[:, :, 2])
+        rraw, _ = _rms_members(v.resid_raw[:, :, 2])
+        headline[s] = {
+            "raw_along_scan_mas": a_raw * MAS, "secular_along_scan_mas": a_sec * MAS,
+            "stochastic_along_scan_mas": a_sto * MAS,
+            "raw_spin_axis_arcsec": axis_raw * ARCSEC,
+            "headline_delta_s": float(deltas[kh]),
+            "residual_along_scan_mas": float(rr[kh] * MAS),
+            "residual_along_scan_raw_mas": float(rraw[kh] * MAS),
+            "residual_along_scan_mas_by_delta": {f"{d:g}": float(x * MAS) for d, x in zip(deltas, rr)},
+            "predicted_simulated_mas_by_delta": {
+                f"{d:g}": float(x * MAS) for d, x in zip(pred_sim.deltas, pred_sim.residual_rms[s][:, 2])},
+            "predicted_physical_mas_by_delta": {
+                f"{d:g}": float(x * MAS) for d, x in zip(pred_phys.deltas, pred_phys.residual_rms[s][:, 2])},
+            # the pre-section-6 names, kept for the callers of headline.json
+            "rms_attitude_arcsec": axis_raw * ARCSEC, "rms_timing_s": a_raw / w,
+            "rms_along_scan_mas": a_raw * MAS}
+    ax[0].set_ylabel("spin-axis error, ensemble RMS (arcsec)")
+    ax[1].set_ylabel("along-scan error, ensemble RMS (mas)")
     ax[1].set_xlabel("time (days)")
-    ax[1].legend(fontsize=8)
-    fig.suptitle(f"FAME-like: {cfg.n_members} members/source, seed {seed}; bands 5-95 %")
+    for a_ in ax:
+        a_.legend(fontsize=7, ncol=3)
+    fig.suptitle(f"FAME-like: secular (solid) and stochastic (dashed) parts, {cfg.n_members} "
+                 f"members/source, seed {seed}")
     fig.tight_layout()
     fig.savefig(out / "fluctuations.png", dpi=110)
     plt.close(fig)
-    # spectra
-    f_spin, f_nut, f_prec = FL.characteristic_frequencies(st.FAME, cfg, rep.y0)
-    fig, ax = plt.subplots(1, 2, figsize=(11, 4))
+    # ---- section 6: attitude-model residual vs knot interval
+    fig, ax = plt.subplots(1, 2, figsize=(12, 4.5))
+    for j, (a_, name, unit, fac) in enumerate(((ax[0], "spin axis (about the line of nodes)", "mas", MAS),
+                                               (ax[1], "along-scan", "mas", MAS))):
+        comp = 0 if j == 0 else 2
+        for s, v in rep.stats.items():
+            r = v.resid_stoch[:, :, comp] * fac
+            rr, se = _rms_members(v.resid_stoch[:, :, comp])
+            a_.fill_between(deltas, np.percentile(r, 5, axis=0), np.percentile(r, 95, axis=0),
+                            color=cols[s], alpha=0.15)
+            a_.errorbar(deltas, rr * fac, yerr=2 * se * fac, fmt="o", ms=3, color=cols[s],
+                        label=f"{s}: Monte Carlo RMS (+-2 s.e.), 5-95 %")
+            a_.plot(pred_sim.deltas, pred_sim.residual_rms[s][:, comp] * fac, "-", color=cols[s],
+                    label=f"{s}: linear response, as simulated")
+            a_.plot(pred_phys.deltas, pred_phys.residual_rms[s][:, comp] * fac, ":", color=cols[s],
+                    label=f"{s}: linear response, physical spectra")
+        a_.set_xscale("log")
+        a_.set_yscale("log")
+        a_.set_ylim(bottom=1e-6)
+        a_.set_xlabel("knot interval Delta (s)")
+        a_.set_ylabel(f"RMS residual after the spline, {name} ({unit})")
+        a_.axvline(1 / (2 * pred_sim.mode_f[0]) if pred_sim.mode_f else 1, color="k", lw=0.6,
+                   ls="--")
+    ax[1].legend(fontsize=6)
+    fig.suptitle("What a cubic-spline attitude model of knot interval Delta leaves (stochastic "
+                 "part); dashed line: half the nutation period")
+    fig.tight_layout()
+    fig.savefig(out / "attitude_model.png", dpi=110)
+    plt.close(fig)
+    tab6 = ["| source | Delta (s) | along-scan residual: MC RMS +- s.e. | MC 5 / 50 / 95 % | "
+            "predicted (as simulated) | predicted (physical spectra) | MC raw (vs noise-free) | "
+            "spin-axis residual MC / predicted |", "|---|---|---|---|---|---|---|---|"]
     for s, v in rep.stats.items():
-        f, pa = FL.spectra(v.attitude * ARCSEC, cfg.dt_sample, nperseg=v.t.size // 2)
-        ax[0].loglog(f[1:], pa[1:], color=cols[s], lw=0.8, label=s)
-        dts = cfg.dt_sample * cfg.star_every
-        e = np.nan_to_num(v.timing[:, :, 0]) * 1e3
-        f2, pt = FL.spectra(e, dts, nperseg=e.shape[1] // 2)
-        ax[1].loglog(f2[1:], pt[1:], color=cols[s], lw=0.8, label=s)
-    for a_ in ax:
-        for fr, nm, ls in ((f_spin, "spin", "--"), (f_nut, "nutation", ":"),
-                           (f_prec, "precession", "-.")):
-            a_.axvline(fr, color="k", ls=ls, lw=0.8, label=nm)
-        a_.set_xlabel("frequency (Hz)")
-        a_.legend(fontsize=7)
-    ax[0].set_ylabel("PSD of attitude perturbation (arcsec^2/Hz)")
-    ax[1].set_ylabel("PSD of timing error, viewport 1 (ms^2/Hz)")
+        rr, se = _rms_members(v.resid_stoch[:, :, 2])
+        rraw, _ = _rms_members(v.resid_raw[:, :, 2])
+        rax, _ = _rms_members(v.resid_stoch[:, :, 0])
+        for k, d in enumerate(deltas):
+            r = v.resid_stoch[:, k, 2] * MAS
+            tab6.append(f"| {s} | {d:g} | {rr[k] * MAS:.3g} +- {se[k] * MAS:.2g} mas | "
+                        f"{_q(r, 5):.3g} / {_q(r, 50):.3g} / {_q(r, 95):.3g} | "
+                        f"{pred_sim.residual_rms[s][k, 2] * MAS:.3g} mas | "
+                        f"{pred_phys.residual_rms[s][k, 2] * MAS:.3g} mas | {rraw[k] * MAS:.3g} mas | "
+                        f"{rax[k] * MAS:.3g} / {pred_sim.residual_rms[s][k, 0] * MAS:.3g} mas |")
+    # spectra: MC Welch of the stochastic part vs the prediction
+    fig, ax = plt.subplots(1, 2, figsize=(12, 4.5))
+    for j, comp in enumerate((0, 2)):
+        for s, v in rep.stats.items():
+            f = v.psd_f[1:]
+            ax[j].loglog(f, v.psd[1:, comp] * MAS ** 2, color=cols[s], lw=0.6, alpha=0.8,
+                         label=f"{s}: Monte Carlo (Welch, members' mean)")
+            ax[j].loglog(pred_sim.f, pred_sim.psd_full[s][:, comp] * MAS ** 2, color=cols[s],
+                         lw=1.2, ls="--", label=f"{s}: linear response, as simulated")
+            ax[j].loglog(pred_phys.f, pred_phys.psd_full[s][:, comp] * MAS ** 2, color=cols[s],
+                         lw=1.0, ls=":", label=f"{s}: physical spectra")
+        for fr, nm, ls in ((1 / cfg.spin_period, "spin", "-."),
+                           (pred_sim.mode_f[0] if pred_sim.mode_f else np.nan, "nutation", ":"),
+                           (1 / (2 * cfg.dt_series), "series Nyquist", "--")):
+            ax[j].axvline(fr, color="k", ls=ls, lw=0.7, label=nm)
+        ax[j].set_xlim(1e-5, 0.25)
+        ax[j].set_ylim(bottom=1e-12)
+        ax[j].set_xlabel("frequency (Hz)")
+    ax[0].set_ylabel("PSD of the spin-axis error about the line of nodes (mas^2/Hz)")
+    ax[1].set_ylabel("PSD of the along-scan error (mas^2/Hz)")
+    ax[1].legend(fontsize=6)
+    fig.suptitle("Stochastic part: Monte Carlo against the linear response (the nutation line "
+                 "grows ~ t: no stationary PSD there)")
     fig.tight_layout()
     fig.savefig(out / "spectra.png", dpi=110)
     plt.close(fig)
-    np.savez_compressed(out / "fluctuations.npz", t=rep.t, y_ref=rep.y_ref, y0=rep.y0, **{
-        f"{s}_{k}": getattr(v, k) for s, v in rep.stats.items()
-        for k in ("attitude", "timing", "t_stars", "status")})
+    # ---- section 7: a CME
+    cme = FL.cme_case(sc, cfg, acfg)
+    ev = cme["event"]
+    fig, ax = plt.subplots(3, 1, figsize=(9, 8), sharex=True)
+    ax[0].semilogy(cme["series_t"] / 86400, cme["P_wind_base"], lw=0.6, label="wind, member 0")
+    ax[0].semilogy(cme["series_t"] / 86400, cme["P_wind"], lw=0.8, label="with the CME")
+    ax[0].set_ylabel("wind pressure (N/m^2)")
+    ax[0].legend(fontsize=7)
+    ax[1].plot(cme["t"] / 86400, np.hypot(cme["eps"][0], cme["eps"][1]) * ARCSEC)
+    ax[1].set_ylabel("spin-axis change (arcsec)")
+    ax[2].plot(cme["t"] / 86400, cme["eps"][2] * MAS)
+    ax[2].set_ylabel("along-scan change (mas)")
+    ax[2].set_xlabel("time (days)")
+    fig.suptitle("One CME-like event: the run with it minus the same member without it")
+    fig.tight_layout()
+    fig.savefig(out / "cme.png", dpi=110)
+    plt.close(fig)
+    tab7 = ["| Delta (s) | along-scan residual, whole run | during the event | spin-axis residual "
+            "(line of nodes), during the event |", "|---|---|---|---|"]
+    for k, d in enumerate(cme["deltas"]):
+        tab7.append(f"| {d:g} | {cme['residual_rms'][k, 2] * MAS:.3g} mas | "
+                    f"{cme['residual_rms_during'][k, 2] * MAS:.3g} mas | "
+                    f"{cme['residual_rms_during'][k, 0] * MAS:.3g} mas |")
+    npz = {}
+    for s, v in rep.stats.items():
+        for k in ("raw", "secular", "stochastic", "resid_raw", "resid_stoch", "t_coarse",
+                  "secular_t", "stoch_t", "stoch_acf_time", "psd_f", "psd"):
+            npz[f"{s}_{k}"] = getattr(v, k)
+        npz[f"{s}_pred_sim"] = pred_sim.residual_rms[s]
+        npz[f"{s}_pred_phys"] = pred_phys.residual_rms[s]
+    np.savez_compressed(out / "fluctuations.npz", deltas=deltas, **npz)
+    hs = headline
+    hd = f"{deltas[kh]:g}"
+    k600 = di.get(600.0, len(deltas) - 1)
     (out / "headline.json").write_text(json.dumps(
         {"seed": seed, "n_members": cfg.n_members, "days": cfg.days, "command": cmd,
-         "sources": headline}, indent=2) + "\n")
-    lines = ["## 5. Fluctuations: attitude perturbation and along-scan timing error", "",
-             f"`symtop_gen.fluctuations.run` ({runner} runner, {elapsed:.0f} s): {cfg.n_members} "
-             f"members per source, {cfg.days:g} days, seed {seed} (member i: radiation seed "
-             f"SeedSequence([{seed}, i, 0]), wind seed SeedSequence([{seed}, i, 1])), pressure "
-             f"series on a {cfg.dt_series:g} s grid (Catmull-Rom), solution sampled every "
-             f"{cfg.dt_sample:g} s, a star planted on each noise-free viewport every "
-             f"{cfg.dt_sample * cfg.star_every:g} s, basic angle "
-             f"{math.degrees(cfg.basic_angle):.1f} deg.  Noise-free run: mean sunlight and the "
-             "mean wind; 'radiation' makes the sunlight fluctuate (TSI spectrum: 0.1 % over days "
-             "to weeks, 0.01 % over minutes), 'wind' the wind (log-normal speed and density, "
-             "-5/3 spectrum, +-5 deg direction scatter, aberration), 'both' both.  Along-scan "
-             f"angle = timing error x spin rate ({w * ARCSEC:.0f} arcsec/s).  Member-0 series are "
-             "in `series/`, all per-member results in `fluctuations.npz`.", "", *tab, "",
-             "![fluctuations](fluctuations.png)", "",
-             "## 6. Power spectra", "",
-             f"Welch spectra averaged over the members (same runs as section 5).  Marked: spin "
-             f"{f_spin:.3e} Hz (20 min), torque-free nutation (coning) {f_nut:.3e} Hz "
-             f"(I_z/I_xy x spin rate, generated `nutation_rate`), steady precession {f_prec:.3e} "
-             f"Hz ({1 / f_prec / 86400:.1f} d; below the lowest resolved frequency of a "
-             f"{cfg.days:g}-day run unless --full).", "", "![spectra](spectra.png)", ""]
+         "headline_delta_s": float(deltas[kh]), "sources": headline}, indent=2) + "\n")
+    nut = pred_sim.mode_f[0] if pred_sim.mode_f else math.nan
+    m = pred_sim.model
+    lines = [
+        "## 5. Fluctuations: the secular drift and the stochastic remainder, apart", "",
+        f"`symtop_gen.analysis.fluctuations.run_attitude` ({'dask' if client is not None else 'local'}, {rep.elapsed:.0f} s): {cfg.n_members} "
+        f"members per source, {cfg.days:g} days, seed {seed} (member i: radiation seed "
+        f"SeedSequence([{seed}, i, 0]), wind seed SeedSequence([{seed}, i, 1])), pressure series "
+        f"on a {cfg.dt_series:g} s grid (Catmull-Rom).  Every member is run three ways from the "
+        "same initial state: with its fluctuating fields; with its *own mean* fields (each field's "
+        "time-mean pressure <P> along its pressure-weighted mean direction <P p_hat>/|<P p_hat>|, "
+        "constant); and the ensemble's noise-free run (mean sunlight, mean wind).  "
+        f"Sampled every {acfg.dt_dense:g} s, DOP853 rtol {acfg.rtol:g} (the integrator's own "
+        "spin-phase error ~ rtol |psi| stays below 1e-3 mas).  The attitude error is the "
+        "generated small rotation between two attitudes in the reference's node frame "
+        "(derive/linear_response.py): its spin-axis part (two components; the table gives their "
+        "quadrature sum) and its rotation about the spin axis, which is the **along-scan** error "
+        "of every viewport in the scan plane (= timing error x spin rate, "
+        f"{w * ARCSEC:.0f} arcsec/s).  *Secular* = own-mean run vs noise-free run: what a "
+        "scan-law model with per-member precession parameters absorbs.  *Stochastic* = "
+        "perturbed vs own-mean run.", "", *tab5, "",
+        "![secular and stochastic](fluctuations.png)", "",
+        "The secular drift dominates the raw figures: each realisation's own mean pressure and "
+        "direction set its own precession rate and cone, so the node (and with it the spin "
+        "phase, through the conserved axial rate Omega_z = psi' + phi' cos theta, memo eq. 14) "
+        "runs away steadily from the ensemble's.  The stochastic remainder is what fluctuates "
+        "about the member's own mean.", "",
+        "## 6. What an attitude model cannot absorb", "",
+        "Cubic B-spline attitude model (`symtop_gen.analysis.attitude_model`: least squares, "
+        f"uniform knots every Delta, clamped ends, >= 5 samples per knot; Delta from "
+        f"{deltas[0]:g} s to {deltas[-1]:g} s) fitted to each error component of each member; "
+        "RMS of the residual over the run without the first and last knot interval.  "
+        "Linear response (`symtop_gen.analysis.linear_response`, no Monte Carlo): the emitted "
+        "variational equations (generated/linear_response.py) about the steady precession "
+        f"(theta = {math.degrees(m.y_s[1]):.1f} deg, node rate {m.y_s[3]:.4e} rad/s, spin "
+        f"{m.y_s[5]:.4e} rad/s; theta'' residual {m.theta_residual:.1e}) are time-invariant "
+        "with p_hat along the Sun line and the direction inputs in the precessing node frame "
+        "(proved: `make check` rows 'linear response'); J's eigenvalues are 0 (x4) and "
+        f"+-i 2 pi x {nut:.4e} Hz (the nutation).  Transfer functions x the fields' own spectra "
+        "(TSI f^-2 and f^-1.71 floor; wind log-normal P = m N V^2 with the -5/3 spectrum, exact "
+        "log-normal covariance; +-5 deg flow angles and the aberration modulated by the "
+        "pressure) give the PSDs; the spline residual is integral S(f) W(f Delta) df with "
+        "W(x) = 1 - sinc^8(x) / sum_k sinc^8(x + k), the time-averaged rejection of the "
+        "least-squares cubic spline (exact for a dense, long record; method: the spline "
+        "projector's response in frequency).  The undamped nutation is driven as a random walk "
+        "(variance ~ t): it is taken from its modal residue and the drive at its frequency over "
+        f"the run length.  'As simulated' applies what the Monte Carlo applies (the series' "
+        f"spectral lines up to the grid's Nyquist frequency 1/{2 * cfg.dt_series:g} Hz, "
+        "Catmull-Rom images); 'physical' uses the continuous spectra (the answer for FAME).  "
+        f"Prediction time: {t_sim:.2f} s (as simulated), {t_phys:.2f} s (physical).", "",
+        f"**Headline (Delta = {hd} s)**: along-scan error left by the attitude model: "
+        + "; ".join(f"{s} {hs[s]['residual_along_scan_mas']:.2g} mas (raw "
+                    f"{hs[s]['raw_along_scan_mas']:.3g} mas)" for s in hs)
+        + f".  At Delta = {deltas[k600]:g} s: "
+        + "; ".join(f"{s} {_rms_members(rep.stats[s].resid_stoch[:, k600, 2])[0] * MAS:.2g} mas"
+                    for s in rep.stats) + ".", "",
+        *tab6, "", "![attitude model](attitude_model.png)", "",
+        "![spectra](spectra.png)", "",
+        "## 7. A CME", "",
+        f"One CME-like event (`CMEEvent`: start {ev.t_start / 86400:.2f} d, duration "
+        f"{ev.duration / 3600:.1f} h, peak speed {ev.peak_speed / 1e3:.0f} km/s, density x "
+        f"{ev.density_factor:g}) in member 0's wind (both fields fluctuating), against the same "
+        "member without it.  Largest change: spin axis "
+        f"{math.hypot(cme['max_eps'][0], cme['max_eps'][1]) * ARCSEC:.3g}\", along-scan "
+        f"{cme['max_eps'][2] * MAS:.3g} mas; at the end of the run "
+        f"{math.hypot(cme['end_eps'][0], cme['end_eps'][1]) * ARCSEC:.3g}\" and "
+        f"{cme['end_eps'][2] * MAS:.3g} mas (a lasting drift: the impulse changes the "
+        "precession).  What the attitude model leaves of it:", "", *tab7, "",
+        "![cme](cme.png)", ""]
     return lines, headline
+
+
+def rep_prec(pred):
+    """Steady precession rate (rad/s) of a prediction's linear model."""
+    return float(pred.model.y_s[3])
 
 
 def main(argv=None):
@@ -371,7 +570,6 @@ def main(argv=None):
     P = float(RadiationField(fluctuations=False).P_1au)
     t0 = time.time()
     client = cluster = None
-    runner = "local"
     if args.dask:
         from dask.distributed import Client, LocalCluster
         if args.dask == "local":
@@ -380,14 +578,13 @@ def main(argv=None):
             client = Client(cluster)
         else:
             client = Client(args.dask)
-        runner = "dask"
     try:
         lines = ["# symtop-gen results: solar wind plus radiation, fluctuations, what the "
                  "instrument sees", "",
                  f"Made by `{cmd}` (seed {args.seed}; `make results` = the default size).  "
                  "Spacecraft: `st.FAME` (20-min spin, 35 deg Sun angle, ~10-day precession).  "
                  "Frame: Sun-line (+Z to the Sun, +Y ecliptic north).", ""]
-        flu, head = section_fluctuations(out, size, args.seed, plt, runner, client, cmd)
+        flu, head = section_attitude(out, size, args.seed, plt, cmd, client)
         lines += section_precession(out, size, P, plt)
         lines += section_nulling(out, size, plt)
         lines += section_nutation(out, size, P, plt)
@@ -402,8 +599,11 @@ def main(argv=None):
     (out / "report.md").write_text("\n".join(lines) + "\n")
     print(f"wrote {out / 'report.md'}")
     for s, h in head.items():
-        print(f"  {s:9s}: RMS attitude {h['rms_attitude_arcsec']:.3g} arcsec, RMS along-scan "
-              f"timing {h['rms_timing_s'] * 1e3:.3g} ms ({h['rms_along_scan_mas']:.3g} mas)")
+        print(f"  {s:9s}: along-scan after a {h['headline_delta_s']:g} s spline "
+              f"{h['residual_along_scan_mas']:.3g} mas (raw {h['raw_along_scan_mas']:.3g} mas, "
+              f"secular {h['secular_along_scan_mas']:.3g}, stochastic "
+              f"{h['stochastic_along_scan_mas']:.3g}); spin axis raw "
+              f"{h['raw_spin_axis_arcsec']:.3g} arcsec")
     return 0
 
 
