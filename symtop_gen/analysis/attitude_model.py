@@ -55,13 +55,13 @@ class SplineFit:
     The design matrix and the banded normal matrix are built once."""
 
     def __init__(self, t, delta, min_per_knot=MIN_SAMPLES_PER_KNOT):
-        t = np.ascontiguousarray(t, dtype=float)
+        t = np.array(t, dtype=np.float64, order="C")      # a writable copy (the B-spline kernel needs it)
         if t.ndim != 1 or t.size < 8 or np.any(np.diff(t) <= 0):
             raise ValueError("t must be a strictly increasing 1-D array of >= 8 times")
         self.t = t
         self.k, self.delta = knots(float(t[0]), float(t[-1]), float(delta))
         per = self.delta / float(np.max(np.diff(t)))
-        if per < min_per_knot * (1 - 1e-9):
+        if per < min_per_knot * (1 - 1e-3):
             raise ValueError(f"delta = {delta} s gives {per:.2f} samples per knot interval; "
                              f"need >= {min_per_knot} (sample more densely or raise delta)")
         self.n_coef = len(self.k) - DEGREE - 1

@@ -512,8 +512,9 @@ def run_attitude(sc=FAME, cfg: Optional[FluctuationConfig] = None, sources=SOURC
             parts = [_attitude_member(sc, cfg, acfg, s, i, radiation, wind, y0, y_ref, te, fits,
                                       ic, nper) for i in range(N)]
         else:
+            y_ref_f, te_f = client.scatter([y_ref, te], broadcast=True)
             futs = [client.submit(_attitude_member, sc, cfg, acfg, s, i, radiation, wind, y0,
-                                  y_ref, te, list(deltas), ic, nper, pure=False)
+                                  y_ref_f, te_f, list(deltas), ic, nper, pure=False)
                     for i in range(N)]
             parts = client.gather(futs)
         col = list(zip(*parts))

@@ -6,10 +6,13 @@ Writes ``build/results/report.md`` with PNG plots and tables:
 2. the nulling cone angle (memo eqs. 60-61) against the geometry;
 3. nutation amplitude against the initial node rate;
 4. the solar-wind / radiation torque ratio;
-5. fluctuation ensembles (radiation alone, solar wind alone, both): attitude perturbation and
-   along-scan timing error, RMS and percentiles over time;
-6. power spectra of the attitude perturbation and the timing error, with the spin, nutation and
-   precession frequencies marked.
+5. fluctuation ensembles (radiation alone, solar wind alone, both): the attitude error split
+   into the secular drift (each member's own mean fields against the ensemble's noise-free run)
+   and the stochastic remainder (the member against its own mean), spin axis and along-scan;
+6. what a cubic-spline attitude model of knot interval Delta leaves of the stochastic part
+   (Monte Carlo percentiles against the linear-response prediction from the emitted
+   variational equations), and the PSDs of both;
+7. one CME-like event: its effect and what the attitude model leaves of it.
 
 Every section states the command and the seed that made it.  Sizes: default (a few minutes on
 2 cores), ``--full`` (larger ensembles, longer runs), ``--quick`` (a smoke test).
@@ -384,18 +387,36 @@ def section_attitude(out, size, seed, plt, cmd, client=None):
     plt.close(fig)
     tab6 = ["| source | Delta (s) | along-scan residual: MC RMS +- s.e. | MC 5 / 50 / 95 % | "
             "predicted (as simulated) | predicted (physical spectra) | MC raw (vs noise-free) | "
-            "spin-axis residual MC / predicted |", "|---|---|---|---|---|---|---|---|"]
+            "spin-axis residual (both components) MC / predicted |", "|---|---|---|---|---|---|---|---|"]
     for s, v in rep.stats.items():
         rr, se = _rms_members(v.resid_stoch[:, :, 2])
         rraw, _ = _rms_members(v.resid_raw[:, :, 2])
-        rax, _ = _rms_members(v.resid_stoch[:, :, 0])
+        rax, _ = _rms_members(np.hypot(v.resid_stoch[:, :, 0], v.resid_stoch[:, :, 1]))
+        pax = np.hypot(pred_sim.residual_rms[s][:, 0], pred_sim.residual_rms[s][:, 1])
         for k, d in enumerate(deltas):
             r = v.resid_stoch[:, k, 2] * MAS
             tab6.append(f"| {s} | {d:g} | {rr[k] * MAS:.3g} +- {se[k] * MAS:.2g} mas | "
                         f"{_q(r, 5):.3g} / {_q(r, 50):.3g} / {_q(r, 95):.3g} | "
                         f"{pred_sim.residual_rms[s][k, 2] * MAS:.3g} mas | "
                         f"{pred_phys.residual_rms[s][k, 2] * MAS:.3g} mas | {rraw[k] * MAS:.3g} mas | "
-                        f"{rax[k] * MAS:.3g} / {pred_sim.residual_rms[s][k, 0] * MAS:.3g} mas |")
+                        f"{rax[k] * MAS:.3g} / {pax[k] * MAS:.3g} mas |")
+    # agreement: MC against the prediction where the residual is above the integration floor
+    agree = []
+    for s, v in rep.stats.items():
+        for comp, nm in ((2, "along-scan"), (0, "spin axis, line of nodes")):
+            x2 = v.resid_stoch[:, :, comp] ** 2
+            mc2 = x2.mean(axis=0)
+            se2 = x2.std(axis=0, ddof=1) / math.sqrt(x2.shape[0]) if x2.shape[0] > 1 else \
+                np.full(mc2.shape, np.nan)
+            pr2 = pred_sim.residual_rms[s][:, comp] ** 2
+            ok = np.sqrt(mc2) > 1e-5 / MAS
+            if not ok.any():
+                continue
+            z = (mc2 - pr2) / se2
+            agree.append(f"{s}, {nm}: MC/predicted RMS "
+                         + ", ".join(f"{np.sqrt(mc2[k] / pr2[k]):.2f} ({deltas[k]:g} s)"
+                                     for k in np.nonzero(ok)[0])
+                         + f"; largest |MC^2 - pred^2| / s.e.(MC^2) = {np.nanmax(np.abs(z[ok])):.1f}")
     # spectra: MC Welch of the stochastic part vs the prediction
     fig, ax = plt.subplots(1, 2, figsize=(12, 4.5))
     for j, comp in enumerate((0, 2)):
@@ -514,7 +535,11 @@ def section_attitude(out, size, seed, plt, cmd, client=None):
         + f".  At Delta = {deltas[k600]:g} s: "
         + "; ".join(f"{s} {_rms_members(rep.stats[s].resid_stoch[:, k600, 2])[0] * MAS:.2g} mas"
                     for s in rep.stats) + ".", "",
-        *tab6, "", "![attitude model](attitude_model.png)", "",
+        *tab6, "",
+        "Monte Carlo against the prediction (knot intervals where the MC residual is above "
+        "1e-5 mas; below it the MC shows its integration floor, ~1e-6 mas, the DOP853 error "
+        "in psi at rtol " f"{acfg.rtol:g}):", "", *[f"* {a}" for a in agree], "",
+        "![attitude model](attitude_model.png)", "",
         "![spectra](spectra.png)", "",
         "## 7. A CME", "",
         f"One CME-like event (`CMEEvent`: start {ev.t_start / 86400:.2f} d, duration "
