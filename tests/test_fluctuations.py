@@ -53,9 +53,13 @@ def test_results_quick_smoke(tmp_path):
     from symtop_gen.analysis.report import main
     assert main(["--quick", "--members", "1", "--days", "0.1", "--out", str(tmp_path)]) == 0
     rep = (tmp_path / "report.md").read_text()
-    for png in ("precession", "nulling", "nutation", "torque_ratio", "fluctuations", "spectra"):
+    for png in ("precession", "nulling", "nutation", "torque_ratio", "fluctuations", "spectra",
+                "attitude_model", "cme"):
         assert (tmp_path / f"{png}.png").stat().st_size > 1000
         assert f"({png}.png)" in rep
     h = json.loads((tmp_path / "headline.json").read_text())
     assert set(h["sources"]) == {"radiation", "wind", "both"} and h["seed"] == 2026
     assert "seed 2026" in rep
+    for s in h["sources"].values():        # the attitude-model headline, the raw figure beside it
+        assert 0 <= s["residual_along_scan_mas"] < s["raw_along_scan_mas"]
+    assert "## 6. What an attitude model cannot absorb" in rep and "## 7. A CME" in rep

@@ -110,11 +110,27 @@ def sinc8_alias_sum(x, n_alias=24):
     return np.sum(np.sinc(x[..., None] + k) ** 8, axis=-1)
 
 
+def gram_symbol(x):
+    """sum_k sinc(x + k)^8 in closed form: the cubic B-spline's Gram sequence (the degree-7
+    B-spline at the integers, (1, 120, 1191, 2416, 1191, 120, 1)/5040) as a cosine series."""
+    c = 2 * math.pi * np.asarray(x, dtype=float)
+    return (2416.0 + 2382.0 * np.cos(c) + 240.0 * np.cos(2 * c) + 2.0 * np.cos(3 * c)) / 5040.0
+
+
 def rejection(f, delta):
     """W(f Delta): time-averaged fraction of a sinusoid's power left by the least-squares cubic
     spline of knot interval delta on a dense, long record (module docstring)."""
     x = np.abs(np.asarray(f, dtype=float)) * float(delta)
-    return 1.0 - np.sinc(x) ** 8 / sinc8_alias_sum(x)
+    g = gram_symbol(x)
+    w = 1.0 - np.sinc(x) ** 8 / g
+    small = x < 0.25          # there 1 - ... cancels: sum the aliases k != 0 directly (~ x^8)
+    if np.any(small):
+        xs = x[small]
+        k = np.concatenate([np.arange(-16, 0), np.arange(1, 17)])
+        num = (np.sin(math.pi * xs) / math.pi) ** 8 * np.sum(1.0 / (xs[:, None] + k) ** 8, axis=1)
+        w = np.array(w, dtype=float)
+        w[small] = num / g[small]
+    return np.maximum(w, 0.0)
 
 
 def residual_variance(f, S, delta):

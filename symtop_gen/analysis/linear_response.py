@@ -254,8 +254,8 @@ def input_spectra(radiation, wind, kind="physical", n=None, dt_series=300.0):
     P1 = radiation.P_1au
     out = {}
     if kind == "physical":
-        dtf = 2.0
-        N = 2 ** 21
+        dtf = 2.0                   # lags of 2 s, 2^20 of them: 0.25 Hz, 24 days
+        N = 2 ** 20
         df = 1.0 / (N * dtf)
         fk = df * np.arange(N // 2 + 1)
         G = np.empty(fk.size)
@@ -404,9 +404,10 @@ def predict_for(sc, cfg, kind="physical", radiation=None, wind=None, deltas=DELT
 
 
 # ------------------------------------------------------------------------- make check rows
-def numeric_checks():
+def numeric_checks(sympy_too=True):
     """`make check` rows: the emitted Jacobian and sensitivities against central finite
-    differences of the generated rhs_symtop, and against the SymPy expressions (lambdified)."""
+    differences of the generated rhs_symtop, and (``sympy_too``) against the SymPy expressions
+    (lambdified; re-derives them, ~1 min)."""
     from symtop_gen.models.spacecraft import FAME
     rng = np.random.default_rng(11)
     k1, k0 = torque_coeffs(FAME.geom)
@@ -445,6 +446,10 @@ def numeric_checks():
             fd = (out_p - out_m) / (2 * h)
             sc_ = np.max(np.abs(B[3:, j])) + 1e-300
             worst_fd = max(worst_fd, float(np.max(np.abs(fd[3:] - B[3:, j])) / sc_))
+    fd_row = ("section 6: emitted Jacobian/sensitivities vs finite differences of rhs_symtop "
+              "(max rel)", worst_fd, 1e-6, worst_fd < 1e-6)
+    if not sympy_too:
+        return [fd_row]
     import sympy as sp
     from symtop_gen.derive import linear_response as DL
     from symtop_gen.derive import symbols as S
@@ -461,7 +466,6 @@ def numeric_checks():
         worst_sym = max(worst_sym,
                         float(np.max(np.abs(Js - Jf.reshape(6, 6))) / np.max(np.abs(Js))),
                         float(np.max(np.abs(Bs - Bf.reshape(6, 6))) / np.max(np.abs(Bs))))
-    return [("section 6: emitted Jacobian/sensitivities vs finite differences of rhs_symtop "
-             "(max rel)", worst_fd, 1e-6, worst_fd < 1e-6),
+    return [fd_row,
             ("section 6: emitted Jacobian/sensitivities vs the SymPy expressions (max rel)",
              worst_sym, 1e-12, worst_sym < 1e-12)]

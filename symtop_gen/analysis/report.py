@@ -338,6 +338,7 @@ def section_attitude(out, size, seed, plt, cmd, client=None):
             "headline_delta_s": float(deltas[kh]),
             "residual_along_scan_mas": float(rr[kh] * MAS),
             "residual_along_scan_raw_mas": float(rraw[kh] * MAS),
+            "predicted_physical_at_headline_mas": float(pred_phys.residual_rms[s][kh, 2] * MAS),
             "residual_along_scan_mas_by_delta": {f"{d:g}": float(x * MAS) for d, x in zip(deltas, rr)},
             "predicted_simulated_mas_by_delta": {
                 f"{d:g}": float(x * MAS) for d, x in zip(pred_sim.deltas, pred_sim.residual_rms[s][:, 2])},
@@ -409,7 +410,8 @@ def section_attitude(out, size, seed, plt, cmd, client=None):
             se2 = x2.std(axis=0, ddof=1) / math.sqrt(x2.shape[0]) if x2.shape[0] > 1 else \
                 np.full(mc2.shape, np.nan)
             pr2 = pred_sim.residual_rms[s][:, comp] ** 2
-            ok = np.sqrt(mc2) > 1e-5 / MAS
+            floor = 3 * math.sqrt(mc2[0])       # the integration floor shows at the shortest Delta
+            ok = (np.sqrt(mc2) > floor) & (np.sqrt(mc2) > 1e-6 / MAS)
             if not ok.any():
                 continue
             z = (mc2 - pr2) / se2
@@ -529,16 +531,32 @@ def section_attitude(out, size, seed, plt, cmd, client=None):
         f"spectral lines up to the grid's Nyquist frequency 1/{2 * cfg.dt_series:g} Hz, "
         "Catmull-Rom images); 'physical' uses the continuous spectra (the answer for FAME).  "
         f"Prediction time: {t_sim:.2f} s (as simulated), {t_phys:.2f} s (physical).", "",
-        f"**Headline (Delta = {hd} s)**: along-scan error left by the attitude model: "
-        + "; ".join(f"{s} {hs[s]['residual_along_scan_mas']:.2g} mas (raw "
+        f"**Headline: along-scan error left by a cubic-spline attitude model of knot interval "
+        f"{hd} s** (20 knots per 20-min spin), from the physical spectra: "
+        + "; ".join(f"{s} {pred_phys.residual_rms[s][kh, 2] * MAS:.2g} mas (Monte Carlo "
+                    f"{hs[s]['residual_along_scan_mas']:.2g} mas, its series resolved only to "
+                    f"1/{2 * cfg.dt_series:g} Hz; raw, against one noise-free run: "
                     f"{hs[s]['raw_along_scan_mas']:.3g} mas)" for s in hs)
-        + f".  At Delta = {deltas[k600]:g} s: "
-        + "; ".join(f"{s} {_rms_members(rep.stats[s].resid_stoch[:, k600, 2])[0] * MAS:.2g} mas"
-                    for s in rep.stats) + ".", "",
+        + f".  At Delta = {deltas[k600]:g} s (longer than half the nutation period, "
+        f"{1 / (2 * nut):.0f} s, so the nutation the fluctuations drive is left): "
+        + "; ".join(f"{s} {pred_phys.residual_rms[s][k600, 2] * MAS:.2g} mas predicted, "
+                    f"{_rms_members(rep.stats[s].resid_stoch[:, k600, 2])[0] * MAS:.2g} mas MC"
+                    for s in rep.stats) + ".  The undamped nutation's share grows ~ sqrt(run "
+        f"length) ({cfg.days:g} days here); a nutation damper would bound it.", "",
         *tab6, "",
-        "Monte Carlo against the prediction (knot intervals where the MC residual is above "
-        "1e-5 mas; below it the MC shows its integration floor, ~1e-6 mas, the DOP853 error "
-        "in psi at rtol " f"{acfg.rtol:g}):", "", *[f"* {a}" for a in agree], "",
+        "Monte Carlo against the prediction, at the knot intervals where the MC residual is "
+        "above 3x its value at the shortest one (there the MC shows its integration floor, "
+        f"~1e-5 mas: the DOP853 error in psi at rtol {acfg.rtol:g}; the spline absorbs the "
+        "rest).  Per-member residual^2 scatter roughly like chi^2 with 2 degrees of freedom "
+        "where the nutation dominates, so the ensemble RMS has a relative standard error "
+        f"~1/sqrt(2 x {cfg.n_members}) ~ {1 / math.sqrt(2 * cfg.n_members):.0%}:", "",
+        *[f"* {a}" for a in agree], "",
+        "Short knot intervals (<~ 120 s) see, in the Monte Carlo, only the Catmull-Rom images of "
+        f"the {cfg.dt_series:g} s series grid; the 'as simulated' prediction treats the "
+        "interpolated input as stationary and so neglects the images' coherence with the base "
+        "band (the interpolant is cyclostationary with the grid period), which matters where "
+        "Delta is commensurate with the grid.  The 'physical' column has no grid: it is the "
+        "answer; the Monte Carlo checks the machinery where its input is resolved.", "",
         "![attitude model](attitude_model.png)", "",
         "![spectra](spectra.png)", "",
         "## 7. A CME", "",

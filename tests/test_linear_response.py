@@ -1,0 +1,100 @@
+"""Section 6: the emitted variational equations and the linear-response prediction."""
+import math
+import time
+
+import numpy as np
+import pytest
+
+from symtop_gen.analysis import fluctuations as FL
+from symtop_gen.analysis import linear_response as LR
+from symtop_gen.generated import linear_response as GL
+from symtop_gen.generated import symtop_rhs as GR
+from symtop_gen.models.spacecraft import FAME
+
+
+def test_emitted_jacobian_against_finite_differences():
+    """(make check also compares with the SymPy expressions.)"""
+    for name, value, limit, ok in LR.numeric_checks(sympy_too=False):
+        assert ok, (name, value, limit)
+
+
+def test_jacobian_z_is_free_of_phi_and_psi():
+    k1, k0 = LR.torque_coeffs(FAME.geom)
+    p = np.array([FAME.I_xy, FAME.I_z, 0.0, 0.0, -1.0, 4.5e-6, k1, k0])
+    y = np.array([0.3, 0.6, -1.2, 7e-6, 1e-6, 5e-3])
+    a, b = np.empty(36), np.empty(36)
+    GL.jacobian_symtop_z(y, p, a)
+    for phi, psi in ((2.0, 0.4), (-1.0, 3.0)):
+        y2 = y.copy()
+        y2[0], y2[2] = phi, psi
+        GL.jacobian_symtop_z(y2, p, b)
+        np.testing.assert_array_equal(a, b)
+    GL.jacobian_symtop(y, p, b)                 # the general form agrees at p_X = p_Y = 0
+    np.testing.assert_allclose(a, b, rtol=1e-13, atol=1e-300)
+
+
+def test_steady_state_and_modes():
+    cfg = FL.FluctuationConfig(days=1.0)
+    m = LR.model_for(FAME, cfg)
+    out = np.empty(6)
+    k1, k0 = LR.torque_coeffs(FAME.geom)
+    P = sum(f.P0 * f.k1 for f in m.fields.values())
+    GR.rhs_symtop_z(0.0, m.y_s, np.array([FAME.I_xy, FAME.I_z, 0, 0, -1.0, 1.0, P, 0.0]), out)
+    assert abs(out[4]) < 1e-22 and abs(out[3]) < 1e-22
+    # one oscillatory pair: the torque-free nutation, I_z Omega_z / (I_xy cos theta_L) ~ 1.1 mHz
+    assert len(m.modes) == 1
+    assert abs(m.modes[0][0] / 1.111e-3 - 1) < 2e-3
+    # along-scan output = d psi + cos(theta) d phi (the spin-axis rotation)
+    np.testing.assert_allclose(m.C[2, :3], [math.cos(m.y_s[1]), 0, 1], rtol=1e-14)
+
+
+def test_prediction_is_fast():
+    cfg = FL.FluctuationConfig(days=4.0)
+    LR.predict_for(FAME, cfg, "simulated")          # warm-up (compiled code, caches)
+    for kind in ("simulated", "physical"):
+        t0 = time.perf_counter()
+        LR.predict_for(FAME, cfg, kind)
+        assert time.perf_counter() - t0 < 1.0, kind
+
+
+def test_prediction_against_a_small_monte_carlo():
+    """The wind's stochastic remainder after 300, 600 and 1200 s splines: Monte Carlo (8
+    members, 0.5 day) against the prediction from the spectra, within 3 standard errors of the
+    ensemble mean square (per-member residual^2 are roughly chi^2 distributed).  (Shorter knot
+    intervals see the Catmull-Rom images of the 300 s series grid, whose coherence with the
+    base band the stationary prediction neglects.)"""
+    cfg = FL.FluctuationConfig(n_members=8, days=0.5, seed=11)
+    dl = (300.0, 600.0, 1200.0)
+    acfg = FL.AttitudeConfig(deltas=dl)
+    rep = FL.run_attitude(FAME, cfg, sources=("wind",), acfg=acfg)
+    pr = LR.predict_for(FAME, cfg, "simulated", deltas=dl)
+    v = rep.stats["wind"]
+    for comp in (0, 2):                    # spin axis (line of nodes), along-scan
+        x2 = v.resid_stoch[:, :, comp] ** 2
+        mc, se = x2.mean(axis=0), x2.std(axis=0, ddof=1) / math.sqrt(x2.shape[0])
+        want = pr.residual_rms["wind"][:, comp] ** 2
+        for k in range(3):
+            assert abs(mc[k] - want[k]) < 3 * se[k] + 0.05 * want[k], (comp, k, mc[k], want[k], se[k])
+    # the secular part is far larger than the stochastic remainder's spline residual
+    assert np.all(v.secular[:, 2] > 100 * v.resid_stoch[:, -1, 2])
+
+
+def test_along_scan_error_is_the_timing_error_times_the_scan_rate():
+    """The generated attitude error's spin-axis rotation against the instrument's transit
+    timing (planted stars, analysis.instrument) for a short run: to first order
+    dt = -eps_3 / (psi' + phi' cos theta)."""
+    from symtop_gen.analysis import instrument as INS
+    cfg = FL.FluctuationConfig(days=0.1)
+    ac = FL.AttitudeConfig()
+    te = np.arange(0.0, 0.1 * 86400 + 1, 20.0)
+    ref = FL.member_fields(cfg, None, 0)
+    y0 = FL.initial_state(FAME, cfg, float(ref[0].P[0]))
+    yr = FL._dense_run(FAME, ref, y0, te, ac)
+    y = FL._dense_run(FAME, FL.member_fields(cfg, "wind", 0), y0, te, ac)
+    ts, e = INS.timing_errors(te, yr, y, every=3)
+    eps = FL.attitude_errors(yr, y)
+    j = np.searchsorted(te, ts)
+    w = yr[5, j] + yr[3, j] * np.cos(yr[1, j])
+    ang = np.abs(eps[:, j]).max()
+    for k in range(2):
+        assert np.max(np.abs(e[:, k] * w + eps[2, j])) < 5 * ang ** 2 + 1e-10
