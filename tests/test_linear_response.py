@@ -49,32 +49,49 @@ def test_steady_state_and_modes():
 
 
 def test_prediction_is_fast():
+    """<= 1 s of CPU (process time: the machine is shared, wall time is not the cost)."""
     cfg = FL.FluctuationConfig(days=4.0)
     LR.predict_for(FAME, cfg, "simulated")          # warm-up (compiled code, caches)
     for kind in ("simulated", "physical"):
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         LR.predict_for(FAME, cfg, kind)
-        assert time.perf_counter() - t0 < 1.0, kind
+        assert time.process_time() - t0 < 1.0, kind
 
 
-def test_prediction_against_a_small_monte_carlo():
-    """The wind's stochastic remainder after 300, 600 and 1200 s splines: Monte Carlo (8
-    members, 0.5 day) against the prediction from the spectra, within 3 standard errors of the
-    ensemble mean square (per-member residual^2 are roughly chi^2 distributed).  (Shorter knot
-    intervals see the Catmull-Rom images of the 300 s series grid, whose coherence with the
-    base band the stationary prediction neglects.)"""
+@pytest.fixture(scope="module")
+def small_mc():
     cfg = FL.FluctuationConfig(n_members=8, days=0.5, seed=11)
-    dl = (300.0, 600.0, 1200.0)
-    acfg = FL.AttitudeConfig(deltas=dl)
-    rep = FL.run_attitude(FAME, cfg, sources=("wind",), acfg=acfg)
-    pr = LR.predict_for(FAME, cfg, "simulated", deltas=dl)
+    dl = (450.0, 900.0, 1800.0)
+    rep = FL.run_attitude(FAME, cfg, sources=("wind",), acfg=FL.AttitudeConfig(deltas=dl))
+    return cfg, dl, rep
+
+
+def test_predicted_psd_against_a_small_monte_carlo(small_mc):
+    """The stochastic remainder's PSD in the band 1e-4 .. 8e-4 Hz (below the nutation line,
+    where the series are resolved): the members' Welch estimate against the prediction, band
+    power within 4 standard errors (from the members' spread) + 10 %."""
+    cfg, dl, rep = small_mc
     v = rep.stats["wind"]
+    pr = LR.predict_for(FAME, cfg, "simulated", deltas=dl)
+    band = (v.psd_f > 1e-4) & (v.psd_f < 8e-4)
+    df = v.psd_f[1] - v.psd_f[0]
+    for comp in (0, 1, 2):
+        mc = v.psd[band, comp].sum() * df
+        want = np.interp(v.psd_f[band], pr.f, pr.psd["wind"][:, comp]).sum() * df
+        nb = band.sum() * cfg.n_members            # independent chi^2_2 bins (one Welch segment)
+        assert abs(mc / want - 1) < 4 / math.sqrt(nb) + 0.1, (comp, mc, want)
+
+
+def test_predicted_residual_against_a_small_monte_carlo(small_mc):
+    """The spline residual (nutation-dominated at these knot intervals: each member's residual^2
+    is then ~ the prediction x an exponential variate, so the mean of 8 lies within a factor
+    [0.2, 3] of the prediction with probability > 99.8 %)."""
+    cfg, dl, rep = small_mc
+    v = rep.stats["wind"]
+    pr = LR.predict_for(FAME, cfg, "simulated", deltas=dl)
     for comp in (0, 2):                    # spin axis (line of nodes), along-scan
-        x2 = v.resid_stoch[:, :, comp] ** 2
-        mc, se = x2.mean(axis=0), x2.std(axis=0, ddof=1) / math.sqrt(x2.shape[0])
-        want = pr.residual_rms["wind"][:, comp] ** 2
-        for k in range(3):
-            assert abs(mc[k] - want[k]) < 3 * se[k] + 0.05 * want[k], (comp, k, mc[k], want[k], se[k])
+        r = (v.resid_stoch[:, :, comp] ** 2).mean(axis=0) / pr.residual_rms["wind"][:, comp] ** 2
+        assert np.all((0.2 < r) & (r < 3.0)), (comp, r)
     # the secular part is far larger than the stochastic remainder's spline residual
     assert np.all(v.secular[:, 2] > 100 * v.resid_stoch[:, -1, 2])
 

@@ -18,6 +18,16 @@ wind (sunlight at its mean), "both" both.  Member i uses the same radiation seed
 wind seed for every source.  Seeds: member i of ensemble seed S has radiation seed
 ``SeedSequence([S, i, 0])`` and wind seed ``SeedSequence([S, i, 1])`` (first 63-bit word).
 
+Section 6 as an attitude analyst would do it (:func:`run_attitude`): every member is also run
+with its *own mean* fields (:func:`own_mean_series`), all runs are sampled densely
+(:class:`AttitudeConfig`), and the generated attitude error (derive/linear_response.py) splits
+the raw perturbation (against the ensemble's noise-free run) into a secular drift (own-mean run
+against the noise-free run: what a scan-law model with per-member precession parameters
+absorbs) and a stochastic remainder (the member against its own mean), whose cubic-spline
+attitude-model residual (analysis.attitude_model) is what limits the astrometry;
+:func:`cme_case` does the same for one CME-like event.  analysis.linear_response predicts the
+remainder's PSD and spline residual without a Monte Carlo.
+
 Runners: ``runner="local"`` integrates all members at once with
 symtop_gen.ensemble.integrate_many (numba prange); ``runner="dask"`` hands chunks of members to a
 ``dask.distributed`` client, each task integrating its members one by one with
@@ -28,9 +38,11 @@ import math
 from dataclasses import dataclass, field, asdict
 from typing import Optional
 
+import numba
 import numpy as np
 
 from symtop_gen.generated import instrument as GIN
+from symtop_gen.generated import linear_response as GLR
 from symtop_gen.analysis import instrument as INS
 from symtop_gen.models import fields as MF
 from symtop_gen.models.shield import invariants
@@ -368,30 +380,22 @@ def attitude_errors(y_ref, y):
     return _attitude_errors(np.ascontiguousarray(y_ref[:3]), np.ascontiguousarray(y[:3]))
 
 
-def _njit_attitude_errors():
-    import numba
-    from symtop_gen.generated import linear_response as GLR
-
-    @numba.njit(cache=True)
-    def f(a_ref, a):
-        k = a_ref.shape[1]
-        out = np.empty((3, k))
-        buf = np.empty(3)
-        ar = np.empty(3)
-        ap = np.empty(3)
-        for j in range(k):
-            for i in range(3):
-                ar[i] = a_ref[i, j]
-                ap[i] = a[i, j]
-            GLR.attitude_error(ar, ap, buf)
-            out[0, j] = buf[0]
-            out[1, j] = buf[1]
-            out[2, j] = buf[2]
-        return out
-    return f
-
-
-_attitude_errors = _njit_attitude_errors()
+@numba.njit(cache=True)
+def _attitude_errors(a_ref, a):
+    k = a_ref.shape[1]
+    out = np.empty((3, k))
+    buf = np.empty(3)
+    ar = np.empty(3)
+    ap = np.empty(3)
+    for j in range(k):
+        for i in range(3):
+            ar[i] = a_ref[i, j]
+            ap[i] = a[i, j]
+        GLR.attitude_error(ar, ap, buf)
+        out[0, j] = buf[0]
+        out[1, j] = buf[1]
+        out[2, j] = buf[2]
+    return out
 
 
 def _dense_run(sc, fields, y0, te, acfg):

@@ -46,17 +46,17 @@ Nyquist frequency -- and interpolated by Catmull-Rom, whose kernel response |H_C
 images are applied; the kernel is measured from the project's own interpolator).  The latter is
 what the Monte Carlo comparison uses.
 
-Undamped modes.  A rigid body has no damping: J's eigenvalues are 0 (node, spin phase, axial
-integral) and two imaginary pairs, the nutation (coning, ~I_z/I_xy x spin rate) and the slow
-precession mode.  A stationary input drives an undamped mode's amplitude as a random walk, so
-its variance grows ~ t and has no stationary PSD.  The transfer function is split by partial
-fractions, H = H_rest + sum_pairs R/(i omega - lambda): H_rest gives a stationary PSD; each pair
-contributes E[eps^2](t) = |C v|^2 t sum_i |w.b_i|^2 S_i(f_mode) (started at rest, w, v left
-and right eigenvectors), time-averaged over a run of length T: T/2, of which a spline leaves
-the fraction W(f_mode Delta).  Cross terms between the two parts are neglected.
+Undamped modes.  A rigid body has no damping: J's eigenvalues are 0 (x4: node, spin phase,
+axial integral, cone) and one imaginary pair, the nutation (coning, ~I_z/I_xy x spin rate).  A
+run started at rest answers an input component at frequency f with the forced response H(f) at
+f *and* a free nutation at f_n of amplitude |M(f)|, M = R/(i omega - lambda) the modal part
+(R = (C v)(w . b), v, w right and left eigenvectors), which never decays; near f_n the two
+merge into a nutation whose amplitude random-walks (variance ~ T).  :func:`predict` takes the
+exact time average over the run (see there); the spline leaves the fraction W(f Delta) of the
+forced part and W(f_n Delta) of the nutation.
 
-Spline residual: var = integral S_rest(f) W(f Delta) df + sum_modes E[eps^2] W(f_mode Delta),
-with W the time-averaged rejection of the least-squares cubic spline of a dense record
+Spline residual: var = integral S(f) [W(f Delta) |H|^2 + W(f_n Delta) |M|^2] df (regularised
+around f_n), W the time-averaged rejection of the least-squares cubic spline of a dense record
 (:mod:`symtop_gen.analysis.attitude_model`).
 """
 import math
@@ -126,20 +126,33 @@ class LinearModel:
     modes: list = field(default_factory=list)   # (f_mode Hz, v (6,), w (6,), lam)
 
     def transfer(self, f, name):
-        """H(f) (len(f), 3 outputs, 3 inputs) for field ``name``, complex; and the modal part
-        (same shape) whose poles are the undamped oscillatory modes."""
+        """H(f) (len(f), 3 outputs, 3 inputs) for field ``name``, complex, and its modal part at
+        the positive-frequency nutation pole, M = (C v)(w . B)/(i omega - lambda).  H - M is
+        computed without cancellation (deflation: J_d = J - sum_pairs lambda v w^T, applied to
+        (I - P_n) B, plus the conjugate pole), so both stay accurate at the pole."""
         f = np.asarray(f, dtype=float)
         s = 2j * math.pi * f
-        B = self.fields[name].b
-        A = s[:, None, None] * np.eye(6)[None] - self.J[None]
-        X = np.linalg.solve(A, np.broadcast_to(B, (f.size, 6, 3)))
-        H = np.einsum("oj,fji->foi", self.C, X)
-        Hm = np.zeros_like(H)
+        B = self.fields[name].b.astype(complex)
+        Jd = self.J.astype(complex)
+        Pn = np.zeros((6, 6), complex)
         for fm, v, w, lam in self.modes:
             for ll, vv, ww in ((lam, v, w), (np.conj(lam), np.conj(v), np.conj(w))):
-                R = np.outer(self.C @ vv, ww @ B)            # (3, 3)
-                Hm += R[None] / (s - ll)[:, None, None]
-        return H, Hm
+                Jd = Jd - ll * np.outer(vv, ww)
+                Pn = Pn + np.outer(vv, ww)
+        Bd = (np.eye(6) - Pn) @ B
+        A = s[:, None, None] * np.eye(6)[None] - Jd[None]
+        X = np.linalg.solve(A, np.broadcast_to(Bd, (f.size, 6, 3)))
+        Hr = np.einsum("oj,fji->foi", self.C, X)
+        M = np.zeros_like(Hr)
+        for fm, v, w, lam in self.modes:
+            M += np.outer(self.C @ v, w @ B)[None] / (s - lam)[:, None, None]
+            Hr += (np.outer(self.C @ np.conj(v), np.conj(w) @ B)[None]
+                   / (s - np.conj(lam))[:, None, None])
+        return Hr + M, M
+
+    def transfer_rest(self, f, name):
+        H, M = self.transfer(f, name)
+        return H - M
 
 
 def build(sc, theta, omega_z, dphi0, fields_mean):
@@ -312,9 +325,10 @@ DELTAS = (10.0, 20.0, 30.0, 60.0, 120.0, 300.0, 600.0, 1200.0, 1800.0, 3600.0)
 @dataclass
 class Prediction:
     f: np.ndarray                     # (nf,) Hz
-    psd: dict                         # source -> (nf, 3) one-sided PSD of eps, rad^2/Hz (H_rest)
-    psd_full: dict                    # source -> (nf, 3) with the modes' poles (for plots)
-    mode_var: dict                    # source -> (n_modes, 3) E[eps^2] of each mode over T
+    psd: dict                         # source -> (nf, 3) forced PSD of eps, rad^2/Hz (NaN in the
+    #                                   window around the nutation, where there is none)
+    psd_full: dict                    # source -> (nf, 3) forced PSD everywhere (for plots)
+    mode_var: dict                    # source -> (1, 3) time-averaged free-nutation variance
     mode_f: list                      # mode frequencies, Hz
     deltas: np.ndarray
     residual_rms: dict                # source -> (n_delta, 3) rad
@@ -322,28 +336,38 @@ class Prediction:
     T: float
 
 
-def _field_psd(model, name, spec, f, T):
+def _avg_factors(dw, T):
+    """Time averages over [0, T] of (1 - e^{-i dw t}) and |1 - e^{-i dw t}|^2 (dw in rad/s)."""
+    x = np.asarray(dw, float) * T
+    small = np.abs(x) < 1e-6
+    xs = np.where(small, 1.0, x)
+    A1 = 1.0 - (1.0 - np.exp(-1j * xs)) / (1j * xs)
+    A2 = 2.0 - 2.0 * np.sin(xs) / xs
+    A1 = np.where(small, 0.5j * x, A1)
+    A2 = np.where(small, x * x / 3.0, A2)
+    return A1, A2
+
+
+def _channels(model, name, spec, f):
+    """Per input channel i (P, u1, u2): S_i(f), H_i(f) (nf, 3 outputs), M_i(f) (modal part at
+    the positive-frequency nutation pole, nf, 3)."""
     SPf, SUf = spec.funcs[name]
-    SP, SU = SPf(f), SUf(f)
-    H, Hm = model.transfer(f, name)
-    Hr = H - Hm
-    ps = (np.abs(Hr[:, :, 0]) ** 2 * SP[:, None]
-          + (np.abs(Hr[:, :, 1]) ** 2 + np.abs(Hr[:, :, 2]) ** 2) * SU[:, None])
-    pf = (np.abs(H[:, :, 0]) ** 2 * SP[:, None]
-          + (np.abs(H[:, :, 1]) ** 2 + np.abs(H[:, :, 2]) ** 2) * SU[:, None])
-    B = model.fields[name].b
-    mv = []
-    for fm, v, w, lam in model.modes:
-        Cv = np.abs(model.C @ v) ** 2
-        fm_a = np.array([fm])
-        wb = np.abs(w @ B) ** 2
-        drive = wb[0] * SPf(fm_a)[0] + (wb[1] + wb[2]) * SUf(fm_a)[0]
-        mv.append(Cv * drive * T / 2.0)
-    return ps, pf, np.array(mv).reshape(len(model.modes), 3)
+    H, M = model.transfer(f, name)
+    S = (SPf(f), SUf(f), SUf(f))
+    return [(S[i], H[:, :, i], M[:, :, i]) for i in range(3)]
 
 
-def frequency_grid(f_lo=1e-7, f_hi=0.25, n=6000):
-    return np.geomspace(f_lo, f_hi, n)
+def frequency_grid(T, f_mode, f_lo=1e-7, f_hi=0.25, n=6000, n_win=3001, win=60.0):
+    """Log grid plus a dense linear window of +-win/(2 pi T) around the nutation frequency
+    (resolves the finite-run resonance, width ~1/T).  Returns (f, in_window mask)."""
+    fl = np.geomspace(f_lo, f_hi, n)
+    if f_mode is None:
+        return fl, np.zeros(fl.size, bool)
+    hw = win / (2 * math.pi * T)
+    fw = np.linspace(f_mode - hw, f_mode + hw, n_win)
+    keep = (fl < fw[0]) | (fl > fw[-1])
+    f = np.concatenate([fl[keep & (fl < f_mode)], fw, fl[keep & (fl > f_mode)]])
+    return f, (f >= fw[0]) & (f <= fw[-1])
 
 
 SOURCE_FIELDS = {"radiation": ("radiation",), "wind": ("solar_wind",),
@@ -352,27 +376,55 @@ SOURCE_FIELDS = {"radiation": ("radiation",), "wind": ("solar_wind",),
 
 def predict(model, spec, T, deltas=DELTAS, f=None):
     """Predicted PSDs and spline residual RMS (rad) of eps for the sources radiation, wind,
-    both (module docstring).  T: run length (s) for the undamped modes' growth."""
-    f = frequency_grid() if f is None else np.asarray(f, float)
-    per = {n: _field_psd(model, n, spec, f, T) for n in model.fields}
-    psd, psd_full, mode_var, res = {}, {}, {}, {}
-    W = {d: None for d in deltas}
+    both.  T: run length (s), started at rest.
+
+    The response from rest to an input component at frequency f is the forced part H(f) at f
+    plus a free nutation at f_n (the undamped pole, modal part M(f) = R/(i omega - lambda)),
+    which persists.  Time-averaged over [0, T], per input channel:
+    outside a window around f_n, W(f)|H|^2 (forced, at f) + W(f_n)|M|^2 (free, at f_n); inside
+    it (|f - f_n| T <~ 10, where the two are not separable and their sum stays finite,
+    growing ~ T: the random walk of the nutation amplitude), W(f_n) times the exact average
+    |H - M|^2 + 2 Re[(H - M)* M A1] + |M|^2 A2, A1 = <1 - e^{-i dw t}>, A2 = <|1 - e^{-i dw
+    t}|^2>.  Frequency integrals on a log grid plus a dense window (frequency_grid)."""
     from symtop_gen.analysis.attitude_model import rejection
-    for d in deltas:
-        W[d] = rejection(f, d)
-    fm = np.array([m[0] for m in model.modes])
+    fm = model.modes[0][0] if model.modes else None
+    lam = model.modes[0][3] if model.modes else 0.0
+    if f is None:
+        f, win = frequency_grid(T, fm)
+    else:
+        f = np.asarray(f, float)
+        win = np.zeros(f.size, bool)
+    dw = 2 * math.pi * f - lam.imag if model.modes else np.zeros(f.size)
+    A1, A2 = _avg_factors(dw, T)
+    chans = {n: _channels(model, n, spec, f) for n in model.fields}
+    Wd = {d: rejection(f, d) for d in deltas}
+    Wn = {d: float(rejection(np.array([fm]), d)[0]) if fm else 0.0 for d in deltas}
+    psd, psd_full, mode_var, res = {}, {}, {}, {}
     for s, names in SOURCE_FIELDS.items():
-        psd[s] = sum(per[n][0] for n in names)
-        psd_full[s] = sum(per[n][1] for n in names)
-        mode_var[s] = sum(per[n][2] for n in names)
+        forced = np.zeros((f.size, 3))
+        free = np.zeros((f.size, 3))
+        joint = np.zeros((f.size, 3))
+        for n in names:
+            for Si, Hi, Mi in chans[n]:
+                Hr = Hi - Mi
+                forced += np.abs(Hi) ** 2 * Si[:, None]
+                free += np.abs(Mi) ** 2 * Si[:, None]
+                joint += (np.abs(Hr) ** 2 + 2 * np.real(np.conj(Hr) * Mi * A1[:, None])
+                          + np.abs(Mi) ** 2 * A2[:, None]) * Si[:, None]
+        out_w = ~win
+        psd_full[s] = forced
+        psd[s] = np.where(out_w[:, None], forced, np.nan)
+        mv = np.trapezoid(np.where(out_w[:, None], free, 0.0), f, axis=0)
+        mv_win = np.trapezoid(np.where(win[:, None], joint, 0.0), f, axis=0)
+        mode_var[s] = (mv + mv_win)[None]
         rr = []
         for d in deltas:
-            v = np.trapezoid(psd[s] * W[d][:, None], f, axis=0)
-            v = v + (mode_var[s] * rejection(fm, d)[:, None]).sum(axis=0)
-            rr.append(np.sqrt(v))
+            v = np.trapezoid(np.where(out_w[:, None], forced * Wd[d][:, None], 0.0), f, axis=0)
+            v = v + Wn[d] * (mv + mv_win)
+            rr.append(np.sqrt(np.maximum(v, 0.0)))
         res[s] = np.array(rr)
-    return Prediction(f, psd, psd_full, mode_var, list(fm), np.array(deltas, float), res,
-                      model, T)
+    return Prediction(f, psd, psd_full, mode_var, [fm] if fm else [], np.array(deltas, float),
+                      res, model, T)
 
 
 def model_for(sc, cfg, radiation=None, wind=None):

@@ -504,10 +504,17 @@ def section_attitude(out, size, seed, plt, cmd, client=None):
         "perturbed vs own-mean run.", "", *tab5, "",
         "![secular and stochastic](fluctuations.png)", "",
         "The secular drift dominates the raw figures: each realisation's own mean pressure and "
-        "direction set its own precession rate and cone, so the node (and with it the spin "
-        "phase, through the conserved axial rate Omega_z = psi' + phi' cos theta, memo eq. 14) "
-        "runs away steadily from the ensemble's.  The stochastic remainder is what fluctuates "
-        "about the member's own mean.", "",
+        "direction set its own precession rate and cone, so the node runs away steadily from "
+        "the ensemble's.  Along-scan, the conserved axial rate Omega_z = psi' + phi' cos theta "
+        "(memo eq. 14; the fully lit torque has no body-z part) makes the rotation about the "
+        "spin axis obey, to first order, d(eps_along)/dt = Omega_phi sin(theta) d theta: the "
+        "along-scan error is the integral of the cone-angle error times the precession rate "
+        "(~1/10 day).  A constant cone offset (radiation: the member's mean pressure against the "
+        "initial node rate set for the ensemble's) gives growth ~ t; a cone drifting ~ t (wind: "
+        "the member's mean flow direction and aberration tilt the mean torque) gives ~ t^2.  "
+        "Both are smooth on the precession time scale: a scan-law model absorbs them.  The "
+        "stochastic remainder is what fluctuates about the member's own mean, with the "
+        "correlation time in the table.", "",
         "## 6. What an attitude model cannot absorb", "",
         "Cubic B-spline attitude model (`symtop_gen.analysis.attitude_model`: least squares, "
         f"uniform knots every Delta, clamped ends, >= 5 samples per knot; Delta from "
