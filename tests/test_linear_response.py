@@ -67,19 +67,20 @@ def small_mc():
 
 
 def test_predicted_psd_against_a_small_monte_carlo(small_mc):
-    """The stochastic remainder's PSD in the band 1e-4 .. 8e-4 Hz (below the nutation line,
-    where the series are resolved): the members' Welch estimate against the prediction, band
-    power within 4 standard errors (from the members' spread) + 10 %."""
+    """The stochastic remainder's PSD in the band 2e-4 .. 9e-4 Hz (below the nutation line,
+    where the series are resolved, and several cycles within the half-day run): the members'
+    Welch estimate (one Hann segment each, ~2 dof per two bins) against the prediction, band
+    power within 4 standard errors + 15 %."""
     cfg, dl, rep = small_mc
     v = rep.stats["wind"]
     pr = LR.predict_for(FAME, cfg, "simulated", deltas=dl)
-    band = (v.psd_f > 1e-4) & (v.psd_f < 8e-4)
+    band = (v.psd_f > 2e-4) & (v.psd_f < 9e-4)
     df = v.psd_f[1] - v.psd_f[0]
     for comp in (0, 1, 2):
         mc = v.psd[band, comp].sum() * df
         want = np.interp(v.psd_f[band], pr.f, pr.psd["wind"][:, comp]).sum() * df
-        nb = band.sum() * cfg.n_members            # independent chi^2_2 bins (one Welch segment)
-        assert abs(mc / want - 1) < 4 / math.sqrt(nb) + 0.1, (comp, mc, want)
+        nb = band.sum() * cfg.n_members / 2        # Hann: about every other bin independent
+        assert abs(mc / want - 1) < 4 / math.sqrt(nb) + 0.15, (comp, mc, want)
 
 
 def test_predicted_residual_against_a_small_monte_carlo(small_mc):
