@@ -414,11 +414,12 @@ def section_attitude(out, size, seed, plt, cmd, client=None):
             ok = (np.sqrt(mc2) > floor) & (np.sqrt(mc2) > 1e-6 / MAS)
             if not ok.any():
                 continue
-            z = (mc2 - pr2) / se2
+            z = np.abs((mc2 - pr2) / se2)[ok]
+            zs = f"{np.max(z):.1f}" if np.all(np.isfinite(z)) else "n/a (one member)"
             agree.append(f"{s}, {nm}: MC/predicted RMS "
                          + ", ".join(f"{np.sqrt(mc2[k] / pr2[k]):.2f} ({deltas[k]:g} s)"
                                      for k in np.nonzero(ok)[0])
-                         + f"; largest |MC^2 - pred^2| / s.e.(MC^2) = {np.nanmax(np.abs(z[ok])):.1f}")
+                         + f"; largest |MC^2 - pred^2| / s.e.(MC^2) = {zs}")
     # spectra: MC Welch of the stochastic part vs the prediction
     fig, ax = plt.subplots(1, 2, figsize=(12, 4.5))
     for j, comp in enumerate((0, 2)):
