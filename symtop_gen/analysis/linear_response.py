@@ -521,3 +521,36 @@ def numeric_checks(sympy_too=True):
     return [fd_row,
             ("section 6: emitted Jacobian/sensitivities vs the SymPy expressions (max rel)",
              worst_sym, 1e-12, worst_sym < 1e-12)]
+
+
+def main(argv=None):
+    """``python -m symtop_gen.analysis.linear_response [--days D] [--kind physical|simulated]``:
+    the predicted spline residuals (mas) against the knot interval, FAME-like spacecraft."""
+    import argparse
+    import time as _time
+    from symtop_gen.analysis import fluctuations as FL
+    from symtop_gen.models.spacecraft import FAME
+    ap = argparse.ArgumentParser(prog="python -m symtop_gen.analysis.linear_response")
+    ap.add_argument("--days", type=float, default=4.0, help="run length (the nutation grows)")
+    ap.add_argument("--kind", choices=("physical", "simulated"), default="physical")
+    a = ap.parse_args(argv)
+    if not 0 < a.days <= 400:
+        raise SystemExit(f"--days must be in (0, 400], got {a.days}")
+    cfg = FL.FluctuationConfig(days=a.days)
+    t0 = _time.process_time()
+    pr = predict_for(FAME, cfg, a.kind)
+    dt = _time.process_time() - t0
+    mas = math.degrees(1) * 3.6e6
+    print(f"linear response ({a.kind} spectra, {a.days:g} days, {dt:.2f} s CPU): RMS residual "
+          "after a cubic-spline attitude model, mas")
+    print("Delta (s)      " + "".join(f"{d:>10g}" for d in pr.deltas))
+    for s in SOURCE_FIELDS:
+        print(f"{s:9s} along" + "".join(f"{x:10.3g}" for x in pr.residual_rms[s][:, 2] * mas))
+        ax = np.hypot(pr.residual_rms[s][:, 0], pr.residual_rms[s][:, 1]) * mas
+        print(f"{s:9s} axis " + "".join(f"{x:10.3g}" for x in ax))
+    return 0
+
+
+if __name__ == "__main__":
+    import sys
+    sys.exit(main())
