@@ -26,6 +26,7 @@ GENERATED = {
     "taylor_unrolled": "symtop_gen.derive.taylor:module_taylor_unrolled",      # the same, fixed orders
     "exact": "symtop_gen.derive.exact:module_exact",                # exact solution: f(c), E, L.p
     "dop853_kernels": "symtop_gen.derive.dop853_kernels:module_dop853_kernels",  # DOP853 step kernels
+    "linear_response": "symtop_gen.derive.linear_response:module_linear_response",  # variational equations
 }
 
 CHECK_ROWS = [
@@ -40,6 +41,7 @@ CHECK_ROWS = [
     "symtop_gen.derive.sunline_frame:check_rows",
     "symtop_gen.derive.earth_orbit:check_rows",
     "symtop_gen.derive.exact:check_rows",
+    "symtop_gen.derive.linear_response:check_rows",
 ]
 
 NUMERIC_CHECKS = [
@@ -48,6 +50,7 @@ NUMERIC_CHECKS = [
     "symtop_gen.verify.sunline:numeric_checks",
     "symtop_gen.verify.partly_lit:numeric_checks",
     "symtop_gen.verify.exact:numeric_checks",
+    "symtop_gen.analysis.linear_response:numeric_checks",
 ]
 
 
