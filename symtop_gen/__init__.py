@@ -17,14 +17,12 @@ the ``make results`` report), ``verify`` (``make check``), ``codegen`` (the emit
 ``derive`` and ``generated``.
 """
 from symtop_gen.models.spacecraft import FAME, FAME_SPIN_PERIOD, FAME_SUN_ANGLE, Spacecraft
-from symtop_gen.models.general_body import GeneralSpacecraft
 from symtop_gen.models.model import FixedSun, Model, PressureFields, SunLine
 from symtop_gen.models.shield import body_direction, invariants, rhs, torque
 from symtop_gen.models.sunline import orbit_state
 from symtop_gen.design import (cone_angle_for, eq57_error_table, exact_nutation,
                                exact_precession_rate, nulling_angle,
                                precession_period_sensitivities, precession_rate)
-from symtop_gen.models.exact import ExactMotion, exact_motion
 from symtop_gen.propagation import DOP853, Exact, Propagator, SciPy, Taylor
 from symtop_gen.result import EnsembleSimulation, SimulationResult
 from symtop_gen.simulation import (simulate, simulate_fields, simulate_general, simulate_many,
@@ -41,3 +39,20 @@ __all__ = ["FAME", "FAME_SPIN_PERIOD", "FAME_SUN_ANGLE", "Spacecraft", "GeneralS
            # kept for existing scripts: each is an alias of simulate(...)
            "simulate_many", "simulate_scaled", "simulate_taylor", "simulate_sunline",
            "simulate_general", "simulate_fields"]
+
+# loaded on first use, so that `import symtop_gen` stays light (a first result in under a second)
+_LAZY = {"GeneralSpacecraft": "symtop_gen.models.general_body",
+         "ExactMotion": "symtop_gen.models.exact", "exact_motion": "symtop_gen.models.exact"}
+
+
+def __getattr__(name):
+    if name in _LAZY:
+        import importlib
+        value = getattr(importlib.import_module(_LAZY[name]), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'symtop_gen' has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_LAZY))
