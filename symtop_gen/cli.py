@@ -87,7 +87,7 @@ SCHEMA = {
     "initial": {"phi_deg": _ANY, "theta_deg": _real(0.0, 180.0), "psi_deg": _ANY,
                 "dphi": _ANY, "dtheta": _ANY, "dpsi": _ANY,
                 "spin_period": _real(0.0, math.inf, lo_open=True)},
-    "pressure": {"p_hat": _vector3, "P": _real(0.0, 1e-2)},
+    "pressure": {"p_hat": _vector3, "P": _real(0.0, 1.0)},
     "orbit": {"type": _choice("circular", "kepler"), "eccentricity": _real(0.0, 0.9),
               "mean_anomaly0": _ANY, "year": _POS},
     "fields": {"sources": _sources, "seed": _integer(0, 2 ** 63 - 1),

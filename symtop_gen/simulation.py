@@ -165,6 +165,9 @@ def simulate(model, y0, t_end, p_hat=None, P=None, rtol=None, atol=None, t_eval=
                       propagator, formulation)
     if isinstance(model, (list, tuple)):
         raise ValueError("model: a list of models needs y0 of shape (N, 6), one row per member")
+    if y.shape == (7,) and formulation == "euler":
+        raise ValueError("y0: a quaternion state (shape (7,)) needs formulation 'quaternion' or "
+                         "'auto'")
     m = as_model(model, p_hat, P)
     return _label(propagator.propagate(m, y0, t_end, t_eval, formulation), m, propagator,
                   formulation)

@@ -147,8 +147,8 @@ def check_unit_vector(name, p, tol=1e-9):
     return p
 
 
-#: the largest pressure accepted, N/m^2 (2000 times sunlight at 1 AU)
-P_MAX = 1e-2
+#: the largest pressure accepted, N/m^2 (2e5 times sunlight at 1 AU; 1 is the unit pressure)
+P_MAX = 1.0
 #: the largest |phi'|, |theta'|, |psi'| accepted, rad/s (160 turns a second)
 RATE_MAX = 1e3
 #: the longest run accepted, s (about 3000 years)

@@ -284,10 +284,14 @@ def make_taylor_solver(coeffs, n_rows, events=None, n_events=0):
 
 
 def _check_tol(tol):
+    if isinstance(tol, bool):
+        raise ValueError(f"tol must be a real number, got {tol!r}")
     try:
         tol = float(tol)
     except (TypeError, ValueError):
         raise ValueError(f"tol must be a real number, got {tol!r}") from None
+    if not math.isfinite(tol):
+        raise ValueError(f"tol must be finite, got {tol}")
     lo, hi = TOL_RANGE
     if not lo <= tol <= hi:
         raise ValueError(f"tol must be in [{lo:g}, {hi:g}] (Taylor order ceil(-ln(tol)/2 + 1)), "
