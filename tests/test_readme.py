@@ -1,5 +1,7 @@
-"""The README's and the guide's Python examples run: the README's in order in one namespace,
-then the guide's pages in reading order in another (they build on the first page's names)."""
+"""The README's and the background pages' Python examples run: the README's in order in one
+namespace, then the background pages (docs/background, the former docs/guide) in reading order in
+another (they build on the first page's names).  The tutorial and how-to pages are executed by the
+docs build itself (make docs, MyST-NB), not here."""
 import os
 import re
 from pathlib import Path
@@ -29,8 +31,11 @@ def test_readme_examples_run(tmp_path):
     assert (tmp_path / "build" / "fame.csv").exists()
 
 
+GUIDE_DIR = ROOT / "docs" / "background"
+
+
 def test_guide_examples_run(tmp_path):
-    pages = sorted((ROOT / "docs" / "guide").glob("*.md"))
+    pages = sorted(GUIDE_DIR.glob("*.md"))
     assert {p.stem for p in pages} >= set(GUIDE_ORDER)
-    ordered = [ROOT / "docs" / "guide" / f"{s}.md" for s in GUIDE_ORDER]
+    ordered = [GUIDE_DIR / f"{s}.md" for s in GUIDE_ORDER]
     assert _run_blocks(ordered, tmp_path) >= 8
