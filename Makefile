@@ -3,9 +3,10 @@ PYTHON ?= python3
 VENV   := .venv
 VPY    := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
+DOCS_STAMP := $(VENV)/.installed-docs
 export PYTHONHASHSEED := 0
 
-.PHONY: all env derive check test bench results clean
+.PHONY: all env derive check test bench results docs clean
 
 all: check
 
@@ -36,6 +37,15 @@ bench: $(STAMP)
 ## build/results/report.md: plots and tables; ARGS=--full for larger ensembles
 results: $(STAMP)
 	$(VPY) -m symtop_gen.analysis.report $(ARGS)
+
+$(DOCS_STAMP): $(STAMP) pyproject.toml
+	$(VPY) -m pip install -q -e ".[docs]"
+	touch $(DOCS_STAMP)
+
+## the documentation site into build/docs: every example executed, warnings are errors
+docs: $(DOCS_STAMP)
+	rm -rf build/docs build/docs-doctrees
+	$(VPY) -m sphinx -W --keep-going -j 2 -b html -d build/docs-doctrees docs build/docs
 
 clean:
 	rm -rf build .pytest_cache

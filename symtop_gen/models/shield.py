@@ -34,7 +34,9 @@ def _check_sc(sc):
 
 def body_direction(phi, theta, psi, p_hat):
     """memo eq. (37): p_hat (unit vector, reference components) in body components at the
-    Euler angles (phi, theta, psi), rad."""
+    Euler angles (phi, theta, psi), rad.  Returns shape (3,), a unit vector.
+
+    Raises ValueError when an angle is not finite or p_hat is not a finite unit 3-vector."""
     angles = np.array([_finite("phi", phi), _finite("theta", theta), _finite("psi", psi)])
     out = np.empty(3)
     GS.body_direction(angles, check_unit_vector("p_hat", p_hat), out)
@@ -92,7 +94,12 @@ def torque(sc, phi, theta, psi, p_hat, P, part="total"):
 
 
 def params_vector(sc, p_hat, P):
-    """Parameters of generated rhs_symtop (constants.PARAMS) followed by geom (for events)."""
+    """Parameters of generated rhs_symtop (constants.PARAMS) followed by geom (for events).
+
+    Returns a float array of shape (16,): I_xy, I_z (kg m^2), p_X, p_Y, p_Z (unit vector,
+    reference components), P (N/m^2), k1, k0 (the torque coefficients, m^3, so that the fully
+    lit torque is P (k1 p_z + k0)(z x p_body)), then sc.geom (constants.GEOM: a, b, h in m,
+    alpha in rad, A_C, A_T, D_C, D_T).  It does not validate p_hat or P (st.simulate does)."""
     k = np.empty(2)
     GS.torque_coefficients(sc.geom, k)
     head = np.array([sc.I_xy, sc.I_z, p_hat[0], p_hat[1], p_hat[2], P, k[0], k[1]])
@@ -166,7 +173,12 @@ def fully_lit_pair(p_along_z):
 
 
 def invariants(sc, y):
-    """(Omega_z, kinetic energy, |L|, L_ref x, y, z) at state y (memo eqs. 14, 20)."""
+    """(Omega_z, kinetic energy, |L|, L_ref x, y, z) at state y (memo eqs. 14, 20).
+
+    y is (phi, theta, psi, phi', theta', psi') in rad, rad/s.  Returns shape (6,): Omega_z in
+    rad/s, the kinetic energy in J, |L| and the angular momentum's reference-frame components
+    in kg m^2/s.  Raises ValueError for a y that is not a finite (6,) state, TypeError for an
+    sc that is not a Spacecraft."""
     _check_sc(sc)
     y = as_float_array("y", y)
     if y.shape != (6,) or not np.all(np.isfinite(y)):

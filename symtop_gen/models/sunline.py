@@ -53,7 +53,13 @@ def orbit_vector(orbit="circular", eccentricity=None, mean_anomaly0=0.0, year=No
 
 
 def orbit_state(t, orbit="circular", eccentricity=None, mean_anomaly0=0.0, year=None):
-    """(E, lambda(t) - lambda(0), lambda', lambda'', (1 AU/r)^2) at time t (s)."""
+    """(E, lambda(t) - lambda(0), lambda', lambda'', (1 AU/r)^2) at time t (s).
+
+    E, the eccentric anomaly, and lambda(t) - lambda(0), the Sun line's turn since t = 0, in
+    rad; lambda' in rad/s, lambda'' in rad/s^2; (1 AU/r)^2 the pressure scale (1 on the circular
+    orbit).  orbit "circular" or "kepler"; eccentricity (kepler only) in [0, 0.2], default the
+    Earth's 0.0167; mean_anomaly0 in rad; year in s (default the sidereal year).  Raises
+    ValueError naming the parameter for any invalid value."""
     t = _finite("t", t)
     out = np.empty(5)
     GL.orbit_state(t, orbit_vector(orbit, eccentricity, mean_anomaly0, year), out)
