@@ -47,7 +47,7 @@ nb_merge_streams = True
 
 # --- autodoc
 autodoc_member_order = "bysource"
-autodoc_typehints = "description"
+autodoc_typehints = "signature"
 autodoc_default_options = {"members": True, "undoc-members": False, "show-inheritance": False}
 napoleon_google_docstring = True
 napoleon_numpy_docstring = True
@@ -55,10 +55,62 @@ napoleon_numpy_docstring = True
 # the docstrings are plain-text/rST hybrids written for readers of the source; a reference
 # target they name that is not in the site (e.g. a private helper) is not an error
 nitpicky = False
-suppress_warnings = []
+# an ambiguous short name in a docstring (p_hat is a field of several classes) links to the first
+suppress_warnings = ["ref.python"]
 
 # --- HTML
 html_theme = "furo"
 html_title = f"symtop-gen {release}"
 html_static_path = []
 html_show_sourcelink = True
+
+
+# --- the docstrings' own layout
+# The project's docstrings are plain text written for readers of the source: "name  description"
+# columns for parameters (continuation lines indented under the description), |x| for norms.
+# Render those columns as preformatted blocks (they keep their alignment) and |x| literally,
+# instead of letting reStructuredText misread them (the docstrings themselves are not changed:
+# generated/ is emitted and hashed).
+import re as _re
+
+_COLUMN = _re.compile(r"^(\s*)[\w*][\w\s,/=()'\".*+-]*?\S\s{2,}\S")
+
+
+_TABLE = _re.compile(r"^\s*=+(\s+=+)+\s*$")
+
+
+def _layout(app, what, name, obj, options, lines):
+    if any(_TABLE.match(s) for s in lines):        # already an rST table: leave it as it is
+        return
+    out, i, n = [], 0, len(lines)
+    while i < n:
+        line = lines[i]
+        m = _COLUMN.match(line)
+        if m and not line.lstrip().startswith((">>>", "..", ":")):
+            base = len(m.group(1))
+            col = m.end() - 1                  # where the descriptions start
+            block = [line]
+            i += 1
+
+            def aligned(s):                    # "name description" with one space, aligned
+                return len(s) > col and s[col - 1] == " " and s[col] != " "
+
+            while i < n and lines[i].strip() and (
+                    len(lines[i]) - len(lines[i].lstrip()) > base or _COLUMN.match(lines[i])
+                    or aligned(lines[i])):
+                block.append(lines[i])
+                i += 1
+            if out and out[-1].strip():
+                out.append("")
+            out.append(" " * base + "::")
+            out.append("")
+            out.extend("    " + b for b in block)
+            out.append("")
+            continue
+        out.append(_re.sub(r"(?<!\\)\|", r"\\|", line))
+        i += 1
+    lines[:] = out
+
+
+def setup(app):
+    app.connect("autodoc-process-docstring", _layout)
