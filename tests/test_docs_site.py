@@ -1,0 +1,89 @@
+"""The built documentation site renders: the tutorial page in headless Chromium gives a
+non-trivial screenshot, and every <img> figure the page references exists as a file.
+
+Needs ``make docs`` (build/docs) and a ``chromium`` binary; skips, saying which is missing,
+otherwise."""
+import re
+import shutil
+import subprocess
+import tempfile
+from html.parser import HTMLParser
+from pathlib import Path
+from urllib.parse import unquote, urlparse
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+SITE = ROOT / "build" / "docs"
+TUTORIAL = SITE / "tutorial.html"
+
+
+def _chromium():
+    for name in ("chromium", "chromium-browser", "google-chrome", "google-chrome-stable"):
+        path = shutil.which(name)
+        if path:
+            return path
+    return None
+
+
+class _Images(HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.srcs = []
+
+    def handle_starttag(self, tag, attrs):
+        if tag == "img":
+            src = dict(attrs).get("src")
+            if src:
+                self.srcs.append(src)
+
+
+def _page_images(page):
+    parser = _Images()
+    parser.feed(page.read_text(encoding="utf-8"))
+    return parser.srcs
+
+
+def _require_site():
+    if not TUTORIAL.exists():
+        pytest.skip(f"{TUTORIAL.relative_to(ROOT)} not built: run `make docs` first")
+
+
+def test_tutorial_figures_exist():
+    _require_site()
+    srcs = _page_images(TUTORIAL)
+    figures = [s for s in srcs if not s.startswith("data:") and urlparse(s).scheme == ""]
+    # the tutorial's executed cells draw two figures (result.plot() and the one by hand)
+    assert len(figures) >= 2, f"expected >= 2 figures on the tutorial page, found {srcs}"
+    for s in figures:
+        f = (TUTORIAL.parent / unquote(urlparse(s).path)).resolve()
+        assert f.is_file() and f.stat().st_size > 5000, f"figure {s} missing or empty ({f})"
+        assert f.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" or f.suffix != ".png", s
+
+
+def test_tutorial_renders_in_chromium(tmp_path):
+    _require_site()
+    exe = _chromium()
+    if exe is None:
+        pytest.skip("chromium is not installed (Debian: apt-get install chromium)")
+    png = tmp_path / "tutorial.png"
+    profile = tempfile.mkdtemp(prefix="chromium-profile-")
+    cmd = [exe, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+           "--no-first-run", "--disable-background-networking", "--disable-component-update",
+           "--disable-sync", "--hide-scrollbars", f"--user-data-dir={profile}",
+           f"--screenshot={png}", "--window-size=1280,2000", TUTORIAL.as_uri()]
+    try:
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+    finally:
+        shutil.rmtree(profile, ignore_errors=True)
+    assert png.exists(), f"chromium wrote no screenshot (exit {p.returncode}): {p.stderr[-2000:]}"
+    data = png.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    width, height = int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")
+    assert (width, height) == (1280, 2000), (width, height)
+    # a blank or error page compresses to a few kB; the rendered tutorial (text, code, a
+    # figure) is far larger
+    assert len(data) > 60_000, f"screenshot only {len(data)} bytes: blank page?"
+    # and the page is the tutorial, not an error page
+    html = TUTORIAL.read_text(encoding="utf-8")
+    assert re.search(r"<h1>Tutorial", html)
