@@ -198,7 +198,7 @@ def eq57_error_table(sc=None, P=None, sun_angles_deg=EQ57_SUN_ANGLES_DEG,
 
 
 def eq57_error_markdown(rows=None):
-    """eq57_error_table as a markdown table (docs/exact_solution.md)."""
+    """eq57_error_table as a markdown table (docs/background/exact_solution.md)."""
     rows = eq57_error_table() if rows is None else rows
     L = ["| Sun angle (deg) | spin period (min) | eq. 57 (rad/s) | exact (rad/s) | "
          "rel. error of eq. 57 | Omega_phi/Omega_psi | ratio |",

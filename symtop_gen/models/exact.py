@@ -1,6 +1,6 @@
 """The exact solution of the memo's model with p_hat fixed: ``exact_motion(sc, y0, p_hat, P)``.
 
-Beyond the memo.  The derivation is derive/exact.py (summary in docs/exact_solution.md):
+Beyond the memo.  The derivation is derive/exact.py (summary in docs/background/exact_solution.md):
 
 * every shield torque is K = -V'(u) (z_hat x p_hat), u = z_hat . p_hat, so with p_hat fixed the
   model is a generalised Lagrange top with the integrals Omega_z, L_p = L . p_hat and
