@@ -18,11 +18,10 @@ high-accuracy reference.  Methods:
  heyoka.py (Taylor, tol = machine eps) when importable, its JIT (construction) time separate,
      on the plain state and on the state with the mean rates of phi and psi taken out.
 
-Reference: the compiled DOP853 at rtol 1e-13, atol 1e-15 on the better-scaled state
-(phi and psi with their mean rates -- memo eq. 57 and the axial integral -- taken out:
-v = phi - W_phi t, u = psi - W_psi t, and their rates: st.simulate_scaled, whose RHS
-generated/scaled_state.py is the same derivation with the substitution made in SymPy).  Its own error is
-estimated by the same run at rtol 1e-14 (row "reference uncertainty").
+Accuracy: every error is measured against the exact solution of the model (st.exact_motion,
+elliptic functions, no error growth).  The former integrator reference -- the compiled DOP853 at
+rtol 1e-13, atol 1e-15 on the better-scaled state (phi and psi with their mean rates taken out,
+st.simulate_scaled) -- appears as a row with its own error against it.
 
 Astrometry comparison (after 365 days <= 1e-9 rad in phi and theta, <= 1e-8 rad
 in psi, in less wall time than heyoka.py needs for the same accuracy): st.simulate_taylor (the
@@ -122,6 +121,17 @@ P = RADIATION_PRESSURE_1AU
 PARAMS = params_vector(SC, P_HAT, P)
 # mean rates: memo eq. (57) and the axial integral (eq. 20), as st.simulate_scaled's default
 from symtop_gen.models.scaled import default_mean_rates  # noqa: E402
+from types import SimpleNamespace  # noqa: E402
+
+#: the exact solution of the benchmark's model: every accuracy figure is measured against it
+EXACT = st.exact_motion(SC, Y0, P_HAT, P)
+
+
+def exact_at(T):
+    """The exact state at time T (s)."""
+    return EXACT.state(np.array([float(T)]))[:, 0]
+
+
 W_PHI, W_PSI = default_mean_rates(SC, Y0, P_HAT, P)
 
 
@@ -216,12 +226,14 @@ def astrometry(spans, ref2_by_span, quick, hy):
     for days in spans:
         T = days * DAY
         t0 = time.perf_counter()
-        ref = st.simulate_taylor(SC, Y0, T, P_HAT, P, tol=TAYLOR_REF_TOL)
+        tay = st.simulate_taylor(SC, Y0, T, P_HAT, P, tol=TAYLOR_REF_TOL)
         t_ref = time.perf_counter() - t0
-        assert ref.status == 0, ref.message
-        unc = [abs(float(ref.y_final[i] - ref2_by_span[days][i])) for i in range(3)]
-        refs.append((days, t_ref, ref.n_steps, ref.order, unc))
-        log(f"astrometry {days} d: Taylor reference {t_ref:.2f} s, uncertainty {unc}")
+        assert tay.status == 0, tay.message
+        # every accuracy figure is the error against the exact solution (st.exact_motion)
+        ref = SimpleNamespace(y_final=exact_at(T))
+        unc = [abs(float(tay.y_final[i] - ref.y_final[i])) for i in range(3)]
+        refs.append((days, t_ref, tay.n_steps, tay.order, unc))
+        log(f"astrometry {days} d: Taylor tol {TAYLOR_REF_TOL:g} {t_ref:.2f} s, error vs exact {unc}")
         n = 1 if quick else reps.get(days, 3)
         for tol in sweep:
             tm, r = timed(lambda: st.simulate_taylor(SC, Y0, T, P_HAT, P, tol=tol), n)
@@ -249,12 +261,11 @@ def astrometry(spans, ref2_by_span, quick, hy):
              "scaled state; heyoka with the FAME numbers substituted, st.simulate_taylor with "
              "the recurrences of generated/taylor_scaled.py and its three validity events); "
              "both use Jorba & Zou's order and step size, so their step counts nearly agree "
-             f"and the wall time per step decides.  Reference: st.simulate_taylor at tol "
-             f"{TAYLOR_REF_TOL:g}; its uncertainty: the difference from compiled DOP853 at rtol "
-             f"{REF_RTOL / 10:g} on the scaled state"
-             + (" (--quick: on the plain state)" if quick else "") + ".")
+             f"and the wall time per step decides.  Errors: against the exact solution "
+             f"(st.exact_motion); the first table is st.simulate_taylor at tol "
+             f"{TAYLOR_REF_TOL:g} against it.")
     L.append("")
-    L.append("| span | reference | wall (s) | steps | order | unc phi | unc theta | unc psi | "
+    L.append("| span | run | wall (s) | steps | order | err phi | err theta | err psi | "
              "<= target/5 |")
     L.append("|---:|---|---:|---:|---:|---:|---:|---:|---|")
     for days, t_ref, steps, order, unc in refs:
@@ -645,6 +656,7 @@ def main(argv=None):
     def errs(y, ref):
         return [abs(float(y[i] - ref[i])) for i in range(3)]
 
+
     rows, ref_rows = [], []
     ref2_by_span = {}
     hy_jit = {}
@@ -675,12 +687,12 @@ def main(argv=None):
     for k, days in enumerate(spans):
         T = days * DAY
         t0 = time.perf_counter()
-        ref = reference(T, REF_RTOL)
+        ref2 = reference(T, REF_RTOL)            # the former integrator reference
         t_ref = time.perf_counter() - t0
-        ref2 = reference(T, REF_RTOL / 10)
         ref2_by_span[days] = ref2
-        ref_rows.append((days, t_ref, errs(ref, ref2)))
-        log(f"{days} d: reference {t_ref:.2f} s, uncertainty {errs(ref, ref2)}")
+        ref = exact_at(T)                        # every accuracy column: against the exact solution
+        ref_rows.append((days, t_ref, errs(ref2, ref)))
+        log(f"{days} d: integrator reference {t_ref:.2f} s, its error vs exact {errs(ref2, ref)}")
 
         n = reps["lambdify"][k]
         tm, sol = timed(lambda: solve_ivp(f_lam, (0, T), Y0, method="DOP853", rtol=RTOL,
@@ -783,10 +795,11 @@ def main(argv=None):
     L.append(f"FAME-like spacecraft (st.FAME), 1 AU radiation pressure along -Z (Sun line), "
              f"y0 = (0, 35 deg, 0, 0, 0, 2 pi/20 min), rtol {RTOL:g}, atol {ATOL:g}.  Wall time "
              "is the median of the runs shown (the 365-day SciPy and scaled-state rows: one run, to "
-             "keep `make bench` to a few minutes).  Errors: |final angle - reference| in rad.  "
-             f"Reference: compiled DOP853 at rtol {REF_RTOL:g}, atol {REF_ATOL:g} on "
-             + ("the plain state (--quick)." if quick else "the state with the mean rates of "
-                "phi and psi taken out (see scripts/bench.py)."))
+             "keep `make bench` to a few minutes).  Errors: |final angle - exact| in rad, against "
+             "the exact solution of the model (st.exact_motion); the last rows are the former "
+             f"integrator reference (compiled DOP853 at rtol {REF_RTOL:g}, atol {REF_ATOL:g} on "
+             + ("the plain state, --quick" if quick else "the state with the mean rates of "
+                "phi and psi taken out") + ") against it.")
     L.append("")
     L.append("| span | method | runs | wall (s) | steps | RHS calls | err phi | err theta | err psi |")
     L.append("|---:|---|---:|---:|---:|---:|---:|---:|---:|")
@@ -794,7 +807,7 @@ def main(argv=None):
         L.append(f"| {days:g} d | {name} | {n} | {tm:.4g} | {steps} | "
                  f"{'-' if nfev is None else nfev} | {e[0]:.1e} | {e[1]:.1e} | {e[2]:.1e} |")
     for days, t_ref, e in ref_rows:
-        L.append(f"| {days:g} d | reference uncertainty (rtol {REF_RTOL:g} vs {REF_RTOL/10:g}) | 1 | "
+        L.append(f"| {days:g} d | former integrator reference (rtol {REF_RTOL:g}) | 1 | "
                  f"{t_ref:.4g} | | | {e[0]:.1e} | {e[1]:.1e} | {e[2]:.1e} |")
     L.append("")
     L.append("Ratios (same run): wall time of the row named over the compiled integrator's.")
