@@ -45,7 +45,10 @@ def nulling_angle(sc, tol=1e-13):
 
 def precession_rate(sc, theta, spin_rate, p_hat, P, phi=0.0):
     """memo eq. (57): the fast-top precession rate Omega_phi (rad/s) at inclination theta,
-    node phi, spin rate Omega_psi = psi' (rad/s), for the fully lit shield (specular model)."""
+    node phi, spin rate Omega_psi = psi' (rad/s), for the fully lit shield (specular model).
+
+    Raises ValueError naming the argument for invalid input, a zero spin_rate, a shield not
+    fully lit at this Sun angle, or diffuse fractions (eq. 57 is the specular result)."""
     _check_sc(sc)
     theta = check_theta(theta)
     spin_rate = _finite("spin_rate", spin_rate)
@@ -154,14 +157,18 @@ def exact_precession_rate(sc, theta, spin_rate, p_hat, P, phi=0.0):
     start the memo's eq. (57) describes to first order (the axis then precesses on a cycloid
     whose mean rate is eq. 57's plus O(Omega_phi / Omega_psi)).  phi is the node angle in the
     caller's frame for p_hat along +-Z, else the node about p_hat.  Specular and diffuse; any lit
-    regime exact_motion supports (fully lit, partly lit, crossing alpha; the top lit)."""
+    regime exact_motion supports (fully lit, partly lit, crossing alpha; the top lit).
+
+    Raises ValueError as st.exact_motion for the state it builds."""
     return float(_exact_start(sc, theta, spin_rate, p_hat, P, phi).mean_precession_rate)
 
 
 def exact_nutation(sc, theta, spin_rate, p_hat, P, phi=0.0):
     """(nutation period T (s), amplitude (theta_max - theta_min)/2 (rad)) of the exact motion
     started at (phi, theta, 0, 0, 0, spin_rate) (beyond the memo; cf. eq. 56's
-    2 pi / ((1 - beta) Omega_psi) to first order)."""
+    2 pi / ((1 - beta) Omega_psi) to first order).
+
+    Raises ValueError as st.exact_motion for the state it builds."""
     ex = _exact_start(sc, theta, spin_rate, p_hat, P, phi)
     return float(ex.nutation_period), float(ex.nutation_amplitude)
 
@@ -177,7 +184,9 @@ def eq57_error_table(sc=None, P=None, sun_angles_deg=EQ57_SUN_ANGLES_DEG,
     radiation pressure), p_hat = -Z, start (0, theta, 0, 0, 0, Omega_psi): eq. 57 against
     exact_precession_rate.  The memo's first-order claim: the relative error is of order
     Omega_phi / Omega_psi.  Sun angles where the nutation leaves the fully lit range are
-    skipped."""
+    skipped.
+
+    Raises ValueError as st.exact_motion for a state of the table it cannot solve."""
     from symtop_gen.models.spacecraft import FAME
     from symtop_gen.generated.constants import RADIATION_PRESSURE_1AU
     sc = FAME if sc is None else sc
@@ -221,7 +230,9 @@ def precession_period_sensitivities(sc, theta, spin_rate, p_hat, P, phi=0.0, rel
     (K = P (k1 u + k0)(z x p)), so dT/dg = dT/dk1 dk1/dg + dT/dk0 dk0/dg: dk/dg is symbolic
     (derive/exact.py, generated torque_coefficient_gradients); dT/dk1, dT/dk0, dT/dI_xy,
     dT/dI_z are central differences of the exact period (relative step rel_step: truncation
-    O(step^2) ~ 1e-8 relative, round-off ~ 1e-12 / step)."""
+    O(step^2) ~ 1e-8 relative, round-off ~ 1e-12 / step).
+
+    Raises ValueError as st.exact_motion, and when the nutation is not wholly fully lit."""
     from symtop_gen.generated import exact as GE
     from symtop_gen.models.exact import ExactMotion
     ex0 = _exact_start(sc, theta, spin_rate, p_hat, P, phi)

@@ -194,7 +194,11 @@ class DOP853(_RungeKutta):
                the Euler angles hand over to quaternions
 
     Ensembles of the fixed-Sun symmetric top run in parallel on all cores (numba prange), each
-    member bit for bit its single run."""
+    member bit for bit its single run.
+
+    Raises ValueError naming the option (rtol, atol, max_steps, partly_lit, state, mean_rates,
+    switch_angle, chunk) and its valid range; propagate raises ValueError for a model it cannot
+    run, naming the propagators that can."""
     method = "compiled"
 
     def __init__(self, rtol=1e-10, atol=1e-12, max_steps=10 ** 8, partly_lit="continue",
@@ -231,7 +235,9 @@ class DOP853(_RungeKutta):
 
 class SciPy(_RungeKutta):
     """scipy.integrate.solve_ivp(method="DOP853") on the same generated functions: the
-    reference the compiled integrators are checked against (slow).  Options as DOP853."""
+    reference the compiled integrators are checked against (slow).  Options as DOP853.
+
+    Raises ValueError naming the option and its valid range, as DOP853."""
     method = "scipy"
 
     def _integrate(self):
@@ -258,7 +264,10 @@ class Taylor(Propagator):
     max_steps  integer >= 1
 
     Handles the fixed-Sun symmetric top in Euler angles with the shield fully lit (the run
-    stops where it is not)."""
+    stops where it is not).
+
+    Raises ValueError naming the option (tol, time_unit, max_steps) and its valid range;
+    propagate raises ValueError for a model other than the fixed-Sun symmetric top."""
     method = "taylor-scaled"
 
     def __init__(self, tol=2.0 ** -52, mean_rates=None, time_unit=1.0, max_steps=10 ** 8):
@@ -288,7 +297,10 @@ class Taylor(Propagator):
 class Exact(Propagator):
     """The exact solution of the memo's model (symtop_gen.models.exact): with p_hat fixed the
     shielded top is a generalised Lagrange top, solved in elliptic functions; the state at any
-    time with no error growth.  Handles the fixed-Sun symmetric top in Euler angles."""
+    time with no error growth.  Handles the fixed-Sun symmetric top in Euler angles.
+
+    propagate raises ValueError for a model other than the fixed-Sun symmetric top in Euler
+    angles, or a state the closed form does not cover (see st.exact_motion)."""
     method = "exact"
 
     def check(self, model, formulation):

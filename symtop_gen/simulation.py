@@ -183,7 +183,10 @@ def simulate_many(sc, y0s, t_end, p_hat, P, t_eval=None, rtol=1e-10, atol=1e-12,
                   progress=False, max_steps=10 ** 8, chunk=None):
     """Alias of ``simulate(sc, y0s, t_end, p_hat, P, t_eval=t_eval, progress=progress,
     propagator=DOP853(rtol, atol, max_steps, partly_lit="stop", chunk=chunk))``: an ensemble
-    of the memo's fully lit model, in parallel (y0s (N, 6))."""
+    of the memo's fully lit model, in parallel (y0s (N, 6)).
+
+    Raises ValueError / TypeError as st.simulate, naming the argument (y0s[i], P[i], p_hat[i],
+    member i for a member outside the model)."""
     if np.ndim(y0s) != 2:
         raise ValueError(f"y0s must have shape (N, 6) with N >= 1, got {np.shape(y0s)}")
     return simulate(sc, y0s, t_end, p_hat, P, t_eval=t_eval, progress=progress,
@@ -193,7 +196,9 @@ def simulate_many(sc, y0s, t_end, p_hat, P, t_eval=None, rtol=1e-10, atol=1e-12,
 def simulate_scaled(sc, y0, t_end, p_hat, P, rtol=1e-13, atol=1e-15, t_eval=None,
                     mean_rates=None, max_steps=10 ** 8):
     """Alias of ``simulate(sc, y0, t_end, p_hat, P, t_eval=t_eval, propagator=DOP853(rtol,
-    atol, max_steps, partly_lit="stop", state="scaled", mean_rates=mean_rates))``."""
+    atol, max_steps, partly_lit="stop", state="scaled", mean_rates=mean_rates))``.
+
+    Raises ValueError / TypeError as st.simulate."""
     return simulate(sc, y0, t_end, p_hat, P, t_eval=t_eval, propagator=DOP853(
         rtol, atol, max_steps, partly_lit="stop", state="scaled", mean_rates=mean_rates))
 
@@ -201,7 +206,9 @@ def simulate_scaled(sc, y0, t_end, p_hat, P, rtol=1e-13, atol=1e-15, t_eval=None
 def simulate_taylor(sc, y0, t_end, p_hat, P, tol=2.0 ** -52, t_eval=None, mean_rates=None,
                     max_steps=10 ** 8, time_unit=1.0):
     """Alias of ``simulate(sc, y0, t_end, p_hat, P, t_eval=t_eval, propagator=Taylor(tol,
-    mean_rates, time_unit, max_steps))``."""
+    mean_rates, time_unit, max_steps))``.
+
+    Raises ValueError / TypeError as st.simulate."""
     return simulate(sc, y0, t_end, p_hat, P, t_eval=t_eval,
                     propagator=Taylor(tol, mean_rates, time_unit, max_steps))
 
@@ -210,7 +217,9 @@ def simulate_sunline(sc, y0, t_end, p_hat, P, orbit="circular", eccentricity=Non
                      mean_anomaly0=0.0, year=None, rtol=1e-10, atol=1e-12, t_eval=None,
                      max_steps=10 ** 8):
     """Alias of ``simulate(sc, y0, t_end, SunLine(p_hat, P, orbit, eccentricity,
-    mean_anomaly0, year), t_eval=t_eval, propagator=DOP853(rtol, atol, max_steps))``."""
+    mean_anomaly0, year), t_eval=t_eval, propagator=DOP853(rtol, atol, max_steps))``.
+
+    Raises ValueError / TypeError as st.simulate."""
     return simulate(sc, y0, t_end, SunLine(p_hat, P, orbit, eccentricity, mean_anomaly0, year),
                     t_eval=t_eval, propagator=DOP853(rtol, atol, max_steps))
 
@@ -219,7 +228,9 @@ def simulate_general(sc, y0, t_end, p_hat, P, rtol=1e-10, atol=1e-12, t_eval=Non
                      formulation="euler", switch_angle=0.1, max_steps=10 ** 8):
     """Alias of ``simulate(sc, y0, t_end, p_hat, P, t_eval=t_eval, formulation=formulation,
     propagator=DOP853(rtol, atol, max_steps, partly_lit="stop", switch_angle=switch_angle))``
-    (the fully lit model; a GeneralSpacecraft or quaternion states)."""
+    (the fully lit model; a GeneralSpacecraft or quaternion states).
+
+    Raises ValueError / TypeError as st.simulate."""
     _check_sc_type(sc)
     return simulate(sc, y0, t_end, p_hat, P, t_eval=t_eval, formulation=formulation,
                     propagator=DOP853(rtol, atol, max_steps, partly_lit="stop",
@@ -229,7 +240,9 @@ def simulate_general(sc, y0, t_end, p_hat, P, rtol=1e-10, atol=1e-12, t_eval=Non
 def simulate_fields(sc, y0, t_end, fields, t0=0.0, rtol=1e-10, atol=1e-12, t_eval=None,
                     cubic=True, max_steps=10 ** 8):
     """Alias of ``simulate(sc, y0, t_end, PressureFields(fields, t0, cubic), t_eval=t_eval,
-    propagator=DOP853(rtol, atol, max_steps))``."""
+    propagator=DOP853(rtol, atol, max_steps))``.
+
+    Raises ValueError / TypeError as st.simulate ([t0, t_end] outside a series' grid too)."""
     return simulate(sc, y0, t_end, PressureFields(fields, t0, cubic), t_eval=t_eval,
                     propagator=DOP853(rtol, atol, max_steps))
 

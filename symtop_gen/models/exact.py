@@ -854,7 +854,10 @@ class ExactMotion:
     frame (+-Z) or the pole frame; nutation_amplitude = (theta_max - theta_min)/2;
     elliptic_parameter m; case ("three real roots" / "one real root"); stop_time (inf: the
     closed form holds for all t -- construction refuses otherwise) and validity (a note).
-    ``state(t)`` -> (6, len(t)) array (phi, theta, psi, phi', theta', psi') at any times."""
+    ``state(t)`` -> (6, len(t)) array (phi, theta, psi, phi', theta', psi') at any times.
+
+    Raises ValueError (from the constructor) naming the argument, or the regime that is not
+    covered; state(t) raises ValueError for non-finite times."""
 
     def __init__(self, sc, y0, p_hat, P):
         _check_sc(sc)

@@ -52,6 +52,8 @@ class GeneralSpacecraft:
     The moments must be > 0 and satisfy the triangle inequalities of a rigid body:
     I_x <= I_y + I_z, I_y <= I_x + I_z, I_z <= I_x + I_y.  The shield is axisymmetric about
     body z, so its torque does not depend on I_x, I_y.
+
+    Raises ValueError naming the field and its valid range.
     """
     a: float
     b: float

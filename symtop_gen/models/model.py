@@ -39,7 +39,9 @@ class Environment:
 @dataclass(frozen=True, eq=False)
 class FixedSun(Environment):
     """The memo's environment: pressure P (N/m^2, >= 0) flowing along the fixed unit vector
-    p_hat (reference-frame components, away from the Sun)."""
+    p_hat (reference-frame components, away from the Sun).
+
+    Raises ValueError naming p_hat (not a unit 3-vector) or P (outside [0, 1] N/m^2)."""
     p_hat: np.ndarray
     P: float
     kind = "fixed_sun"
@@ -60,7 +62,10 @@ class SunLine(Environment):
     orbit        "circular" or "kepler"
     eccentricity kepler only: [0, ECCENTRICITY_MAX], default the Earth's
     mean_anomaly0 kepler only: mean anomaly at t = 0, rad
-    year         orbital period, s, > 0 (default the sidereal year)"""
+    year         orbital period, s, > 0 (default the sidereal year)
+
+    Raises ValueError naming the parameter (p_hat, P, orbit, eccentricity, mean_anomaly0, year)
+    and its valid range."""
     p_hat: np.ndarray
     P: float
     orbit: str = "circular"
@@ -86,7 +91,10 @@ class PressureFields(Environment):
     """Time-varying pressure fields: PressureSeries (``RadiationField().realize(...)``,
     ``SolarWindField().realize(...)``, symtop_gen.environment.pressure) summed in compiled
     code.  The run starts at t0 (s) and may not leave any series' grid (no extrapolation);
-    cubic: Catmull-Rom interpolation of the series (else linear)."""
+    cubic: Catmull-Rom interpolation of the series (else linear).
+
+    Raises ValueError (an empty or invalid series list, a non-finite t0) or TypeError (cubic
+    not a bool), naming the parameter."""
     series: Sequence = field(default_factory=list)
     t0: float = 0.0
     cubic: bool = True
@@ -109,6 +117,9 @@ class Model:
     """A spacecraft in an environment: what a propagator integrates.
 
     >>> Model(FAME, FixedSun([0, 0, -1.0], 4.5e-6))           # doctest: +SKIP
+
+    Raises TypeError when spacecraft is not a Spacecraft / GeneralSpacecraft or environment not
+    an Environment.
     """
     spacecraft: object
     environment: Environment

@@ -109,7 +109,10 @@ def params_vector(sc, p_hat, P):
 
 def rhs(t, y, sc, p_hat, P):
     """dy/dt, shape (6,): memo eqs. (18), (51)-(54) with the shield and top (partly lit shield:
-    generated rhs_symtop_any; the top must be lit)."""
+    generated rhs_symtop_any; the top must be lit).
+
+    Raises ValueError naming the argument (sc, t, y, p_hat, P) for invalid input, and when the
+    flat top is unlit at y (outside the model)."""
     _check_sc(sc)
     _finite("t", t)
     y = check_state(y)

@@ -61,6 +61,8 @@ class Spacecraft:
     I_z          axial principal moment, kg m^2, in (0, 2 I_xy] (triangle inequality)
     diffuse_cone Lambertian fraction D_C of the shield (the memo's model: 0); A_C + D_C <= 1
     diffuse_top  Lambertian fraction D_T of the top; A_T + D_T <= 1
+
+    Raises ValueError naming the field and its valid range (each bound above).
     """
     a: float
     b: float
