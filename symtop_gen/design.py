@@ -43,20 +43,24 @@ def nulling_angle(sc, tol=1e-13):
                      "geometry (G(alpha) of memo eq. 61 has no root there)")
 
 
+def _design_inputs(sc, theta, spin_rate, p_hat, P, phi):
+    """The validated inputs of a design figure: (theta, spin_rate, p_hat, P, phi)."""
+    _check_sc(sc)
+    theta = check_theta(theta)
+    spin_rate = _finite("spin_rate", spin_rate)
+    if spin_rate == 0.0:
+        raise ValueError("spin_rate must be nonzero, rad/s (the fast-top result, memo eq. 57, "
+                         "divides by it)")
+    return theta, spin_rate, check_unit_vector("p_hat", p_hat), check_pressure(P), _finite("phi", phi)
+
+
 def precession_rate(sc, theta, spin_rate, p_hat, P, phi=0.0):
     """memo eq. (57): the fast-top precession rate Omega_phi (rad/s) at inclination theta,
     node phi, spin rate Omega_psi = psi' (rad/s), for the fully lit shield (specular model).
 
     Raises ValueError naming the argument for invalid input, a zero spin_rate, a shield not
     fully lit at this Sun angle, or diffuse fractions (eq. 57 is the specular result)."""
-    _check_sc(sc)
-    theta = check_theta(theta)
-    spin_rate = _finite("spin_rate", spin_rate)
-    if spin_rate == 0.0:
-        raise ValueError("spin_rate must be nonzero (the fast-top result, memo eq. 57, divides by it)")
-    p_hat = check_unit_vector("p_hat", p_hat)
-    P = check_pressure(P)
-    phi = _finite("phi", phi)
+    theta, spin_rate, p_hat, P, phi = _design_inputs(sc, theta, spin_rate, p_hat, P, phi)
     pb = body_direction(phi, theta, 0.0, p_hat)
     check_lit(sc, pb, name="theta, phi / p_hat")
     if sc.diffuse_cone or sc.diffuse_top:
@@ -138,14 +142,7 @@ def cone_angle_for(sc, precession_period, theta, spin_rate, p_hat, P, phi=0.0, e
 
 # ---------------------------------------------------------------------------- exact figures
 def _exact_start(sc, theta, spin_rate, p_hat, P, phi):
-    _check_sc(sc)
-    theta = check_theta(theta)
-    spin_rate = _finite("spin_rate", spin_rate)
-    if spin_rate == 0.0:
-        raise ValueError("spin_rate must be nonzero (rad/s)")
-    p_hat = check_unit_vector("p_hat", p_hat)
-    P = check_pressure(P)
-    phi = _finite("phi", phi)
+    theta, spin_rate, p_hat, P, phi = _design_inputs(sc, theta, spin_rate, p_hat, P, phi)
     from symtop_gen.models.exact import exact_motion
     return exact_motion(sc, np.array([phi, theta, 0.0, 0.0, 0.0, spin_rate]), p_hat, P)
 
