@@ -8,6 +8,7 @@ from hypothesis import strategies as hs
 
 import symtop_gen as st
 from symtop_gen.models.partly_lit import lit_state
+from symtop_gen.models.shield import energy_invariants
 
 P1 = 4.514e-6
 
@@ -93,9 +94,10 @@ def fully_lit_runs(draw):
 
 
 @given(fully_lit_runs(), hs.sampled_from([1e-8, 1e-10, 1e-12]))
-def test_short_run_keeps_axial_rate_and_momentum_along_p(run, rtol):
-    """Under the shield torque (K_z = 0 and K . p_hat = 0): Omega_z and L . p_hat are held by
-    a short run, to a tolerance that scales with rtol."""
+def test_short_run_keeps_axial_rate_energy_and_momentum_along_p(run, rtol):
+    """Under the shield torque (K_z = 0, K . p_hat = 0, K = -V'(u) z x p_hat): Omega_z, the
+    energy T + V(u) and L . p_hat are held by a short run, to a tolerance that scales with
+    rtol."""
     sc, y0 = run
     p = np.array([0.0, 0.0, -1.0])
     r = st.simulate(sc, y0, 2 * 3600.0, p, P1, propagator=st.DOP853(rtol=rtol, atol=rtol * 1e-3,
@@ -105,6 +107,10 @@ def test_short_run_keeps_axial_rate_and_momentum_along_p(run, rtol):
     assert abs(i1[0] - i0[0]) <= 1e3 * rtol * abs(i0[0])
     Lp0, Lp1 = float(i0[3:] @ p), float(i1[3:] @ p)
     assert abs(Lp1 - Lp0) <= 1e3 * rtol * i0[2]
+    E0, _ = energy_invariants(sc, y0, p, P1)
+    E1, _ = energy_invariants(sc, r.y_final, p, P1)
+    assert abs(E1 - E0) <= 1e3 * rtol * abs(E0)
+    assert r.drift["energy"] <= 1e3 * rtol and r.drift["L_p"] <= 1e3 * rtol
 
 
 @given(fully_lit_runs(), hs.sampled_from([1e-8, 1e-10, 1e-12]))
