@@ -85,6 +85,9 @@ def angular_momentum_ref():
     return R_body().T * (I * omega_body())
 
 
+U_SYM = sp.Symbol("u", real=True)
+
+
 def potential_fully_lit(u=None):
     """V(u) = -int k du with k = P (k1 u + k0): the fully lit shield + top (memo eqs. 47, 49)."""
     u = u_state() if u is None else u
@@ -260,6 +263,10 @@ def module_exact():
                  "(memo eqs. 14, 37, 47, 49); J and kg m^2/s.",
                  [("y", STATE), ("inertia", INERTIA), ("p_ref", P_REF), ("k", (S.P, k1, k0))],
                  [E, Lp]),
+        Function("potential_fully_lit", "beyond the memo (exact solution): V(u) = -int k du (J) "
+                 "of the fully lit shield + top, k = P (k1 u + k0), u = z_hat . p_hat (memo eqs. "
+                 "47, 49): the torque is -V'(u) (z_hat x p_hat).",
+                 [("u", U_SYM), ("k", (S.P, k1, k0))], [potential_fully_lit(U_SYM)], scalar=True),
         Function("torque_coefficient_gradients", "beyond the memo (exact solution, design "
                  "sensitivities): out = (dk1/dg for g in a, b, h, alpha, A_C, A_T, then dk0/dg), "
                  "the derivatives of torque_coefficients (memo eqs. 47-50) by SymPy.",

@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m symtop_gen.derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/exact.py, derive/flattop_torque.py, derive/kinematics.py, derive/rotations.py, derive/surface_force.py, symtop_gen/codegen/emitter.py
-# SymPy 1.14.0; total operation count after CSE: 468
-# Derivation source hash: aa84378bc67698a6
+# SymPy 1.14.0; total operation count after CSE: 475
+# Derivation source hash: ba28694f6343d137
 """Exact solution of the memo's model (beyond the memo): the quartic f(c) and the integrals E = T + V, L . p_hat."""
 import math
 
@@ -71,6 +71,15 @@ def energy_Lp(y, inertia, p_ref, k, out):
     _x31 = _x17*_x29
     out[0] = y[5]*y[5]*_x0 + y[5]*_x3 - k[0]*(((1.0/2.0))*_x20*_x20*k[1] + _x20*k[2]) + _x0*_x8*_x9 + _x10*_x13 + _x10*_x14 + _x4*_x6 + _x6*_x7
     out[1] = _x13*_x28 + _x14*_x28 + _x15*_x21 + _x17*_x21 + _x17*_x3 - _x19*_x21 - _x19*_x3 + _x2*_x9*p_ref[2] + _x22*_x24 + _x22*_x25 + _x24*_x26 + _x25*_x26 + _x30*_x4 + _x30*_x7 - _x31*_x4 - _x31*_x7
+
+
+@numba.njit(cache=True, fastmath=False, error_model='numpy')
+def potential_fully_lit(u, k):
+    """beyond the memo (exact solution): V(u) = -int k du (J) of the fully lit shield + top, k = P (k1 u + k0), u = z_hat . p_hat (memo eqs. 47, 49): the torque is -V'(u) (z_hat x p_hat).
+
+    Operation count after CSE: 7.
+    """
+    return -k[0]*(k[2]*u + ((1.0/2.0))*k[1]*u*u)
 
 
 @numba.njit(cache=True, fastmath=False, error_model='numpy')

@@ -200,17 +200,18 @@ def _invariants(sc, y):
 def potential(sc, u, P):
     """V(u) = -int k du (J), the potential of the shield torque K = -V'(u) (z_hat x p_hat),
     u = z_hat . p_hat (beyond the memo; derive/exact.py proves K has this form and that
-    E = T + V is conserved).  Fully lit (u < -cos(alpha)): -P (k1 u^2/2 + k0 u) exactly (memo
-    eqs. 47, 49); partly lit: that value at the boundary u_b = -cos(alpha) plus
+    E = T + V is conserved).  Fully lit (u < -cos(alpha)): generated potential_fully_lit,
+    -P (k1 u^2/2 + k0 u) exactly (memo eqs. 47, 49); partly lit: that value at the boundary u_b = -cos(alpha) plus
     -int_{u_b}^{u} k_any du by 24-point Gauss-Legendre in s, u = u_b + (u - u_b) s^2 (k_any from
     generated torque_total_any has a (u - u_b)^(3/2) term at the boundary, derive/partly_lit.py;
     the substitution makes the integrand smooth).  Valid while the top is lit (u < 0)."""
     k = np.empty(2)
     GS.torque_coefficients(sc.geom, k)
+    kk = np.array([P, k[0], k[1]])
     ub = -math.cos(sc.alpha)
     if u <= ub or P == 0.0:
-        return -P * (k[0] * u * u / 2 + k[1] * u)
-    v = -P * (k[0] * ub * ub / 2 + k[1] * ub)
+        return float(GE.potential_fully_lit(u, kk))
+    v = GE.potential_fully_lit(ub, kk)
     xg, wg = np.polynomial.legendre.leggauss(24)
     out = np.empty(3)
     acc = 0.0
@@ -231,10 +232,11 @@ def energy_invariants(sc, y, p_hat, P):
     k = np.empty(2)
     GS.torque_coefficients(sc.geom, k)
     out = np.empty(2)
-    GE.energy_Lp(y, sc.inertia, p_hat, np.array([P, k[0], k[1]]), out)
+    kk = np.array([P, k[0], k[1]])
+    GE.energy_Lp(y, sc.inertia, p_hat, kk, out)
     u = float(body_direction(y[0], y[1], y[2], p_hat)[2])
-    if P > 0 and u > -math.cos(sc.alpha):        # partly lit: V by quadrature
-        out[0] += potential(sc, u, P) + P * (k[0] * u * u / 2 + k[1] * u)
+    if P > 0 and u > -math.cos(sc.alpha):        # partly lit: V by quadrature replaces the fully lit V
+        out[0] += potential(sc, u, P) - GE.potential_fully_lit(u, kk)
     return float(out[0]), float(out[1])
 
 
