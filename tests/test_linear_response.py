@@ -106,7 +106,7 @@ def test_along_scan_error_is_the_timing_error_times_the_scan_rate():
     ac = FL.AttitudeConfig()
     te = np.arange(0.0, 0.1 * 86400 + 1, 20.0)
     ref = FL.member_fields(cfg, None, 0)
-    y0 = FL.initial_state(FAME, cfg, float(ref[0].P[0]))
+    y0 = FL.initial_state(FAME, cfg, ref)
     yr = FL._dense_run(FAME, ref, y0, te, ac)
     y = FL._dense_run(FAME, FL.member_fields(cfg, "wind", 0), y0, te, ac)
     ts, e = INS.timing_errors(te, yr, y, every=3)

@@ -43,6 +43,8 @@ import numpy as np
 
 from symtop_gen.generated import instrument as GIN
 from symtop_gen.generated import linear_response as GLR
+from symtop_gen.generated import shield_torque as GS
+from symtop_gen.generated import symtop_rhs as GR
 from symtop_gen.analysis import instrument as INS
 from symtop_gen.models import fields as MF
 from symtop_gen.models.shield import invariants
@@ -127,13 +129,74 @@ def member_fields(cfg, source, i, radiation=None, wind=None):
     return [rad, wnd]
 
 
-def initial_state(sc, cfg, P_rad):
-    """Spin axis at the Sun angle, spinning at 2 pi / spin_period, node rate set to the
-    closed-form steady precession rate (memo eq. 57) so that little nutation is excited."""
+def torque_coeffs(geom):
+    """(k1, k0) of the fully lit shield torque P (k1 p_z + k0)(z x p_body) for one field's geom
+    (generated torque_coefficients, memo eqs. 47-50)."""
+    out = np.empty(2)
+    GS.torque_coefficients(np.ascontiguousarray(geom, dtype=float), out)
+    return float(out[0]), float(out[1])
+
+
+def mean_torque_coeffs(sc, fields):
+    """Summed (k1, k0) = sum_f <P_f> (k1_f, k0_f) of a list of series at their mean pressures:
+    the fused torque of collinear fields (memo eqs. 47-50)."""
+    k1t = k0t = 0.0
+    for s in fields:
+        k1, k0 = torque_coeffs(MF.field_geom(sc, s))
+        P0 = float(np.mean(s.P))
+        k1t += P0 * k1
+        k0t += P0 * k0
+    return k1t, k0t
+
+
+def _symtop_params(sc, P, k1, k0):
+    return np.array([sc.I_xy, sc.I_z, 0.0, 0.0, -1.0, P, k1, k0])
+
+
+def steady_state(sc, theta, omega_z, k1_tot, k0_tot, dphi0):
+    """The steady precession (0, theta, 0, Omega, 0, Omega_z - Omega cos theta) with
+    theta'' = 0 and the axial rate Omega_z held (memo eq. 14), p_hat along the Sun line (-Z),
+    P = 1 and (k1, k0) the summed coefficients: Newton on the node rate, on the generated
+    rhs_symtop_z and jacobian_symtop_z, started at dphi0 (memo eq. 57 is the fast-top
+    approximation of this root).  Returns (y, |theta''| left)."""
+    p = _symtop_params(sc, 1.0, k1_tot, k0_tot)
+    om = float(dphi0)
+    out = np.empty(6)
+    Jf = np.empty(36)
+    c = math.cos(theta)
+    for _ in range(50):
+        y = np.array([0.0, theta, 0.0, om, 0.0, omega_z - om * c])
+        GR.rhs_symtop_z(0.0, y, p, out)
+        GLR.jacobian_symtop_z(y, p, Jf)
+        J = Jf.reshape(6, 6)
+        d = J[4, 3] - c * J[4, 5]
+        step = out[4] / d
+        om -= step
+        if abs(step) <= 1e-15 * abs(om):
+            break
+    y = np.array([0.0, theta, 0.0, om, 0.0, omega_z - om * c])
+    GR.rhs_symtop_z(0.0, y, p, out)
+    return y, float(abs(out[4]))
+
+
+def initial_state(sc, cfg, ref_fields=None):
+    """Spin axis at the Sun angle, axial rate Omega_z = 2 pi / spin_period + Omega_57 cos theta
+    (Omega_57 the closed-form rate of memo eq. 57), and the node rate of the *exact* steady
+    precession under the noise-free fields' summed mean torque (:func:`steady_state`), so that
+    the runs start with no free nutation beyond what the wind's aberrated direction excites
+    (the memo's eq. 57 start leaves a 0.1 arcsec nutation, which the fluctuations' slow
+    spin-axis wander turns into a second-order along-scan signal).  ``ref_fields``: the
+    noise-free series (default :func:`member_fields` (cfg, None, 0))."""
     from symtop_gen.design import precession_rate
+    if ref_fields is None:
+        ref_fields = member_fields(cfg, None, 0)
     w = 2 * math.pi / cfg.spin_period
+    P_rad = float(ref_fields[0].P[0])
     dphi = precession_rate(sc, cfg.sun_angle, w, np.array([0.0, 0.0, -1.0]), P_rad)
-    return np.array([0.0, cfg.sun_angle, 0.0, dphi, 0.0, w])
+    omz = w + dphi * math.cos(cfg.sun_angle)
+    k1t, k0t = mean_torque_coeffs(sc, ref_fields)
+    y, _ = steady_state(sc, cfg.sun_angle, omz, k1t, k0t, dphi)
+    return y
 
 
 def t_eval_of(cfg):
@@ -250,7 +313,7 @@ def run(sc=FAME, cfg: Optional[FluctuationConfig] = None, sources=SOURCES, runne
     if runner == "dask" and client is None:
         raise ValueError("runner='dask' needs client (a dask.distributed.Client)")
     ref_fields = member_fields(cfg, None, 0)
-    y0 = initial_state(sc, cfg, float(ref_fields[0].P[0]))
+    y0 = initial_state(sc, cfg, ref_fields)
     te = t_eval_of(cfg)
     rr = integrate(MF.rhs_fields, y0, (0.0, te[-1]), MF.pack_params(sc, ref_fields), cfg.rtol,
                    cfg.atol, t_eval=te, events=MF.events_fields, n_events=3,
@@ -503,7 +566,7 @@ def run_attitude(sc=FAME, cfg: Optional[FluctuationConfig] = None, sources=SOURC
     T = cfg.days * DAY
     te = np.linspace(0.0, T, int(round(T / acfg.dt_dense)) + 1)
     ref_fields = member_fields(cfg, None, 0, radiation, wind)
-    y0 = initial_state(sc, cfg, float(ref_fields[0].P[0]))
+    y0 = initial_state(sc, cfg, ref_fields)
     y_ref = _dense_run(sc, ref_fields, y0, te, acfg)
     deltas = np.array([d for d in acfg.deltas if d <= T / 2], float)
     ic = np.linspace(0, te.size - 1, n_coarse).astype(int)
@@ -547,7 +610,7 @@ def cme_case(sc=FAME, cfg: Optional[FluctuationConfig] = None, acfg=None, event=
     w1 = SolarWindField(events=(ev,))
     base = member_fields(cfg, "both", member, radiation, w0)
     withe = member_fields(cfg, "both", member, radiation, w1)
-    y0 = initial_state(sc, cfg, float(member_fields(cfg, None, 0)[0].P[0]))
+    y0 = initial_state(sc, cfg, member_fields(cfg, None, 0, radiation, w0))
     y_b = _dense_run(sc, base, y0, te, acfg)
     y_e = _dense_run(sc, withe, y0, te, acfg)
     e = attitude_errors(y_b, y_e)

@@ -65,44 +65,12 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from symtop_gen.generated import linear_response as GL
-from symtop_gen.generated import shield_torque as GS
+from symtop_gen.analysis.fluctuations import _symtop_params as _params
+from symtop_gen.analysis.fluctuations import steady_state, torque_coeffs  # noqa: F401 (re-exported)
 from symtop_gen.generated import symtop_rhs as GR
 
 OUTPUTS = ("spin_axis_1", "spin_axis_2", "along_scan")
 INPUTS = ("P", "u1", "u2")
-
-
-def _params(sc, P, k1, k0):
-    return np.array([sc.I_xy, sc.I_z, 0.0, 0.0, -1.0, P, k1, k0])
-
-
-def torque_coeffs(geom):
-    out = np.empty(2)
-    GS.torque_coefficients(np.ascontiguousarray(geom, dtype=float), out)
-    return float(out[0]), float(out[1])
-
-
-def steady_state(sc, theta, omega_z, k1_tot, k0_tot, dphi0):
-    """(0, theta, 0, Omega, 0, Omega_z - Omega cos theta) with theta'' = 0 (Newton on the
-    generated rhs_symtop_z / jacobian_symtop_z), P = 1, (k1, k0) the summed coefficients."""
-    p = _params(sc, 1.0, k1_tot, k0_tot)
-    om = float(dphi0)
-    out = np.empty(6)
-    Jf = np.empty(36)
-    c = math.cos(theta)
-    for _ in range(50):
-        y = np.array([0.0, theta, 0.0, om, 0.0, omega_z - om * c])
-        GR.rhs_symtop_z(0.0, y, p, out)
-        GL.jacobian_symtop_z(y, p, Jf)
-        J = Jf.reshape(6, 6)
-        d = J[4, 3] - c * J[4, 5]
-        step = out[4] / d
-        om -= step
-        if abs(step) <= 1e-15 * abs(om):
-            break
-    y = np.array([0.0, theta, 0.0, om, 0.0, omega_z - om * c])
-    GR.rhs_symtop_z(0.0, y, p, out)
-    return y, float(abs(out[4]))
 
 
 @dataclass
@@ -331,9 +299,21 @@ class Prediction:
     mode_var: dict                    # source -> (1, 3) time-averaged free-nutation variance
     mode_f: list                      # mode frequencies, Hz
     deltas: np.ndarray
-    residual_rms: dict                # source -> (n_delta, 3) rad
+    residual_rms: dict                # source -> (n_delta, 3) rad, first order
     model: LinearModel
     T: float
+    mode_var_parts: dict = field(default_factory=dict)   # source -> (constant (3,), growing (3,))
+    second_order: dict = field(default_factory=dict)     # source -> (n_delta,) rad, along-scan
+    slow_wander: dict = field(default_factory=dict)      # source -> (t (n,), E d_j^2 (n, 2))
+
+    def along_scan_total(self, s):
+        """(n_delta,) rad: the along-scan spline residual with the second-order term
+        (:func:`second_order_along_scan`) added in quadrature; the first-order figure where it
+        was not computed."""
+        r = self.residual_rms[s][:, 2]
+        if s not in self.second_order:
+            return r
+        return np.sqrt(r ** 2 + self.second_order[s] ** 2)
 
 
 def _avg_factors(dw, T):
@@ -374,7 +354,7 @@ SOURCE_FIELDS = {"radiation": ("radiation",), "wind": ("solar_wind",),
                  "both": ("radiation", "solar_wind")}
 
 
-def predict(model, spec, T, deltas=DELTAS, f=None):
+def predict(model, spec, T, deltas=DELTAS, f=None, second_order=True):
     """Predicted PSDs and spline residual RMS (rad) of eps for the sources radiation, wind,
     both.  T: run length (s), started at rest.
 
@@ -399,7 +379,7 @@ def predict(model, spec, T, deltas=DELTAS, f=None):
     chans = {n: _channels(model, n, spec, f) for n in model.fields}
     Wd = {d: rejection(f, d) for d in deltas}
     Wn = {d: float(rejection(np.array([fm]), d)[0]) if fm else 0.0 for d in deltas}
-    psd, psd_full, mode_var, res = {}, {}, {}, {}
+    psd, psd_full, mode_var, res, parts = {}, {}, {}, {}, {}
     for s, names in SOURCE_FIELDS.items():
         forced = np.zeros((f.size, 3))
         free = np.zeros((f.size, 3))
@@ -417,14 +397,111 @@ def predict(model, spec, T, deltas=DELTAS, f=None):
         mv = np.trapezoid(np.where(out_w[:, None], free, 0.0), f, axis=0)
         mv_win = np.trapezoid(np.where(win[:, None], joint, 0.0), f, axis=0)
         mode_var[s] = (mv + mv_win)[None]
+        parts[s] = (mv, mv_win)
         rr = []
         for d in deltas:
             v = np.trapezoid(np.where(out_w[:, None], forced * Wd[d][:, None], 0.0), f, axis=0)
             v = v + Wn[d] * (mv + mv_win)
             rr.append(np.sqrt(np.maximum(v, 0.0)))
         res[s] = np.array(rr)
-    return Prediction(f, psd, psd_full, mode_var, [fm] if fm else [], np.array(deltas, float),
-                      res, model, T)
+    pr = Prediction(f, psd, psd_full, mode_var, [fm] if fm else [], np.array(deltas, float),
+                    res, model, T, mode_var_parts=parts)
+    if second_order and model.modes:
+        second_order_along_scan(pr, spec)
+    return pr
+
+
+def _cell_covariance(S, ds, n, T):
+    """Covariances of the cell averages of a stationary input with one-sided PSD S(f) on n
+    cells of width ds: R_m = integral S(f) sinc^2(f ds) cos(2 pi f m ds) df, m = 0..n-1, on
+    the frequency grid k / (K n ds), K = 16, up to 12/ds; cos(2 pi k m / (K n)) is periodic in
+    k, so the lines are folded modulo K n and summed by one FFT."""
+    K = 16
+    L = K * n
+    k = np.arange(1, 12 * L + 1)
+    f = k / (L * ds)
+    w = S(f) * np.sinc(f * ds) ** 2 / (L * ds)
+    folded = np.bincount(k % L, weights=w, minlength=L)
+    return np.fft.fft(folded).real[:n]
+
+
+def slow_wander(model, spec, T, names, n=400):
+    """E d_j(t)^2 (j: the two spin-axis components) of the slow spin-axis wander of a member
+    against its *own-mean* run: d(t) = C int_0^t exp(J_d (t - s)) (I - P_n) B (u(s) - <u>) ds,
+    <u> the input's mean over [0, T] (the own-mean run's input), J_d the Jacobian without the
+    nutation pair (the undamped mode enters the second-order term separately), summed over the
+    fields ``names`` and their independent channels (P, u1, u2).  Cell averages of the inputs
+    on n cells (covariances from the spectra, :func:`_cell_covariance`).  Returns (t (n,),
+    (n, 2))."""
+    from scipy.linalg import expm, toeplitz
+    ds = T / n
+    tc = (np.arange(n) + 1.0) * ds            # end of each cell
+    Jd = model.J.astype(complex)
+    Pn = np.zeros((6, 6), complex)
+    for _, v, w, lam in model.modes:
+        for ll, vv, ww in ((lam, v, w), (np.conj(lam), np.conj(v), np.conj(w))):
+            Jd = Jd - ll * np.outer(vv, ww)
+            Pn = Pn + np.outer(vv, ww)
+    Jd = Jd.real
+    Q = (np.eye(6) - Pn).real
+    # h(tau) for tau = (k + 1/2) ds: the cell midpoint rule of the convolution
+    E = expm(Jd * ds)
+    Eh = expm(Jd * ds / 2)
+    hs = np.empty((n, 6, 6))
+    cur = Eh
+    for k in range(n):
+        hs[k] = cur
+        cur = E @ cur
+    Mc = np.eye(n) - 1.0 / n                    # subtract the record mean
+    out = np.zeros((n, 2))
+    idx = np.subtract.outer(np.arange(n), np.arange(n))
+    low = idx >= 0
+    for nm in names:
+        SPf, SUf = spec.funcs[nm]
+        B = Q @ model.fields[nm].b
+        covs = {}
+        for i, Sf in enumerate((SPf, SUf, SUf)):
+            key = id(Sf)
+            if key not in covs:
+                R = _cell_covariance(Sf, ds, n, T)
+                covs[key] = toeplitz(R) if np.any(R) else None
+            Su = covs[key]
+            if Su is None:
+                continue
+            g = np.einsum("jk,nkl,l->nj", model.C[:2], hs, B[:, i]) * ds      # (n, 2)
+            for j in range(2):
+                L = np.where(low, g[np.clip(idx, 0, n - 1), j], 0.0) @ Mc
+                out[:, j] += np.einsum("ij,ij->i", L @ Su, L)
+    return tc, out
+
+
+def second_order_along_scan(pred, spec, n=400):
+    """The along-scan term a first-order theory leaves out, per source, added to ``pred``
+    (``pred.second_order``, ``pred.slow_wander``).
+
+    The attitude error eps is the rotation vector of R_ref^T R; a slow spin-axis offset d
+    composed with the nutation a gives, to second order (Baker-Campbell-Hausdorff),
+    eps = d + a + (d x a)/2, whose along-scan part (d_1 a_2 - d_2 a_1)/2 oscillates at the
+    nutation frequency with the amplitude of the slow wander: the spline leaves it as it leaves
+    the nutation, W(f_n Delta).  d: the member's slow wander against its own-mean run
+    (:func:`slow_wander`); a: the free nutation, variance c + g t (c the part excited at the
+    start, g t the random walk, from ``pred.mode_var_parts``).  With d and a independent
+    (different frequency bands) the term's variance is
+    (1/4) <E d_1^2 E a_2^2 + E d_2^2 E a_1^2>_t, the time average over the run."""
+    from symtop_gen.analysis.attitude_model import rejection
+    fm = pred.mode_f[0]
+    T = pred.T
+    for s, names in SOURCE_FIELDS.items():
+        if s not in pred.mode_var_parts:
+            continue
+        t, d2 = slow_wander(pred.model, spec, T, names, n)
+        c, g = pred.mode_var_parts[s]
+        a2 = c[None, :2] + (2.0 * g[None, :2] / T) * t[:, None]        # E a_k(t)^2
+        v = 0.25 * np.mean(d2[:, 0] * a2[:, 1] + d2[:, 1] * a2[:, 0])
+        Wn = np.array([float(rejection(np.array([fm]), d)[0]) for d in pred.deltas])
+        pred.second_order[s] = np.sqrt(np.maximum(v * Wn, 0.0))
+        pred.slow_wander[s] = (t, d2)
+    return pred
 
 
 def model_for(sc, cfg, radiation=None, wind=None):
@@ -436,7 +513,7 @@ def model_for(sc, cfg, radiation=None, wind=None):
     radiation = radiation or RadiationField()
     wind = wind or SolarWindField()
     ref = FL.member_fields(cfg, None, 0, radiation, wind)
-    y0 = FL.initial_state(sc, cfg, float(ref[0].P[0]))
+    y0 = FL.initial_state(sc, cfg, ref)
     omz = float(invariants(sc, y0)[0])
     fm = [(radiation.name, radiation.P_1au, field_geom(sc, ref[0])),
           (wind.name, wind.pressure_mean, field_geom(sc, ref[1]))]

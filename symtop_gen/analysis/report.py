@@ -338,11 +338,14 @@ def section_attitude(out, size, seed, plt, cmd, client=None):
             "headline_delta_s": float(deltas[kh]),
             "residual_along_scan_mas": float(rr[kh] * MAS),
             "residual_along_scan_raw_mas": float(rraw[kh] * MAS),
-            "predicted_physical_at_headline_mas": float(pred_phys.residual_rms[s][kh, 2] * MAS),
+            "predicted_physical_at_headline_mas": float(pred_phys.along_scan_total(s)[kh] * MAS),
+            "predicted_second_order_at_headline_mas": float(pred_phys.second_order[s][kh] * MAS),
             "residual_along_scan_mas_by_delta": {f"{d:g}": float(x * MAS) for d, x in zip(deltas, rr)},
             "predicted_simulated_mas_by_delta": {
-                f"{d:g}": float(x * MAS) for d, x in zip(pred_sim.deltas, pred_sim.residual_rms[s][:, 2])},
+                f"{d:g}": float(x * MAS) for d, x in zip(pred_sim.deltas, pred_sim.along_scan_total(s))},
             "predicted_physical_mas_by_delta": {
+                f"{d:g}": float(x * MAS) for d, x in zip(pred_phys.deltas, pred_phys.along_scan_total(s))},
+            "predicted_physical_first_order_mas_by_delta": {
                 f"{d:g}": float(x * MAS) for d, x in zip(pred_phys.deltas, pred_phys.residual_rms[s][:, 2])},
             # the pre-section-6 names, kept for the callers of headline.json
             "rms_attitude_arcsec": axis_raw * ARCSEC, "rms_timing_s": a_raw / w,
@@ -369,10 +372,12 @@ def section_attitude(out, size, seed, plt, cmd, client=None):
                             color=cols[s], alpha=0.15)
             a_.errorbar(deltas, rr * fac, yerr=2 * se * fac, fmt="o", ms=3, color=cols[s],
                         label=f"{s}: Monte Carlo RMS (+-2 s.e.), 5-95 %")
-            a_.plot(pred_sim.deltas, pred_sim.residual_rms[s][:, comp] * fac, "-", color=cols[s],
-                    label=f"{s}: linear response, as simulated")
-            a_.plot(pred_phys.deltas, pred_phys.residual_rms[s][:, comp] * fac, ":", color=cols[s],
-                    label=f"{s}: linear response, physical spectra")
+            ps = pred_sim.along_scan_total(s) if comp == 2 else pred_sim.residual_rms[s][:, comp]
+            pp = pred_phys.along_scan_total(s) if comp == 2 else pred_phys.residual_rms[s][:, comp]
+            a_.plot(pred_sim.deltas, ps * fac, "-", color=cols[s],
+                    label=f"{s}: linear response (+ second order), as simulated")
+            a_.plot(pred_phys.deltas, pp * fac, ":", color=cols[s],
+                    label=f"{s}: linear response (+ second order), physical spectra")
         a_.set_xscale("log")
         a_.set_yscale("log")
         a_.set_ylim(bottom=1e-6)
@@ -387,8 +392,9 @@ def section_attitude(out, size, seed, plt, cmd, client=None):
     fig.savefig(out / "attitude_model.png", dpi=110)
     plt.close(fig)
     tab6 = ["| source | Delta (s) | along-scan residual: MC RMS +- s.e. | MC 5 / 50 / 95 % | "
-            "predicted (as simulated) | predicted (physical spectra) | MC raw (vs noise-free) | "
-            "spin-axis residual (both components) MC / predicted |", "|---|---|---|---|---|---|---|---|"]
+            "predicted (as simulated) | of which second order | predicted (physical spectra) | "
+            "MC raw (vs noise-free) | spin-axis residual (both components) MC / predicted |",
+            "|---|---|---|---|---|---|---|---|---|"]
     for s, v in rep.stats.items():
         rr, se = _rms_members(v.resid_stoch[:, :, 2])
         rraw, _ = _rms_members(v.resid_raw[:, :, 2])
@@ -398,8 +404,9 @@ def section_attitude(out, size, seed, plt, cmd, client=None):
             r = v.resid_stoch[:, k, 2] * MAS
             tab6.append(f"| {s} | {d:g} | {rr[k] * MAS:.3g} +- {se[k] * MAS:.2g} mas | "
                         f"{_q(r, 5):.3g} / {_q(r, 50):.3g} / {_q(r, 95):.3g} | "
-                        f"{pred_sim.residual_rms[s][k, 2] * MAS:.3g} mas | "
-                        f"{pred_phys.residual_rms[s][k, 2] * MAS:.3g} mas | {rraw[k] * MAS:.3g} mas | "
+                        f"{pred_sim.along_scan_total(s)[k] * MAS:.3g} mas | "
+                        f"{pred_sim.second_order[s][k] * MAS:.3g} mas | "
+                        f"{pred_phys.along_scan_total(s)[k] * MAS:.3g} mas | {rraw[k] * MAS:.3g} mas | "
                         f"{rax[k] * MAS:.3g} / {pax[k] * MAS:.3g} mas |")
     # agreement: MC against the prediction where the residual is above the integration floor
     agree = []
@@ -409,17 +416,21 @@ def section_attitude(out, size, seed, plt, cmd, client=None):
             mc2 = x2.mean(axis=0)
             se2 = x2.std(axis=0, ddof=1) / math.sqrt(x2.shape[0]) if x2.shape[0] > 1 else \
                 np.full(mc2.shape, np.nan)
-            pr2 = pred_sim.residual_rms[s][:, comp] ** 2
+            pr2 = (pred_sim.along_scan_total(s) if comp == 2 else
+                   pred_sim.residual_rms[s][:, comp]) ** 2
+            nm_ = x2.shape[0]
             floor = 3 * math.sqrt(mc2[0])       # the integration floor shows at the shortest Delta
             ok = (np.sqrt(mc2) > floor) & (np.sqrt(mc2) > 1e-6 / MAS)
             if not ok.any():
                 continue
             z = np.abs((mc2 - pr2) / se2)[ok]
+            zc = np.abs((mc2 - pr2) / (pr2 / math.sqrt(nm_)))[ok]
             zs = f"{np.max(z):.1f}" if np.all(np.isfinite(z)) else "n/a (one member)"
             agree.append(f"{s}, {nm}: MC/predicted RMS "
                          + ", ".join(f"{np.sqrt(mc2[k] / pr2[k]):.2f} ({deltas[k]:g} s)"
                                      for k in np.nonzero(ok)[0])
-                         + f"; largest |MC^2 - pred^2| / s.e.(MC^2) = {zs}")
+                         + f"; largest |MC^2 - pred^2| / s.e.(MC^2) = {zs} with the members' "
+                         f"own spread, {np.max(zc):.1f} with the chi^2(2) spread pred^2/sqrt(N)")
     # spectra: MC Welch of the stochastic part vs the prediction
     fig, ax = plt.subplots(1, 2, figsize=(12, 4.5))
     for j, comp in enumerate((0, 2)):
@@ -541,15 +552,34 @@ def section_attitude(out, size, seed, plt, cmd, client=None):
         f"spectral lines up to the grid's Nyquist frequency 1/{2 * cfg.dt_series:g} Hz, "
         "Catmull-Rom images); 'physical' uses the continuous spectra (the answer for FAME).  "
         f"Prediction time: {t_sim:.2f} s (as simulated), {t_phys:.2f} s (physical).", "",
+        "**Second order, along-scan.**  The attitude error is the rotation vector of "
+        "R_ref^T R.  A slow spin-axis offset d composed with the nutation a gives "
+        "eps = d + a + (d x a)/2 (Baker-Campbell-Hausdorff): an along-scan term "
+        "(d_1 a_2 - d_2 a_1)/2 at the nutation frequency, as large as the slow wander times "
+        "the nutation.  The fluctuations move the node against the member's own-mean run by "
+        "up to "
+        + ", ".join(f"{s} {math.sqrt(np.max(pred_sim.slow_wander[s][1][:, 1])) * ARCSEC:.2g}\""
+                    for s in pred_sim.slow_wander)
+        + " (RMS at the worst time: a bridge, zero at both ends, since the own-mean run has the "
+        "same mean rate), so this term is comparable with the first-order along-scan nutation "
+        "(Omega_phi sin theta / omega_n ~ 6e-4 of the spin-axis nutation).  The prediction "
+        "adds it (`linear_response.second_order_along_scan`: the slow wander's variance "
+        "E d_j(t)^2 from the emitted variational equations in the time domain, with the "
+        "own-mean subtraction, times the free nutation's variance c + g t, time-averaged, "
+        "x W(f_n Delta)); a first-order theory alone underestimates the along-scan residual "
+        "beyond half the nutation period by a factor that grows with the run length.  The runs "
+        "start at the exact steady precession (`fluctuations.initial_state`), not at memo "
+        "eq. 57's rate, whose 0.1\" start-up nutation would add a further such term.", "",
         f"**Headline: along-scan error left by a cubic-spline attitude model of knot interval "
         f"{hd} s** (20 knots per 20-min spin), from the physical spectra: "
-        + "; ".join(f"{s} {pred_phys.residual_rms[s][kh, 2] * MAS:.2g} mas (Monte Carlo "
+        + "; ".join(f"{s} {pred_phys.along_scan_total(s)[kh] * MAS:.2g} mas (Monte Carlo "
                     f"{hs[s]['residual_along_scan_mas']:.2g} mas, its series resolved only to "
                     f"1/{2 * cfg.dt_series:g} Hz; raw, against one noise-free run: "
                     f"{hs[s]['raw_along_scan_mas']:.3g} mas)" for s in hs)
         + f".  At Delta = {deltas[k600]:g} s (longer than half the nutation period, "
         f"{1 / (2 * nut):.0f} s, so the nutation the fluctuations drive is left): "
-        + "; ".join(f"{s} {pred_phys.residual_rms[s][k600, 2] * MAS:.2g} mas predicted, "
+        + "; ".join(f"{s} {pred_phys.along_scan_total(s)[k600] * MAS:.2g} mas predicted "
+                    f"({pred_phys.second_order[s][k600] * MAS:.2g} mas of it second order), "
                     f"{_rms_members(rep.stats[s].resid_stoch[:, k600, 2])[0] * MAS:.2g} mas MC"
                     for s in rep.stats) + ".  The undamped nutation's share grows ~ sqrt(run "
         f"length) ({cfg.days:g} days here); a nutation damper would bound it.", "",
