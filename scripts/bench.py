@@ -539,6 +539,45 @@ def cold_start(n=5):
     return L + rows + [""]
 
 
+def linear_response_section(quick=False):
+    """Markdown lines: the linear-response prediction of the section-6 figures (first and
+    second order) against the Monte Carlo it replaces, same configuration, same process."""
+    from symtop_gen.analysis import fluctuations as FL
+    from symtop_gen.analysis import linear_response as LR
+    rows = []
+    n_mc = 2 if quick else 16
+    for days in ((0.5,) if quick else (4.0, 20.0)):
+        cfg = FL.FluctuationConfig(n_members=n_mc, days=days)
+        LR.predict_for(SC, cfg, "simulated")                 # warm-up (compiled code, caches)
+        for kind in ("simulated", "physical"):
+            cpu, wall = [], []
+            for _ in range(1 if quick else 5):
+                c0, w0 = time.process_time(), time.perf_counter()
+                LR.predict_for(SC, cfg, kind)
+                cpu.append(time.process_time() - c0)
+                wall.append(time.perf_counter() - w0)
+            rows.append((days, kind, statistics.median(cpu), statistics.median(wall)))
+            log("linear response:", rows[-1])
+    cfg = FL.FluctuationConfig(n_members=n_mc, days=rows[0][0])
+    FL.run_attitude(SC, FL.FluctuationConfig(n_members=1, days=0.1))          # warm-up
+    w0 = time.perf_counter()
+    FL.run_attitude(SC, cfg)
+    t_mc = time.perf_counter() - w0
+    L = ["## Linear response against the Monte Carlo", "",
+         "`scripts/bench.py --linear-response`: `linear_response.predict_for` (first order plus "
+         "the second-order along-scan term, every knot interval, three sources), median of "
+         f"{1 if quick else 5}, against `fluctuations.run_attitude` ({n_mc} members x "
+         f"{rows[0][0]:g} days x three sources, one run) in the same process.  Target: the "
+         "prediction <= 1 s.", "",
+         "| run length | spectra | prediction CPU | wall | Monte Carlo wall | MC / prediction |",
+         "|---|---|---:|---:|---:|---:|"]
+    for days, kind, c, w in rows:
+        mc = f"{t_mc:.1f} s" if days == rows[0][0] else "-"
+        ratio = f"{t_mc / w:.0f}x" if days == rows[0][0] else "-"
+        L.append(f"| {days:g} d | {kind} | {c:.2f} s | {w:.2f} s | {mc} | {ratio} |")
+    return L + [""]
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true", help="tiny spans, one run each (smoke run)")
@@ -551,7 +590,18 @@ def main(argv=None):
                     help="only the exact-solution section (propagators vs st.exact_motion), ~1 min")
     ap.add_argument("--cold-start", action="store_true",
                     help="only the cold-start section (fresh processes), ~1 min")
+    ap.add_argument("--linear-response", action="store_true",
+                    help="only the linear-response prediction against its Monte Carlo, ~1 min")
     a = ap.parse_args(argv)
+    if a.linear_response:
+        text = "\n".join(["# `scripts/bench.py --linear-response`", "", f"Machine: {machine()}.",
+                          ""] + linear_response_section(a.quick))
+        print(text)
+        out = Path(a.out if a.out != str(ROOT / "build" / "bench.md")
+                   else ROOT / "build" / "bench_linear_response.md")
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(text)
+        return 0
     if a.cold_start:
         text = "\n".join(["# `scripts/bench.py --cold-start`", "", f"Machine: {machine()}.", ""]
                          + cold_start())
@@ -835,6 +885,7 @@ def main(argv=None):
     L.append("")
     L += astro
     L += exact_section(hy, quick)
+    L += linear_response_section(quick)
     if not quick:
         L += cold_start()
     L.append("One-off costs: building the derivation's expressions in SymPy "

@@ -58,6 +58,16 @@ forced part and W(f_n Delta) of the nutation.
 Spline residual: var = integral S(f) [W(f Delta) |H|^2 + W(f_n Delta) |M|^2] df (regularised
 around f_n), W the time-averaged rejection of the least-squares cubic spline of a dense record
 (:mod:`symtop_gen.analysis.attitude_model`).
+
+Second order, along-scan (:func:`second_order_along_scan`, on by default in :func:`predict`).
+The attitude error is the rotation vector of R_ref^T R; a slow spin-axis offset d (the node
+wander against the member's own-mean run, up to minutes of arc over 20 days) composed with the
+free nutation a adds (d x a)/2, whose along-scan part is comparable with the first-order
+along-scan nutation (only Omega_phi sin theta / omega_n ~ 6e-4 of the spin-axis nutation).  Its
+variance, (1/4) <E d_1^2 E a_2^2 + E d_2^2 E a_1^2>_t, takes the slow wander from the same
+emitted equations in the time domain (:func:`slow_wander`, with the own-mean subtraction) and
+the nutation's variance from the first-order prediction; ``Prediction.along_scan_total`` adds it
+in quadrature.
 """
 import math
 from dataclasses import dataclass, field
@@ -365,7 +375,9 @@ def predict(model, spec, T, deltas=DELTAS, f=None, second_order=True):
     it (|f - f_n| T <~ 10, where the two are not separable and their sum stays finite,
     growing ~ T: the random walk of the nutation amplitude), W(f_n) times the exact average
     |H - M|^2 + 2 Re[(H - M)* M A1] + |M|^2 A2, A1 = <1 - e^{-i dw t}>, A2 = <|1 - e^{-i dw
-    t}|^2>.  Frequency integrals on a log grid plus a dense window (frequency_grid)."""
+    t}|^2>.  Frequency integrals on a log grid plus a dense window (frequency_grid).
+    ``second_order``: also add the along-scan second-order term (:func:`second_order_along_scan`)
+    as ``Prediction.second_order``."""
     from symtop_gen.analysis.attitude_model import rejection
     fm = model.modes[0][0] if model.modes else None
     lam = model.modes[0][3] if model.modes else 0.0
@@ -452,7 +464,6 @@ def slow_wander(model, spec, T, names, n=400):
     for k in range(n):
         hs[k] = cur
         cur = E @ cur
-    Mc = np.eye(n) - 1.0 / n                    # subtract the record mean
     out = np.zeros((n, 2))
     idx = np.subtract.outer(np.arange(n), np.arange(n))
     low = idx >= 0
@@ -470,7 +481,8 @@ def slow_wander(model, spec, T, names, n=400):
                 continue
             g = np.einsum("jk,nkl,l->nj", model.C[:2], hs, B[:, i]) * ds      # (n, 2)
             for j in range(2):
-                L = np.where(low, g[np.clip(idx, 0, n - 1), j], 0.0) @ Mc
+                L = np.where(low, g[np.clip(idx, 0, n - 1), j], 0.0)
+                L -= L.sum(axis=1, keepdims=True) / n       # the record mean subtracted
                 out[:, j] += np.einsum("ij,ij->i", L @ Su, L)
     return tc, out
 
@@ -491,10 +503,15 @@ def second_order_along_scan(pred, spec, n=400):
     from symtop_gen.analysis.attitude_model import rejection
     fm = pred.mode_f[0]
     T = pred.T
+    per_field = {}
     for s, names in SOURCE_FIELDS.items():
         if s not in pred.mode_var_parts:
             continue
-        t, d2 = slow_wander(pred.model, spec, T, names, n)
+        for nm in names:                 # independent fields: their variances add
+            if nm not in per_field:
+                per_field[nm] = slow_wander(pred.model, spec, T, (nm,), n)
+        t = per_field[names[0]][0]
+        d2 = sum(per_field[nm][1] for nm in names)
         c, g = pred.mode_var_parts[s]
         a2 = c[None, :2] + (2.0 * g[None, :2] / T) * t[:, None]        # E a_k(t)^2
         v = 0.25 * np.mean(d2[:, 0] * a2[:, 1] + d2[:, 1] * a2[:, 0])

@@ -11,7 +11,7 @@ Writes ``build/results/report.md`` with PNG plots and tables:
    and the stochastic remainder (the member against its own mean), spin axis and along-scan;
 6. what a cubic-spline attitude model of knot interval Delta leaves of the stochastic part
    (Monte Carlo percentiles against the linear-response prediction from the emitted
-   variational equations), and the PSDs of both;
+   variational equations, with its second-order along-scan term), and the PSDs of both;
 7. one CME-like event: its effect and what the attitude model leaves of it.
 
 Every section states the command and the seed that made it.  Sizes: default (a few minutes on
