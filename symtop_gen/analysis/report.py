@@ -515,7 +515,11 @@ def section_attitude(out, size, seed, plt, cmd, client=None):
         "scan-law model with per-member precession parameters absorbs.  *Stochastic* = "
         "perturbed vs own-mean run.", "", *tab5, "",
         "![secular and stochastic](fluctuations.png)", "",
-        "The secular drift dominates the raw figures: each realisation's own mean pressure and "
+        "Along-scan, the secular drift is "
+        + "; ".join(f"{'larger' if h['secular_along_scan_mas'] > h['stochastic_along_scan_mas'] else 'smaller'}"
+                    f" than the stochastic remainder for {s} ({h['secular_along_scan_mas']:.3g} "
+                    f"against {h['stochastic_along_scan_mas']:.3g} mas)" for s, h in headline.items())
+        + f" over these {cfg.days:g} days.  Each realisation's own mean pressure and "
         "direction set its own precession rate and cone, so the node runs away steadily from "
         "the ensemble's.  Along-scan, the conserved axial rate Omega_z = psi' + phi' cos theta "
         "(memo eq. 14; the fully lit torque has no body-z part) makes the rotation about the "
