@@ -636,10 +636,12 @@ def main(argv=None):
     dt = _time.process_time() - t0
     mas = math.degrees(1) * 3.6e6
     print(f"linear response ({a.kind} spectra, {a.days:g} days, {dt:.2f} s CPU): RMS residual "
-          "after a cubic-spline attitude model, mas")
+          "after a cubic-spline attitude model, mas (along: first order with the second-order "
+          "term added in quadrature; 2nd: that term alone)")
     print("Delta (s)      " + "".join(f"{d:>10g}" for d in pr.deltas))
     for s in SOURCE_FIELDS:
-        print(f"{s:9s} along" + "".join(f"{x:10.3g}" for x in pr.residual_rms[s][:, 2] * mas))
+        print(f"{s:9s} along" + "".join(f"{x:10.3g}" for x in pr.along_scan_total(s) * mas))
+        print(f"{s:9s} 2nd  " + "".join(f"{x:10.3g}" for x in pr.second_order[s] * mas))
         ax = np.hypot(pr.residual_rms[s][:, 0], pr.residual_rms[s][:, 1]) * mas
         print(f"{s:9s} axis " + "".join(f"{x:10.3g}" for x in ax))
     return 0
