@@ -236,6 +236,23 @@ def cmd_simulate(args):
     return 0 if np.all(np.asarray(r.status) >= 0) else 1
 
 
+def cmd_cache(args):
+    """``symtop cache [--clear | --prune DAYS]``."""
+    from symtop_gen.propagators import specialise as SP
+    if args.clear:
+        n, b = SP.clear_cache()
+        print(f"removed {n} cached cores ({b / 1e6:.1f} MB)")
+    elif args.prune is not None:
+        if not (math.isfinite(args.prune) and args.prune >= 0):
+            raise ValueError(f"--prune must be a number of days >= 0, got {args.prune}")
+        n, b = SP.prune_cache(max_age_days=args.prune)
+        print(f"removed {n} cached cores unused for {args.prune:g} days ({b / 1e6:.1f} MB)")
+    info = SP.cache_info()
+    print(f"cache {info['dir']}: {info['modules']} cores, {info['bytes'] / 1e6:.1f} MB "
+          f"(cores unused for {SP.MAX_AGE_DAYS:g} days are removed automatically)")
+    return 0
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="symtop", description="symtop-gen: derive, verify and "
                                  "simulate the spin dynamics of a conically shielded spacecraft")
@@ -248,6 +265,12 @@ def main(argv=None):
     s.add_argument("--days", type=float, required=True, help="length of the run, days")
     s.add_argument("--out", required=True, help="output file: .npz or .csv")
     s.add_argument("--plot", default=None, help="also write the quick-look figure (.png)")
+    k = sub.add_parser("cache", help="show the cache of compiled cores (--clear empties it, "
+                       "--prune removes what was not used for N days)")
+    g = k.add_mutually_exclusive_group()
+    g.add_argument("--clear", action="store_true", help="remove every cached core")
+    g.add_argument("--prune", type=float, default=None, metavar="DAYS",
+                   help="remove the cores not used for DAYS days")
     r = sub.add_parser("results", help="write build/results/report.md (make results; --quick, "
                        "--full, --seed N, ...)", add_help=False)
     r.add_argument("rest", nargs=argparse.REMAINDER)
@@ -259,6 +282,8 @@ def main(argv=None):
         if args.cmd == "check":
             from symtop_gen.verify.check import main as check_main
             return check_main(["--out", args.out])
+        if args.cmd == "cache":
+            return cmd_cache(args)
         if args.cmd == "results":
             from symtop_gen.analysis.report import main as results_main
             return results_main(args.rest[1:] if args.rest[:1] == ["--"] else args.rest)

@@ -160,3 +160,55 @@ def test_bad_n_state_still_raises():
 
     with pytest.raises(ValueError, match="n_state"):
         dop853.make_solver(f, n_state=65)
+
+
+def test_unused_cores_are_pruned_when_a_new_one_is_written(tmp_path, monkeypatch):
+    """Modules not loaded for MAX_AGE_DAYS go, with their numba files; a loaded one is touched
+    (kept); the cache's own report and clear_cache agree."""
+    import time
+    cache = tmp_path / "cache"
+    monkeypatch.setenv("SYMTOP_GEN_CACHE_DIR", str(cache))
+    monkeypatch.syspath_prepend(str(tmp_path))
+    _probe_module(tmp_path, "probe_prune", 1.0)
+    mod = importlib.import_module("probe_prune")
+    used = Path(SP.specialise("probe", "", {"rhs": mod.decay}, {}, TINY_BODY).__file__)
+    (cache / "__pycache__").mkdir(exist_ok=True)
+    old = cache / "probe_0123456789abcdef0123.py"
+    old.write_text("# an old specialisation\n")
+    old_numba = cache / "__pycache__" / (old.stem + ".core-2.py311.nbi")
+    old_numba.write_bytes(b"x" * 100)
+    stale = time.time() - (SP.MAX_AGE_DAYS + 1) * 86400
+    for p in (old, old_numba, used):
+        os.utime(p, (stale, stale))
+    # loading an existing module refreshes it
+    sys.modules.pop(next(k for k in sys.modules if k.endswith(used.stem)), None)
+    assert Path(SP.specialise("probe", "", {"rhs": mod.decay}, {}, TINY_BODY).__file__) == used
+    assert used.stat().st_mtime > stale + 86400
+    assert old.exists()                          # nothing written yet: nothing pruned
+    # writing a new one prunes the unused
+    SP.specialise("probe", "", {"rhs": mod.decay}, {"n_new": 2}, TINY_BODY)
+    assert not old.exists() and not old_numba.exists() and used.exists()
+    info = SP.cache_info()
+    assert info["dir"] == str(cache) and info["modules"] == 2 and info["bytes"] > 0
+    assert SP.prune_cache(max_age_days=SP.MAX_AGE_DAYS) == (0, 0)
+    n, b = SP.clear_cache()
+    assert n == 2 and b > 0 and SP.cache_info()["modules"] == 0
+    with pytest.raises(ValueError, match="max_age_days"):
+        SP.prune_cache(max_age_days=-1)
+
+
+def test_cli_cache_command(tmp_path, monkeypatch, capsys):
+    from symtop_gen.cli import main
+    cache = tmp_path / "c"
+    cache.mkdir()
+    (cache / "dop853_x.py").write_text("# core\n")
+    monkeypatch.setenv("SYMTOP_GEN_CACHE_DIR", str(cache))
+    assert main(["cache"]) == 0
+    assert "1 cores" in capsys.readouterr().out
+    assert main(["cache", "--prune", "0"]) == 0
+    assert "removed 1 cached cores" in capsys.readouterr().out
+    assert main(["cache", "--prune", "-2"]) == 2
+    assert "--prune" in capsys.readouterr().err
+    (cache / "dop853_y.py").write_text("# core\n")
+    assert main(["cache", "--clear"]) == 0
+    assert "removed 1 cached cores" in capsys.readouterr().out and not list(cache.glob("*.py"))

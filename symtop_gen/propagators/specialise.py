@@ -24,6 +24,12 @@ without the disk cache, as before.
 
 Cache directory: ``$SYMTOP_GEN_CACHE_DIR`` if set, else ``$XDG_CACHE_HOME/symtop_gen``, else
 ``~/.cache/symtop_gen``; a temporary directory if that one cannot be written.
+
+Pruning.  Every edit of the package gives new file names, so old modules pile up (a few hundred
+MB over days of development).  A module's modification time is refreshed whenever a process
+loads it; whenever a new module is written, modules unused for ``MAX_AGE_DAYS`` (with their
+numba cache files in ``__pycache__`` beside them) are removed.  ``symtop cache`` shows the cache
+and ``symtop cache --clear`` empties it (:func:`cache_info`, :func:`clear_cache`).
 """
 import functools
 import hashlib
@@ -37,7 +43,11 @@ from pathlib import Path
 import numba
 from numba.core.dispatcher import Dispatcher
 
-__all__ = ["cache_dir", "package_hash", "importable_name", "generated_kernels", "specialise"]
+__all__ = ["cache_dir", "package_hash", "importable_name", "generated_kernels", "specialise",
+           "cache_info", "clear_cache", "prune_cache", "MAX_AGE_DAYS"]
+
+#: modules not loaded for this many days are removed when a new one is written
+MAX_AGE_DAYS = 30.0
 
 # the package's source trees (symtop_gen, and derive/ and generated/ wherever they live)
 _PACKAGES = ("symtop_gen", "symtop_gen.derive", "symtop_gen.generated")
@@ -235,6 +245,12 @@ def specialise(kind, prologue, funcs, consts, body):
                 tmp = path.with_name("%s.%d.tmp" % (path.name, os.getpid()))
                 tmp.write_text(text)
                 os.replace(tmp, path)
+                prune_cache(where, keep=(path,))
+            else:
+                try:
+                    os.utime(path)          # in use: not pruned
+                except OSError:
+                    pass
             spec = importlib.util.spec_from_file_location(mod_name, path)
             mod = importlib.util.module_from_spec(spec)
             sys.modules[mod_name] = mod
@@ -251,3 +267,87 @@ def specialise(kind, prologue, funcs, consts, body):
     ns.update(consts)
     exec(compile(body, "<specialised %s core>" % kind, "exec"), ns)
     return types.SimpleNamespace(**{k: v for k, v in ns.items() if not k.startswith("__")})
+
+
+def _module_files(where):
+    """(module path, [its numba cache files]) for every specialised module in ``where``."""
+    where = Path(where)
+    pyc = where / "__pycache__"
+    out = []
+    for p in sorted(where.glob("*.py")):
+        extra = sorted(pyc.glob(p.stem + ".*")) if pyc.is_dir() else []
+        out.append((p, extra))
+    return out
+
+
+def _remove(paths):
+    n = 0
+    for p in paths:
+        try:
+            n += p.stat().st_size
+            p.unlink()
+        except OSError:
+            pass
+    return n
+
+
+def prune_cache(where=None, max_age_days=None, keep=(), now=None):
+    """Remove the specialised modules of ``where`` (default :func:`cache_dir`) not loaded for
+    ``max_age_days`` (default :data:`MAX_AGE_DAYS`), with their numba cache files; leftover
+    temporary files of interrupted writes too.  Best effort (a file another process removed
+    first is skipped).  Returns (modules removed, bytes freed)."""
+    import time
+    where = cache_dir() if where is None else Path(where)
+    if where is None or not Path(where).is_dir():
+        return 0, 0
+    age = MAX_AGE_DAYS if max_age_days is None else float(max_age_days)
+    if not age >= 0:
+        raise ValueError(f"max_age_days must be >= 0, got {max_age_days!r}")
+    limit = (time.time() if now is None else now) - age * 86400.0
+    keep = {Path(k) for k in keep}
+    n_mod, freed = 0, 0
+    for p, extra in _module_files(where):
+        try:
+            old = p.stat().st_mtime < limit
+        except OSError:
+            continue
+        if old and p not in keep:
+            freed += _remove(extra + [p])
+            n_mod += 1
+    for t in Path(where).glob("*.tmp"):
+        try:
+            if t.stat().st_mtime < limit:
+                freed += _remove([t])
+        except OSError:
+            pass
+    return n_mod, freed
+
+
+def cache_info(where=None):
+    """{"dir", "modules", "bytes"} of the specialisation cache (numba's files beside the modules
+    included; with ``$NUMBA_CACHE_DIR`` set numba keeps its machine code there instead)."""
+    where = cache_dir() if where is None else Path(where)
+    if where is None or not Path(where).is_dir():
+        return {"dir": None if where is None else str(where), "modules": 0, "bytes": 0}
+    mods = _module_files(where)
+    size = 0
+    for p, extra in mods:
+        for q in [p] + extra:
+            try:
+                size += q.stat().st_size
+            except OSError:
+                pass
+    return {"dir": str(where), "modules": len(mods), "bytes": size}
+
+
+def clear_cache(where=None):
+    """Remove every specialised module of the cache and its numba cache files; the next run
+    of each core compiles it again (about 10 s).  Returns (modules removed, bytes freed)."""
+    where = cache_dir() if where is None else Path(where)
+    if where is None or not Path(where).is_dir():
+        return 0, 0
+    n_mod, freed = 0, 0
+    for p, extra in _module_files(where):
+        freed += _remove(extra + [p])
+        n_mod += 1
+    return n_mod, freed
