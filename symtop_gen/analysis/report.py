@@ -32,7 +32,7 @@ ARCSEC = math.degrees(1) * 3600.0
 
 SIZES = {
     "quick": dict(n_members=2, days=0.5, sweep=4, nut=3, sweep_days=0.25),
-    "default": dict(n_members=16, days=4.0, sweep=9, nut=7, sweep_days=1.0),
+    "default": dict(n_members=32, days=4.0, sweep=9, nut=7, sweep_days=1.0),
     "full": dict(n_members=64, days=20.0, sweep=17, nut=13, sweep_days=2.0),
 }
 
@@ -424,13 +424,16 @@ def section_attitude(out, size, seed, plt, cmd, client=None):
             if not ok.any():
                 continue
             z = np.abs((mc2 - pr2) / se2)[ok]
-            zc = np.abs((mc2 - pr2) / (pr2 / math.sqrt(nm_)))[ok]
+            cv = x2.std(axis=0, ddof=1) / np.maximum(mc2, 1e-300) if nm_ > 1 else \
+                np.full(mc2.shape, np.nan)
+            zc = np.abs((mc2 - pr2) / (cv * pr2 / math.sqrt(nm_)))[ok]
             zs = f"{np.max(z):.1f}" if np.all(np.isfinite(z)) else "n/a (one member)"
             agree.append(f"{s}, {nm}: MC/predicted RMS "
                          + ", ".join(f"{np.sqrt(mc2[k] / pr2[k]):.2f} ({deltas[k]:g} s)"
                                      for k in np.nonzero(ok)[0])
                          + f"; largest |MC^2 - pred^2| / s.e.(MC^2) = {zs} with the members' "
-                         f"own spread, {np.max(zc):.1f} with the chi^2(2) spread pred^2/sqrt(N)")
+                         f"own spread, {np.max(zc):.1f} with that relative spread about the "
+                         "predicted mean")
     # spectra: MC Welch of the stochastic part vs the prediction
     fig, ax = plt.subplots(1, 2, figsize=(12, 4.5))
     for j, comp in enumerate((0, 2)):
@@ -591,9 +594,13 @@ def section_attitude(out, size, seed, plt, cmd, client=None):
         "Monte Carlo against the prediction, at the knot intervals where the MC residual is "
         "above 3x its value at the shortest one (there the MC shows its integration floor, "
         f"~1e-5 mas: the DOP853 error in psi at rtol {acfg.rtol:g}; the spline absorbs the "
-        "rest).  Per-member residual^2 scatter roughly like chi^2 with 2 degrees of freedom "
-        "where the nutation dominates, so the ensemble RMS has a relative standard error "
-        f"~1/sqrt(2 x {cfg.n_members}) ~ {1 / math.sqrt(2 * cfg.n_members):.0%}:", "",
+        "rest).  The sampling error: per member, the residual^2 scatters about its mean with a "
+        "relative spread cv (a little under the exponential's 1 where the randomly walking "
+        "nutation dominates, since the run averages it), so the ensemble mean square has "
+        f"the relative standard error cv/sqrt({cfg.n_members}).  Two figures are given: "
+        "|MC^2 - pred^2| over the members' own s.e. (which shrinks with the sample mean, so it "
+        "overstates a low sample), and over cv pred^2/sqrt(N), the s.e. if the prediction is "
+        "right (the test of the prediction):", "",
         *[f"* {a}" for a in agree], "",
         "Short knot intervals (<~ 120 s) see, in the Monte Carlo, only the Catmull-Rom images of "
         f"the {cfg.dt_series:g} s series grid; the 'as simulated' prediction treats the "
