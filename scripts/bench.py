@@ -593,21 +593,17 @@ def main(argv=None):
     ap.add_argument("--linear-response", action="store_true",
                     help="only the linear-response prediction against its Monte Carlo, ~1 min")
     a = ap.parse_args(argv)
-    if a.linear_response:
-        text = "\n".join(["# `scripts/bench.py --linear-response`", "", f"Machine: {machine()}.",
-                          ""] + linear_response_section(a.quick))
+    for flag, title, section, default_name in (
+            (a.linear_response, "--linear-response", lambda: linear_response_section(a.quick),
+             "bench_linear_response.md"),
+            (a.cold_start, "--cold-start", cold_start, "bench_cold_start.md")):
+        if not flag:
+            continue
+        text = "\n".join([f"# `scripts/bench.py {title}`", "", f"Machine: {machine()}.", ""]
+                         + section())
         print(text)
         out = Path(a.out if a.out != str(ROOT / "build" / "bench.md")
-                   else ROOT / "build" / "bench_linear_response.md")
-        out.parent.mkdir(parents=True, exist_ok=True)
-        out.write_text(text)
-        return 0
-    if a.cold_start:
-        text = "\n".join(["# `scripts/bench.py --cold-start`", "", f"Machine: {machine()}.", ""]
-                         + cold_start())
-        print(text)
-        out = Path(a.out if a.out != str(ROOT / "build" / "bench.md")
-                   else ROOT / "build" / "bench_cold_start.md")
+                   else ROOT / "build" / default_name)
         out.parent.mkdir(parents=True, exist_ok=True)
         out.write_text(text)
         return 0

@@ -145,12 +145,7 @@ def test_slow_wander_is_the_bridge_of_the_integrated_pressure():
     spec = LR.input_spectra(RadiationField(), SolarWindField(), "physical")
     t, d2 = LR.slow_wander(m, spec, T, ("radiation",), n=300)
     # the node-rate gain: the deflated impulse response of the line-of-nodes-y output, late
-    Jd = m.J.astype(complex)
-    Pn = np.zeros((6, 6), complex)
-    for _, vv, ww, lam in m.modes:
-        for ll, a, b in ((lam, vv, ww), (np.conj(lam), np.conj(vv), np.conj(ww))):
-            Jd -= ll * np.outer(a, b)
-            Pn += np.outer(a, b)
+    Jd, Pn = m.deflated()
     B = ((np.eye(6) - Pn) @ m.fields["radiation"].b[:, 0]).real
     G = float(m.C[1] @ expm(Jd.real * 86400.0) @ B)
     SP = spec.funcs["radiation"][0]

@@ -103,6 +103,17 @@ class LinearModel:
     theta_residual: float = 0.0
     modes: list = field(default_factory=list)   # (f_mode Hz, v (6,), w (6,), lam)
 
+    def deflated(self):
+        """(J_d, P_n): the Jacobian without the nutation pair, J_d = J - sum_pairs lambda v w^T,
+        and the projector P_n = sum_pairs v w^T onto that pair (complex, 6 x 6)."""
+        Jd = self.J.astype(complex)
+        Pn = np.zeros((6, 6), complex)
+        for _, v, w, lam in self.modes:
+            for ll, vv, ww in ((lam, v, w), (np.conj(lam), np.conj(v), np.conj(w))):
+                Jd = Jd - ll * np.outer(vv, ww)
+                Pn = Pn + np.outer(vv, ww)
+        return Jd, Pn
+
     def transfer(self, f, name):
         """H(f) (len(f), 3 outputs, 3 inputs) for field ``name``, complex, and its modal part at
         the positive-frequency nutation pole, M = (C v)(w . B)/(i omega - lambda).  H - M is
@@ -111,12 +122,7 @@ class LinearModel:
         f = np.asarray(f, dtype=float)
         s = 2j * math.pi * f
         B = self.fields[name].b.astype(complex)
-        Jd = self.J.astype(complex)
-        Pn = np.zeros((6, 6), complex)
-        for fm, v, w, lam in self.modes:
-            for ll, vv, ww in ((lam, v, w), (np.conj(lam), np.conj(v), np.conj(w))):
-                Jd = Jd - ll * np.outer(vv, ww)
-                Pn = Pn + np.outer(vv, ww)
+        Jd, Pn = self.deflated()
         Bd = (np.eye(6) - Pn) @ B
         A = s[:, None, None] * np.eye(6)[None] - Jd[None]
         X = np.linalg.solve(A, np.broadcast_to(Bd, (f.size, 6, 3)))
@@ -448,12 +454,7 @@ def slow_wander(model, spec, T, names, n=400):
     from scipy.linalg import expm, toeplitz
     ds = T / n
     tc = (np.arange(n) + 1.0) * ds            # end of each cell
-    Jd = model.J.astype(complex)
-    Pn = np.zeros((6, 6), complex)
-    for _, v, w, lam in model.modes:
-        for ll, vv, ww in ((lam, v, w), (np.conj(lam), np.conj(v), np.conj(w))):
-            Jd = Jd - ll * np.outer(vv, ww)
-            Pn = Pn + np.outer(vv, ww)
+    Jd, Pn = model.deflated()
     Jd = Jd.real
     Q = (np.eye(6) - Pn).real
     # h(tau) for tau = (k + 1/2) ds: the cell midpoint rule of the convolution
