@@ -271,12 +271,21 @@ def _resolve(ref):
     return getattr(importlib.import_module(mod), fn)
 
 
+#: seed of SymPy's global random generator during a derivation (factorisation is unique, but
+#: Wang's algorithm picks random evaluation points, and a rare unseeded draw is very slow)
+SYMPY_SEED = 20261215
+
+
 def render_all():
     """{file name: text} for every generated module listed in derive/registry.py."""
     from symtop_gen.derive.registry import GENERATED
     from symtop_gen.codegen.emitter import render_module
+    import sympy.core.random as sympy_random
     out = {}
     for name, ref in GENERATED.items():
+        # SymPy's factor/gcd draw evaluation points from its global generator: seeded per
+        # module, every derivation takes the same path (and time) in every process
+        sympy_random.seed(SYMPY_SEED)
         spec = _resolve(ref)()
         doc, fns, sources = spec[:3]
         consts = spec[3] if len(spec) > 3 else None

@@ -52,9 +52,10 @@
 from functools import lru_cache
 
 import sympy as sp
+import sympy.core.random as sympy_random
 
 from symtop_gen.derive import symbols as S
-from symtop_gen.derive.codegen import GEOM, INERTIA, KC0, KC1, P_BODY, P_REF, STATE, _src
+from symtop_gen.derive.codegen import GEOM, INERTIA, KC0, KC1, P_BODY, P_REF, STATE, SYMPY_SEED, _src
 
 # the torque scalar at the current state (K = k_u (z_hat x p_body)) and V'(u) = -k_u
 k_u = sp.Symbol("k_u", real=True)
@@ -184,6 +185,10 @@ def quartic_in_x():
     fx = sp.expand(f.subs({E: E0, Lp: Lp0}).subs(c, c0 + x))
     fx = sp.expand(fx.subs(c0 ** 2, 1 - s0 ** 2))
     fx = sp.expand(fx.subs(c0 ** 2, 1 - s0 ** 2))
+    # sp.factor of these multivariate polynomials runs Wang's algorithm, whose evaluation points
+    # come from SymPy's global random generator: unseeded, a rare draw took over 10 minutes.
+    # Seeded, the path (and its time, 0.1 s) is the same in every run; the factors are unique.
+    sympy_random.seed(SYMPY_SEED)
     coeffs = [sp.factor(sp.expand(fx.coeff(x, i))) for i in range(5)]
     return coeffs
 

@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m symtop_gen.derive) from: derive/codegen.py, derive/surface_force.py, symtop_gen/codegen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 0
-# Derivation source hash: 99566337dad75daa
+# Derivation source hash: ebe593737fa55c93
 """Physical constants and parameter layouts (memo sections 3.2.2-3.2.3, eq. 36)."""
 import math
 

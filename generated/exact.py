@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m symtop_gen.derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/exact.py, derive/flattop_torque.py, derive/kinematics.py, derive/rotations.py, derive/surface_force.py, symtop_gen/codegen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 475
-# Derivation source hash: ba28694f6343d137
+# Derivation source hash: 250ad737eeaee446
 """Exact solution of the memo's model (beyond the memo): the quartic f(c) and the integrals E = T + V, L . p_hat."""
 import math
 

@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m symtop_gen.derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/emit_general_body.py, derive/flattop_torque.py, derive/general_body.py, derive/kinematics.py, derive/rigid_body.py, derive/rotations.py, derive/surface_force.py, symtop_gen/codegen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 628
-# Derivation source hash: 42e51662c859cdc3
+# Derivation source hash: bf139b841781903e
 """Any rigid body with the shield torques, memo eq. (15) (beyond the memo)."""
 import math
 

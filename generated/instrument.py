@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m symtop_gen.derive) from: derive/codegen.py, derive/emit_instrument.py, derive/instrument.py, derive/kinematics.py, derive/rigid_body.py, derive/rotations.py, symtop_gen/codegen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 149
-# Derivation source hash: 7a665ddfa5c53b39
+# Derivation source hash: c00e8920900f09f7
 """Scan geometry of a two-viewport spinning instrument (beyond the memo)."""
 import math
 

@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m symtop_gen.derive) from: derive/codegen.py, derive/kinematics.py, derive/rotations.py, symtop_gen/codegen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 69
-# Derivation source hash: cd7870516e9825ba
+# Derivation source hash: 4c9a4444d2fe1fbe
 """Conserved and monitored quantities, memo eqs. (14) and (19)-(22)."""
 import math
 

@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m symtop_gen.derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/flattop_torque.py, derive/kinematics.py, derive/linear_response.py, derive/rigid_body.py, derive/rotations.py, derive/surface_force.py, derive/verify.py, symtop_gen/codegen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 490
-# Derivation source hash: 34d9aa6c5d59acff
+# Derivation source hash: 783e7279659148f2
 """Variational equations of the fused right-hand side and the attitude error (beyond the memo: section 6, linear response)."""
 import math
 

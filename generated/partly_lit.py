@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m symtop_gen.derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/emit_partly_lit.py, derive/flattop_torque.py, derive/kinematics.py, derive/partly_lit.py, derive/rigid_body.py, derive/rotations.py, derive/surface_force.py, symtop_gen/codegen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 1543
-# Derivation source hash: cca07eac65b74d6d
+# Derivation source hash: 888fd8c2dbae8d2b
 """Partly lit shield (beyond the memo): cone torque for any lit fraction and the right-hand side using it."""
 import math
 

@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m symtop_gen.derive) from: derive/codegen.py, derive/cone_torque.py, derive/equations_of_motion.py, derive/flattop_torque.py, derive/precession.py, derive/rigid_body.py, symtop_gen/codegen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 197
-# Derivation source hash: c17f4a246983c6be
+# Derivation source hash: 84a76d9c6528fc10
 """Fast-top precession and its nulling, memo eqs. (55)-(61)."""
 import math
 

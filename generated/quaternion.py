@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m symtop_gen.derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/emit_general_body.py, derive/emit_quaternion.py, derive/flattop_torque.py, derive/general_body.py, derive/kinematics.py, derive/quaternion.py, derive/rigid_body.py, derive/rotations.py, derive/surface_force.py, symtop_gen/codegen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 359
-# Derivation source hash: 2d31c1394b5e8185
+# Derivation source hash: 9e6b34599d2f0a03
 """Quaternion + body-rate equations of motion, no Euler-angle singularity (beyond the memo)."""
 import math
 

@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m symtop_gen.derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/emit_scaled_state.py, derive/flattop_torque.py, derive/kinematics.py, derive/rigid_body.py, derive/rotations.py, derive/scaled_state.py, derive/surface_force.py, derive/verify.py, symtop_gen/codegen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 112
-# Derivation source hash: d6ddae8ccd50b91e
+# Derivation source hash: 53b2e65579e95dd0
 """Better-scaled state for long runs: phi and psi with their mean rates taken out (beyond the memo)."""
 import math
 

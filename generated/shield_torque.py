@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m symtop_gen.derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/equations_of_motion.py, derive/flattop_torque.py, derive/rotations.py, derive/surface_force.py, derive/verify.py, symtop_gen/codegen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 522
-# Derivation source hash: 587ec2356cea1f9a
+# Derivation source hash: bb855bdec78a1505
 """Shield torques, memo eqs. (37)-(54), body frame."""
 import math
 

@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m symtop_gen.derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/flattop_torque.py, derive/kinematics.py, derive/rigid_body.py, derive/rotations.py, derive/surface_force.py, derive/verify.py, symtop_gen/codegen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 191
-# Derivation source hash: 56aa2abc2ff7ff24
+# Derivation source hash: 2f27e1201247ec00
 """Symmetric-top right-hand sides, memo eqs. (18) and (51)-(54)."""
 import math
 
