@@ -450,7 +450,10 @@ def section_attitude(out, size, seed, plt, cmd, client=None):
                            (1 / (2 * cfg.dt_series), "series Nyquist", "--")):
             ax[j].axvline(fr, color="k", ls=ls, lw=0.7, label=nm)
         ax[j].set_xlim(1e-5, 0.25)
-        ax[j].set_ylim(bottom=1e-12)
+        # the undamped pole of the forced PSD is infinite at f_n: clip the axis at the MC's
+        # own line (the window's time-averaged nutation is what the residuals use)
+        top = max(float(np.nanmax(v.psd[1:, comp])) for v in rep.stats.values()) * MAS ** 2
+        ax[j].set_ylim(bottom=max(1e-12, top * 1e-24), top=top * 1e2)
         ax[j].set_xlabel("frequency (Hz)")
     ax[0].set_ylabel("PSD of the spin-axis error about the line of nodes (mas^2/Hz)")
     ax[1].set_ylabel("PSD of the along-scan error (mas^2/Hz)")
