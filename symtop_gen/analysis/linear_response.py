@@ -321,6 +321,7 @@ class Prediction:
     mode_var_parts: dict = field(default_factory=dict)   # source -> (constant (3,), growing (3,))
     second_order: dict = field(default_factory=dict)     # source -> (n_delta,) rad, along-scan
     slow_wander: dict = field(default_factory=dict)      # source -> (t (n,), E d_j^2 (n, 2))
+    nutation_rejection: np.ndarray = None                # (n_delta,) W(f_n Delta)
 
     def along_scan_total(self, s):
         """(n_delta,) rad: the along-scan spline residual with the second-order term
@@ -423,13 +424,14 @@ def predict(model, spec, T, deltas=DELTAS, f=None, second_order=True):
             rr.append(np.sqrt(np.maximum(v, 0.0)))
         res[s] = np.array(rr)
     pr = Prediction(f, psd, psd_full, mode_var, [fm] if fm else [], np.array(deltas, float),
-                    res, model, T, mode_var_parts=parts)
+                    res, model, T, mode_var_parts=parts,
+                    nutation_rejection=np.array([Wn[d] for d in deltas], float))
     if second_order and model.modes:
         second_order_along_scan(pr, spec)
     return pr
 
 
-def _cell_covariance(S, ds, n, T):
+def _cell_covariance(S, ds, n):
     """Covariances of the cell averages of a stationary input with one-sided PSD S(f) on n
     cells of width ds: R_m = integral S(f) sinc^2(f ds) cos(2 pi f m ds) df, m = 0..n-1, on
     the frequency grid k / (K n ds), K = 16, up to 12/ds; cos(2 pi k m / (K n)) is periodic in
@@ -475,7 +477,7 @@ def slow_wander(model, spec, T, names, n=400):
         for i, Sf in enumerate((SPf, SUf, SUf)):
             key = id(Sf)
             if key not in covs:
-                R = _cell_covariance(Sf, ds, n, T)
+                R = _cell_covariance(Sf, ds, n)
                 covs[key] = toeplitz(R) if np.any(R) else None
             Su = covs[key]
             if Su is None:
@@ -501,8 +503,6 @@ def second_order_along_scan(pred, spec, n=400):
     start, g t the random walk, from ``pred.mode_var_parts``).  With d and a independent
     (different frequency bands) the term's variance is
     (1/4) <E d_1^2 E a_2^2 + E d_2^2 E a_1^2>_t, the time average over the run."""
-    from symtop_gen.analysis.attitude_model import rejection
-    fm = pred.mode_f[0]
     T = pred.T
     per_field = {}
     for s, names in SOURCE_FIELDS.items():
@@ -516,8 +516,7 @@ def second_order_along_scan(pred, spec, n=400):
         c, g = pred.mode_var_parts[s]
         a2 = c[None, :2] + (2.0 * g[None, :2] / T) * t[:, None]        # E a_k(t)^2
         v = 0.25 * np.mean(d2[:, 0] * a2[:, 1] + d2[:, 1] * a2[:, 0])
-        Wn = np.array([float(rejection(np.array([fm]), d)[0]) for d in pred.deltas])
-        pred.second_order[s] = np.sqrt(np.maximum(v * Wn, 0.0))
+        pred.second_order[s] = np.sqrt(np.maximum(v * pred.nutation_rejection, 0.0))
         pred.slow_wander[s] = (t, d2)
     return pred
 
