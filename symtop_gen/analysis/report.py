@@ -432,8 +432,9 @@ def section_attitude(out, size, seed, plt, cmd, client=None):
                          + ", ".join(f"{np.sqrt(mc2[k] / pr2[k]):.2f} ({deltas[k]:g} s)"
                                      for k in np.nonzero(ok)[0])
                          + f"; largest |MC^2 - pred^2| / s.e.(MC^2) = {zs} with the members' "
-                         f"own spread, {np.max(zc):.1f} with that relative spread about the "
-                         "predicted mean")
+                         "own spread, " + (f"{np.max(zc):.1f}" if np.all(np.isfinite(zc))
+                                           else "n/a (one member)")
+                         + " with that relative spread about the predicted mean")
     # spectra: MC Welch of the stochastic part vs the prediction
     fig, ax = plt.subplots(1, 2, figsize=(12, 4.5))
     for j, comp in enumerate((0, 2)):
