@@ -25,8 +25,10 @@ import math
 
 import numpy as np
 
-from symtop_gen.models.model import FixedSun, Model, PressureFields, SunLine
-from symtop_gen.models.spacecraft import _finite
+from symtop_gen.models.model import Model
+from symtop_gen.models.spacecraft import _finite, check_t_end, check_t_eval
+from symtop_gen.models.system import (PARTLY_LIT_MODES, RESTART, SWITCH, Options, ReportedState,
+                                      euler_report)
 from symtop_gen.result import SimulationResult
 
 FORMULATIONS = ("euler", "quaternion", "auto")
@@ -102,7 +104,8 @@ def _refuse(prop, model, formulation, why, use):
 
 
 class _RungeKutta(Propagator):
-    """DOP853 on a given core (the compiled one or SciPy's)."""
+    """DOP853 on a given core (the compiled one or SciPy's): runs any System, on its plain or
+    its detrended state."""
     STATES = ("plain", "scaled")
 
     def __init__(self, rtol=1e-10, atol=1e-12, max_steps=10 ** 8, partly_lit="continue",
@@ -110,13 +113,13 @@ class _RungeKutta(Propagator):
         self.rtol = _check_tol("rtol", rtol, 1e-16, 1.0)
         self.atol = _check_atol(atol)
         self.max_steps = _check_int("max_steps", max_steps)
-        if partly_lit not in ("continue", "stop"):
+        if partly_lit not in PARTLY_LIT_MODES:
             raise ValueError(f"partly_lit must be 'continue' or 'stop', got {partly_lit!r}")
         if state not in self.STATES:
             raise ValueError(f"state must be one of {self.STATES}, got {state!r}")
         self.partly_lit = partly_lit
         self.state = state
-        self.mean_rates = mean_rates
+        self.mean_rates = None if mean_rates is None else _check_mean_rates(mean_rates)
         self.switch_angle = _finite("switch_angle", switch_angle)
         if not 1e-3 <= self.switch_angle <= math.pi / 4:
             raise ValueError(f"switch_angle must be in [1e-3, pi/4] rad, got {switch_angle!r}")
@@ -131,51 +134,179 @@ class _RungeKutta(Propagator):
             d["partly_lit"] = self.partly_lit
         return d
 
+    def model_options(self):
+        """The options this propagator compiles models with."""
+        return Options(self.partly_lit, self.switch_angle)
+
     def _integrate(self):
         raise NotImplementedError
 
     def check(self, model, formulation):
-        env = model.environment
         if formulation not in FORMULATIONS:
             raise ValueError(f"formulation must be one of {FORMULATIONS}, got {formulation!r}")
-        quat = formulation != "euler" or not model.symmetric
-        if self.state == "scaled" and (quat or not isinstance(env, FixedSun)):
-            _refuse(self, model, formulation, "the scaled state is the fixed-Sun symmetric "
-                    "top's in Euler angles", f"{type(self).__name__}(state='plain')")
-        if quat and not isinstance(env, FixedSun):
-            _refuse(self, model, formulation, "the general body and the quaternion forms are "
-                    "built for a fixed Sun", "formulation='euler' with a symmetric Spacecraft")
+        if self.state == "scaled" and formulation != "euler":
+            _refuse(self, model, formulation, "the scaled state detrends the secular Euler "
+                    "angles; a quaternion state has none", f"{type(self).__name__}(state="
+                    "'plain') or formulation='euler'")
 
     def propagate(self, model, y0, t_end, t_eval=None, formulation="euler"):
         self.check(model, formulation)
-        sc, env = model.spacecraft, model.environment
-        integ, method = self._integrate(), self.method
-        o = dict(rtol=self.rtol, atol=self.atol, t_eval=t_eval, max_steps=self.max_steps)
-        if isinstance(env, FixedSun):
-            if formulation != "euler" or not model.symmetric:
-                from symtop_gen.models.general_body import simulate_general
-                return simulate_general(sc, y0, t_end, env.p_hat, env.P, formulation=formulation,
-                                        switch_angle=self.switch_angle, integrate=integ,
-                                        method=method, **o)
-            if self.state == "scaled":
-                from symtop_gen.models.scaled import simulate_scaled
-                return simulate_scaled(sc, y0, t_end, env.p_hat, env.P,
-                                       mean_rates=self.mean_rates, integrate=integ,
-                                       method=method, **o)
-            from symtop_gen.models.fixed_sun import run
-            return run(sc, y0, t_end, env.p_hat, env.P, integ, self.rtol, self.atol, t_eval,
-                       self.max_steps, self.partly_lit, method)
-        if isinstance(env, SunLine):
-            from symtop_gen.models.sunline import simulate_sunline
-            return simulate_sunline(sc, y0, t_end, env.p_hat, env.P, orbit=env.orbit,
-                                    eccentricity=env.eccentricity,
-                                    mean_anomaly0=env.mean_anomaly0, year=env.year,
-                                    integrate=integ, method=method, **o)
-        if isinstance(env, PressureFields):
-            from symtop_gen.models.fields import simulate_fields
-            return simulate_fields(sc, y0, t_end, env.series, t0=env.t0, cubic=env.cubic,
-                                   integrate=integ, method=method, **o)
-        raise TypeError(f"model: unknown environment {type(env).__name__}")  # pragma: no cover
+        system = model.system(y0, formulation, self.model_options())
+        return self.run(system, t_end, t_eval)
+
+    def run(self, system, t_end, t_eval=None, first=None):
+        """Run a System (symtop_gen.models.system) from its start to t_end (s): every segment
+        integrated with this propagator's core, restarting or switching where the System says
+        so.  ``first``: the first segment's integration result, if already computed (the
+        parallel ensemble's)."""
+        return run_segments(system, t_end, t_eval, self._integrate(), self.method, self.rtol,
+                            self.atol, self.max_steps,
+                            detrend=self.state == "scaled", mean_rates=self.mean_rates,
+                            first=first)
+
+
+def _check_mean_rates(mean_rates):
+    w = tuple(np.asarray(mean_rates, dtype=np.float64).ravel())
+    if len(w) != 2:
+        raise ValueError(f"mean_rates must be (W_phi, W_psi) in rad/s, got {mean_rates!r}")
+    return (_finite("mean_rates[0] (W_phi)", w[0]), _finite("mean_rates[1] (W_psi)", w[1]))
+
+
+def _check_times(system, t_end, t_eval):
+    t0 = system.t0
+    t_end = check_t_end(t_end, t0)
+    lo, hi = system.time.span
+    if t0 < lo or t_end > hi:
+        raise ValueError(f"[t0, t_end] = [{t0}, {t_end}] s must lie within "
+                         f"{system.time.span_name}, valid range [{lo}, {hi}] s")
+    return t_end, check_t_eval(t_eval, t_end, t0)
+
+
+def _mean_rates(system, mean_rates):
+    if mean_rates is not None:
+        return np.array(mean_rates, dtype=np.float64)
+    if "mean_rates" in system.extras:
+        return np.array(system.extras["mean_rates"](), dtype=np.float64)
+    y0 = system.y0
+    return np.array([y0[i] for _, i in system.first.layout.secular], dtype=np.float64)
+
+
+class _Detrended:
+    """A form on its detrended state: its own emitted one (Form.detrended) or the generic one
+    of symtop_gen.propagators.detrend (the secular angles of the layout)."""
+
+    def __init__(self, form, w):
+        if form.detrended is not None:
+            d = form.detrended(w)
+        else:
+            from symtop_gen.propagators.detrend import detrended
+            if not form.layout.secular:
+                raise ValueError(f"state='scaled': the form {form.name!r} has no angles with a "
+                                 "secular rate to detrend")
+            d = detrended(form.rhs, form.events, form.params, form.layout.secular, w)
+        self.d = d
+
+    def __getattr__(self, k):
+        return getattr(self.d, k)
+
+
+def _segment_times(t_eval, t0, first):
+    if t_eval is None:
+        return None
+    return t_eval[t_eval >= t0] if first else t_eval[t_eval > t0]
+
+
+def run_segments(system, t_end, t_eval, integrate, method, rtol, atol, max_steps,
+                 detrend=False, mean_rates=None, first=None):
+    """The one driver of the Runge-Kutta propagators: integrate ``system`` from its start to
+    t_end with ``integrate`` (the compiled DOP853's or SciPy's call), one segment per form
+    visited.  A terminal event that the form maps to a Transition restarts (or switches) on the
+    form it names, from the event's state; any other event, or t_end, ends the run.  With
+    ``detrend`` every form runs on its detrended state (mean rates: ``mean_rates``, else the
+    System's extra ``mean_rates``, else the initial rates) and is reported in the plain state.
+    Returns the SimulationResult."""
+    t_end, t_eval = _check_times(system, t_end, t_eval)
+    form = system.first
+    y, t0 = np.asarray(system.y0, dtype=np.float64), float(system.t0)
+    w = _mean_rates(system, mean_rates) if detrend else None
+    dforms = {}
+    ts, ys, yqs, segs, crossings = [], [], [], [], []
+    carry = dict(system.initial_carry)
+    n_steps = n_rhs = stalled = 0
+    is_first = True
+    start = system.start_report
+    start = ReportedState(t0, *(start if start is not None else (y, None)))
+    while True:
+        te = _segment_times(t_eval, t0, is_first)
+        if detrend:
+            d = dforms.get(form.name) or dforms.setdefault(form.name, _Detrended(form, w))
+            rhs, events, params, state0 = d.rhs, d.events, d.params, d.from_plain(t0, y)
+        else:
+            rhs, events, params, state0 = form.rhs, form.events, form.params, y
+        if first is not None and is_first:
+            r = first
+        else:
+            r = integrate(rhs, state0, (t0, t_end), params, rtol=rtol, atol=atol, t_eval=te,
+                          events=events, n_events=form.n_events, event_names=form.event_names,
+                          max_steps=max(max_steps - n_steps, 1), keep_steps=form.needs_steps)
+        rt, ry, ry_final = r.t, r.y, r.y_final
+        if detrend:
+            ry = d.to_plain(rt, ry)
+            ry_final = d.to_plain(r.t_final, ry_final)
+            if t_eval is None and is_first:
+                ry[:, 0] = y
+        steps = (r.t_steps, r.y_steps) if form.needs_steps else None
+        seg = (form.report or euler_report)(rt, ry, ry_final, steps, carry)
+        carry = seg.carry
+        k0 = 0 if (is_first or t_eval is not None) else 1     # drop the repeated restart point
+        ts.append(np.asarray(seg.t)[k0:])
+        ys.append(np.asarray(seg.y)[:, k0:])
+        if seg.y_quat is not None:
+            yqs.append(np.asarray(seg.y_quat)[:, k0:])
+        segs.append((t0, r.t_final, form.kind))
+        n_steps += r.n_steps
+        n_rhs += r.n_rhs
+        is_first = False
+        name = r.event_name if r.status == 1 else None
+        tr = form.on_event.get(name) if name is not None else None
+        if tr is not None and r.t_final < t_end:
+            stalled = stalled + 1 if r.t_final <= t0 else 0
+            if tr.crossing is not None:
+                crossings.append((float(r.t_final), tr.crossing))
+            t0 = float(r.t_final)
+            # RESTART: the same state on the other form; SWITCH: converted to its layout
+            y = np.array(tr.convert(t0, ry_final, seg) if tr.kind == SWITCH else ry_final,
+                         dtype=np.float64)
+            form = system.forms[tr.to]
+            if stalled < tr.stall_limit:
+                continue
+            status, reason = 1, tr.stall_reason
+            msg = (f"stopped at t={t0}: {stalled} boundary crossings without progress in t "
+                   "(the state grazes the boundary of the form)")
+            break
+        status, reason, msg = int(r.status), name, r.message
+        if reason is None and status < 0 and system.time.kind == "tabulated" and \
+                r.t_final >= system.time.span[1] * (1 - 1e-12) - 1e-9:
+            reason = "left_series_grid"
+        if crossings:
+            msg += "; " + system.crossing_message.format(n=len(crossings))
+        break
+    res = SimulationResult(
+        np.concatenate(ts), np.concatenate(ys, axis=1), float(r.t_final),
+        np.array(seg.y_final), status, msg, reason, n_steps, n_rhs,
+        method + ("-scaled" if detrend else "") + system.label, crossings=crossings)
+    if yqs:
+        res.y_quat = np.concatenate(yqs, axis=1)
+        res.y_final_quat = seg.y_final_quat
+    if system.record_segments:
+        res.segments = segs
+    end = ReportedState(res.t_final, res.y_final, seg.y_final_quat)
+    res.drift = system.drift(start, end, carry) if system.drift is not None else {}
+    if detrend:
+        res.mean_rates = (float(w[0]), float(w[1]))
+    for k, v in system.result_attrs.items():
+        setattr(res, k, v)
+    return res
 
 
 class DOP853(_RungeKutta):
@@ -186,15 +317,16 @@ class DOP853(_RungeKutta):
     max_steps  accepted steps at most, integer >= 1
     partly_lit "continue" (default): through the lit / partly-lit boundary with the torque that
                holds on each side; "stop": the memo's fully lit model, stopping at the boundary
-    state      "plain" (default) or "scaled": the state with the mean rates of phi and psi
-               taken out (derive/scaled_state.py), for long accurate runs (fully lit, fixed
-               Sun, symmetric top; stops at the boundary); mean_rates = (W_phi, W_psi) rad/s,
-               default memo eq. (57) and the axial integral
+    state      "plain" (default) or "scaled": the state with the mean rates of the secular
+               angles (phi and psi) taken out, for long accurate runs, in any model with Euler
+               angles (the fixed-Sun top's emitted form derive/scaled_state.py, else the generic
+               one of symtop_gen.propagators.detrend); mean_rates = (W_phi, W_psi) rad/s,
+               default the model's (fixed Sun: memo eq. (57) and the axial integral)
     switch_angle  formulation "auto": distance from the poles (rad, [1e-3, pi/4]) at which
                the Euler angles hand over to quaternions
 
-    Ensembles of the fixed-Sun symmetric top run in parallel on all cores (numba prange), each
-    member bit for bit its single run.
+    Ensembles run in parallel on all cores (numba prange) for every model, each member bit for
+    bit its single run.
 
     Raises ValueError naming the option (rtol, atol, max_steps, partly_lit, state, mean_rates,
     switch_angle, chunk) and its valid range; propagate raises ValueError for a model it cannot
@@ -212,25 +344,50 @@ class DOP853(_RungeKutta):
 
     def propagate_many(self, models, y0s, t_end, t_eval=None, formulation="euler",
                        progress=False):
-        parallel = (self.state == "plain" and formulation == "euler"
-                    and all(m.symmetric and isinstance(m.environment, FixedSun) for m in models))
-        if not parallel:
-            return super().propagate_many(models, y0s, t_end, t_eval, formulation, progress)
+        """An ensemble in parallel: the members' Systems are grouped by their first form's
+        compiled core (rhs, events, state and parameter sizes, start time); each group's first
+        segments run in one parallel call, and every member then goes on as its single run would
+        (restarts, switches), so that each member is bit for bit its single run.  Forms that
+        need every step (quaternion branch tracking) or a detrended state run one by one."""
+        from symtop_gen.propagators.ensemble import integrate_many
         for m in models:
             self.check(m, formulation)
-        from symtop_gen.models.fixed_sun_ensemble import run_many
-        ens = run_many([m.spacecraft for m in models], y0s, t_end,
-                       [m.environment.p_hat for m in models], [m.environment.P for m in models],
-                       t_eval, self.rtol, self.atol, progress, self.max_steps, self.chunk)
-        if self.partly_lit == "continue":
-            # members stopped by the boundary go on through it, each as its single run
-            redo = [i for i, r in enumerate(ens.stop_reason) if r == "shield_partly_lit"]
-            if redo:
-                runs = list(ens.members)
-                for i in redo:
-                    runs[i] = self.propagate(models[i], y0s[i], t_end, t_eval, formulation)
-                return stack_members(runs, t_eval)
-        return ens
+        systems = []
+        for i, (m, y) in enumerate(zip(models, y0s)):
+            try:
+                systems.append(m.system(y, formulation, self.model_options()))
+            except ValueError as e:
+                raise ValueError(f"member {i}: {e}") from None
+        groups = {}
+        if self.state == "plain":
+            for i, s in enumerate(systems):
+                f = s.first
+                if f.needs_steps:
+                    continue
+                key = (f.rhs, f.events, f.n_events, f.event_names, len(s.y0), f.params.size,
+                       s.t0)
+                groups.setdefault(key, []).append(i)
+        firsts = {}
+        for key, idx in groups.items():
+            if len(idx) < 2:
+                continue
+            s0 = systems[idx[0]]
+            t_end_c, t_eval_c = _check_times(s0, t_end, t_eval)
+            f = s0.first
+            ens = integrate_many(f.rhs, np.stack([systems[i].y0 for i in idx]),
+                                 np.stack([systems[i].first.params for i in idx]), t_end_c,
+                                 t_eval_c, self.rtol, self.atol, events=f.events,
+                                 n_events=f.n_events, progress=progress, chunk=self.chunk,
+                                 t0=s0.t0, max_steps=self.max_steps, event_names=f.event_names)
+            for j, i in enumerate(idx):
+                r = ens.member(j)
+                if t_eval_c is None:
+                    r.t = np.array([s0.t0, r.t_final])
+                    r.y = np.stack([systems[i].y0, r.y_final], axis=1)
+                firsts[i] = r
+        runs = [self.run(s, t_end, t_eval, first=firsts.get(i))
+                for i, s in enumerate(_iter_progress(systems, progress and not firsts))]
+        return stack_members(runs, t_eval)
 
 
 class SciPy(_RungeKutta):
@@ -245,35 +402,27 @@ class SciPy(_RungeKutta):
         return integrate
 
 
-def _fixed_sun_symmetric_only(prop, model, formulation, use):
-    if formulation not in FORMULATIONS:
-        raise ValueError(f"formulation must be one of {FORMULATIONS}, got {formulation!r}")
-    if not (isinstance(model.environment, FixedSun) and model.symmetric
-            and formulation == "euler"):
-        _refuse(prop, model, formulation, "it is built for the memo's model: the symmetric top "
-                "under a fixed Sun, in Euler angles", use)
-
-
 class Taylor(Propagator):
-    """The compiled adaptive Taylor method on the scaled state (recurrences generated from the
-    derivation, symtop_gen.propagators.taylor): astrometry-grade accuracy for long runs.
+    """The compiled adaptive Taylor method on the detrended state (recurrences generated from
+    the derivation, symtop_gen.propagators.taylor): astrometry-grade accuracy for long runs.
 
     tol        local tolerance, in TOL_RANGE (sets the order ceil(-ln(tol)/2 + 1))
     mean_rates (W_phi, W_psi), rad/s, as DOP853(state="scaled")
     time_unit  s, > 0: the time unit of the step-size norm
     max_steps  integer >= 1
 
-    Handles the fixed-Sun symmetric top in Euler angles with the shield fully lit (the run
-    stops where it is not).
+    Runs any System that brings Taylor-coefficient kernels (the extra "taylor"): today the
+    fixed-Sun symmetric top in Euler angles with the shield fully lit (the run stops where it is
+    not).
 
     Raises ValueError naming the option (tol, time_unit, max_steps) and its valid range;
-    propagate raises ValueError for a model other than the fixed-Sun symmetric top."""
+    propagate raises ValueError for a model whose System has no Taylor form."""
     method = "taylor-scaled"
 
     def __init__(self, tol=2.0 ** -52, mean_rates=None, time_unit=1.0, max_steps=10 ** 8):
         from symtop_gen.propagators.taylor import _check_tol as check
         self.tol = check(tol)
-        self.mean_rates = mean_rates
+        self.mean_rates = None if mean_rates is None else _check_mean_rates(mean_rates)
         self.time_unit = _finite("time_unit", time_unit)
         if not self.time_unit > 0:
             raise ValueError(f"time_unit must be > 0 s (valid range (0, inf)), got {time_unit!r}")
@@ -283,44 +432,102 @@ class Taylor(Propagator):
         return dict(tol=self.tol)
 
     def check(self, model, formulation):
-        _fixed_sun_symmetric_only(self, model, formulation, "DOP853() or SciPy()")
+        _needs_extra(self, model, formulation, "taylor", "DOP853() or SciPy()")
 
     def propagate(self, model, y0, t_end, t_eval=None, formulation="euler"):
         self.check(model, formulation)
-        from symtop_gen.models.scaled import run_taylor
-        env = model.environment
-        return run_taylor(model.spacecraft, y0, t_end, env.p_hat, env.P, tol=self.tol,
-                          t_eval=t_eval, mean_rates=self.mean_rates,
-                          max_steps=self.max_steps, time_unit=self.time_unit)
+        system = model.system(y0, formulation, Options("stop"))
+        if not system.needs("taylor"):
+            _refuse(self, model, formulation, "its System brings no Taylor-coefficient kernels "
+                    "from this state (the shield is not fully lit)", "DOP853() or SciPy()")
+        return self.run(system, t_end, t_eval)
+
+    def run(self, system, t_end, t_eval=None):
+        """Run a System's Taylor form from its start to t_end (s); it stops at the first event
+        (the form's validity)."""
+        from symtop_gen.propagators.taylor import (EVENT, make_taylor_solver, status_message,
+                                                   taylor_order)
+        t_end, t_eval = _check_times(system, t_end, t_eval)
+        order = taylor_order(self.tol)
+        w = _mean_rates(system, self.mean_rates)
+        tf = system.extras["taylor"](order, w)
+        T = self.time_unit
+        weights = np.array([1.0, 1.0, 1.0, T, T, T])
+        te = np.empty(0) if t_eval is None else np.ascontiguousarray(t_eval, dtype=np.float64)
+        core = make_taylor_solver(tf.kernel, tf.n_rows, tf.events, len(tf.event_names))
+        y_eval = np.full((6, te.size), np.nan)
+        y_fin = np.empty(6)
+        t0 = float(system.t0)
+        status, t_final, n_filled, n_steps, ev, h_min, h_max = core(
+            tf.y0, t0, t_end, tf.params, np.int64(order), weights, te,
+            np.int64(self.max_steps), y_eval, y_fin)
+        status, t_final = int(status), float(t_final)
+        reason = tf.event_names[ev] if status == EVENT else None
+        msg = status_message(status, t_final, reason, self.max_steps, t_end)
+        y_final = tf.to_plain(t_final, y_fin)
+        if t_eval is None:
+            t_out = np.array([t0, t_final])
+            ys = np.stack([tf.y0, y_fin], axis=1)
+        else:
+            t_out = te[:n_filled].copy()
+            ys = y_eval[:, :n_filled]
+        y = tf.to_plain(t_out, ys)
+        y0 = np.asarray(system.y0, dtype=np.float64)
+        if t_eval is None:
+            y[:, 0] = y0
+            y[:, 1] = y_final
+        res = SimulationResult(t_out, y, t_final, y_final, status, msg, reason, int(n_steps),
+                               int(n_steps), self.method + system.label)
+        res.drift = system.drift(ReportedState(t0, y0), ReportedState(t_final, y_final), {})
+        res.mean_rates = (float(tf.w[0]), float(tf.w[1]))
+        res.order = order
+        res.h_range = (float(h_min), float(h_max))
+        return res
+
+
+def _needs_extra(prop, model, formulation, extra, use):
+    """Refuse, by name, a model whose System cannot bring ``extra`` (known without compiling:
+    the model says which extras its Systems can bring)."""
+    if formulation not in FORMULATIONS:
+        raise ValueError(f"formulation must be one of {FORMULATIONS}, got {formulation!r}")
+    if extra not in model.extras(formulation):
+        _refuse(prop, model, formulation, f"it needs the {_EXTRA_WHAT[extra]}, which this "
+                "model's System does not bring", use)
+
+
+_EXTRA_WHAT = {"taylor": "Taylor-coefficient kernels of the model",
+               "exact": "integrable form of the model (the fixed-Sun symmetric top in Euler "
+                        "angles)"}
 
 
 class Exact(Propagator):
     """The exact solution of the memo's model (symtop_gen.models.exact): with p_hat fixed the
     shielded top is a generalised Lagrange top, solved in elliptic functions; the state at any
-    time with no error growth.  Handles the fixed-Sun symmetric top in Euler angles.
+    time with no error growth.  Runs any System that brings its integrable form (the extra
+    "exact"): the fixed-Sun symmetric top in Euler angles.
 
-    propagate raises ValueError for a model other than the fixed-Sun symmetric top in Euler
-    angles, or a state the closed form does not cover (see st.exact_motion)."""
+    propagate raises ValueError for a model whose System has no integrable form, or a state the
+    closed form does not cover (see st.exact_motion)."""
     method = "exact"
 
     def check(self, model, formulation):
-        _fixed_sun_symmetric_only(self, model, formulation, "DOP853(), Taylor() or SciPy()")
+        _needs_extra(self, model, formulation, "exact", "DOP853(), Taylor() or SciPy()")
 
     def propagate(self, model, y0, t_end, t_eval=None, formulation="euler"):
         self.check(model, formulation)
-        from symtop_gen.models.exact import exact_motion
-        from symtop_gen.models.shield import _drift
-        from symtop_gen.models.spacecraft import check_t_end, check_t_eval
-        env = model.environment
-        t_end = check_t_end(t_end)
-        t_eval = check_t_eval(t_eval, t_end)
-        motion = exact_motion(model.spacecraft, y0, env.p_hat, env.P)
-        t = np.array([0.0, t_end]) if t_eval is None else t_eval
+        return self.run(model.system(y0, formulation, Options()), t_end, t_eval)
+
+    def run(self, system, t_end, t_eval=None):
+        """The System's integrable form sampled at t_eval (or its start and t_end)."""
+        t_end, t_eval = _check_times(system, t_end, t_eval)
+        motion = system.extras["exact"]()
+        t = np.array([system.t0, t_end]) if t_eval is None else t_eval
         y = motion.state(t) if t.size else np.empty((6, 0))
         y_final = motion.state(np.array([t_end]))[:, 0]
         res = SimulationResult(t, y, t_end, y_final, 0, f"reached t_end={t_end!r} (closed form)",
-                               None, 0, 0, self.method)
-        res.drift = _drift(model.spacecraft, np.asarray(y0, float), y_final, env.P, env.p_hat)
+                               None, 0, 0, self.method + system.label)
+        res.drift = system.drift(ReportedState(system.t0, np.asarray(system.y0, float)),
+                                 ReportedState(t_end, y_final), {})
         res.motion = motion
         return res
 

@@ -20,7 +20,7 @@ Stops: where the shield stops being fully lit for any field or the top is unlit
 (events ``shield_partly_lit``, ``top_unlit``, as in :mod:`symtop_gen.models.fixed_sun`), where theta
 reaches 0 or pi, and -- since series are never extrapolated -- the right-hand side is NaN
 outside a series' grid (the run then stops with a non-finite status, reported as
-``left_series_grid``); :func:`simulate_fields` refuses a ``t_end`` beyond any grid up front.
+``left_series_grid``); a run whose ``t_end`` lies beyond any grid is refused up front.
 """
 import math
 from typing import Sequence
@@ -31,8 +31,8 @@ import numpy as np
 from symtop_gen.generated import shield_torque as GS
 from symtop_gen.generated import symtop_rhs as GR
 from symtop_gen.environment.pressure import PressureSeries, pressure_at
-from symtop_gen.models.spacecraft import THETA_MIN, Spacecraft, check_state, check_t_eval, _finite
-from symtop_gen.result import SimulationResult
+from symtop_gen.models.spacecraft import THETA_MIN, Spacecraft, check_state
+from symtop_gen.models.system import Form, System, TimeDependence
 
 HEADER = 4          # I_xy, I_z, m, cubic
 PER_FIELD = 11      # geom (8), t0, dt, n
@@ -174,46 +174,37 @@ def grid_span(fields):
     return max(s.t0 for s in fields), min(s.t_end for s in fields)
 
 
-def _stop_reason(status, event_name, t_final, t_hi):
-    if event_name is not None:
-        return event_name
-    if status < 0 and t_final >= t_hi * (1 - 1e-12) - 1e-9:
-        return "left_series_grid"
-    return None
+def system(sc, env, y0, options):
+    """The System of the symmetric top ``sc`` under the summed torques of ``env``'s fields (a
+    PressureFields) from y0 at env.t0 (memo eq. 18 with K = sum_f K_f).  One form, fully lit for
+    every field (rhs_fields, events_fields); its time dependence is tabulated: the run may not
+    leave any series' grid (the right-hand side is NaN outside it and the run stops with
+    stop_reason ``left_series_grid``).  Drift: axial_rate (Omega_z, memo eq. 20: K_z = 0 for
+    every field's shield torque).
 
-
-def simulate_fields(sc, y0, t_end, fields: Sequence[PressureSeries], t0=0.0, rtol=1e-10,
-                    atol=1e-12, t_eval=None, cubic=True, max_steps=10 ** 8, integrate=None,
-                    method="compiled"):
-    """Integrate memo eq. (18) under the summed torques of several time-dependent fields.
-
-    fields: PressureSeries (symtop_gen.environment.pressure), e.g. RadiationField().realize(...) and
-    SolarWindField().realize(...).  [t0, t_end] must lie within every series' grid
-    (ValueError otherwise: series are not extrapolated).  cubic: Catmull-Rom (C1)
-    interpolation of the series (default; linear has kinks the step control must resolve)."""
-    if integrate is None:
-        from symtop_gen.propagators.dop853 import integrate
-    fields = _check_series(fields)
-    y0 = check_state(y0)
-    t0 = _finite("t0", t0)
-    t_end = _finite("t_end", t_end)
-    if not t_end > t0:
-        raise ValueError(f"t_end must be > t0 = {t0} s, got {t_end}")
+    Raises ValueError naming y0 when it is invalid or the shield is not fully lit (or the top
+    unlit) for some field at t0."""
+    from symtop_gen.models.shield import _invariants
+    fields = _check_series(env.series)
+    if not isinstance(sc, Spacecraft):
+        raise ValueError(f"sc must be a symtop_gen.Spacecraft, got {type(sc).__name__}")
+    y0 = check_state(y0, "y0")
+    t0 = env.t0
     lo, hi = grid_span(fields)
-    if t0 < lo or t_end > hi:
-        raise ValueError(f"[t0, t_end] = [{t0}, {t_end}] s must lie within every series' grid, "
-                         f"valid range [{lo}, {hi}] s")
-    p = pack_params(sc, fields, cubic)
+    p = pack_params(sc, fields, env.cubic)
     ev = np.empty(3)
     events_fields(t0, y0, p, ev)
     if ev[0] <= 0 or ev[1] <= 0:
         raise ValueError("y0: the shield is not fully lit (or the top is unlit) for some field "
                          "at t0; the closed-form torques (memo eqs. 33, 47, 49) do not apply")
-    t_eval = check_t_eval(t_eval, t_end, t0)
-    r = integrate(rhs_fields, y0, (t0, t_end), p, rtol=rtol, atol=atol, t_eval=t_eval,
-                  events=events_fields, n_events=3, event_names=EVENT_NAMES, max_steps=max_steps)
-    reason = _stop_reason(r.status, r.event_name, r.t_final, hi)
-    res = SimulationResult(r.t, r.y, r.t_final, r.y_final, r.status, r.message, reason,
-                           r.n_steps, r.n_rhs, f"{method}-fields")
-    res.fields = fields
-    return res
+    nodes = np.unique(np.concatenate([s.t0 + s.dt * np.arange(s.n) for s in fields]))
+    form = Form("fully_lit", rhs_fields, p, events=events_fields, event_names=EVENT_NAMES)
+
+    def drift(start, end, stats):
+        w0 = _invariants(sc, start.y)[0]
+        w1 = _invariants(sc, end.y)[0]
+        return {"axial_rate": abs(w1 - w0) / max(abs(w0), 1e-300)}
+
+    return System(f"symmetric top in {env!r}", {"fully_lit": form}, "fully_lit", y0, t0=t0,
+                  time=TimeDependence("tabulated", (lo, hi), nodes, "every series' grid"),
+                  drift=drift, label="-fields", result_attrs={"fields": fields})

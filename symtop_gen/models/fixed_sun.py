@@ -1,46 +1,97 @@
 """The memo's model: the symmetric top under a fixed pressure direction p_hat (memo eqs. 18,
-51-54), on any integrator with the :func:`symtop_gen.propagators.dop853.integrate` call.
+51-54), compiled to a :class:`~symtop_gen.models.system.System`.
 
-No physics here: the right-hand side and events are generated (``fully_lit_functions``); this
-module validates the state against the model and picks the torque form.
+No physics here: the right-hand sides and events are generated (``fully_lit_functions``,
+generated/partly_lit.py); this module validates the state against the model, picks the torque
+form and says what happens at the lit / partly-lit boundary.
+
+Forms of the System:
+
+* ``fully_lit``  memo eqs. (18), (51)-(54) with the fully lit closed forms (eqs. 47, 49);
+  events shield_partly_lit, top_unlit, theta_singular.
+* ``partly_lit`` (with ``partly_lit="continue"``) the lit-arc closed form (generated
+  rhs_symtop_any); events shield_fully_lit, top_unlit, theta_singular.
+
+At the boundary (Sun angle = alpha) the torque is C^1 but not C^2 (derive/partly_lit.py), so the
+run restarts there on the other form: no step straddles the kink.  Each crossing is reported as
+(t, "partly_lit" | "fully_lit"), the state entered.  The top going dark (Sun angle >= 90 deg)
+stops the run (``top_unlit``): the model assumes the body is shielded, which is false there.
+Extras: ``taylor`` (the generated Taylor recurrences of the fully lit form, on the detrended
+state), ``exact`` (the closed-form solution), ``mean_rates`` (memo eq. 57 and the axial
+integral).
 """
+import numpy as np
+
+from symtop_gen.generated import partly_lit as GPL
 from symtop_gen.models.shield import (EVENT_NAMES, _drift, body_direction, check_lit,
                                       fully_lit_functions, params_vector)
-from symtop_gen.models.spacecraft import check_state, check_t_end, check_t_eval
-from symtop_gen.result import SimulationResult
+from symtop_gen.models.spacecraft import check_state
+from symtop_gen.models.system import RESTART, Form, System, Transition
 
-PARTLY_LIT_MODES = ("continue", "stop")
+PARTLY_LIT_EVENT_NAMES = ("shield_fully_lit", "top_unlit", "theta_singular")
 
 
-def run(sc, y0, t_end, p_hat, P, integrate, rtol, atol, t_eval, max_steps, partly_lit,
-        method):
-    """Integrate memo eqs. (18), (51)-(54) from t = 0 to t_end (s) with ``integrate``.
+def system(sc, env, y0, options):
+    """The System of the symmetric top ``sc`` under ``env`` (a FixedSun) from the Euler state
+    y0 at t = 0 (memo eqs. 18, 51-54).
 
-    The run stops with a reason where the model stops being valid: the top unlit, theta at 0
-    or pi.  partly_lit "continue": through the lit / partly-lit boundary (Sun angle = alpha)
-    with the torque form that holds on each side (symtop_gen.models.partly_lit), restarting at
-    each crossing; "stop": the memo's model only, stopping at the boundary
-    (stop_reason "shield_partly_lit")."""
-    y0 = check_state(y0)
-    t_end = check_t_end(t_end)
-    if partly_lit not in PARTLY_LIT_MODES:
-        raise ValueError(f"partly_lit must be one of {PARTLY_LIT_MODES}, got {partly_lit!r}")
+    Raises ValueError naming y0 when it is not a valid state or the model does not hold there
+    (the top unlit; with partly_lit "stop", the shield not fully lit)."""
+    from symtop_gen.models.partly_lit import lit_state, partly_lit_events
+    y0 = check_state(y0, "y0")
+    p_hat, P = env.p_hat, env.P
+    cont = options.partly_lit == "continue"
     if P > 0:
-        check_lit(sc, body_direction(y0[0], y0[1], y0[2], p_hat),
-                  "top" if partly_lit == "continue" else "total", "y0 / p_hat")
+        check_lit(sc, body_direction(y0[0], y0[1], y0[2], p_hat), "top" if cont else "total",
+                  "y0 / p_hat")
     p = params_vector(sc, p_hat, P)
-    t_eval = check_t_eval(t_eval, t_end)
-    if partly_lit == "continue":
-        from symtop_gen.models.partly_lit import simulate_segments
-        s = simulate_segments(sc, y0, t_end, p, rtol, atol, t_eval, integrate, max_steps)
-        res = SimulationResult(s.t, s.y, s.t_final, s.y_final, s.status, s.message,
-                               s.stop_reason, s.n_steps, s.n_rhs, method, crossings=s.crossings)
-    else:
-        rhs_fn, events_fn = fully_lit_functions(p_hat)
-        r = integrate(rhs_fn, y0, (0.0, t_end), p, rtol=rtol, atol=atol, t_eval=t_eval,
-                      events=events_fn, n_events=3, event_names=EVENT_NAMES,
-                      max_steps=max_steps)
-        res = SimulationResult(r.t, r.y, r.t_final, r.y_final, r.status, r.message,
-                               r.event_name, r.n_steps, r.n_rhs, method)
-    res.drift = _drift(sc, y0, res.y_final, P, p_hat)
-    return res
+    rhs_fn, events_fn = fully_lit_functions(p_hat)
+    forms = {"fully_lit": Form("fully_lit", rhs_fn, p, events=events_fn, event_names=EVENT_NAMES,
+                               detrended=_detrended(sc, p_hat, P))}
+    start = "fully_lit"
+    if cont:
+        forms["fully_lit"].on_event["shield_partly_lit"] = Transition(
+            RESTART, "partly_lit", crossing="partly_lit", stall_reason="shield_boundary_grazing")
+        forms["partly_lit"] = Form(
+            "partly_lit", GPL.rhs_symtop_any, p, events=partly_lit_events,
+            event_names=PARTLY_LIT_EVENT_NAMES,
+            on_event={"shield_fully_lit": Transition(
+                RESTART, "fully_lit", crossing="fully_lit",
+                stall_reason="shield_boundary_grazing")})
+        if P > 0 and lit_state(sc, body_direction(y0[0], y0[1], y0[2], p_hat)) != "fully_lit":
+            start = "partly_lit"
+
+    def drift(start_state, end_state, stats):
+        return _drift(sc, start_state.y, end_state.y, P, p_hat)
+
+    extras = {"exact": lambda: _exact_motion(sc, y0, p_hat, P),
+              "mean_rates": lambda: _default_mean_rates(sc, y0, p_hat, P)}
+    if start == "fully_lit":
+        extras["taylor"] = lambda order, w: _taylor_form(sc, y0, p_hat, P, order, w)
+    return System(f"symmetric top in {env!r}", forms, start, y0, drift=drift, extras=extras,
+                  crossing_message="crossed the lit / partly-lit boundary {n} times")
+
+
+def _detrended(sc, p_hat, P):
+    def build(w):
+        from symtop_gen.models.scaled import detrended_form
+        return detrended_form(sc, p_hat, P, w)
+    return build
+
+
+def _default_mean_rates(sc, y0, p_hat, P):
+    from symtop_gen.models.scaled import default_mean_rates
+    return default_mean_rates(sc, y0, p_hat, P)
+
+
+def _taylor_form(sc, y0, p_hat, P, order, w):
+    from symtop_gen.models.scaled import taylor_form
+    return taylor_form(sc, y0, p_hat, P, order, w)
+
+
+def _exact_motion(sc, y0, p_hat, P):
+    from symtop_gen.models.exact import exact_motion
+    return exact_motion(sc, y0, p_hat, P)
+
+
+__all__ = ["system", "PARTLY_LIT_EVENT_NAMES"]

@@ -32,7 +32,8 @@ from symtop_gen.generated import general_body as GG
 from symtop_gen.generated import quaternion as GQ
 from symtop_gen.generated import shield_torque as GS
 from symtop_gen.generated import symtop_rhs as GR
-from symtop_gen.result import SimulationResult
+from symtop_gen.models.system import (EULER, QUATERNION, SWITCH, Form, Segment, System,
+                                      Transition)
 from symtop_gen.models.shield import check_lit, params_vector, validity_events
 from symtop_gen.models.spacecraft import (THETA_MIN, Spacecraft, _finite, check_positive, check_pressure,
                                    check_state, check_t_end, check_t_eval, check_unit_vector)
@@ -287,45 +288,89 @@ def _pb_quat(yq, p_hat):
     return pb
 
 
-# ---------------------------------------------------------------------------- simulation
-def simulate_general(sc, y0, t_end, p_hat, P, rtol=1e-10, atol=1e-12, t_eval=None,
-                     formulation="euler", switch_angle=0.1, max_steps=10 ** 8, integrate=None,
-                     method="compiled"):
-    """Integrate any rigid body with the fully lit shield torque from t = 0 to t_end (s).
+# ---------------------------------------------------------------------------- the System
+def _euler_report(t, y, y_final, steps, carry):
+    """An Euler segment reported with its quaternion states (generated euler_to_quat)."""
+    es = np.asarray(y)
+    qs = np.empty((7, es.shape[1]))
+    for k in range(es.shape[1]):
+        qs[:, k] = euler_to_quaternion(es[:, k])
+    ye_end = np.array(y_final, dtype=np.float64)
+    carry = dict(carry, last=(ye_end[0], ye_end[2]))
+    return Segment(np.asarray(t), es, qs, ye_end, euler_to_quaternion(ye_end), carry)
+
+
+def _quaternion_report(t, y, y_final, steps, carry):
+    """A quaternion segment reported in Euler angles too: q normalised; phi, psi on the 2 pi
+    branch followed through every accepted step and output sample (module docstring)."""
+    t_steps, y_steps = steps
+    last = carry.get("last", (np.nan, np.nan))
+    qs = np.array(y, dtype=np.float64)
+    norm_dev = max(carry.get("norm_dev", 0.0),
+                   float(np.max(np.abs(np.linalg.norm(qs[:4], axis=0) - 1.0), initial=0.0)),
+                   float(np.max(np.abs(np.linalg.norm(y_steps[:4], axis=0) - 1.0))))
+    qs[:4] /= np.linalg.norm(qs[:4], axis=0)
+    t_all = np.concatenate([t_steps, t])
+    order = np.argsort(t_all, kind="stable")
+    q_all = np.concatenate([y_steps[:4], qs[:4]], axis=1)[:, order]
+    q_all = q_all / np.linalg.norm(q_all, axis=0)
+    br = _track_branches(np.ascontiguousarray(q_all), float(last[0]), float(last[1]), THETA_MIN)
+    pos = np.empty(order.size, dtype=np.int64)
+    pos[order] = np.arange(order.size)
+    out_pos = pos[t_steps.size:]
+    es = np.empty((6, qs.shape[1]))
+    for k in range(qs.shape[1]):
+        es[:, k] = quaternion_to_euler(qs[:, k], br[:, out_pos[k]])
+    last = (br[0, -1], br[1, -1])
+    yq_end = np.array(y_final, dtype=np.float64)
+    yq_end[:4] /= np.linalg.norm(yq_end[:4])
+    return Segment(np.asarray(t), es, qs, quaternion_to_euler(yq_end, last), yq_end,
+                   dict(carry, last=last, norm_dev=norm_dev))
+
+
+def _to_quaternion(t, y, segment):
+    return segment.y_final_quat
+
+
+def _to_euler(t, y, segment):
+    return segment.y_final
+
+
+def start_state(y0, formulation):
+    """(Euler y0 or None, quaternion y0) of a run's y0: the Euler state (6,), or for formulation
+    "quaternion" / "auto" also (q0, q1, q2, q3, Omega_x, Omega_y, Omega_z) with |q| = 1."""
+    y0 = np.asarray(y0, dtype=np.float64)
+    if y0.shape == (7,) and formulation != "euler":
+        return None, check_quat_state(y0)
+    if y0.shape == (7,):
+        raise ValueError("y0: a quaternion state (shape (7,)) needs formulation "
+                         "'quaternion' or 'auto'")
+    ye0 = check_state(y0, "y0")
+    return ye0, euler_to_quaternion(ye0)
+
+
+def system(sc, env, y0, formulation, options):
+    """The System of any rigid body with the fully lit shield torque under ``env`` (a FixedSun)
+    from y0 at t = 0.
 
     sc: GeneralSpacecraft (memo eq. 15, rhs_general) or Spacecraft (symmetric top: the Euler
-    segments use rhs_symtop, memo eq. 18).  y0: the Euler state (phi, theta, psi, phi', theta',
-    psi'), or for formulation "quaternion" / "auto" also (q0, q1, q2, q3, Omega_x, Omega_y,
-    Omega_z) with |q| = 1 (then theta may be 0 or pi).  formulation: "euler", "quaternion" or
-    "auto" (see the module docstring); switch_angle (rad, in [1e-3, pi/4]) is the distance from
-    the poles at which "auto" changes to quaternions.  Stops with a reason where the fully lit
-    model stops being valid (shield partly lit, top unlit) and, for "euler", at theta = 0 or pi.
-    """
+    form uses rhs_symtop, memo eq. 18).  y0: see :func:`start_state` (with a quaternion state
+    theta may be 0 or pi).  formulation "euler": one Euler form, stopping at theta = 0 or pi;
+    "quaternion": one (q, Omega) form; "auto": both, switching to quaternions within
+    options.switch_angle of a pole and back beyond twice that (module docstring).  Every form
+    stops where the fully lit model stops being valid (shield partly lit, top unlit).
+
+    Raises ValueError naming y0 / p_hat when y0 is invalid or outside the model."""
     body, sym = _body(sc)
     if formulation not in FORMULATIONS:
         raise ValueError(f"formulation must be one of {FORMULATIONS}, got {formulation!r}")
-    y0 = np.asarray(y0, dtype=np.float64)
-    if y0.shape == (7,) and formulation != "euler":
-        yq0 = check_quat_state(y0)
-        ye0 = None
-    else:
-        if y0.shape == (7,):
-            raise ValueError("y0: a quaternion state (shape (7,)) needs formulation "
-                             "'quaternion' or 'auto'")
-        ye0 = check_state(y0)
-        yq0 = euler_to_quaternion(ye0)
-    t_end = check_t_end(t_end)
-    p_hat = check_unit_vector("p_hat", p_hat)
-    P = check_pressure(P)
-    switch_angle = _finite("switch_angle", switch_angle)
+    ye0, yq0 = start_state(y0, formulation)
+    p_hat, P = env.p_hat, env.P
+    switch_angle = _finite("switch_angle", options.switch_angle)
     if not 1e-3 <= switch_angle <= math.pi / 4:
         raise ValueError(f"switch_angle must be in [1e-3, pi/4] rad, got {switch_angle}")
-    t_eval = check_t_eval(t_eval, t_end)
     if P > 0:
         check_lit(body, _pb_quat(yq0, p_hat), name="y0 / p_hat")
-    if integrate is None:
-        from symtop_gen.propagators.dop853 import integrate
-
     if sym is not None:
         rhs_e, pe = GR.rhs_symtop, params_vector(sym, p_hat, P)
     else:
@@ -335,84 +380,31 @@ def simulate_general(sc, y0, t_end, p_hat, P, rtol=1e-10, atol=1e-12, t_eval=Non
     s_hi = 2.0 if formulation == "quaternion" else math.sin(2 * switch_angle)
     pe = np.concatenate([pe, _tail(body, p_hat, P, s_lo, s_hi)])
     pq = np.concatenate([pq, _tail(body, p_hat, P, s_lo, s_hi)])
-
+    forms = {}
+    if formulation != "quaternion":
+        forms["euler"] = Form("euler", rhs_e, pe, EULER, euler_events, EVENT_NAMES,
+                              report=_euler_report, kind="euler")
+    if formulation != "euler":
+        forms["quaternion"] = Form("quaternion", GQ.rhs_quat, pq, QUATERNION, quat_events,
+                                   QUAT_EVENT_NAMES, report=_quaternion_report,
+                                   needs_steps=True, kind="quaternion")
+    if formulation == "auto":
+        forms["euler"].on_event["theta_singular"] = Transition(SWITCH, "quaternion",
+                                                               _to_quaternion)
+        forms["quaternion"].on_event["theta_safe"] = Transition(SWITCH, "euler", _to_euler)
     use_quat = formulation == "quaternion" or (
         formulation == "auto" and GQ.sin_theta_quat(yq0[:4]) < s_lo)
-    t0, ye, yq = 0.0, ye0, yq0
-    ts, yqs, yes, segs = [], [], [], []
-    n_steps = n_rhs = 0
+    first = "quaternion" if use_quat else "euler"
     norm_dev = abs(float(np.linalg.norm(yq0[:4])) - 1.0)
+
+    def drift(start, end, stats):
+        return _drift(body, sym, yq0, end.y_quat, P, max(norm_dev, stats.get("norm_dev", 0.0)))
+
     last = (ye0[0], ye0[2]) if ye0 is not None else (np.nan, np.nan)
-    while True:
-        te = None if t_eval is None else t_eval[t_eval >= t0] if t0 == 0.0 else t_eval[t_eval > t0]
-        if te is not None and te.size == 0:
-            te = None
-        if use_quat:
-            r = integrate(GQ.rhs_quat, yq, (t0, t_end), pq, rtol=rtol, atol=atol, t_eval=te,
-                          events=quat_events, n_events=3, event_names=QUAT_EVENT_NAMES,
-                          max_steps=max_steps, keep_steps=True)
-            qs = r.y
-            norm_dev = max(norm_dev, float(np.max(np.abs(np.linalg.norm(qs[:4], axis=0) - 1.0))),
-                           float(np.max(np.abs(np.linalg.norm(r.y_steps[:4], axis=0) - 1.0))))
-            qs = qs.copy()
-            qs[:4] /= np.linalg.norm(qs[:4], axis=0)
-            # branches of phi, psi tracked through every accepted step and output sample
-            t_all = np.concatenate([r.t_steps, r.t])
-            order = np.argsort(t_all, kind="stable")
-            q_all = np.concatenate([r.y_steps[:4], qs[:4]], axis=1)[:, order]
-            q_all = q_all / np.linalg.norm(q_all, axis=0)
-            br = _track_branches(np.ascontiguousarray(q_all), float(last[0]), float(last[1]),
-                                 THETA_MIN)
-            pos = np.empty(order.size, dtype=np.int64)
-            pos[order] = np.arange(order.size)
-            out_pos = pos[r.t_steps.size:]
-            es = np.empty((6, qs.shape[1]))
-            for k in range(qs.shape[1]):
-                es[:, k] = quaternion_to_euler(qs[:, k], br[:, out_pos[k]])
-            last = (br[0, -1], br[1, -1])
-            yq_end = r.y_final.copy()
-            yq_end[:4] /= np.linalg.norm(yq_end[:4])
-            ye_end = quaternion_to_euler(yq_end, last)
-            kind = "quaternion"
-        else:
-            r = integrate(rhs_e, ye, (t0, t_end), pe, rtol=rtol, atol=atol, t_eval=te,
-                          events=euler_events, n_events=3, event_names=EVENT_NAMES,
-                          max_steps=max_steps)
-            es = r.y
-            qs = np.empty((7, es.shape[1]))
-            for k in range(es.shape[1]):
-                qs[:, k] = euler_to_quaternion(es[:, k])
-            ye_end = r.y_final.copy()
-            yq_end = euler_to_quaternion(ye_end)
-            last = (ye_end[0], ye_end[2])
-            kind = "euler"
-        if ts and t_eval is None:         # drop the repeated segment start
-            es, qs, rt = es[:, 1:], qs[:, 1:], r.t[1:]
-        else:
-            rt = r.t
-        ts.append(rt)
-        yes.append(es)
-        yqs.append(qs)
-        segs.append((t0, r.t_final, kind))
-        n_steps += r.n_steps
-        n_rhs += r.n_rhs
-        switching = formulation == "auto" and r.status == 1 and r.event_index == 2
-        if not switching:
-            break
-        t0 = r.t_final
-        use_quat = not use_quat
-        if use_quat:
-            yq = yq_end
-        else:
-            ye = ye_end
-    t_out = np.concatenate(ts) if ts else np.empty(0)
-    res = SimulationResult(
-        t_out, np.concatenate(yes, axis=1), r.t_final, ye_end, r.status,
-        r.message, r.event_name, n_steps, n_rhs, method,
-        y_quat=np.concatenate(yqs, axis=1), y_final_quat=yq_end, formulation=formulation,
-        segments=segs)
-    res.drift = _drift(body, sym, yq0, yq_end, P, norm_dev)
-    return res
+    return System(f"{'symmetric top' if sym is not None else 'general body'} in {env!r}",
+                  forms, first, yq0 if use_quat else ye0, drift=drift, record_segments=True,
+                  initial_carry={"last": last, "norm_dev": norm_dev},
+                  start_report=(ye0, yq0))
 
 
 def _drift(body, sym, yq0, yq1, P, norm_dev):

@@ -31,9 +31,25 @@ def _check_spacecraft(sc):
 
 
 class Environment:
-    """Base of the pressure environments (FixedSun, SunLine, PressureFields)."""
+    """Base of the pressure environments (FixedSun, SunLine, PressureFields).
+
+    A new environment is one subclass (in one module) that validates its values on construction
+    and implements :meth:`system`: it compiles a spacecraft in it to a System
+    (symtop_gen.models.system) from generated functions, and every propagator then runs it.
+    :meth:`extras` says, without compiling, which propagator extras its Systems can bring."""
     #: the environment's name as the CLI's ``[model] environment`` key spells it
     kind = ""
+
+    def system(self, spacecraft, y0, formulation, options):
+        """The System of ``spacecraft`` in this environment from y0 (validated: ValueError
+        naming y0 outside the model), in ``formulation`` with ``options`` (a
+        symtop_gen.models.system.Options)."""
+        raise NotImplementedError(f"{type(self).__name__}.system")
+
+    def extras(self, spacecraft, formulation):
+        """The names of the extras ("taylor", "exact", ...) a System of this environment can
+        bring for this spacecraft and formulation."""
+        return frozenset()
 
 
 @dataclass(frozen=True, eq=False)
@@ -52,6 +68,18 @@ class FixedSun(Environment):
 
     def __repr__(self):
         return f"FixedSun(p_hat={list(map(float, self.p_hat))}, P={self.P!r})"
+
+    def system(self, spacecraft, y0, formulation, options):
+        if formulation == "euler" and isinstance(spacecraft, Spacecraft):
+            from symtop_gen.models import fixed_sun
+            return fixed_sun.system(spacecraft, self, y0, options)
+        from symtop_gen.models import general_body
+        return general_body.system(spacecraft, self, y0, formulation, options)
+
+    def extras(self, spacecraft, formulation):
+        if formulation == "euler" and isinstance(spacecraft, Spacecraft):
+            return frozenset(("taylor", "exact", "mean_rates"))
+        return frozenset()
 
 
 @dataclass(frozen=True, eq=False)
@@ -85,6 +113,14 @@ class SunLine(Environment):
                 f"orbit={self.orbit!r}, eccentricity={self.eccentricity!r}, "
                 f"mean_anomaly0={self.mean_anomaly0!r}, year={self.year!r})")
 
+    def system(self, spacecraft, y0, formulation, options):
+        from symtop_gen.models import sunline
+        return sunline.system(_symmetric_euler(spacecraft, formulation, self), self, y0,
+                              options)
+
+    def extras(self, spacecraft, formulation):
+        return frozenset(("mean_rates",))
+
 
 @dataclass(frozen=True, eq=False)
 class PressureFields(Environment):
@@ -110,6 +146,19 @@ class PressureFields(Environment):
     def __repr__(self):
         names = [getattr(s, "name", "?") for s in self.series]
         return f"PressureFields(series={names}, t0={self.t0!r}, cubic={self.cubic!r})"
+
+    def system(self, spacecraft, y0, formulation, options):
+        from symtop_gen.models import fields
+        return fields.system(_symmetric_euler(spacecraft, formulation, self), self, y0, options)
+
+
+def _symmetric_euler(spacecraft, formulation, env):
+    if formulation != "euler" or not isinstance(spacecraft, Spacecraft):
+        raise ValueError(f"formulation: {type(env).__name__} is built for the symmetric top in "
+                         f"Euler angles, got formulation {formulation!r} with a "
+                         f"{type(spacecraft).__name__}; use formulation='euler' with a "
+                         "symmetric Spacecraft")
+    return spacecraft
 
 
 @dataclass(frozen=True, eq=False)
@@ -139,6 +188,18 @@ class Model:
     def t0(self):
         """Start time of a run, s (PressureFields may start later than 0)."""
         return getattr(self.environment, "t0", 0.0)
+
+    def system(self, y0, formulation="euler", options=None):
+        """The System (symtop_gen.models.system) this model compiles to for a run from y0:
+        what every propagator runs.  options: a symtop_gen.models.system.Options (default:
+        partly_lit "continue", switch_angle 0.1 rad)."""
+        from symtop_gen.models.system import Options
+        return self.environment.system(self.spacecraft, y0, formulation,
+                                       Options() if options is None else options)
+
+    def extras(self, formulation="euler"):
+        """The names of the propagator extras this model's Systems can bring."""
+        return self.environment.extras(self.spacecraft, formulation)
 
     def describe(self):
         """One line: which body in which environment."""

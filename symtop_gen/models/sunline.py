@@ -16,7 +16,7 @@ import numpy as np
 from symtop_gen.generated import constants as C
 from symtop_gen.generated import shield_torque as GS
 from symtop_gen.generated import sunline as GL
-from symtop_gen.result import SimulationResult
+from symtop_gen.models.system import Form, System, TimeDependence
 from symtop_gen.models.shield import _check_sc, body_direction, check_lit, validity_events
 from symtop_gen.models.spacecraft import (_finite, check_pressure, check_state, check_t_end, check_t_eval,
                                    check_unit_vector)
@@ -124,38 +124,41 @@ def sunline_events(t, y, p, out):
     validity_events(y, p[2:5], p[5], p[N_SP:], out)
 
 
-def simulate_sunline(sc, y0, t_end, p_hat, P, orbit="circular", eccentricity=None,
-                     mean_anomaly0=0.0, year=None, rtol=1e-10, atol=1e-12, t_eval=None,
-                     max_steps=10 ** 8, integrate=None, method="compiled"):
-    """Integrate the symmetric top with Euler angles measured from the Sun-line frame
-    from t = 0 to t_end (s), compiled DOP853.  The Sun-line frame coincides with
-    the fixed frame of st.simulate at t = 0.  Stops with a reason where the model is invalid
-    (shield partly lit, top unlit, theta at 0 or pi).  result.drift["axial_rate"] is the
-    relative change of Omega_z (conserved: K_z = 0).  ``integrate``: the integrator (default
-    the compiled DOP853's)."""
-    y0, p_hat, P = _common(sc, y0, p_hat, P)
-    t_end = check_t_end(t_end)
-    orb = orbit_vector(orbit, eccentricity, mean_anomaly0, year)
+def system(sc, env, y0, options):
+    """The System of the symmetric top ``sc`` with Euler angles measured from the Sun-line frame
+    of ``env`` (a SunLine), from y0 at t = 0 (the Sun-line frame coincides with the fixed frame
+    there).  One form, fully lit (generated rhs_symtop_sunline): the run stops where the model is
+    invalid (shield partly lit, top unlit, theta at 0 or pi).  Drift: axial_rate, the relative
+    change of Omega_z with the full body rate (conserved: K_z = 0).  Extras: mean_rates, the
+    detrended state's default rates (the second-order Sun-line precession rate, else phi'(0),
+    and psi'(0)).
+
+    Raises ValueError naming y0 / p_hat when y0 is invalid or outside the model."""
+    y0, p_hat, P = _common(sc, y0, env.p_hat, env.P)
+    orb = orbit_vector(env.orbit, env.eccentricity, env.mean_anomaly0, env.year)
     p = params_vector_sunline(sc, p_hat, P, orb)
-    t_eval = check_t_eval(t_eval, t_end)
-    if integrate is None:
-        from symtop_gen.propagators.dop853 import integrate
-    r = integrate(GL.rhs_symtop_sunline, y0, (0.0, t_end), p, rtol=rtol, atol=atol,
-                  t_eval=t_eval, events=sunline_events, n_events=3, event_names=EVENT_NAMES,
-                  max_steps=max_steps)
-    res = SimulationResult(r.t, r.y, r.t_final, r.y_final, r.status, r.message, r.event_name,
-                           r.n_steps, r.n_rhs, f"{method}-sunline-{orbit}")
-    s0 = np.empty(5)
-    s1 = np.empty(5)
-    GL.orbit_state(0.0, orb, s0)
-    GL.orbit_state(float(r.t_final), orb, s1)
-    inv = np.empty(6)
-    GL.invariants_sunline(y0, sc.inertia, s0[2], inv)
-    w0 = inv[0]
-    GL.invariants_sunline(np.asarray(r.y_final, dtype=np.float64), sc.inertia, s1[2], inv)
-    w1 = inv[0]
-    res.drift = {"axial_rate": abs(w1 - w0) / max(abs(w0), 1e-300)}
-    return res
+    form = Form("fully_lit", GL.rhs_symtop_sunline, p, events=sunline_events,
+                event_names=EVENT_NAMES)
+
+    def drift(start, end, stats):
+        s0, s1, inv = np.empty(5), np.empty(5), np.empty(6)
+        GL.orbit_state(float(start.t), orb, s0)
+        GL.orbit_state(float(end.t), orb, s1)
+        GL.invariants_sunline(np.asarray(start.y, dtype=np.float64), sc.inertia, s0[2], inv)
+        w0 = inv[0]
+        GL.invariants_sunline(np.asarray(end.y, dtype=np.float64), sc.inertia, s1[2], inv)
+        return {"axial_rate": abs(inv[0] - w0) / max(abs(w0), 1e-300)}
+
+    def mean_rates():
+        w_phi = float(y0[3])
+        if P > 0 and not (sc.diffuse_cone or sc.diffuse_top) and y0[5] != 0.0:
+            w_phi = precession_rate_sunline(sc, y0[1], y0[5], p_hat, P, y0[0], env.orbit,
+                                            env.eccentricity, env.mean_anomaly0, env.year)[2]
+        return w_phi, float(y0[5])
+
+    return System(f"symmetric top in {env!r}", {"fully_lit": form}, "fully_lit", y0,
+                  time=TimeDependence("analytic"), drift=drift,
+                  extras={"mean_rates": mean_rates}, label=f"-sunline-{env.orbit}")
 
 
 # ------------------------------------------------------------------ precession-period check
