@@ -38,6 +38,11 @@ def module_quaternion():
         Function("omega_to_rates", "memo eq. (14) inverted: (phi', theta', psi') from Omega at "
                  "angles (phi, theta, psi); singular at sin(theta) = 0.",
                  [("angles", S.ANGLES), ("omega", DQ.OMEGA)], list(DQ.rates_from_omega())),
+        Function("quat_accel", "d/dt (q, Omega) for a given body-frame torque K (N m): "
+                 "q' = (1/2) q (x) (0, Omega) and Euler's equations (memo eq. 4), inertia3 = "
+                 "(I_x, I_y, I_z); for models that compose their own torque.",
+                 [("y", DQ.STATE), ("K", (S.K_x, S.K_y, S.K_z)), ("inertia3", INERTIA3)],
+                 list(DQ.rhs_torque())),
         Function("invariants_quat", "out = (kinetic energy (J), |L| (kg m^2/s), L_ref x, y, z, "
                  "|q|) at y = (q, Omega), inertia3 = (I_x, I_y, I_z).",
                  [("y", DQ.STATE), ("inertia3", INERTIA3)], DQ.invariants_quaternion()),

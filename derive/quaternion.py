@@ -159,6 +159,12 @@ def rhs_quaternion():
     return sp.Matrix(list(kinematics_solution()) + list(dw))
 
 
+def rhs_torque():
+    """dy/dt for y = (q, Omega) with a symbolic body torque (K_x, K_y, K_z): the kinematics and
+    Euler's equations of rhs_quaternion before the shield torque is put in."""
+    return sp.Matrix(list(kinematics_solution()) + list(body_rate_derivatives()))
+
+
 # --- conversions ------------------------------------------------------------------------------
 EULER_PICKS = {"sin_theta_sin_phi": (2, 0, 1), "sin_theta_cos_phi": (2, 1, -1),
                "sin_theta_sin_psi": (0, 2, 1), "sin_theta_cos_psi": (1, 2, 1),

@@ -22,6 +22,7 @@ GENERATED = {
     "sunline": "symtop_gen.derive.emit_sunline:module_sunline",
     "general_body": "symtop_gen.derive.emit_general_body:module_general_body",
     "quaternion": "symtop_gen.derive.emit_quaternion:module_quaternion",
+    "sunline_bodies": "symtop_gen.derive.emit_sunline_bodies:module_sunline_bodies",
     "taylor_scaled": "symtop_gen.derive.taylor:module_taylor_scaled",          # Taylor recurrences
     "taylor_unrolled": "symtop_gen.derive.taylor:module_taylor_unrolled",      # the same, fixed orders
     "exact": "symtop_gen.derive.exact:module_exact",                # exact solution: f(c), E, L.p
@@ -39,6 +40,7 @@ CHECK_ROWS = [
     "symtop_gen.derive.instrument:check_rows",
     "symtop_gen.derive.diffuse:check_rows",
     "symtop_gen.derive.sunline_frame:check_rows",
+    "symtop_gen.derive.sunline_bodies:check_rows",
     "symtop_gen.derive.earth_orbit:check_rows",
     "symtop_gen.derive.exact:check_rows",
     "symtop_gen.derive.linear_response:check_rows",

@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m symtop_gen.derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/emit_general_body.py, derive/emit_quaternion.py, derive/flattop_torque.py, derive/general_body.py, derive/kinematics.py, derive/quaternion.py, derive/rigid_body.py, derive/rotations.py, derive/surface_force.py, symtop_gen/codegen/emitter.py
-# SymPy 1.14.0; total operation count after CSE: 359
-# Derivation source hash: 9e6b34599d2f0a03
+# SymPy 1.14.0; total operation count after CSE: 410
+# Derivation source hash: eab797c86906aecc
 """Quaternion + body-rate equations of motion, no Euler-angle singularity (beyond the memo)."""
 import math
 
@@ -159,6 +159,28 @@ def omega_to_rates(angles, omega, out):
     out[0] = (_x1 + _x3)/math.sin(angles[1])
     out[1] = omega[0]*_x2 - omega[1]*_x0
     out[2] = omega[2] - _x1*_x4 - _x3*_x4
+
+
+@numba.njit(cache=True, fastmath=False, error_model='numpy')
+def quat_accel(y, K, inertia3, out):
+    """d/dt (q, Omega) for a given body-frame torque K (N m): q' = (1/2) q (x) (0, Omega) and Euler's equations (memo eq. 4), inertia3 = (I_x, I_y, I_z); for models that compose their own torque.
+
+    Operation count after CSE: 51.
+    """
+    _x0 = 1.0/inertia3[0]
+    _x1 = inertia3[1]*y[5]
+    _x2 = y[6]*_x0
+    _x3 = 1.0/inertia3[1]
+    _x4 = y[4]*y[6]*_x3
+    _x5 = 1.0/inertia3[2]
+    _x6 = y[4]*_x5
+    out[0] = -(1.0/2.0)*(y[4]*y[1] + y[5]*y[2] + y[6]*y[3])
+    out[1] = ((1.0/2.0))*(y[4]*y[0] - y[5]*y[3] + y[6]*y[2])
+    out[2] = ((1.0/2.0))*(y[4]*y[3] + y[5]*y[0] - y[6]*y[1])
+    out[3] = -(1.0/2.0)*(y[4]*y[2] - y[5]*y[1] - y[6]*y[0])
+    out[4] = -inertia3[2]*y[5]*_x2 + K[0]*_x0 + _x1*_x2
+    out[5] = -inertia3[0]*_x4 + inertia3[2]*_x4 + K[1]*_x3
+    out[6] = inertia3[0]*y[5]*_x6 + K[2]*_x5 - _x1*_x6
 
 
 @numba.njit(cache=True, fastmath=False, error_model='numpy')

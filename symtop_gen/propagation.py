@@ -256,6 +256,7 @@ def run_segments(system, t_end, t_eval, integrate, method, rtol, atol, max_steps
             if t_eval is None and is_first:
                 ry[:, 0] = y
         steps = (r.t_steps, r.y_steps) if form.needs_steps else None
+        carry = dict(carry, t_final=float(r.t_final))
         seg = (form.report or euler_report)(rt, ry, ry_final, steps, carry)
         carry = seg.carry
         k0 = 0 if (is_first or t_eval is not None) else 1     # drop the repeated restart point

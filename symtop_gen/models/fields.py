@@ -28,6 +28,8 @@ from typing import Sequence
 import numba
 import numpy as np
 
+from symtop_gen.generated import general_body as GG
+from symtop_gen.generated import quaternion as GQ
 from symtop_gen.generated import shield_torque as GS
 from symtop_gen.generated import symtop_rhs as GR
 from symtop_gen.environment.pressure import PressureSeries, pressure_at
@@ -124,6 +126,101 @@ def events_fields(t, y, p, out):
     out[2] = abs(math.sin(y[1])) - THETA_MIN
 
 
+# ------------------------------------------------ any rigid body, and the quaternion state
+FIELD_TAIL = 5      # appended to the packed fields: I_x, I_y, I_z, s_lo, s_hi
+
+
+@numba.njit(cache=True, nogil=True)
+def rhs_fields_general(t, y, p, out):
+    """dy/dt of any rigid body (Euler angles, memo eq. 15 solved: generated accel_general) with
+    the summed torques of every field; inertia3 from the tail."""
+    n = p.shape[0]
+    K = np.empty(3)
+    torque_fields(t, y, p, K)
+    out[0] = y[3]
+    out[1] = y[4]
+    out[2] = y[5]
+    acc = np.empty(3)
+    GG.accel_general(y, K, p[n - FIELD_TAIL:n - 2], acc)
+    out[3] = acc[0]
+    out[4] = acc[1]
+    out[5] = acc[2]
+
+
+@numba.njit(cache=True, nogil=True)
+def torque_fields_quat(t, y, p, K):
+    """torque_fields with the attitude a quaternion: each field's direction in body components
+    by generated body_direction_quat (memo eq. 37 with R(q))."""
+    m = int(p[2])
+    K[0] = 0.0
+    K[1] = 0.0
+    K[2] = 0.0
+    ph = np.empty(3)
+    pb = np.empty(3)
+    Kf = np.empty(3)
+    for f in range(m):
+        P = field_at(t, p, f, ph)
+        if P != P:
+            K[0] = np.nan
+            K[1] = np.nan
+            K[2] = np.nan
+            return
+        GQ.body_direction_quat(y[:4], ph, pb)
+        base = HEADER + PER_FIELD * f
+        GS.torque_total(pb, p[base:base + 8], P, Kf)
+        K[0] += Kf[0]
+        K[1] += Kf[1]
+        K[2] += Kf[2]
+
+
+@numba.njit(cache=True, nogil=True)
+def rhs_fields_quat(t, y, p, out):
+    """d/dt (q, Omega) with the summed torques of every field (generated quat_accel)."""
+    n = p.shape[0]
+    K = np.empty(3)
+    torque_fields_quat(t, y, p, K)
+    GQ.quat_accel(y, K, p[n - FIELD_TAIL:n - 2], out)
+
+
+@numba.njit(cache=True, nogil=True)
+def _field_margins(t, y, p, quat, out):
+    m = int(p[2])
+    out[0] = 1.0
+    out[1] = 1.0
+    ph = np.empty(3)
+    pb = np.empty(3)
+    mg = np.empty(2)
+    for f in range(m):
+        P = field_at(t, p, f, ph)
+        if P > 0.0:
+            if quat:
+                GQ.body_direction_quat(y[:4], ph, pb)
+            else:
+                GS.body_direction(y[:3], ph, pb)
+            base = HEADER + PER_FIELD * f
+            GS.lit_margins(pb, p[base:base + 8], mg)
+            if mg[0] < out[0]:
+                out[0] = mg[0]
+            if mg[1] < out[1]:
+                out[1] = mg[1]
+
+
+@numba.njit(cache=True, nogil=True)
+def events_fields_euler(t, y, p, out):
+    """events_fields with the pole limit |sin theta| - s_lo from the tail."""
+    n = p.shape[0]
+    _field_margins(t, y, p, False, out)
+    out[2] = abs(math.sin(y[1])) - p[n - 2]
+
+
+@numba.njit(cache=True, nogil=True)
+def events_fields_quat(t, y, p, out):
+    """Lit margins of every field at the quaternion attitude, and s_hi - |sin theta|."""
+    n = p.shape[0]
+    _field_margins(t, y, p, True, out)
+    out[2] = p[n - 1] - GQ.sin_theta_quat(y[:4])
+
+
 def field_geom(sc, series):
     """The geom a field's torque is evaluated with: the spacecraft's optics, or an override."""
     g = sc.geom.copy()
@@ -152,11 +249,13 @@ def _check_series(fields):
 
 def pack_params(sc, fields, cubic=True, length=None):
     """The flat parameter vector of :func:`rhs_fields` (module docstring); zero-padded to
-    ``length`` when given (so that ensemble members of different sizes share one array)."""
-    if not isinstance(sc, Spacecraft):
+    ``length`` when given (so that ensemble members of different sizes share one array).
+    A GeneralSpacecraft packs I_x in the place of I_xy (its forms read the tail's moments)."""
+    if not isinstance(sc, Spacecraft) and type(sc).__name__ != "GeneralSpacecraft":
         raise ValueError(f"sc must be a symtop_gen.Spacecraft, got {type(sc).__name__}")
     fields = _check_series(fields)
-    head = [sc.I_xy, sc.I_z, float(len(fields)), 1.0 if cubic else 0.0]
+    I_xy = sc.I_xy if isinstance(sc, Spacecraft) else sc.I_x
+    head = [I_xy, sc.I_z, float(len(fields)), 1.0 if cubic else 0.0]
     for s in fields:
         head += list(field_geom(sc, s)) + [float(s.t0), float(s.dt), float(s.n)]
     data = [np.concatenate([s.P, s.p_hat.ravel()]) for s in fields]
@@ -174,7 +273,7 @@ def grid_span(fields):
     return max(s.t0 for s in fields), min(s.t_end for s in fields)
 
 
-def system(sc, env, y0, options):
+def system(sc, env, y0, formulation, options):
     """The System of the symmetric top ``sc`` under the summed torques of ``env``'s fields (a
     PressureFields) from y0 at env.t0 (memo eq. 18 with K = sum_f K_f).  One form, fully lit for
     every field (rhs_fields, events_fields); its time dependence is tabulated: the run may not
@@ -186,6 +285,8 @@ def system(sc, env, y0, options):
     unlit) for some field at t0."""
     from symtop_gen.models.shield import _invariants
     fields = _check_series(env.series)
+    if formulation != "euler" or not isinstance(sc, Spacecraft):
+        return attitude_system(sc, env, y0, formulation, options)
     if not isinstance(sc, Spacecraft):
         raise ValueError(f"sc must be a symtop_gen.Spacecraft, got {type(sc).__name__}")
     y0 = check_state(y0, "y0")
@@ -208,3 +309,40 @@ def system(sc, env, y0, options):
     return System(f"symmetric top in {env!r}", {"fully_lit": form}, "fully_lit", y0, t0=t0,
                   time=TimeDependence("tabulated", (lo, hi), nodes, "every series' grid"),
                   drift=drift, label="-fields", result_attrs={"fields": fields})
+
+
+def attitude_system(sc, env, y0, formulation, options):
+    """The System of any rigid body (Spacecraft or GeneralSpacecraft) under ``env``'s fields in
+    any formulation: the Euler form (rhs_fields for the symmetric top, else rhs_fields_general),
+    the quaternion form (rhs_fields_quat), switched as in
+    symtop_gen.models.general_body.attitude_system; tabulated in time as :func:`system`.
+    Drift: quaternion_norm, and axial_rate for the symmetric top."""
+    from symtop_gen.models import general_body as GBM
+    body, sym = GBM._body(sc)
+    fields = _check_series(env.series)
+    ye0, yq0 = GBM.start_state(y0, formulation)
+    s_lo, s_hi = GBM.pole_limits(formulation, options.switch_angle)
+    t0 = env.t0
+    lo, hi = grid_span(fields)
+    p = np.concatenate([pack_params(sym if sym is not None else body, fields, env.cubic),
+                        body.inertia3, [s_lo, s_hi]])
+    ev = np.empty(3)
+    events_fields_quat(t0, yq0, p, ev)
+    if ev[0] <= 0 or ev[1] <= 0:
+        raise ValueError("y0: the shield is not fully lit (or the top is unlit) for some field "
+                         "at t0; the closed-form torques (memo eqs. 33, 47, 49) do not apply")
+    euler = (rhs_fields if sym is not None else rhs_fields_general, p, events_fields_euler)
+    quat = (rhs_fields_quat, p, events_fields_quat)
+    nodes = np.unique(np.concatenate([s.t0 + s.dt * np.arange(s.n) for s in fields]))
+
+    def drift(yq0_, end, norm_dev):
+        d = {"quaternion_norm": norm_dev}
+        if sym is not None:
+            d["axial_rate"] = abs(end.y_quat[6] - yq0_[6]) / max(abs(yq0_[6]), 1e-300)
+        return d
+
+    return GBM.attitude_system(
+        f"{'symmetric top' if sym is not None else 'general body'} in {env!r}", formulation,
+        ye0, yq0, s_lo, euler, quat, drift, t0=t0,
+        time=TimeDependence("tabulated", (lo, hi), nodes, "every series' grid"),
+        label="-fields", result_attrs={"fields": fields})

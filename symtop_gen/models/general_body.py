@@ -7,7 +7,8 @@ conversions between Euler angles and quaternions and the invariants are generate
 derive/general_body.py and derive/quaternion.py.  This module validates, packs parameters,
 watches validity (events) and strings integration segments together.
 
-Formulations of :func:`simulate_general`:
+Formulations of :func:`system` (and of :func:`attitude_system`, which the Sun-line frame and the
+pressure fields reuse with their own forms):
 
 * ``"euler"``      Euler angles throughout (memo eq. 15 / eq. 18); stops where sin(theta)
   reaches THETA_MIN, like :func:`symtop_gen.simulate`.
@@ -289,43 +290,64 @@ def _pb_quat(yq, p_hat):
 
 
 # ---------------------------------------------------------------------------- the System
-def _euler_report(t, y, y_final, steps, carry):
-    """An Euler segment reported with its quaternion states (generated euler_to_quat)."""
-    es = np.asarray(y)
-    qs = np.empty((7, es.shape[1]))
-    for k in range(es.shape[1]):
-        qs[:, k] = euler_to_quaternion(es[:, k])
-    ye_end = np.array(y_final, dtype=np.float64)
-    carry = dict(carry, last=(ye_end[0], ye_end[2]))
-    return Segment(np.asarray(t), es, qs, ye_end, euler_to_quaternion(ye_end), carry)
+class FixedFrame:
+    """Conversions between the Euler and the quaternion state when the reference frame is
+    inertial (generated euler_to_quat, rates_to_omega, quat_to_euler, omega_to_rates; memo
+    eqs. 10, 14).  A rotating reference frame (the Sun line) supplies its own."""
+
+    @staticmethod
+    def to_quaternion(t, y):
+        return euler_to_quaternion(y)
+
+    @staticmethod
+    def to_euler(t, yq, near=None):
+        return quaternion_to_euler(yq, near)
 
 
-def _quaternion_report(t, y, y_final, steps, carry):
-    """A quaternion segment reported in Euler angles too: q normalised; phi, psi on the 2 pi
-    branch followed through every accepted step and output sample (module docstring)."""
-    t_steps, y_steps = steps
-    last = carry.get("last", (np.nan, np.nan))
-    qs = np.array(y, dtype=np.float64)
-    norm_dev = max(carry.get("norm_dev", 0.0),
-                   float(np.max(np.abs(np.linalg.norm(qs[:4], axis=0) - 1.0), initial=0.0)),
-                   float(np.max(np.abs(np.linalg.norm(y_steps[:4], axis=0) - 1.0))))
-    qs[:4] /= np.linalg.norm(qs[:4], axis=0)
-    t_all = np.concatenate([t_steps, t])
-    order = np.argsort(t_all, kind="stable")
-    q_all = np.concatenate([y_steps[:4], qs[:4]], axis=1)[:, order]
-    q_all = q_all / np.linalg.norm(q_all, axis=0)
-    br = _track_branches(np.ascontiguousarray(q_all), float(last[0]), float(last[1]), THETA_MIN)
-    pos = np.empty(order.size, dtype=np.int64)
-    pos[order] = np.arange(order.size)
-    out_pos = pos[t_steps.size:]
-    es = np.empty((6, qs.shape[1]))
-    for k in range(qs.shape[1]):
-        es[:, k] = quaternion_to_euler(qs[:, k], br[:, out_pos[k]])
-    last = (br[0, -1], br[1, -1])
-    yq_end = np.array(y_final, dtype=np.float64)
-    yq_end[:4] /= np.linalg.norm(yq_end[:4])
-    return Segment(np.asarray(t), es, qs, quaternion_to_euler(yq_end, last), yq_end,
-                   dict(carry, last=last, norm_dev=norm_dev))
+def _euler_report(frame):
+    def report(t, y, y_final, steps, carry):
+        """An Euler segment reported with its quaternion states."""
+        es = np.asarray(y)
+        qs = np.empty((7, es.shape[1]))
+        for k in range(es.shape[1]):
+            qs[:, k] = frame.to_quaternion(t[k], es[:, k])
+        ye_end = np.array(y_final, dtype=np.float64)
+        carry = dict(carry, last=(ye_end[0], ye_end[2]))
+        return Segment(np.asarray(t), es, qs, ye_end,
+                       frame.to_quaternion(carry["t_final"], ye_end), carry)
+    return report
+
+
+def _quaternion_report(frame):
+    def report(t, y, y_final, steps, carry):
+        """A quaternion segment reported in Euler angles too: q normalised; phi, psi on the
+        2 pi branch followed through every accepted step and output sample (module
+        docstring)."""
+        t_steps, y_steps = steps
+        last = carry.get("last", (np.nan, np.nan))
+        qs = np.array(y, dtype=np.float64)
+        norm_dev = max(carry.get("norm_dev", 0.0),
+                       float(np.max(np.abs(np.linalg.norm(qs[:4], axis=0) - 1.0), initial=0.0)),
+                       float(np.max(np.abs(np.linalg.norm(y_steps[:4], axis=0) - 1.0))))
+        qs[:4] /= np.linalg.norm(qs[:4], axis=0)
+        t_all = np.concatenate([t_steps, t])
+        order = np.argsort(t_all, kind="stable")
+        q_all = np.concatenate([y_steps[:4], qs[:4]], axis=1)[:, order]
+        q_all = q_all / np.linalg.norm(q_all, axis=0)
+        br = _track_branches(np.ascontiguousarray(q_all), float(last[0]), float(last[1]),
+                             THETA_MIN)
+        pos = np.empty(order.size, dtype=np.int64)
+        pos[order] = np.arange(order.size)
+        out_pos = pos[t_steps.size:]
+        es = np.empty((6, qs.shape[1]))
+        for k in range(qs.shape[1]):
+            es[:, k] = frame.to_euler(t[k], qs[:, k], br[:, out_pos[k]])
+        last = (br[0, -1], br[1, -1])
+        yq_end = np.array(y_final, dtype=np.float64)
+        yq_end[:4] /= np.linalg.norm(yq_end[:4])
+        return Segment(np.asarray(t), es, qs, frame.to_euler(carry["t_final"], yq_end, last),
+                       yq_end, dict(carry, last=last, norm_dev=norm_dev))
+    return report
 
 
 def _to_quaternion(t, y, segment):
@@ -336,9 +358,11 @@ def _to_euler(t, y, segment):
     return segment.y_final
 
 
-def start_state(y0, formulation):
+def start_state(y0, formulation, frame=FixedFrame, t0=0.0):
     """(Euler y0 or None, quaternion y0) of a run's y0: the Euler state (6,), or for formulation
     "quaternion" / "auto" also (q0, q1, q2, q3, Omega_x, Omega_y, Omega_z) with |q| = 1."""
+    if formulation not in FORMULATIONS:
+        raise ValueError(f"formulation must be one of {FORMULATIONS}, got {formulation!r}")
     y0 = np.asarray(y0, dtype=np.float64)
     if y0.shape == (7,) and formulation != "euler":
         return None, check_quat_state(y0)
@@ -346,7 +370,53 @@ def start_state(y0, formulation):
         raise ValueError("y0: a quaternion state (shape (7,)) needs formulation "
                          "'quaternion' or 'auto'")
     ye0 = check_state(y0, "y0")
-    return ye0, euler_to_quaternion(ye0)
+    return ye0, frame.to_quaternion(t0, ye0)
+
+
+def pole_limits(formulation, switch_angle):
+    """(s_lo, s_hi): an Euler form stops where |sin theta| falls to s_lo, a quaternion form
+    where it rises to s_hi (formulation "auto": the switch with its hysteresis)."""
+    switch_angle = _finite("switch_angle", switch_angle)
+    if not 1e-3 <= switch_angle <= math.pi / 4:
+        raise ValueError(f"switch_angle must be in [1e-3, pi/4] rad, got {switch_angle}")
+    s_lo = THETA_MIN if formulation == "euler" else math.sin(switch_angle)
+    s_hi = 2.0 if formulation == "quaternion" else math.sin(2 * switch_angle)
+    return s_lo, s_hi
+
+
+def attitude_system(description, formulation, ye0, yq0, s_lo, euler, quaternion, drift,
+                    frame=FixedFrame, **system_kw):
+    """The System of a rigid body in any of the three formulations, from its forms:
+    euler = (rhs, params, events) of the Euler-angle form (event names EVENT_NAMES, the third
+    |sin theta| - s_lo), quaternion = (rhs, params, events) of the (q, Omega) form (names
+    QUAT_EVENT_NAMES, the third s_hi - |sin theta|); ``frame`` converts between the two states.
+    Formulation "euler": the Euler form alone; "quaternion": the quaternion form alone; "auto":
+    both, switching at the pole events.  drift(yq0, end, stats): the drift report.  The other
+    keywords go to System (time, label, t0, result_attrs, extras)."""
+    forms = {}
+    if formulation != "quaternion":
+        rhs, p, ev = euler
+        forms["euler"] = Form("euler", rhs, p, EULER, ev, EVENT_NAMES,
+                              report=_euler_report(frame), kind="euler")
+    if formulation != "euler":
+        rhs, p, ev = quaternion
+        forms["quaternion"] = Form("quaternion", rhs, p, QUATERNION, ev, QUAT_EVENT_NAMES,
+                                   report=_quaternion_report(frame), needs_steps=True,
+                                   kind="quaternion")
+    if formulation == "auto":
+        forms["euler"].on_event["theta_singular"] = Transition(SWITCH, "quaternion",
+                                                               _to_quaternion)
+        forms["quaternion"].on_event["theta_safe"] = Transition(SWITCH, "euler", _to_euler)
+    use_quat = formulation == "quaternion" or (
+        formulation == "auto" and GQ.sin_theta_quat(yq0[:4]) < s_lo)
+    norm_dev = abs(float(np.linalg.norm(yq0[:4])) - 1.0)
+    last = (ye0[0], ye0[2]) if ye0 is not None else (np.nan, np.nan)
+    return System(description, forms, "quaternion" if use_quat else "euler",
+                  yq0 if use_quat else ye0,
+                  drift=lambda start, end, stats: drift(
+                      yq0, end, max(norm_dev, stats.get("norm_dev", 0.0))),
+                  record_segments=True, initial_carry={"last": last, "norm_dev": norm_dev},
+                  start_report=(ye0, yq0), **system_kw)
 
 
 def system(sc, env, y0, formulation, options):
@@ -362,49 +432,22 @@ def system(sc, env, y0, formulation, options):
 
     Raises ValueError naming y0 / p_hat when y0 is invalid or outside the model."""
     body, sym = _body(sc)
-    if formulation not in FORMULATIONS:
-        raise ValueError(f"formulation must be one of {FORMULATIONS}, got {formulation!r}")
     ye0, yq0 = start_state(y0, formulation)
     p_hat, P = env.p_hat, env.P
-    switch_angle = _finite("switch_angle", options.switch_angle)
-    if not 1e-3 <= switch_angle <= math.pi / 4:
-        raise ValueError(f"switch_angle must be in [1e-3, pi/4] rad, got {switch_angle}")
+    s_lo, s_hi = pole_limits(formulation, options.switch_angle)
     if P > 0:
         check_lit(body, _pb_quat(yq0, p_hat), name="y0 / p_hat")
     if sym is not None:
         rhs_e, pe = GR.rhs_symtop, params_vector(sym, p_hat, P)
     else:
         rhs_e, pe = GG.rhs_general, params_general(body, p_hat, P)
-    pq = params_general(body, p_hat, P)
-    s_lo = THETA_MIN if formulation == "euler" else math.sin(switch_angle)
-    s_hi = 2.0 if formulation == "quaternion" else math.sin(2 * switch_angle)
-    pe = np.concatenate([pe, _tail(body, p_hat, P, s_lo, s_hi)])
-    pq = np.concatenate([pq, _tail(body, p_hat, P, s_lo, s_hi)])
-    forms = {}
-    if formulation != "quaternion":
-        forms["euler"] = Form("euler", rhs_e, pe, EULER, euler_events, EVENT_NAMES,
-                              report=_euler_report, kind="euler")
-    if formulation != "euler":
-        forms["quaternion"] = Form("quaternion", GQ.rhs_quat, pq, QUATERNION, quat_events,
-                                   QUAT_EVENT_NAMES, report=_quaternion_report,
-                                   needs_steps=True, kind="quaternion")
-    if formulation == "auto":
-        forms["euler"].on_event["theta_singular"] = Transition(SWITCH, "quaternion",
-                                                               _to_quaternion)
-        forms["quaternion"].on_event["theta_safe"] = Transition(SWITCH, "euler", _to_euler)
-    use_quat = formulation == "quaternion" or (
-        formulation == "auto" and GQ.sin_theta_quat(yq0[:4]) < s_lo)
-    first = "quaternion" if use_quat else "euler"
-    norm_dev = abs(float(np.linalg.norm(yq0[:4])) - 1.0)
-
-    def drift(start, end, stats):
-        return _drift(body, sym, yq0, end.y_quat, P, max(norm_dev, stats.get("norm_dev", 0.0)))
-
-    last = (ye0[0], ye0[2]) if ye0 is not None else (np.nan, np.nan)
-    return System(f"{'symmetric top' if sym is not None else 'general body'} in {env!r}",
-                  forms, first, yq0 if use_quat else ye0, drift=drift, record_segments=True,
-                  initial_carry={"last": last, "norm_dev": norm_dev},
-                  start_report=(ye0, yq0))
+    tail = _tail(body, p_hat, P, s_lo, s_hi)
+    pe = np.concatenate([pe, tail])
+    pq = np.concatenate([params_general(body, p_hat, P), tail])
+    return attitude_system(
+        f"{'symmetric top' if sym is not None else 'general body'} in {env!r}", formulation,
+        ye0, yq0, s_lo, (rhs_e, pe, euler_events), (GQ.rhs_quat, pq, quat_events),
+        lambda yq0_, end, norm_dev: _drift(body, sym, yq0_, end.y_quat, P, norm_dev))
 
 
 def _drift(body, sym, yq0, yq1, P, norm_dev):

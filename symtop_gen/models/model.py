@@ -115,11 +115,12 @@ class SunLine(Environment):
 
     def system(self, spacecraft, y0, formulation, options):
         from symtop_gen.models import sunline
-        return sunline.system(_symmetric_euler(spacecraft, formulation, self), self, y0,
-                              options)
+        return sunline.system(spacecraft, self, y0, formulation, options)
 
     def extras(self, spacecraft, formulation):
-        return frozenset(("mean_rates",))
+        if formulation == "euler" and isinstance(spacecraft, Spacecraft):
+            return frozenset(("mean_rates",))
+        return frozenset()
 
 
 @dataclass(frozen=True, eq=False)
@@ -149,16 +150,7 @@ class PressureFields(Environment):
 
     def system(self, spacecraft, y0, formulation, options):
         from symtop_gen.models import fields
-        return fields.system(_symmetric_euler(spacecraft, formulation, self), self, y0, options)
-
-
-def _symmetric_euler(spacecraft, formulation, env):
-    if formulation != "euler" or not isinstance(spacecraft, Spacecraft):
-        raise ValueError(f"formulation: {type(env).__name__} is built for the symmetric top in "
-                         f"Euler angles, got formulation {formulation!r} with a "
-                         f"{type(spacecraft).__name__}; use formulation='euler' with a "
-                         "symmetric Spacecraft")
-    return spacecraft
+        return fields.system(spacecraft, self, y0, formulation, options)
 
 
 @dataclass(frozen=True, eq=False)

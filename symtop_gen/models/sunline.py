@@ -15,7 +15,9 @@ import numpy as np
 
 from symtop_gen.generated import constants as C
 from symtop_gen.generated import shield_torque as GS
+from symtop_gen.generated import quaternion as GQ
 from symtop_gen.generated import sunline as GL
+from symtop_gen.generated import sunline_bodies as GB
 from symtop_gen.models.system import Form, System, TimeDependence
 from symtop_gen.models.shield import _check_sc, body_direction, check_lit, validity_events
 from symtop_gen.models.spacecraft import (_finite, check_pressure, check_state, check_t_end, check_t_eval,
@@ -124,7 +126,7 @@ def sunline_events(t, y, p, out):
     validity_events(y, p[2:5], p[5], p[N_SP:], out)
 
 
-def system(sc, env, y0, options):
+def system(sc, env, y0, formulation, options):
     """The System of the symmetric top ``sc`` with Euler angles measured from the Sun-line frame
     of ``env`` (a SunLine), from y0 at t = 0 (the Sun-line frame coincides with the fixed frame
     there).  One form, fully lit (generated rhs_symtop_sunline): the run stops where the model is
@@ -133,7 +135,12 @@ def system(sc, env, y0, options):
     detrended state's default rates (the second-order Sun-line precession rate, else phi'(0),
     and psi'(0)).
 
+    Other formulations and any rigid body (a GeneralSpacecraft): :func:`attitude_system`.
+
     Raises ValueError naming y0 / p_hat when y0 is invalid or outside the model."""
+    from symtop_gen.models.spacecraft import Spacecraft
+    if formulation != "euler" or not isinstance(sc, Spacecraft):
+        return attitude_system(sc, env, y0, formulation, options)
     y0, p_hat, P = _common(sc, y0, env.p_hat, env.P)
     orb = orbit_vector(env.orbit, env.eccentricity, env.mean_anomaly0, env.year)
     p = params_vector_sunline(sc, p_hat, P, orb)
@@ -159,6 +166,88 @@ def system(sc, env, y0, options):
     return System(f"symmetric top in {env!r}", {"fully_lit": form}, "fully_lit", y0,
                   time=TimeDependence("analytic"), drift=drift,
                   extras={"mean_rates": mean_rates}, label=f"-sunline-{env.orbit}")
+
+
+class SunLineFrame:
+    """Conversions between the Euler state (angles and rates measured from the Sun-line frame)
+    and the quaternion state (q relative to the Sun-line frame, Omega the inertial body rate)
+    at time t: generated euler_to_quat, quat_to_euler, omega_to_rates and the Sun-line body
+    rates of generated/sunline_bodies.py (derive/sunline_bodies.py) with lambda'(t) from the
+    orbit."""
+
+    def __init__(self, orb):
+        self.orb = orb
+
+    def dlam(self, t):
+        s = np.empty(5)
+        GL.orbit_state(float(t), self.orb, s)
+        return s[2]
+
+    def to_quaternion(self, t, y):
+        y = np.ascontiguousarray(y, dtype=np.float64)
+        out = np.empty(7)
+        GQ.euler_to_quat(y[:3], out[:4])
+        w = np.empty(3)
+        GB.omega_sunline_body(y, self.dlam(t), w)
+        out[4:] = w
+        return out
+
+    def to_euler(self, t, yq, near=None):
+        from symtop_gen.models.general_body import quaternion_to_euler
+        e = quaternion_to_euler(yq, near)
+        if np.isnan(e[0]):
+            return e
+        rel = np.empty(3)
+        GB.relative_rate_sunline(np.ascontiguousarray(yq, dtype=np.float64), self.dlam(t), rel)
+        r = np.empty(3)
+        GQ.omega_to_rates(np.ascontiguousarray(e[:3]), rel, r)
+        e[3:] = r
+        return e
+
+
+def attitude_system(sc, env, y0, formulation, options):
+    """The System of any rigid body (Spacecraft or GeneralSpacecraft) in the Sun-line frame in
+    any formulation: the Euler form (generated rhs_symtop_sunline for the symmetric top, else
+    rhs_general_sunline), the quaternion form (rhs_quat_sunline: q relative to the Sun-line
+    frame, Omega inertial), switched as in symtop_gen.models.general_body.attitude_system.
+    Drift: quaternion_norm; axial_rate (Omega_z) for the symmetric top; without pressure the
+    kinetic energy and |L| (frame-independent)."""
+    from symtop_gen.models import general_body as GBM
+    body, sym = GBM._body(sc)
+    orb = orbit_vector(env.orbit, env.eccentricity, env.mean_anomaly0, env.year)
+    frame = SunLineFrame(orb)
+    ye0, yq0 = GBM.start_state(y0, formulation, frame)
+    p_hat, P = env.p_hat, env.P
+    s_lo, s_hi = GBM.pole_limits(formulation, options.switch_angle)
+    if P > 0:
+        check_lit(body, GBM._pb_quat(yq0, p_hat), name="y0 / p_hat")
+    tail = GBM._tail(body, p_hat, P, s_lo, s_hi)
+    pg = np.concatenate([GBM.params_general(body, p_hat, P)[:len(GB.SUNLINE_GENERAL_PARAMS)
+                                                             - len(orb)], orb])
+    if sym is not None:
+        euler = (GL.rhs_symtop_sunline,
+                 np.concatenate([params_vector_sunline(sym, p_hat, P, orb), tail]),
+                 GBM.euler_events)
+    else:
+        euler = (GB.rhs_general_sunline, np.concatenate([pg, tail]), GBM.euler_events)
+    quat = (GB.rhs_quat_sunline, np.concatenate([pg, tail]), GBM.quat_events)
+
+    def drift(yq0_, end, norm_dev):
+        i0 = GBM.invariants_quaternion(body, yq0_)
+        i1 = GBM.invariants_quaternion(body, end.y_quat)
+        rel = lambda a, b: abs(b - a) / max(abs(a), 1e-300)  # noqa: E731
+        d = {"quaternion_norm": norm_dev}
+        if sym is not None:
+            d["axial_rate"] = rel(yq0_[6], end.y_quat[6])
+        if P == 0.0:
+            d["energy"] = rel(i0[0], i1[0])
+            d["angular_momentum"] = rel(i0[1], i1[1])
+        return d
+
+    return GBM.attitude_system(
+        f"{'symmetric top' if sym is not None else 'general body'} in {env!r}", formulation,
+        ye0, yq0, s_lo, euler, quat, drift, frame=frame, time=TimeDependence("analytic"),
+        label=f"-sunline-{env.orbit}")
 
 
 # ------------------------------------------------------------------ precession-period check

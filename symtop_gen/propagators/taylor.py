@@ -1,5 +1,6 @@
-"""The compiled adaptive Taylor integrator (physics-free; the model that runs on it is
-symtop_gen.models.scaled's ``run_taylor``).
+"""The compiled adaptive Taylor integrator (physics-free; the Taylor propagator of
+symtop_gen.propagation runs it on any System that brings a Taylor form, e.g.
+symtop_gen.models.scaled's ``taylor_form``).
 
 The core (``make_taylor_solver``) is physics-free and compiled whole with numba (no Python per
 step).  It integrates dx/dt = f(t, x; p) given a kernel ``coeffs(t, x, p, order, C)`` that fills

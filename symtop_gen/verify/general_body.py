@@ -31,7 +31,7 @@ def quat_vs_euler(days=30.0, n_out=4001, rtol=1e-10, atol=1e-12):
     T = days * 86400.0
     te = np.linspace(0.0, T, n_out)
     re = st.simulate(sc, y0, T, p, P, rtol=rtol, atol=atol, t_eval=te)
-    rq = G.simulate_general(sc, y0, T, p, P, rtol=rtol, atol=atol, t_eval=te,
+    rq = st.simulate_general(sc, y0, T, p, P, rtol=rtol, atol=atol, t_eval=te,
                             formulation="quaternion")
     if re.status != 0 or rq.status != 0:
         raise RuntimeError(f"FAME runs stopped: {re.message} / {rq.message}")
@@ -52,7 +52,7 @@ def general_vs_symtop(days=5.0):
     T = days * 86400.0
     te = np.linspace(0.0, T, 501)
     r0 = st.simulate(sc, y0, T, p, P, t_eval=te)
-    r1 = G.simulate_general(G.GeneralSpacecraft.from_spacecraft(sc), y0, T, p, P, t_eval=te)
+    r1 = st.simulate_general(G.GeneralSpacecraft.from_spacecraft(sc), y0, T, p, P, t_eval=te)
     d = np.abs(r1.y - r0.y)
     return float(np.max(d[:3])), float(np.max(d[3:]) / abs(y0[5]))
 
@@ -87,12 +87,12 @@ def pole_passage(t_end=3600.0, n_out=721, rtol=1e-10, atol=1e-12):
     GQ.euler_to_quat(ang, yq0[:4])
     te = np.linspace(0.0, t_end, n_out)
     p = np.array([0.0, 0.0, -1.0])
-    rq = G.simulate_general(sc, yq0, t_end, p, 0.0, rtol=rtol, atol=atol, t_eval=te,
+    rq = st.simulate_general(sc, yq0, t_end, p, 0.0, rtol=rtol, atol=atol, t_eval=te,
                             formulation="quaternion")
     # the Euler form: the same initial state as Euler rates
     ye0 = G.quaternion_to_euler(yq0)
     re = st.simulate(sc, ye0, t_end, p, 0.0, rtol=rtol, atol=atol, t_eval=te)
-    ra = G.simulate_general(sc, ye0, t_end, p, 0.0, rtol=rtol, atol=atol, t_eval=te,
+    ra = st.simulate_general(sc, ye0, t_end, p, 0.0, rtol=rtol, atol=atol, t_eval=te,
                             formulation="auto")
     # closed form: body z axis about L_hat at |L| / I_xy
     Lh = L_ref / np.linalg.norm(L_ref)
