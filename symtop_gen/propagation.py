@@ -358,7 +358,7 @@ class DOP853(_RungeKutta):
             try:
                 systems.append(m.system(y, formulation, self.model_options()))
             except ValueError as e:
-                raise ValueError(f"member {i}: {e}") from None
+                raise ValueError(f"y0s[{i}] (member {i}): {e}") from None
         groups = {}
         if self.state == "plain":
             for i, s in enumerate(systems):
