@@ -15,9 +15,7 @@ import numpy as np
 
 from symtop_gen.generated import constants as C
 from symtop_gen.generated import shield_torque as GS
-from symtop_gen.generated import quaternion as GQ
 from symtop_gen.generated import sunline as GL
-from symtop_gen.generated import sunline_bodies as GB
 from symtop_gen.models.system import Form, System, TimeDependence
 from symtop_gen.models.shield import _check_sc, body_direction, check_lit, validity_events
 from symtop_gen.models.spacecraft import (_finite, check_pressure, check_state, check_t_end, check_t_eval,
@@ -176,7 +174,10 @@ class SunLineFrame:
     orbit."""
 
     def __init__(self, orb):
+        from symtop_gen.generated import quaternion as GQ
+        from symtop_gen.generated import sunline_bodies as GB
         self.orb = orb
+        self.GQ, self.GB = GQ, GB
 
     def dlam(self, t):
         s = np.empty(5)
@@ -186,9 +187,9 @@ class SunLineFrame:
     def to_quaternion(self, t, y):
         y = np.ascontiguousarray(y, dtype=np.float64)
         out = np.empty(7)
-        GQ.euler_to_quat(y[:3], out[:4])
+        self.GQ.euler_to_quat(y[:3], out[:4])
         w = np.empty(3)
-        GB.omega_sunline_body(y, self.dlam(t), w)
+        self.GB.omega_sunline_body(y, self.dlam(t), w)
         out[4:] = w
         return out
 
@@ -198,9 +199,10 @@ class SunLineFrame:
         if np.isnan(e[0]):
             return e
         rel = np.empty(3)
-        GB.relative_rate_sunline(np.ascontiguousarray(yq, dtype=np.float64), self.dlam(t), rel)
+        self.GB.relative_rate_sunline(np.ascontiguousarray(yq, dtype=np.float64), self.dlam(t),
+                                      rel)
         r = np.empty(3)
-        GQ.omega_to_rates(np.ascontiguousarray(e[:3]), rel, r)
+        self.GQ.omega_to_rates(np.ascontiguousarray(e[:3]), rel, r)
         e[3:] = r
         return e
 
@@ -212,6 +214,7 @@ def attitude_system(sc, env, y0, formulation, options):
     frame, Omega inertial), switched as in symtop_gen.models.general_body.attitude_system.
     Drift: quaternion_norm; axial_rate (Omega_z) for the symmetric top; without pressure the
     kinetic energy and |L| (frame-independent)."""
+    from symtop_gen.generated import sunline_bodies as GB
     from symtop_gen.models import general_body as GBM
     body, sym = GBM._body(sc)
     orb = orbit_vector(env.orbit, env.eccentricity, env.mean_anomaly0, env.year)
