@@ -185,3 +185,17 @@ def test_propagators_refuse_what_a_system_does_not_bring(fields):
     with pytest.raises(ValueError, match="scaled state.*quaternion"):
         st.simulate(st.FAME, Y0, DAY, Z, P, formulation="quaternion",
                     propagator=st.DOP853(state="scaled"))
+
+
+def test_detrended_state_restarts_across_the_lit_boundary():
+    # the fixed-Sun top's emitted detrended form while fully lit, the generic detrended wrapper
+    # of the partly lit form beyond the boundary
+    y0 = [0.0, st.FAME.alpha - 0.002, 0.0, 0.0, 2e-5, SPIN]
+    te = np.linspace(0.0, DAY, 25)
+    a = st.simulate(st.FAME, y0, DAY, Z, P, t_eval=te, propagator=TIGHT)
+    b = st.simulate(st.FAME, y0, DAY, Z, P, t_eval=te, propagator=st.DOP853(1e-12, 1e-14,
+                                                                            state="scaled"))
+    assert len(a.crossings) == len(b.crossings) > 100
+    assert [k for _, k in a.crossings] == [k for _, k in b.crossings]
+    # measured 2.9e-10 rad over 192 crossings at rtol 1e-12: margin 7x
+    assert np.max(np.abs(a.y - b.y)) < 2e-9
