@@ -27,6 +27,7 @@ GENERATED = {
     "exact": "symtop_gen.derive.exact:module_exact",                # exact solution: f(c), E, L.p
     "dop853_kernels": "symtop_gen.derive.dop853_kernels:module_dop853_kernels",  # DOP853 step kernels
     "linear_response": "symtop_gen.derive.linear_response:module_linear_response",  # variational equations
+    "band_torque": "symtop_gen.derive.emit_band_torque:module_band_torque",  # axisymmetric shapes
 }
 
 CHECK_ROWS = [
@@ -42,6 +43,7 @@ CHECK_ROWS = [
     "symtop_gen.derive.earth_orbit:check_rows",
     "symtop_gen.derive.exact:check_rows",
     "symtop_gen.derive.linear_response:check_rows",
+    "symtop_gen.derive.band_torque:check_rows",
 ]
 
 NUMERIC_CHECKS = [

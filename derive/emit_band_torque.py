@@ -1,0 +1,42 @@
+"""What ``python -m symtop_gen.derive`` emits into generated/band_torque.py.
+
+Layouts: ``band`` = (r0, z0, r1, z1) in m (the segment swept about body z); ``face`` =
+(sigma, A, D, E): sigma = +1 front face (normal (-dz, dr)/L in the (r, z) half-plane), -1 back
+face, A specular and D Lambertian fractions, E the thermal re-emission coefficient
+(``thermal_coefficient``); ``pb`` body components of p_hat.
+"""
+import sympy as sp
+
+from symtop_gen.derive.codegen import _src
+
+
+def module_band_torque():
+    from symtop_gen.codegen.emitter import Function
+    from symtop_gen.derive import band_torque as B
+    pb = sp.symbols("p_x p_y p_z", real=True)
+    k = sp.Symbol("k", real=True)
+    optics_raw = (B.A, B.D, B.eps_lit, B.eps_other)
+    fns = [
+        Function("band_face_k", "k(u) of one face of one band, m^3 per unit pressure, with the "
+                 "torque K = P k(u) (z_hat x p_hat_body), u = z_hat . p_hat_body in [-1, 1]: the "
+                 "fully lit polynomial, the lit-arc closed form (partly lit) or 0 (dark), the "
+                 "cylinder's form when r1 == r0 (derive/band_torque.py; the memo's cone, eqs. "
+                 "40-48, and flat top, eqs. 49-50, are special bands).  No shadows: the caller "
+                 "decides which faces are lit and unshadowed.",
+                 [("u", B.u), ("band", B.BAND), ("face", B.FACE)], [B.k_face_any()], scalar=True),
+        Function("band_breakpoint", "u_b = |z1 - z0| / L: for |u| < u_b both faces of the band "
+                 "are partly lit, for |u| >= u_b one is fully lit and the other dark "
+                 "(derive/band_torque.py).", [("band", B.BAND)], [B.breakpoint()], scalar=True),
+        Function("thermal_coefficient", "E = (1 - A - D)(eps_lit - eps_other)/(eps_lit + "
+                 "eps_other) of a lit face, 0 if both emissivities are 0: thermal re-emission "
+                 "of the absorbed part along the face's normal, in units of the Lambertian "
+                 "term (McInnes 1999, sec. 2.6.2, B_f = B_b = 2/3).  optics = (A, D, eps_lit, "
+                 "eps_other).", [("optics", optics_raw)], [B.thermal_coefficient()], scalar=True),
+        Function("torque_from_k", "K = P k (z_hat x p_hat_body), body frame, N m, for the "
+                 "scalar k (m^3) of an axisymmetric shape (derive/band_torque.py: the band "
+                 "torque is along z_hat x p_hat).", [("pb", pb), ("k", k), ("P", B.P)],
+                 list(B.P * k * B.zxp(pb))),
+    ]
+    return ("Torque of the pressure on one band of an axisymmetric shape (beyond the memo; the "
+            "memo's cone and flat top are special bands).", fns,
+            _src("surface_force", "band_torque", "emit_band_torque", "codegen"))
