@@ -53,6 +53,7 @@ NUMERIC_CHECKS = [
     "symtop_gen.verify.partly_lit:numeric_checks",
     "symtop_gen.verify.exact:numeric_checks",
     "symtop_gen.analysis.linear_response:numeric_checks",
+    "symtop_gen.verify.shapes:numeric_checks",
 ]
 
 

@@ -5,7 +5,8 @@ Everything numerical comes from ``symtop_gen.generated`` (written by ``make deri
 
 * :func:`simulate` -- the one way in: a model (spacecraft + environment), a propagator, a
   formulation; returns a :class:`SimulationResult`;
-* models: :class:`Spacecraft` (the memo's symmetric top), :class:`GeneralSpacecraft`, and the
+* models: :class:`Spacecraft` (the memo's symmetric top), :class:`GeneralSpacecraft`,
+  :class:`AxisymmetricSpacecraft` (any shape of revolution made of :class:`Band`), and the
   environments :class:`FixedSun`, :class:`SunLine`, :class:`PressureFields`;
 * propagators: :class:`DOP853`, :class:`Taylor`, :class:`SciPy`, :class:`Exact`;
 * the memo's closed forms: :func:`torque`, :func:`rhs`, :func:`precession_rate` (eq. 57),
@@ -36,13 +37,17 @@ __all__ = ["FAME", "FAME_SPIN_PERIOD", "FAME_SUN_ANGLE", "Spacecraft", "GeneralS
            "precession_rate", "nulling_angle", "cone_angle_for",
            "exact_motion", "ExactMotion", "exact_precession_rate", "exact_nutation",
            "precession_period_sensitivities", "eq57_error_table",
+           "Band", "Optics", "Shape", "AxisymmetricSpacecraft",
            # kept for existing scripts: each is an alias of simulate(...)
            "simulate_many", "simulate_scaled", "simulate_taylor", "simulate_sunline",
            "simulate_general", "simulate_fields"]
 
 # loaded on first use, so that `import symtop_gen` stays light (a first result in under a second)
 _LAZY = {"GeneralSpacecraft": "symtop_gen.models.general_body",
-         "ExactMotion": "symtop_gen.models.exact", "exact_motion": "symtop_gen.models.exact"}
+         "ExactMotion": "symtop_gen.models.exact", "exact_motion": "symtop_gen.models.exact",
+         "Band": "symtop_gen.models.shape", "Optics": "symtop_gen.models.shape",
+         "Shape": "symtop_gen.models.shape",
+         "AxisymmetricSpacecraft": "symtop_gen.models.shape"}
 
 
 def __getattr__(name):

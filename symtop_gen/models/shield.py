@@ -77,7 +77,10 @@ def torque(sc, phi, theta, psi, p_hat, P, part="total"):
 
     part: "cone" (memo eq. 47), "top" (eq. 49) or "total".  A partly lit shield (Sun angle >
     alpha) uses the lit-arc closed form (generated/partly_lit.py).  Raises ValueError
-    where the model is invalid: the flat top unlit (the body is no longer shielded)."""
+    where the model is invalid: the flat top unlit (the body is no longer shielded).
+    An AxisymmetricSpacecraft (a shape of bands) gives its own torque (sc.torque)."""
+    if getattr(sc, "is_axisymmetric_shape", False):
+        return sc.torque(phi, theta, psi, p_hat, P, part)
     _check_sc(sc)
     if part not in PARTS:
         raise ValueError(f"part must be one of {PARTS}, got {part!r}")

@@ -1,0 +1,183 @@
+"""Numerical checks of the band torque and the shapes built from bands, for ``make check``.
+
+1. generated band_face_k (derive/band_torque.py) against a direct quadrature of r x dF over the
+   lit part of one face, built from the surface geometry and the momentum balance of each
+   element only: Gauss-Legendre in s (the integrand is a polynomial in s), and in azimuth
+   Gauss-Legendre on each lit sub-interval, whose ends are found by root-finding cos chi(gamma)
+   = 0 numerically (not from the derived arc half-width).  Random bands (cones, cylinders,
+   annuli, disks), faces, optics with thermal re-emission, u in [-1, 1].
+2. The memo's FAME built from bands (symtop_gen.models.shape.from_spacecraft) against st.FAME's
+   torque (generated shield_torque, memo eqs. 47 + 49, and generated partly_lit where the shield
+   is partly lit), at random states with the top lit.
+3. k continuous at every regime breakpoint of random shapes.
+"""
+import math
+
+import numpy as np
+
+
+def face_torque_quadrature(band, sigma, A, D, E, u, n_s=6, n_g=40):
+    """k of one face (K_y / q with p = (q, 0, u)), unit pressure, by direct quadrature.
+
+    band = (r0, z0, r1, z1); the face's normal is sigma (-dz cos g, -dz sin g, dr)/L; force per
+    element P cos(chi) dS [p - A (p - 2 (p.N) N) - (2/3)(D + E) N] on the lit side."""
+    from scipy.optimize import brentq
+    r0, z0, r1, z1 = band
+    dr, dz = r1 - r0, z1 - z0
+    L = math.hypot(dr, dz)
+    q = math.sqrt(max(0.0, 1.0 - u * u))
+    p = np.array([q, 0.0, u])
+
+    def normal(g):
+        return sigma * np.array([-dz * math.cos(g), -dz * math.sin(g), dr]) / L
+
+    def cos_chi(g):
+        return -float(p @ normal(g))
+
+    # lit sub-intervals of [0, 2 pi): sign changes of cos chi on a fine grid, refined by Brent
+    grid = np.linspace(0.0, 2 * np.pi, 721)
+    c = np.array([cos_chi(g) for g in grid])
+    edges = [0.0]
+    for i in range(len(grid) - 1):
+        if c[i] == 0.0 and 0 < i:
+            edges.append(float(grid[i]))
+        elif c[i] * c[i + 1] < 0:
+            edges.append(brentq(cos_chi, grid[i], grid[i + 1], xtol=1e-15, rtol=1e-15))
+    edges.append(2 * np.pi)
+    xs, ws = np.polynomial.legendre.leggauss(n_s)
+    xg, wg = np.polynomial.legendre.leggauss(n_g)
+    S = 0.5 * (xs + 1.0)
+    WS = 0.5 * ws
+    K = np.zeros(3)
+    for g0, g1 in zip(edges[:-1], edges[1:]):
+        gm = 0.5 * (g0 + g1)
+        if g1 - g0 <= 0 or cos_chi(gm) <= 0:
+            continue
+        G = 0.5 * (g1 - g0) * xg + gm
+        WG = 0.5 * (g1 - g0) * wg
+        for g, wgi in zip(G, WG):
+            N = normal(g)
+            cc = -float(p @ N)
+            if cc <= 0:
+                continue
+            F_dir = p - A * (p - 2 * (p @ N) * N) - (2.0 / 3.0) * (D + E) * N
+            for s, wsi in zip(S, WS):
+                r = r0 + s * dr
+                X = np.array([r * math.cos(g), r * math.sin(g), z0 + s * dz])
+                dS = r * L
+                K += wsi * wgi * np.cross(X, cc * dS * F_dir)
+    return K[1] / q if q > 0 else float("nan")
+
+
+def _random_band(rng):
+    kind = rng.integers(0, 4)
+    r0 = rng.uniform(0.0, 1.5)
+    z0 = rng.uniform(-1.0, 1.0)
+    if kind == 0:                                    # cylinder
+        return (max(r0, 0.2), z0, max(r0, 0.2), z0 + rng.choice([-1, 1]) * rng.uniform(0.2, 1.5))
+    if kind == 1:                                    # annulus or disk
+        return (r0 if rng.uniform() < 0.5 else 0.0, z0, r0 + rng.uniform(0.2, 1.5), z0)
+    return (r0, z0, rng.uniform(0.0, 2.0), z0 + rng.uniform(-1.5, 1.5))
+
+
+def check_band_vs_quadrature(n=60, seed=17):
+    """max relative difference of band_face_k and the direct quadrature (n random faces at
+    random u, rel to max(|k|, k scale))."""
+    from symtop_gen.generated import band_torque as GB
+    rng = np.random.default_rng(seed)
+    worst = 0.0
+    for _ in range(n):
+        band = _random_band(rng)
+        if math.hypot(band[2] - band[0], band[3] - band[1]) < 0.1:
+            continue
+        sigma = float(rng.choice([-1, 1]))
+        A = rng.uniform(0, 0.6)
+        D = rng.uniform(0, 1 - A)
+        e_l, e_o = rng.uniform(0, 1, 2)
+        E = float(GB.thermal_coefficient(np.array([A, D, e_l, e_o])))
+        u = float(rng.uniform(-0.999, 0.999))
+        k = GB.band_face_k(u, np.array(band), np.array([sigma, A, D, E]))
+        kq = face_torque_quadrature(band, sigma, A, D, E, u)
+        scale = max(abs(kq), 1e-3 * max(abs(v) for v in band) ** 3)
+        worst = max(worst, abs(k - kq) / scale)
+    return worst
+
+
+def check_fame_from_bands(n=200, seed=23):
+    """(fully lit, partly lit): max |K_bands - K_FAME| / |K_FAME| at n random states each with
+    the flat top lit; st.torque for both (st.FAME: memo eqs. 47 + 49 or the partly lit form)."""
+    import symtop_gen as st
+    from symtop_gen.models.partly_lit import lit_state
+    from symtop_gen.models.shape import from_spacecraft
+    rng = np.random.default_rng(seed)
+    fame = st.FAME
+    bands = from_spacecraft(fame)
+    worst = {"fully_lit": 0.0, "partly_lit": 0.0}
+    count = {"fully_lit": 0, "partly_lit": 0}
+    while min(count.values()) < n:
+        ang = rng.uniform(0.05, 3.1, 3)
+        v = rng.normal(size=3)
+        p = v / np.linalg.norm(v)
+        pb = st.body_direction(*ang, p)
+        if not -pb[2] > 1e-3:
+            continue
+        state = lit_state(fame, pb)
+        key = "fully_lit" if state == "fully_lit" else "partly_lit"
+        if count[key] >= n:
+            continue
+        count[key] += 1
+        K0 = st.torque(fame, *ang, p, 4.56e-6)
+        K1 = st.torque(bands, *ang, p, 4.56e-6)
+        worst[key] = max(worst[key], float(np.linalg.norm(K1 - K0) / np.linalg.norm(K0)))
+    return worst["fully_lit"], worst["partly_lit"]
+
+
+def check_continuity_at_breakpoints(n=40, seed=29):
+    """(value jump, slope jump) at the regime breakpoints of n random closed cones (a cone over
+    a disk: no hull opening, every u valid): max |k(u_b + d) - k(u_b - d)| / max|k| at d = 1e-12
+    (continuity), and the one-sided slopes' difference over d = 1e-7 relative to max|k'|
+    (C^1: it shrinks as d^(1/2), derive/band_torque.py)."""
+    from symtop_gen.models.shape import AxisymmetricSpacecraft, Band, Shape, k_of_u
+    rng = np.random.default_rng(seed)
+    jump = slope = 0.0
+    for _ in range(n):
+        r1 = rng.uniform(0.5, 2.0)
+        zt = rng.uniform(0.1, 1.0)
+        zb = zt - rng.uniform(0.1, 2.0)
+        shape = Shape([Band((0.0, zt), (r1, zb), specular=rng.uniform(0, 0.5),
+                            diffuse=rng.uniform(0, 0.4)),
+                       Band((0.0, zb), (r1, zb), diffuse=rng.uniform(0, 0.5))])
+        sc = AxisymmetricSpacecraft(shape, I_xy=100.0, I_z=120.0)
+        q = sc.k_params()
+        us = np.linspace(-1, 1, 2001)
+        ks = np.array([k_of_u(x, q) for x in us])
+        scale, dscale = np.max(np.abs(ks)), np.max(np.abs(np.diff(ks) / np.diff(us)))
+        for ub in sc.breakpoints()[1:-1]:
+            if abs(ub) < 1e-6:
+                continue                       # the disk's cusp at u = 0 is not C^1
+            d = 1e-12
+            jump = max(jump, abs(k_of_u(ub + d, q) - k_of_u(ub - d, q)) / scale)
+            d = 1e-7
+            k0 = k_of_u(ub, q)
+            s_hi = (k_of_u(ub + d, q) - k0) / d
+            s_lo = (k0 - k_of_u(ub - d, q)) / d
+            slope = max(slope, abs(s_hi - s_lo) / dscale)
+    return jump, slope
+
+
+def numeric_checks():
+    qd = check_band_vs_quadrature()
+    fl, pl = check_fame_from_bands()
+    jump, slope = check_continuity_at_breakpoints()
+    return [
+        ("band k (generated band_face_k) vs direct quadrature over the lit arc, 60 random "
+         "faces/optics/u, max rel", qd, 1e-12, qd <= 1e-12),
+        ("FAME from bands vs st.FAME torque, fully lit (200 random states), max rel", fl, 1e-13,
+         fl <= 1e-13),
+        ("FAME from bands vs st.FAME torque, partly lit (200 random states, top lit), max rel",
+         pl, 1e-13, pl <= 1e-13),
+        ("shape k continuous at the cones' regime breakpoints (40 closed cones, u_b +- 1e-12), "
+         "max jump / max |k|", jump, 1e-10, jump <= 1e-10),
+        ("  and C^1 there: one-sided slopes over 1e-7: max |s+ - s-| / max |k'| (a kink would "
+         "give O(1))", slope, 1e-2, slope <= 1e-2),
+    ]
