@@ -267,7 +267,7 @@ class Shape:
                 if nz > tol:
                     lo = max(lo, nr)
                 elif nz < -tol:
-                    hi = min(hi, -nr)
+                    hi = min(hi, -nr) + 0.0          # no -0.0
                 else:
                     lo, hi = 1.0, -1.0
         self.exposed.sort()
@@ -500,3 +500,86 @@ def from_spacecraft(sc):
     shape = Shape([Band((0.0, sc.h), (sc.a, sc.h), specular=sc.albedo_top, diffuse=sc.diffuse_top),
                    Band((sc.a, sc.h), (sc.b, zb), specular=sc.albedo_cone, diffuse=sc.diffuse_cone)])
     return AxisymmetricSpacecraft(shape, I_xy=sc.I_xy, I_z=sc.I_z)
+
+
+def profile_bands(r, z=None, z_range=None, n=None, tolerance=None, **optics):
+    """Bands approximating a curved profile r(z) (a spherical cap, a paraboloid): the chords of
+    the profile between n + 1 points equally spaced in arc length, from z_range[0] to
+    z_range[1] (that order sets the bands' direction, hence their front faces).
+
+    r: a SymPy expression in the symbol z, or a Python function of z (m -> m).  Give n (number
+    of bands) or tolerance (m: n doubles from 4 until the chords are within it).  optics: the
+    Band keywords (specular, diffuse, emissivity, front, back) for every band.  Returns
+    (bands, deviation), deviation = the largest distance (m) between the profile and its
+    chords (sampled 64 points per chord), the stated error of the approximation (the torque's
+    error falls as 1/n^2 with it).
+
+    Raises ValueError naming the argument: r not real, finite and >= 0 everywhere on z_range
+    (a profile must be a function r(z) on its range), z_range not two distinct finite numbers,
+    n not an integer in [1, 4096], tolerance not > 0 or not reached with 4096 bands."""
+    if z_range is None or len(z_range) != 2:
+        raise ValueError(f"z_range must be (z_start, z_end) in m, got {z_range!r}")
+    za, zb = _finite("z_range[0]", z_range[0]), _finite("z_range[1]", z_range[1])
+    if za == zb:
+        raise ValueError(f"z_range must have z_start != z_end, got {z_range!r}")
+    if callable(r) and not hasattr(r, "free_symbols"):
+        f = r
+    else:
+        import sympy as sp
+        expr = sp.sympify(r)
+        if z is None or not isinstance(z, sp.Symbol):
+            raise ValueError(f"z must be the SymPy symbol of the profile r(z), got {z!r}")
+        extra = expr.free_symbols - {z}
+        if extra:
+            raise ValueError(f"r must depend on z only, got the symbols {sorted(map(str, extra))}")
+        f = sp.lambdify(z, expr, modules="numpy")
+    zz = np.linspace(za, zb, 4097)
+    with np.errstate(all="ignore"):
+        rr = raw = np.asarray(np.broadcast_to(f(zz), zz.shape))
+    if np.iscomplexobj(rr):
+        ok = np.abs(rr.imag) == 0
+        rr = rr.real.astype(float)
+    else:
+        rr = rr.astype(float)
+        ok = np.ones_like(rr, dtype=bool)
+    ok &= np.isfinite(rr) & (rr >= 0)
+    if not ok.all():
+        bad = float(zz[np.argmin(ok)])
+        raise ValueError(f"r must be a function r(z) on z_range = ({za}, {zb}) m: real, finite "
+                         f"and >= 0 everywhere on it, got r({bad:.6g}) = {raw[np.argmin(ok)]}")
+    if (n is None) == (tolerance is None):
+        raise ValueError("give either n (number of bands) or tolerance (m), exactly one")
+    ds = np.hypot(np.diff(rr), np.diff(zz))
+    arc = np.concatenate([[0.0], np.cumsum(ds)])
+
+    def build(m):
+        t = np.linspace(0.0, arc[-1], m + 1)
+        zn = np.interp(t, arc, zz)
+        rn = np.asarray(np.broadcast_to(f(zn), zn.shape), dtype=complex).real
+        rn[0], rn[-1] = rr[0], rr[-1]
+        dev = 0.0
+        for i in range(m):
+            zs = np.linspace(zn[i], zn[i + 1], 66)[1:-1]
+            rs = np.asarray(np.broadcast_to(f(zs), zs.shape), dtype=complex).real
+            a = np.array([rn[i], zn[i]])
+            d = np.array([rn[i + 1] - rn[i], zn[i + 1] - zn[i]])
+            w = np.stack([rs - a[0], zs - a[1]], axis=1)
+            tt = np.clip(w @ d / (d @ d), 0.0, 1.0)
+            dev = max(dev, float(np.max(np.linalg.norm(w - tt[:, None] * d, axis=1))))
+        bands = [Band((float(rn[i]), float(zn[i])), (float(rn[i + 1]), float(zn[i + 1])), **optics)
+                 for i in range(m)]
+        return bands, dev
+
+    if n is not None:
+        if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or not 1 <= n <= 4096:
+            raise ValueError(f"n must be an integer in [1, 4096], got {n!r}")
+        return build(int(n))
+    tolerance = check_positive("tolerance", tolerance)
+    m = 4
+    while m <= 4096:
+        bands, dev = build(m)
+        if dev <= tolerance:
+            return bands, dev
+        m *= 2
+    raise ValueError(f"tolerance = {tolerance} m is not reached with 4096 bands (deviation "
+                     f"{dev:.3g} m); valid range: a tolerance the profile allows")
