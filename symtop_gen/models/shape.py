@@ -260,7 +260,7 @@ class Shape:
                     gaps.append((at, s0))
                 at = max(at, s1)
             for s0, s1 in gaps:
-                self.openings.append(((tuple(a + s0 * t_hat), tuple(a + s1 * t_hat)),
+                self.openings.append((tuple(tuple(float(v) for v in a + s * t_hat) for s in (s0, s1)),
                                       (float(n_out[0]), float(n_out[1]))))
                 nr, nz = abs(float(n_out[0])), float(n_out[1])
                 # the opening's outer side is dark iff u n_z >= q |n_r| (q = sqrt(1 - u^2))
@@ -388,7 +388,7 @@ class AxisymmetricSpacecraft:
             raise ValueError(
                 f"{name} = z_hat . p_hat_body must be in [{lo:.12g}, {hi:.12g}] (Sun angle from "
                 f"body +z in [{xi[0]:.6g}, {xi[1]:.6g}] deg), where no part of the shape shades "
-                f"another; got {u[bad].ravel()[0]!r} (shadowed shapes are not modelled)")
+                f"another; got {float(u[bad].ravel()[0])!r} (shadowed shapes are not modelled)")
         return u
 
     def k(self, u, P):
@@ -482,7 +482,7 @@ class AxisymmetricSpacecraft:
         P = check_pressure(P)
         pb = body_direction(phi, theta, psi, check_unit_vector("p_hat", p_hat))
         u = float(min(1.0, max(-1.0, pb[2])))
-        self._check_u(u, "u = z_hat . p_hat_body (from phi, theta, psi / p_hat)")
+        self._check_u(u, "u (from phi, theta, psi and p_hat)")
         out = np.empty(3)
         GB.torque_from_k(pb, float(k_of_u(u, self._q)), P, out)
         return out
