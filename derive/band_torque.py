@@ -262,6 +262,91 @@ def k_face_any():
                         (0, S2 <= 0), (part, True))
 
 
+# ---------------------------------------------------------------------------- packed form
+# Per face, everything that does not depend on u is computed once (band_face_coefficients);
+# the runtime then evaluates short polynomials.  Layout of the coefficient vector c:
+#   c[0] kind (1 cylinder, 0 otherwise), c[1] u_b, c[2] sigma dr, c[3] dz^2, c[4] L^2,
+#   c[5], c[6]   fully lit:  k = c5 + c6 u
+#   c[7..9]      cylinder:   k = c7 + c8 u + c9 q
+#   c[10..17]    partly lit: k = g (c10 u + c11) + sin g [c12 sin^2 g q + cos g (c13 u + c14)
+#                                 + (c15 u^2 + c16 u)/q + c17 q]
+N_COEF = 18
+C = sp.symbols("c_0:%d" % N_COEF, real=True)
+_sg, _cg = sp.symbols("s_gw c_gw", real=True)
+_PART_MONOMIALS = ((1, 0, 0, 1, 1), (1, 0, 0, 0, 1), (0, 3, 0, 0, 2), (0, 1, 1, 1, 1),
+                   (0, 1, 1, 0, 1), (0, 1, 0, 2, 0), (0, 1, 0, 1, 0), (0, 1, 0, 0, 2))
+
+
+def _coeffs_working():
+    """(full [2], cylinder [3], partial [8]) coefficients in the working symbols, epsilon kept."""
+    full = sp.Poly(sp.expand(k_face_full_working()), u)
+    assert full.degree() <= 1
+    fc = [full.coeff_monomial(1), full.coeff_monomial(u)]
+    cyl = sp.Poly(sp.expand(k_face_cylinder_working()), u, q)
+    assert set(cyl.monoms()) <= {(0, 0), (1, 0), (0, 1)}
+    cc = [cyl.coeff_monomial(1), cyl.coeff_monomial(u), cyl.coeff_monomial(q)]
+    kp = sp.expand(k_face_partial_working() * q).subs({sp.sin(g): _sg, sp.cos(g): _cg})
+    pol = sp.Poly(kp, g, _sg, _cg, u, q)
+    assert set(pol.monoms()) <= set(_PART_MONOMIALS), pol.monoms()
+    pc = [pol.coeff_monomial(g ** a * _sg ** b * _cg ** c_ * u ** d * q ** e)
+          for a, b, c_, d, e in _PART_MONOMIALS]
+    return fc, cc, pc
+
+
+def face_coefficients():
+    """The coefficient vector c of one face (layout above) from band = (r0, z0, r1, z1) and
+    face = (sigma, A, D, E): derive/band_torque.py's closed forms with their u-independent
+    parts evaluated once (epsilon = arc_centre())."""
+    fc, cc, pc = _coeffs_working()
+    kind = sp.Piecewise((1, sp.Eq(dr, 0)), (0, True))
+    cyl = [e.subs({Dz: dz, tz: sp.Piecewise((1, dz >= 0), (-1, True))}) for e in cc]
+    head = [kind, breakpoint(), sigma * dr, dz ** 2, dr ** 2 + dz ** 2]
+    full = [to_band(e) for e in fc]
+    part = [to_band(e).subs(epsilon, arc_centre()) for e in pc]
+    return head + full + cyl + part
+
+
+def packed_regime():
+    """0 dark, 1 fully lit, 2 partly lit, 3 cylinder, at u for the coefficient vector c."""
+    S2 = C[3] - C[4] * u ** 2
+    return sp.Piecewise((3, C[0] > sp.Rational(1, 2)), (1, sp.And(S2 <= 0, C[2] * u < 0)),
+                        (0, S2 <= 0), (2, True))
+
+
+def packed_full():
+    return C[5] + C[6] * u
+
+
+def packed_cylinder():
+    return C[7] + C[8] * u + C[9] * sp.sqrt(sp.Max(1 - u ** 2, 0))
+
+
+def packed_partial():
+    """The lit-arc closed form from c: g = atan2(S, sigma dr u), S = sqrt(dz^2 - L^2 u^2),
+    sin g = S / R, cos g = sigma dr u / R with R = sqrt(S^2 + (sigma dr u)^2) = |dz| q."""
+    qq = sp.sqrt(sp.Max(1 - u ** 2, 0))
+    S = sp.sqrt(sp.Max(C[3] - C[4] * u ** 2, 0))
+    x = C[2] * u
+    R = sp.sqrt(S ** 2 + x ** 2)
+    sg, cg, gg = S / R, x / R, sp.atan2(S, x)
+    return (gg * (C[10] * u + C[11])
+            + sg * (C[12] * sg ** 2 * qq + cg * (C[13] * u + C[14])
+                    + (C[15] * u ** 2 + C[16] * u) / qq + C[17] * qq))
+
+
+def packed_form_residuals():
+    """(full, cylinder, partial): packed form with c = face_coefficients() minus the closed
+    forms, in the working symbols with sin g, cos g, q symbolic: identically 0 (check row)."""
+    fc, cc, pc = _coeffs_working()
+    rf = sp.expand(fc[0] + fc[1] * u - k_face_full_working())
+    rc = sp.expand(cc[0] + cc[1] * u + cc[2] * q - k_face_cylinder_working())
+    mono = [g * u * q, g * q, _sg ** 3 * q ** 2, _sg * _cg * u * q, _sg * _cg * q, _sg * u ** 2,
+            _sg * u, _sg * q ** 2]
+    kp = sp.expand(k_face_partial_working() * q).subs({sp.sin(g): _sg, sp.cos(g): _cg})
+    rp = sp.expand(sum(cf * m for cf, m in zip(pc, mono)) - kp)
+    return rf, rc, rp
+
+
 def zxp(pb):
     """z_hat x p_hat_body: the direction of every band's torque (the arc integral's x, z
     components vanish, check row)."""
@@ -362,4 +447,9 @@ def check_rows():
     rows.append(Row("band", "cylinder (dr = 0) k == the lit-arc k at g = pi/2, and has no 1/q",
                     "agrees" if sp.simplify(lim - cyl) == 0 else "erratum",
                     "identically: valid at u = +-1 (q = 0)"))
+    rf, rc, rp = packed_form_residuals()
+    rows.append(Row("band", "packed per-face coefficients (computed once per shape) reproduce the "
+                    "fully lit, cylinder and lit-arc closed forms", "agrees" if (rf, rc, rp) == (0, 0, 0)
+                    else "erratum", "identically: k = c5 + c6 u; c7 + c8 u + c9 q; the lit-arc "
+                    "polynomial in g, sin g, cos g, u, q"))
     return rows

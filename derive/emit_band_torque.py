@@ -24,6 +24,24 @@ def module_band_torque():
                  "40-48, and flat top, eqs. 49-50, are special bands).  No shadows: the caller "
                  "decides which faces are lit and unshadowed.",
                  [("u", B.u), ("band", B.BAND), ("face", B.FACE)], [B.k_face_any()], scalar=True),
+        Function("band_face_coefficients", "the coefficient vector c (derive/band_torque.py, "
+                 "N_COEF = %d) of one face: c[0] kind (1 cylinder), c[1] u_b, c[2] sigma dr, "
+                 "c[3] dz^2, c[4] L^2, c[5:7] fully lit, c[7:10] cylinder, c[10:18] lit-arc "
+                 "coefficients; everything of band_face_k that does not depend on u, computed "
+                 "once per shape." % B.N_COEF,
+                 [("band", B.BAND), ("face", B.FACE)], B.face_coefficients()),
+        Function("face_regime", "0 dark, 1 fully lit, 2 partly lit, 3 cylinder: which form of "
+                 "k holds at u for the face with coefficient vector c.",
+                 [("u", B.u), ("c", B.C)], [B.packed_regime()], scalar=True),
+        Function("face_k_full", "k of a fully lit face from c, m^3 (k = c5 + c6 u; the memo's "
+                 "eqs. 47, 49 for the cone and the top).", [("u", B.u), ("c", B.C)],
+                 [B.packed_full()], scalar=True),
+        Function("face_k_cylinder", "k of a cylinder's face from c, m^3 (lit on half its "
+                 "circumference at every u).", [("u", B.u), ("c", B.C)], [B.packed_cylinder()],
+                 scalar=True),
+        Function("face_k_partial", "k of a partly lit face from c, m^3: the lit-arc closed "
+                 "form (valid where face_regime is 2: there q > 0).", [("u", B.u), ("c", B.C)],
+                 [B.packed_partial()], scalar=True),
         Function("band_breakpoint", "u_b = |z1 - z0| / L: for |u| < u_b both faces of the band "
                  "are partly lit, for |u| >= u_b one is fully lit and the other dark "
                  "(derive/band_torque.py).", [("band", B.BAND)], [B.breakpoint()], scalar=True),
@@ -37,6 +55,7 @@ def module_band_torque():
                  "torque is along z_hat x p_hat).", [("pb", pb), ("k", k), ("P", B.P)],
                  list(B.P * k * B.zxp(pb))),
     ]
+    consts = {"N_COEF": B.N_COEF}
     return ("Torque of the pressure on one band of an axisymmetric shape (beyond the memo; the "
             "memo's cone and flat top are special bands).", fns,
-            _src("surface_force", "band_torque", "emit_band_torque", "codegen"))
+            _src("surface_force", "band_torque", "emit_band_torque", "codegen"), consts)

@@ -282,3 +282,20 @@ def test_mesh_converges_as_h_squared_to_a_closed_can():
     errs, orders = _orders(sc, -0.4, (12, 24, 48), 0.25)
     assert errs[-1] < 2e-3
     assert all(abs(o - 2.0) < 0.1 for o in orders), orders
+
+
+def test_kernel_compiles_inside_a_propagators_own_function():
+    """The interface as a propagator uses it: k_of_u and torque_from_k called from njit code."""
+    import numba
+
+    from symtop_gen.generated.band_torque import torque_from_k
+
+    @numba.njit
+    def torque_at(pb, q, P, out):
+        torque_from_k(pb, k_of_u(pb[2], q), P, out)
+
+    sc = FAME_BANDS
+    out = np.empty(3)
+    pb = st.body_direction(0.2, 0.7, 1.1, np.array([0.0, 0.0, -1.0]))
+    torque_at(pb, sc.k_params(), 4.56e-6, out)
+    assert np.array_equal(out, st.torque(sc, 0.2, 0.7, 1.1, [0.0, 0.0, -1.0], 4.56e-6))

@@ -43,8 +43,8 @@ from symtop_gen.generated import band_torque as GB
 from symtop_gen.models.spacecraft import (_finite, as_float_array, check_fraction, check_positive,
                                           check_pressure, check_unit_vector)
 
-#: floats per exposed face in the packed parameters (band (4), face (4))
-FACE_STRIDE = 8
+#: floats per exposed face in the packed parameters (generated band_face_coefficients)
+FACE_STRIDE = GB.N_COEF
 #: packed parameter header: (number of faces, u_lo, u_hi)
 HEADER = 3
 
@@ -293,16 +293,23 @@ class Shape:
 @numba.njit(cache=True)
 def k_of_u(u, q):
     """k(u), m^3 per unit pressure (K = P k(u) (z_hat x p_hat_body), u = z_hat . p_hat_body),
-    for the packed shape q = AxisymmetricSpacecraft.k_params(): the sum over the exposed faces of
-    generated band_face_k (derive/band_torque.py).  O(faces) per call, no quadrature.  NaN
-    outside q's range [q[1], q[2]] (part of the shape would shade another part)."""
+    for the packed shape q = AxisymmetricSpacecraft.k_params(): the sum over the exposed faces
+    of the generated closed forms (derive/band_torque.py), each face's form chosen by generated
+    face_regime from its coefficient vector.  O(faces) per call, no quadrature.  NaN outside
+    q's range [q[1], q[2]] (part of the shape would shade another)."""
     if not (u >= q[1] and u <= q[2]):
         return math.nan
     n = int(q[0])
     acc = 0.0
     for i in range(n):
-        o = HEADER + FACE_STRIDE * i
-        acc += GB.band_face_k(u, q[o:o + 4], q[o + 4:o + 8])
+        c = q[HEADER + FACE_STRIDE * i:HEADER + FACE_STRIDE * (i + 1)]
+        regime = GB.face_regime(u, c)
+        if regime == 1.0:
+            acc += GB.face_k_full(u, c)
+        elif regime == 2.0:
+            acc += GB.face_k_partial(u, c)
+        elif regime == 3.0:
+            acc += GB.face_k_cylinder(u, c)
     return acc
 
 
@@ -351,7 +358,9 @@ class AxisymmetricSpacecraft:
         faces = []
         for i, sigma in shape.exposed:
             b = shape.bands[i]
-            faces.append(np.concatenate([b.segment, b.face(sigma)]))
+            c = np.empty(FACE_STRIDE)
+            GB.band_face_coefficients(b.segment, b.face(sigma), c)
+            faces.append(c)
         self._q = np.concatenate([np.array([len(faces), *self.u_range], dtype=np.float64),
                                   *faces]) if faces else np.array([0.0, *self.u_range])
         self._q.setflags(write=False)
@@ -368,7 +377,8 @@ class AxisymmetricSpacecraft:
 
     def k_params(self):
         """The packed float64 array q read by ``k_of_u(u, q)``: (number of exposed faces,
-        u_lo, u_hi, then per face r0, z0, r1, z1, sigma, A, D, E).  A copy."""
+        u_lo, u_hi, then per face its N_COEF coefficients, generated band_face_coefficients).
+        A copy."""
         return np.array(self._q)
 
     @property

@@ -103,6 +103,31 @@ def check_band_vs_quadrature(n=60, seed=17):
     return worst
 
 
+def check_packed_vs_direct(n=3000, seed=19):
+    """max |packed - direct| / k scale: the runtime's per-face coefficient form (generated
+    band_face_coefficients + face_regime + face_k_*) against generated band_face_k, random faces
+    and u in [-1, 1] (both exact closed forms; they differ by rounding only)."""
+    from symtop_gen.generated import band_torque as GB
+    rng = np.random.default_rng(seed)
+    worst = 0.0
+    c = np.empty(GB.N_COEF)
+    forms = {1.0: GB.face_k_full, 2.0: GB.face_k_partial, 3.0: GB.face_k_cylinder}
+    for _ in range(n):
+        band = np.array(_random_band(rng))
+        if math.hypot(band[2] - band[0], band[3] - band[1]) < 0.1:
+            continue
+        A = rng.uniform(0, 0.6)
+        face = np.array([float(rng.choice([-1, 1])), A, rng.uniform(0, 1 - A), rng.uniform(-0.5, 0.5)])
+        GB.band_face_coefficients(band, face, c)
+        u = float(rng.uniform(-1.0, 1.0)) if rng.uniform() < 0.9 else float(rng.choice([-1.0, 1.0]))
+        reg = GB.face_regime(u, c)
+        k = forms[reg](u, c) if reg in forms else 0.0
+        kd = GB.band_face_k(u, band, face)
+        scale = max(abs(kd), 1e-3 * float(np.max(np.abs(band))) ** 3)
+        worst = max(worst, abs(k - kd) / scale)
+    return worst
+
+
 def check_fame_from_bands(n=200, seed=23):
     """(fully lit, partly lit): max |K_bands - K_FAME| / |K_FAME| at n random states each with
     the flat top lit; st.torque for both (st.FAME: memo eqs. 47 + 49 or the partly lit form)."""
@@ -167,11 +192,14 @@ def check_continuity_at_breakpoints(n=40, seed=29):
 
 def numeric_checks():
     qd = check_band_vs_quadrature()
+    pk = check_packed_vs_direct()
     fl, pl = check_fame_from_bands()
     jump, slope = check_continuity_at_breakpoints()
     return [
         ("band k (generated band_face_k) vs direct quadrature over the lit arc, 60 random "
          "faces/optics/u, max rel", qd, 1e-12, qd <= 1e-12),
+        ("per-face coefficient form (the runtime's) vs band_face_k, 3000 random faces and u, "
+         "max rel", pk, 1e-12, pk <= 1e-12),
         ("FAME from bands vs st.FAME torque, fully lit (200 random states), max rel", fl, 1e-13,
          fl <= 1e-13),
         ("FAME from bands vs st.FAME torque, partly lit (200 random states, top lit), max rel",
