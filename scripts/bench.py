@@ -578,6 +578,81 @@ def linear_response_section(quick=False):
     return L + [""]
 
 
+def shapes_section(quick=False):
+    """Markdown lines: the cost of an axisymmetric shape's torque kernel (k_of_u, the sum of its
+    exposed faces' closed forms) inside a compiled loop, and FAME built from bands against the
+    generated shield torque it reproduces, in the same process."""
+    import numba
+
+    from symtop_gen.generated import band_torque as GB
+    from symtop_gen.generated import partly_lit as GPL
+    from symtop_gen.generated import shield_torque as GS
+    from symtop_gen.models import shape_presets as SP
+    from symtop_gen.models.shape import from_spacecraft, k_of_u
+
+    @numba.njit
+    def loop_k(us, q):
+        acc = 0.0
+        for x in us:
+            acc += k_of_u(x, q)
+        return acc
+
+    @numba.njit
+    def loop_shield(pbs, geom, partly, out):
+        acc = 0.0
+        for i in range(pbs.shape[0]):
+            if partly:
+                GPL.torque_total_any(pbs[i], geom, 1.0, out)
+            else:
+                GS.torque_total(pbs[i], geom, 1.0, out)
+            acc += out[1]
+        return acc
+
+    @numba.njit
+    def loop_bands(pbs, q, out):
+        acc = 0.0
+        for i in range(pbs.shape[0]):
+            GB.torque_from_k(pbs[i], k_of_u(pbs[i, 2], q), 1.0, out)
+            acc += out[1]
+        return acc
+
+    n = 10 ** 4 if quick else 10 ** 6
+    reps = 1 if quick else 7
+    rng = np.random.default_rng(1)
+
+    def best(fn, *args):
+        fn(*[a[:10] if isinstance(a, np.ndarray) and a.ndim and a.shape[0] == n else a for a in args])
+        ts = []
+        for _ in range(reps):
+            t0 = time.perf_counter()
+            fn(*args)
+            ts.append(time.perf_counter() - t0)
+        return min(ts) / n * 1e9
+
+    L = ["## Axisymmetric shapes: the torque kernel", "",
+         f"`scripts/bench.py --shapes`: ns per call inside a compiled loop ({n} calls, best of "
+         f"{reps}).  Target: FAME from bands within 1.5x of the generated shield torque.", "",
+         "| shape | exposed faces | k_of_u (ns) |", "|---|---:|---:|"]
+    for name, make in SP.PRESETS.items():
+        sc = make()
+        lo, hi = sc.u_range
+        us = rng.uniform(lo, hi, n)
+        L.append(f"| {name} | {int(sc.k_params()[0])} | {best(loop_k, us, sc.k_params()):.0f} |")
+    fame = from_spacecraft(st.FAME)
+    out = np.empty(3)
+    L += ["", "| FAME, Sun angle | generated shield torque (ns) | from bands (ns) | ratio |",
+          "|---|---:|---:|---:|"]
+    for label, lo_deg, hi_deg, partly in (("10-79 deg (fully lit)", 10.0, 79.0, False),
+                                           ("81-89 deg (partly lit)", 81.0, 89.0, True)):
+        xi = np.radians(rng.uniform(lo_deg, hi_deg, n))
+        ph = rng.uniform(0.0, 2 * np.pi, n)
+        pbs = np.stack([np.sin(xi) * np.cos(ph), np.sin(xi) * np.sin(ph), -np.cos(xi)], axis=1)
+        t_s = best(loop_shield, pbs, st.FAME.geom, partly, out)
+        t_b = best(loop_bands, pbs, fame.k_params(), out)
+        L.append(f"| {label} | {t_s:.0f} | {t_b:.0f} | {t_b / t_s:.2f} |")
+    return L + [""]
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true", help="tiny spans, one run each (smoke run)")
@@ -592,8 +667,11 @@ def main(argv=None):
                     help="only the cold-start section (fresh processes), ~1 min")
     ap.add_argument("--linear-response", action="store_true",
                     help="only the linear-response prediction against its Monte Carlo, ~1 min")
+    ap.add_argument("--shapes", action="store_true",
+                    help="only the axisymmetric-shape torque kernel against the shield torque, ~10 s")
     a = ap.parse_args(argv)
     for flag, title, section, default_name in (
+            (a.shapes, "--shapes", lambda: shapes_section(a.quick), "bench_shapes.md"),
             (a.linear_response, "--linear-response", lambda: linear_response_section(a.quick),
              "bench_linear_response.md"),
             (a.cold_start, "--cold-start", cold_start, "bench_cold_start.md")):

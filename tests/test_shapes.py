@@ -299,3 +299,26 @@ def test_kernel_compiles_inside_a_propagators_own_function():
     pb = st.body_direction(0.2, 0.7, 1.1, np.array([0.0, 0.0, -1.0]))
     torque_at(pb, sc.k_params(), 4.56e-6, out)
     assert np.array_equal(out, st.torque(sc, 0.2, 0.7, 1.1, [0.0, 0.0, -1.0], 4.56e-6))
+
+
+def test_drawing_direction_only_swaps_the_faces():
+    """A band drawn the other way round has its front and back exchanged: with the optics
+    exchanged too, it is the same spacecraft (its exposed faces become back faces)."""
+    fwd = can()
+    rev = Shape([Band(b.p1, b.p0, front=b.back, back=b.front) for b in fwd.bands])
+    a = AxisymmetricSpacecraft(fwd, I_xy=100.0, I_z=120.0)
+    b = AxisymmetricSpacecraft(rev, I_xy=100.0, I_z=120.0)
+    assert [s for _, s in rev.exposed] == [-1, -1, -1]
+    u = np.linspace(-1.0, 1.0, 41)
+    assert np.allclose(a.k(u, 1.0), b.k(u, 1.0), rtol=1e-13, atol=1e-15)
+
+
+def test_potential_reference_when_zero_is_outside_the_range():
+    from symtop_gen.models.shape_presets import spinner_with_flared_shield
+    sc = spinner_with_flared_shield()
+    lo, hi = sc.u_range
+    assert hi < 0 and sc.potential(hi, 1e-5) == 0.0
+    for u in np.linspace(lo + 0.01, hi - 0.01, 5):
+        h = 1e-5
+        dV = (sc.potential(u + h, 1e-5) - sc.potential(u - h, 1e-5)) / (2 * h)
+        assert -dV == pytest.approx(sc.k(u, 1e-5), rel=1e-7)
