@@ -28,6 +28,7 @@ GENERATED = {
     "exact": "symtop_gen.derive.exact:module_exact",                # exact solution: f(c), E, L.p
     "dop853_kernels": "symtop_gen.derive.dop853_kernels:module_dop853_kernels",  # DOP853 step kernels
     "linear_response": "symtop_gen.derive.linear_response:module_linear_response",  # variational equations
+    "band_torque": "symtop_gen.derive.emit_band_torque:module_band_torque",  # axisymmetric shapes
 }
 
 CHECK_ROWS = [
@@ -44,6 +45,7 @@ CHECK_ROWS = [
     "symtop_gen.derive.earth_orbit:check_rows",
     "symtop_gen.derive.exact:check_rows",
     "symtop_gen.derive.linear_response:check_rows",
+    "symtop_gen.derive.band_torque:check_rows",
 ]
 
 NUMERIC_CHECKS = [
@@ -53,6 +55,7 @@ NUMERIC_CHECKS = [
     "symtop_gen.verify.partly_lit:numeric_checks",
     "symtop_gen.verify.exact:numeric_checks",
     "symtop_gen.analysis.linear_response:numeric_checks",
+    "symtop_gen.verify.shapes:numeric_checks",
 ]
 
 
