@@ -58,9 +58,10 @@ def _members(model, p_hat, P, N):
         return [as_model(m, p_hat, P) for m in model]
     scs = _spacecraft_per_member(model, N)
     for sc in scs:
-        if not isinstance(sc, Spacecraft) and not type(sc).__name__ == "GeneralSpacecraft":
-            raise ValueError("sc must be a symtop_gen.Spacecraft or GeneralSpacecraft (or a "
-                             f"list of them), got {type(sc).__name__}")
+        if not (isinstance(sc, Spacecraft) or type(sc).__name__ == "GeneralSpacecraft"
+                or getattr(sc, "is_axisymmetric_shape", False)):
+            raise ValueError("sc must be a symtop_gen.Spacecraft, GeneralSpacecraft or "
+                             f"AxisymmetricSpacecraft (or a list of them), got {type(sc).__name__}")
     if isinstance(p_hat, Environment) or (isinstance(p_hat, (list, tuple)) and p_hat
                                           and isinstance(p_hat[0], Environment)):
         envs = list(p_hat) if isinstance(p_hat, (list, tuple)) else [p_hat] * N
@@ -95,10 +96,11 @@ def _members(model, p_hat, P, N):
 
 
 def _check_sc_type(sc):
-    if isinstance(sc, (Model, Spacecraft)) or type(sc).__name__ == "GeneralSpacecraft":
+    if isinstance(sc, (Model, Spacecraft)) or type(sc).__name__ == "GeneralSpacecraft" or \
+            getattr(sc, "is_axisymmetric_shape", False):
         return
-    raise ValueError("sc must be a symtop_gen.Spacecraft, GeneralSpacecraft or Model, got "
-                     f"{type(sc).__name__}")
+    raise ValueError("sc must be a symtop_gen.Spacecraft, GeneralSpacecraft, "
+                     f"AxisymmetricSpacecraft or Model, got {type(sc).__name__}")
 
 
 def simulate(model, y0, t_end, p_hat=None, P=None, rtol=None, atol=None, t_eval=None,

@@ -385,22 +385,23 @@ def pole_limits(formulation, switch_angle):
 
 
 def attitude_system(description, formulation, ye0, yq0, s_lo, euler, quaternion, drift,
-                    frame=FixedFrame, **system_kw):
+                    frame=FixedFrame, event_names=(EVENT_NAMES, QUAT_EVENT_NAMES), **system_kw):
     """The System of a rigid body in any of the three formulations, from its forms:
     euler = (rhs, params, events) of the Euler-angle form (event names EVENT_NAMES, the third
     |sin theta| - s_lo), quaternion = (rhs, params, events) of the (q, Omega) form (names
-    QUAT_EVENT_NAMES, the third s_hi - |sin theta|); ``frame`` converts between the two states.
+    QUAT_EVENT_NAMES, the third s_hi - |sin theta|; other names for the first two with
+    ``event_names``); ``frame`` converts between the two states.
     Formulation "euler": the Euler form alone; "quaternion": the quaternion form alone; "auto":
     both, switching at the pole events.  drift(yq0, end, stats): the drift report.  The other
     keywords go to System (time, label, t0, result_attrs, extras)."""
     forms = {}
     if formulation != "quaternion":
         rhs, p, ev = euler
-        forms["euler"] = Form("euler", rhs, p, EULER, ev, EVENT_NAMES,
+        forms["euler"] = Form("euler", rhs, p, EULER, ev, event_names[0],
                               report=_euler_report(frame), kind="euler")
     if formulation != "euler":
         rhs, p, ev = quaternion
-        forms["quaternion"] = Form("quaternion", rhs, p, QUATERNION, ev, QUAT_EVENT_NAMES,
+        forms["quaternion"] = Form("quaternion", rhs, p, QUATERNION, ev, event_names[1],
                                    report=_quaternion_report(frame), needs_steps=True,
                                    kind="quaternion")
     if formulation == "auto":

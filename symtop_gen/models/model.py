@@ -24,10 +24,14 @@ from symtop_gen.models.spacecraft import (Spacecraft, _finite, check_pressure,
 
 def _check_spacecraft(sc):
     from symtop_gen.models.general_body import GeneralSpacecraft
-    if not isinstance(sc, (Spacecraft, GeneralSpacecraft)):
-        raise TypeError("spacecraft must be a symtop_gen.Spacecraft or GeneralSpacecraft, got "
-                        f"{type(sc).__name__}")
+    if not (isinstance(sc, (Spacecraft, GeneralSpacecraft)) or _is_shape(sc)):
+        raise TypeError("spacecraft must be a symtop_gen.Spacecraft, GeneralSpacecraft or "
+                        f"AxisymmetricSpacecraft, got {type(sc).__name__}")
     return sc
+
+
+def _is_shape(sc):
+    return getattr(sc, "is_axisymmetric_shape", False)
 
 
 class Environment:
@@ -70,6 +74,9 @@ class FixedSun(Environment):
         return f"FixedSun(p_hat={list(map(float, self.p_hat))}, P={self.P!r})"
 
     def system(self, spacecraft, y0, formulation, options):
+        if _is_shape(spacecraft):
+            from symtop_gen.models import shape_systems
+            return shape_systems.fixed_sun_system(spacecraft, self, y0, formulation, options)
         if formulation == "euler" and isinstance(spacecraft, Spacecraft):
             from symtop_gen.models import fixed_sun
             return fixed_sun.system(spacecraft, self, y0, options)
@@ -114,6 +121,9 @@ class SunLine(Environment):
                 f"mean_anomaly0={self.mean_anomaly0!r}, year={self.year!r})")
 
     def system(self, spacecraft, y0, formulation, options):
+        if _is_shape(spacecraft):
+            from symtop_gen.models import shape_systems
+            return shape_systems.sunline_system(spacecraft, self, y0, formulation, options)
         from symtop_gen.models import sunline
         return sunline.system(spacecraft, self, y0, formulation, options)
 
@@ -149,6 +159,10 @@ class PressureFields(Environment):
         return f"PressureFields(series={names}, t0={self.t0!r}, cubic={self.cubic!r})"
 
     def system(self, spacecraft, y0, formulation, options):
+        if _is_shape(spacecraft):
+            raise ValueError("spacecraft: PressureFields run the cone-and-top shield's optics per "
+                             "field (the solar wind absorbed); a shape of bands runs in FixedSun "
+                             "and SunLine")
         from symtop_gen.models import fields
         return fields.system(spacecraft, self, y0, formulation, options)
 
@@ -173,8 +187,9 @@ class Model:
 
     @property
     def symmetric(self):
-        """True for the symmetric top (a Spacecraft), False for a GeneralSpacecraft."""
-        return isinstance(self.spacecraft, Spacecraft)
+        """True for a symmetric top (a Spacecraft or a shape of bands), False for a
+        GeneralSpacecraft."""
+        return isinstance(self.spacecraft, Spacecraft) or _is_shape(self.spacecraft)
 
     @property
     def t0(self):

@@ -1,0 +1,185 @@
+"""Any axisymmetric spacecraft (a Shape of bands, symtop_gen.models.shape) compiled to a System:
+the fixed Sun in every formulation, and the Sun-line frame in Euler angles.
+
+No physics here: the torque is K = P k(u) (z_hat x p_hat_body) with k from the shape's kernel
+``k_of_u`` (the generated band closed forms, derive/band_torque.py) and generated
+``torque_from_k``; the directions are generated ``body_direction`` (memo eq. 37, Euler angles)
+or ``body_direction_quat``; the accelerations generated ``accel_symtop`` (memo eq. 18),
+``quat_accel`` (Euler's equations, q' = q (x) (0, Omega)/2) or, in the Sun-line frame,
+``accel_symtop_sunline`` with lambda', lambda'' and (1 AU/r)^2 from generated ``orbit_state``.
+
+Parameters: p = (I_xy, I_z, p_X, p_Y, p_Z, P, [n_orb, e_orb, M_0], s_lo, s_hi) + the shape's
+packed k_params() (its first three entries: number of faces, u_lo, u_hi).
+
+Validity.  The torque is exact where no part of the shape shades another, u in the shape's
+u_range: the events ``sun_angle_below_range`` (u < u_lo) and ``sun_angle_above_range``
+(u > u_hi) stop the run there, never extrapolating; the Euler forms stop at |sin theta| = s_lo
+(``theta_singular``, or the switch to quaternions in "auto").
+"""
+import math
+
+import numba
+import numpy as np
+
+from symtop_gen.generated import band_torque as GBT
+from symtop_gen.generated import quaternion as GQ
+from symtop_gen.generated import shield_torque as GS
+from symtop_gen.generated import sunline as GL
+from symtop_gen.generated import symtop_rhs as GR
+from symtop_gen.models.shape import k_of_u
+from symtop_gen.models.system import Form, System, TimeDependence
+
+EVENT_NAMES = ("sun_angle_below_range", "sun_angle_above_range", "theta_singular")
+QUAT_EVENT_NAMES = ("sun_angle_below_range", "sun_angle_above_range", "theta_safe")
+HEAD = 8          # I_xy, I_z, p_X, p_Y, p_Z, P, s_lo, s_hi
+HEAD_SUNLINE = 11  # ... and n_orb, e_orb, M_0
+
+
+@numba.njit(cache=True)
+def _range_events(u, q, out):
+    out[0] = u - q[1] if q[1] > -1.0 else 1.0
+    out[1] = q[2] - u if q[2] < 1.0 else 1.0
+
+
+@numba.njit(cache=True)
+def _torque(pb, P, q, K):
+    GBT.torque_from_k(pb, k_of_u(pb[2], q), P, K)
+
+
+@numba.njit(cache=True)
+def rhs_shape(t, y, p, out):
+    """dy/dt of the shape's symmetric top under a fixed Sun (memo eq. 18, K = P k(u) z x p)."""
+    pb, K, acc = np.empty(3), np.empty(3), np.empty(3)
+    GS.body_direction(y[:3], p[2:5], pb)
+    _torque(pb, p[5], p[HEAD:], K)
+    GR.accel_symtop(y, K, p[0:2], acc)
+    out[0], out[1], out[2] = y[3], y[4], y[5]
+    out[3], out[4], out[5] = acc[0], acc[1], acc[2]
+
+
+@numba.njit(cache=True)
+def events_shape(t, y, p, out):
+    pb = np.empty(3)
+    GS.body_direction(y[:3], p[2:5], pb)
+    _range_events(pb[2], p[HEAD:], out)
+    out[2] = abs(math.sin(y[1])) - p[6]
+
+
+@numba.njit(cache=True)
+def rhs_shape_quat(t, y, p, out):
+    """d/dt (q, Omega) of the shape's symmetric top under a fixed Sun."""
+    pb, K, I3 = np.empty(3), np.empty(3), np.empty(3)
+    GQ.body_direction_quat(y[:4], p[2:5], pb)
+    _torque(pb, p[5], p[HEAD:], K)
+    I3[0], I3[1], I3[2] = p[0], p[0], p[1]
+    GQ.quat_accel(y, K, I3, out)
+
+
+@numba.njit(cache=True)
+def events_shape_quat(t, y, p, out):
+    pb = np.empty(3)
+    GQ.body_direction_quat(y[:4], p[2:5], pb)
+    _range_events(pb[2], p[HEAD:], out)
+    out[2] = p[7] - GQ.sin_theta_quat(y[:4])
+
+
+@numba.njit(cache=True)
+def rhs_shape_sunline(t, y, p, out):
+    """dy/dt of the shape's symmetric top, Euler angles from the Sun-line frame, p_hat fixed in
+    that frame, pressure P (1 AU/r)^2 (generated accel_symtop_sunline, orbit_state)."""
+    orb, pb, K, acc, lam = np.empty(5), np.empty(3), np.empty(3), np.empty(3), np.empty(2)
+    GL.orbit_state(t, p[8:11], orb)
+    GS.body_direction(y[:3], p[2:5], pb)
+    _torque(pb, p[5] * orb[4], p[HEAD_SUNLINE:], K)
+    lam[0], lam[1] = orb[2], orb[3]
+    GL.accel_symtop_sunline(y, K, p[0:2], lam, acc)
+    out[0], out[1], out[2] = y[3], y[4], y[5]
+    out[3], out[4], out[5] = acc[0], acc[1], acc[2]
+
+
+@numba.njit(cache=True)
+def events_shape_sunline(t, y, p, out):
+    pb = np.empty(3)
+    GS.body_direction(y[:3], p[2:5], pb)
+    _range_events(pb[2], p[HEAD_SUNLINE:], out)
+    out[2] = abs(math.sin(y[1])) - p[6]
+
+
+def _check_start(sc, u, name="y0 / p_hat"):
+    lo, hi = sc.u_range
+    if not lo <= u <= hi:
+        xi = np.degrees(sc.sun_angle_range)
+        raise ValueError(f"{name}: the Sun angle {math.degrees(math.acos(-u)):.6g} deg is "
+                         f"outside the shape's range [{xi[0]:.6g}, {xi[1]:.6g}] deg, where part "
+                         "of it would shade another (shadowed shapes are not modelled)")
+
+
+def _drift(sc, p_hat, P):
+    """Drift report from the quaternion states: axial_rate (Omega_z: K_z = 0), energy
+    T + V(u) and L . p_hat (relative to |L|), exact integrals with p_hat fixed."""
+    I3 = np.array([sc.I_xy, sc.I_xy, sc.I_z])
+
+    def integrals(yq):
+        inv = np.empty(6)
+        GQ.invariants_quat(np.asarray(yq, dtype=np.float64), I3, inv)
+        pb = np.empty(3)
+        GQ.body_direction_quat(np.asarray(yq[:4], dtype=np.float64), p_hat, pb)
+        V = sc.potential(min(max(pb[2], sc.u_range[0]), sc.u_range[1]), P) if P > 0 else 0.0
+        return inv[0] + V, float(np.dot(inv[2:5], p_hat)), inv[1], float(yq[6])
+
+    def drift(yq0, end, norm_dev):
+        E0, L0, n0, w0 = integrals(yq0)
+        E1, L1, _, w1 = integrals(end.y_quat)
+        return {"quaternion_norm": norm_dev,
+                "axial_rate": abs(w1 - w0) / max(abs(w0), 1e-300),
+                "energy": abs(E1 - E0) / max(abs(E0), 1e-300),
+                "L_p": abs(L1 - L0) / max(n0, 1e-300)}
+    return drift
+
+
+def fixed_sun_system(sc, env, y0, formulation, options):
+    """The System of the shape ``sc`` under ``env`` (a FixedSun) in any formulation (the Euler
+    and quaternion forms, switched as general_body.attitude_system does)."""
+    from symtop_gen.models import general_body as GBM
+    ye0, yq0 = GBM.start_state(y0, formulation)
+    s_lo, s_hi = GBM.pole_limits(formulation, options.switch_angle)
+    pb = np.empty(3)
+    GQ.body_direction_quat(yq0[:4], env.p_hat, pb)
+    _check_start(sc, pb[2])
+    p = np.concatenate([sc.inertia, env.p_hat, [env.P, s_lo, s_hi], sc.k_params()])
+    return GBM.attitude_system(
+        f"{sc!r} in {env!r}", formulation, ye0, yq0, s_lo,
+        (rhs_shape, p, events_shape), (rhs_shape_quat, p, events_shape_quat),
+        _drift(sc, env.p_hat, env.P), event_names=(EVENT_NAMES, QUAT_EVENT_NAMES))
+
+
+def sunline_system(sc, env, y0, formulation, options):
+    """The System of the shape ``sc`` in the Sun-line frame of ``env`` (a SunLine), Euler
+    angles (one form; the quaternion state in the Sun-line frame is not yet written for
+    shapes: ValueError naming the formulation)."""
+    from symtop_gen.models.sunline import orbit_vector
+    from symtop_gen.models.spacecraft import check_state
+    if formulation != "euler":
+        raise ValueError(f"formulation: a shape in the Sun-line frame runs in Euler angles "
+                         f"only (formulation='euler'), got {formulation!r}")
+    y0 = check_state(y0, "y0")
+    orb = orbit_vector(env.orbit, env.eccentricity, env.mean_anomaly0, env.year)
+    pb = np.empty(3)
+    GS.body_direction(y0[:3], env.p_hat, pb)
+    _check_start(sc, pb[2])
+    from symtop_gen.models.spacecraft import THETA_MIN
+    p = np.concatenate([sc.inertia, env.p_hat, [env.P, THETA_MIN, 2.0], orb, sc.k_params()])
+    form = Form("shape", rhs_shape_sunline, p, events=events_shape_sunline,
+                event_names=EVENT_NAMES)
+
+    def drift(start, end, stats):
+        s0, s1, inv = np.empty(5), np.empty(5), np.empty(6)
+        GL.orbit_state(float(start.t), orb, s0)
+        GL.orbit_state(float(end.t), orb, s1)
+        GL.invariants_sunline(np.asarray(start.y, dtype=np.float64), sc.inertia, s0[2], inv)
+        w0 = inv[0]
+        GL.invariants_sunline(np.asarray(end.y, dtype=np.float64), sc.inertia, s1[2], inv)
+        return {"axial_rate": abs(inv[0] - w0) / max(abs(w0), 1e-300)}
+
+    return System(f"{sc!r} in {env!r}", {"shape": form}, "shape", y0,
+                  time=TimeDependence("analytic"), drift=drift, label=f"-sunline-{env.orbit}")

@@ -1,0 +1,94 @@
+"""A shape of bands (st.AxisymmetricSpacecraft) through the one door: st.simulate under a fixed
+Sun in every formulation and in the Sun-line frame, ensembles included, with no propagator code
+of its own.  The reference is st.FAME's own model (the cone-and-top closed forms of memo eqs.
+47, 49 and the partly lit arc form), an independent derivation of the same torque."""
+import math
+
+import numpy as np
+import pytest
+
+import symtop_gen as st
+from symtop_gen.models.shape import from_spacecraft
+
+P = 4.514e-6
+SPIN = 2 * math.pi / st.FAME_SPIN_PERIOD
+Y0 = [0.0, st.FAME_SUN_ANGLE, 0.0, 0.0, 0.0, SPIN]
+DAY = 86400.0
+TILT = [math.sin(0.2), 0.0, -math.cos(0.2)]
+Z = [0.0, 0.0, -1.0]
+TIGHT = st.DOP853(1e-12, 1e-14)
+TE = np.linspace(0.0, 2 * DAY, 25)
+BANDS = from_spacecraft(st.FAME)
+
+
+@pytest.fixture(scope="module")
+def fame_tilt():
+    return st.simulate(st.FAME, Y0, 2 * DAY, TILT, P, t_eval=TE, propagator=TIGHT)
+
+
+def test_fame_from_bands_follows_fame_under_a_fixed_sun(fame_tilt):
+    r = st.simulate(BANDS, Y0, 2 * DAY, TILT, P, t_eval=TE, propagator=TIGHT)
+    assert r.status == 0 and r.method == "compiled"
+    # measured 3.1e-12 rad: margin 30x
+    assert np.max(np.abs(r.y - fame_tilt.y)) < 1e-10
+    # the exact integrals with p_hat fixed (energy with the shape's own V(u)): measured 1e-14
+    assert r.drift["energy"] < 1e-12 and r.drift["L_p"] < 1e-12 and r.drift["axial_rate"] < 1e-13
+
+
+@pytest.mark.parametrize("formulation", ["quaternion", "auto"])
+def test_fame_from_bands_in_the_quaternion_formulations(fame_tilt, formulation):
+    r = st.simulate(BANDS, Y0, 2 * DAY, TILT, P, t_eval=TE, propagator=TIGHT,
+                    formulation=formulation)
+    assert r.status == 0 and r.y_quat is not None
+    # measured 6.6e-11 rad (quaternion), 3.1e-12 (auto, Euler throughout): margin 15x
+    assert np.max(np.abs(r.y - fame_tilt.y)) < 1e-9
+
+
+def test_fame_from_bands_across_the_partly_lit_boundary():
+    y0 = [0.0, st.FAME.alpha - 0.002, 0.0, 0.0, 2e-5, SPIN]
+    te = TE / 2
+    a = st.simulate(st.FAME, y0, DAY, Z, P, t_eval=te, propagator=TIGHT)
+    b = st.simulate(BANDS, y0, DAY, Z, P, t_eval=te, propagator=TIGHT)
+    assert len(a.crossings) > 100 and b.status == 0
+    # the band kernel holds both sides of the boundary in one closed form (no restart);
+    # measured 6.3e-10 rad against the restarting cone-and-top run: margin 8x
+    assert np.max(np.abs(a.y - b.y)) < 5e-9
+
+
+def test_fame_from_bands_in_the_sunline_frame():
+    env = st.SunLine(Z, P, orbit="kepler", mean_anomaly0=1.0)
+    a = st.simulate(st.FAME, Y0, 2 * DAY, env, t_eval=TE, propagator=TIGHT)
+    b = st.simulate(BANDS, Y0, 2 * DAY, env, t_eval=TE, propagator=TIGHT)
+    assert b.method == "compiled-sunline-kepler"
+    # measured 1.6e-12 rad: margin 60x
+    assert np.max(np.abs(a.y - b.y)) < 1e-10
+
+
+def test_an_ensemble_of_a_shape_is_its_single_runs():
+    Ps = P * np.array([0.9, 1.1])
+    te = TE / 4
+    ens = st.simulate(BANDS, np.tile(Y0, (2, 1)), 0.5 * DAY, Z, Ps, t_eval=te)
+    for i in range(2):
+        one = st.simulate(BANDS, Y0, 0.5 * DAY, Z, Ps[i], t_eval=te)
+        np.testing.assert_array_equal(ens.y[i], one.y)
+
+
+def test_a_shape_stops_where_it_would_shade_itself():
+    from symtop_gen.models import shape_presets as SP
+    sc = SP.spinner_with_flared_shield()          # the body shaded by the shield beyond 33.7 deg
+    lo_deg, hi_deg = np.degrees(sc.sun_angle_range)
+    xi = math.radians(hi_deg) - 0.01          # just inside the range, tilting out of it
+    y0 = [0.0, xi, 0.0, 0.0, 2e-4, 2 * math.pi / 600]
+    r = st.simulate(sc, y0, DAY, Z, P)
+    assert r.status == 1 and r.stop_reason == "sun_angle_above_range"
+    with pytest.raises(ValueError, match="outside the shape's range"):
+        st.simulate(sc, [0.0, math.radians(hi_deg) + 0.05, 0.0, 0.0, 0.0, 0.01], DAY, Z, P)
+
+
+def test_what_a_shape_does_not_run_is_refused_by_name():
+    with pytest.raises(ValueError, match="Taylor cannot run"):
+        st.simulate(BANDS, Y0, DAY, Z, P, propagator=st.Taylor())
+    with pytest.raises(ValueError, match="Exact cannot run"):
+        st.simulate(BANDS, Y0, DAY, Z, P, propagator=st.Exact())
+    with pytest.raises(ValueError, match="Euler angles only"):
+        st.simulate(BANDS, Y0, DAY, st.SunLine(Z, P), formulation="quaternion")
