@@ -112,6 +112,7 @@ def read_config(path):
         raise ConfigError(f"config: cannot read {path}: {e}") from None
     except tomllib.TOMLDecodeError as e:
         raise ConfigError(f"config: malformed TOML in {path}: {e}") from None
+    shape = cfg.pop("shape", None)          # a spacecraft of bands: shape_config checks it
     unknown = sorted(set(cfg) - set(SCHEMA))
     if unknown:
         raise ConfigError(f"config: unknown table [{unknown[0]}]; valid: {sorted(SCHEMA)}")
@@ -124,6 +125,7 @@ def read_config(path):
         if bad:
             raise ConfigError(f"config: unknown key [{table}] {bad[0]}; valid: {sorted(keys)}")
         out[table] = {k: keys[k](f"[{table}] {k}", v) for k, v in got.items()}
+    out["shape"] = shape
     return out
 
 
@@ -134,12 +136,22 @@ def build_run(cfg, days):
     scd = dict(cfg["spacecraft"])
     scd.pop("preset", None)
     I_x, I_y = scd.pop("I_x", None), scd.pop("I_y", None)
-    try:
-        sc = st.FAME.replace(**scd)
-        if I_x is not None or I_y is not None:
-            sc = st.GeneralSpacecraft.from_spacecraft(sc, I_x=I_x, I_y=I_y)
-    except ValueError as e:
-        raise ConfigError(f"config: [spacecraft] {e}") from None
+    if cfg.get("shape") is not None:
+        if cfg["spacecraft"]:
+            raise ConfigError("config: give the spacecraft as [spacecraft] (the memo's shield) "
+                              "or as [shape] (bands), not both")
+        from symtop_gen.models.shape_config import spacecraft_from_table
+        try:
+            sc = spacecraft_from_table(cfg["shape"])
+        except ValueError as e:
+            raise ConfigError(f"config: [shape] {e}") from None
+    else:
+        try:
+            sc = st.FAME.replace(**scd)
+            if I_x is not None or I_y is not None:
+                sc = st.GeneralSpacecraft.from_spacecraft(sc, I_x=I_x, I_y=I_y)
+        except ValueError as e:
+            raise ConfigError(f"config: [spacecraft] {e}") from None
     ini = cfg["initial"]
     spin = 2 * math.pi / ini.get("spin_period", st.FAME_SPIN_PERIOD)
     y0 = np.array([math.radians(ini.get("phi_deg", 0.0)),

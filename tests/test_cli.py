@@ -125,3 +125,51 @@ def test_taylor_ensemble_from_config(tmp_path):
     r = run("simulate", "--config", str(cfg), "--days", "1", "--out", str(out), cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     assert np.load(out)["y"].shape == (3, 6, 5)
+
+
+SHAPE_TOML = """
+[shape]
+I_xy = 109.1
+I_z = 145.5
+[[shape.band]]
+p0 = [0.0, 0.5]
+p1 = [0.8, 0.5]
+specular = 0.1
+[[shape.band]]
+p0 = [0.8, 0.5]
+p1 = [1.6, 0.3589384154332279]
+specular = 0.3
+[initial]
+theta_deg = 35.0
+[integrator]
+n_out = 11
+"""
+
+
+def test_simulate_a_shape_from_its_shape_table(tmp_path):
+    """[shape] with [[shape.band]] tables: FAME built from bands runs as st.FAME does."""
+    cfg = tmp_path / "s.toml"
+    cfg.write_text(SHAPE_TOML)
+    ref = tmp_path / "f.toml"
+    ref.write_text("[initial]\ntheta_deg = 35.0\n[integrator]\nn_out = 11\n")
+    out, out_ref = tmp_path / "s.npz", tmp_path / "f.npz"
+    r = run("simulate", "--config", str(cfg), "--days", "0.5", "--out", str(out), cwd=ROOT)
+    assert r.returncode == 0, r.stderr
+    r = run("simulate", "--config", str(ref), "--days", "0.5", "--out", str(out_ref), cwd=ROOT)
+    assert r.returncode == 0, r.stderr
+    # the band kernel vs the cone-and-top closed forms at the default tolerance 1e-10: measured
+    # 2e-13 rad over half a day (margin 5000x: the bound is the run's tolerance)
+    assert np.max(np.abs(np.load(out)["y"] - np.load(out_ref)["y"])) < 1e-9
+
+
+def test_a_bad_shape_table_is_named(tmp_path):
+    cfg = tmp_path / "s.toml"
+    cfg.write_text(SHAPE_TOML.replace("p1 = [0.8, 0.5]", "p1 = [0.0, 0.5]"))
+    out = tmp_path / "s.npz"
+    r = run("simulate", "--config", str(cfg), "--days", "0.5", "--out", str(out), cwd=ROOT)
+    assert r.returncode == 2 and not out.exists() and "[shape]" in r.stderr
+    assert "band[0]" in r.stderr
+    both = tmp_path / "b.toml"
+    both.write_text("[spacecraft]\nalpha = 1.0\n" + SHAPE_TOML)
+    r = run("simulate", "--config", str(both), "--days", "0.5", "--out", str(out), cwd=ROOT)
+    assert r.returncode == 2 and "not both" in r.stderr
