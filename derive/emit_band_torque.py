@@ -13,6 +13,10 @@ from symtop_gen.derive.codegen import _src
 def module_band_torque():
     from symtop_gen.codegen.emitter import Function
     from symtop_gen.derive import band_torque as B
+    from symtop_gen.derive import symbols as S
+    from symtop_gen.derive.codegen import INERTIA, KC0, KC1, P_REF, STATE, fused_accelerations
+    from symtop_gen.derive.cone_torque import to_ref
+    Pk = sp.Symbol("Pk", real=True)
     pb = sp.symbols("p_x p_y p_z", real=True)
     k = sp.Symbol("k", real=True)
     optics_raw = (B.A, B.D, B.eps_lit, B.eps_other)
@@ -54,8 +58,21 @@ def module_band_torque():
                  "scalar k (m^3) of an axisymmetric shape (derive/band_torque.py: the band "
                  "torque is along z_hat x p_hat).", [("pb", pb), ("k", k), ("P", B.P)],
                  list(B.P * k * B.zxp(pb))),
+        Function("accel_symtop_scalar_k", "memo eqs. (18), (51)-(54) fused for a torque "
+                 "K = Pk (z_hat x p_hat_body) with the scalar Pk = P k(u) (N m) given: "
+                 "(phi'', theta'', psi'') of the symmetric top, psi-free (codegen."
+                 "fused_accelerations with k1 = 0, P k0 = Pk); y the Euler state, p_ref the "
+                 "reference-frame p_hat, inertia = (I_xy, I_z).",
+                 [("y", STATE), ("p_ref", P_REF), ("inertia", INERTIA), ("Pk", Pk)],
+                 [e.subs({KC1: 0, KC0: Pk, S.P: 1}) for e in fused_accelerations()]),
+        Function("axis_cosine", "u = z_hat . p_hat_body (memo eq. 37, its z component): "
+                 "cos theta p_Z + sin theta (sin phi p_X - cos phi p_Y), psi-free.",
+                 [("y", STATE), ("p_ref", P_REF)],
+                 [to_ref(sp.Matrix([S.p_bx, S.p_by, S.p_bz]))[2].subs(S.psi, 0)], scalar=True),
     ]
     consts = {"N_COEF": B.N_COEF}
     return ("Torque of the pressure on one band of an axisymmetric shape (beyond the memo; the "
             "memo's cone and flat top are special bands).", fns,
-            _src("surface_force", "band_torque", "emit_band_torque", "codegen"), consts)
+            _src("surface_force", "band_torque", "emit_band_torque", "codegen", "rotations",
+                 "kinematics", "rigid_body", "cone_geometry", "cone_torque", "flattop_torque",
+                 "equations_of_motion", "verify"), consts)

@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
-# Produced by `make derive` (python -m symtop_gen.derive) from: derive/band_torque.py, derive/codegen.py, derive/emit_band_torque.py, derive/surface_force.py, symtop_gen/codegen/emitter.py
-# SymPy 1.14.0; total operation count after CSE: 1033
-# Derivation source hash: 4ae176128e100aef
+# Produced by `make derive` (python -m symtop_gen.derive) from: derive/band_torque.py, derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/emit_band_torque.py, derive/equations_of_motion.py, derive/flattop_torque.py, derive/kinematics.py, derive/rigid_body.py, derive/rotations.py, derive/surface_force.py, derive/verify.py, symtop_gen/codegen/emitter.py
+# SymPy 1.14.0; total operation count after CSE: 1094
+# Derivation source hash: 0be3edc26002e54e
 """Torque of the pressure on one band of an axisymmetric shape (beyond the memo; the memo's cone and flat top are special bands)."""
 import math
 
@@ -387,3 +387,33 @@ def torque_from_k(pb, k, P, out):
     out[0] = -_x0*pb[1]
     out[1] = _x0*pb[0]
     out[2] = 0.0
+
+
+@numba.njit(cache=True, fastmath=False, error_model='numpy')
+def accel_symtop_scalar_k(y, p_ref, inertia, Pk, out):
+    """memo eqs. (18), (51)-(54) fused for a torque K = Pk (z_hat x p_hat_body) with the scalar Pk = P k(u) (N m) given: (phi'', theta'', psi'') of the symmetric top, psi-free (codegen.fused_accelerations with k1 = 0, P k0 = Pk); y the Euler state, p_ref the reference-frame p_hat, inertia = (I_xy, I_z).
+
+    Operation count after CSE: 50.
+    """
+    _x0 = 1.0/inertia[0]
+    _x1 = math.sin(y[1])
+    _x2 = math.cos(y[1])
+    _x3 = y[3]*y[4]*_x2
+    _x4 = inertia[0] - inertia[1]
+    _x5 = math.cos(y[0])
+    _x6 = math.sin(y[0])
+    _x7 = _x0*(inertia[0]*y[5]*y[4] - inertia[0]*_x3 - y[5]*y[4]*_x4 + Pk*(_x5*p_ref[0] + _x6*p_ref[1]) - _x3*_x4)/_x1
+    _x8 = y[3]*_x1
+    out[0] = _x7
+    out[1] = y[3]*y[3]*_x0*_x1*_x2*_x4 + y[3]*y[5]*_x0*_x1*_x4 - y[5]*_x8 - Pk*_x0*(_x1*p_ref[2] + _x2*_x5*p_ref[1] - _x2*_x6*p_ref[0])
+    out[2] = y[4]*_x8 - _x2*_x7
+
+
+@numba.njit(cache=True, fastmath=False, error_model='numpy')
+def axis_cosine(y, p_ref):
+    """u = z_hat . p_hat_body (memo eq. 37, its z component): cos theta p_Z + sin theta (sin phi p_X - cos phi p_Y), psi-free.
+
+    Operation count after CSE: 11.
+    """
+    _x0 = math.sin(y[1])
+    return _x0*p_ref[0]*math.sin(y[0]) - _x0*p_ref[1]*math.cos(y[0]) + p_ref[2]*math.cos(y[1])

@@ -5,7 +5,9 @@ No physics here: the torque is K = P k(u) (z_hat x p_hat_body) with k from the s
 ``k_of_u`` (the generated band closed forms, derive/band_torque.py) and generated
 ``torque_from_k``; the directions are generated ``body_direction`` (memo eq. 37, Euler angles)
 or ``body_direction_quat``; the accelerations generated ``accel_symtop`` (memo eq. 18),
-``quat_accel`` (Euler's equations, q' = q (x) (0, Omega)/2) or, in the Sun-line frame,
+``quat_accel`` (Euler's equations, q' = q (x) (0, Omega)/2) -- under a fixed Sun in Euler
+angles the psi-free fused form ``accel_symtop_scalar_k`` with u from ``axis_cosine`` -- or, in
+the Sun-line frame,
 ``accel_symtop_sunline`` with lambda', lambda'' and (1 AU/r)^2 from generated ``orbit_state``.
 
 Parameters: p = (I_xy, I_z, p_X, p_Y, p_Z, P, [n_orb, e_orb, M_0], s_lo, s_hi) + the shape's
@@ -25,7 +27,6 @@ from symtop_gen.generated import band_torque as GBT
 from symtop_gen.generated import quaternion as GQ
 from symtop_gen.generated import shield_torque as GS
 from symtop_gen.generated import sunline as GL
-from symtop_gen.generated import symtop_rhs as GR
 from symtop_gen.models.shape import k_of_u
 from symtop_gen.models.system import Form, System, TimeDependence
 
@@ -48,20 +49,19 @@ def _torque(pb, P, q, K):
 
 @numba.njit(cache=True)
 def rhs_shape(t, y, p, out):
-    """dy/dt of the shape's symmetric top under a fixed Sun (memo eq. 18, K = P k(u) z x p)."""
-    pb, K, acc = np.empty(3), np.empty(3), np.empty(3)
-    GS.body_direction(y[:3], p[2:5], pb)
-    _torque(pb, p[5], p[HEAD:], K)
-    GR.accel_symtop(y, K, p[0:2], acc)
+    """dy/dt of the shape's symmetric top under a fixed Sun: memo eqs. (18), (51)-(54) fused
+    for K = P k(u) (z x p_body) (generated accel_symtop_scalar_k, psi-free), u from generated
+    axis_cosine (memo eq. 37)."""
+    acc = np.empty(3)
+    u = GBT.axis_cosine(y, p[2:5])
+    GBT.accel_symtop_scalar_k(y, p[2:5], p[0:2], p[5] * k_of_u(u, p[HEAD:]), acc)
     out[0], out[1], out[2] = y[3], y[4], y[5]
     out[3], out[4], out[5] = acc[0], acc[1], acc[2]
 
 
 @numba.njit(cache=True)
 def events_shape(t, y, p, out):
-    pb = np.empty(3)
-    GS.body_direction(y[:3], p[2:5], pb)
-    _range_events(pb[2], p[HEAD:], out)
+    _range_events(GBT.axis_cosine(y, p[2:5]), p[HEAD:], out)
     out[2] = abs(math.sin(y[1])) - p[6]
 
 
