@@ -168,15 +168,15 @@ def main(argv=None):
     failures = []
     lines = ["# symtop-gen check report", ""]
     print("== generated/ is current?")
-    from symtop_gen.derive.__main__ import stale_diff
-    d = stale_diff()
-    if d:
-        print(d)
-        failures.append("generated/ is stale: run `make derive` and commit generated/")
-        lines += ["generated/: **STALE**", ""]
-    else:
-        print("generated/ is current.")
-        lines += ["generated/: current (regenerated into a temporary folder, byte-identical)", ""]
+    # with the SymPy that wrote generated/: a byte comparison; with another: the source hashes
+    # (a printing difference is no failure; the equations and numerics below are checked anyway)
+    from symtop_gen.derive.__main__ import staleness
+    stale = staleness()
+    if not stale.ok:
+        print(stale.detail)
+        failures.append(stale.message)
+    print(stale.message + ".")
+    lines += [f"generated/: {'' if stale.ok else '**STALE** '}{stale.message}.", ""]
     print("== memo equations: derived vs printed")
     from symtop_gen.derive.verify import rows, table_markdown
     rs = rows()
