@@ -16,6 +16,7 @@ cores), ``environment`` (pressure fields and noise), ``analysis`` (instrument, f
 the ``make results`` report), ``verify`` (``make check``), ``codegen`` (the emitter),
 ``derive`` and ``generated``.
 """
+from symtop_gen._version import __version__
 from symtop_gen.models.spacecraft import FAME, FAME_SPIN_PERIOD, FAME_SUN_ANGLE, Spacecraft
 from symtop_gen.models.model import FixedSun, Model, PressureFields, SunLine
 from symtop_gen.models.shield import body_direction, invariants, rhs, torque

@@ -253,9 +253,35 @@ def cmd_cache(args):
     return 0
 
 
+def version_text():
+    """``symtop --version``: the package's version (symtop_gen/_version.py, the one place it is
+    written) and the versions of what it runs on, read from the installed metadata (nothing is
+    imported)."""
+    import platform
+    from importlib import metadata
+
+    from symtop_gen._version import __version__
+
+    def ver(name):
+        try:
+            return metadata.version(name)
+        except metadata.PackageNotFoundError:
+            return "not installed"
+    deps = ", ".join(f"{n} {ver(n)}" for n in ("numpy", "scipy", "numba", "llvmlite", "sympy"))
+    return f"symtop-gen {__version__}\n({deps}; Python {platform.python_version()})"
+
+
+class _Version(argparse.Action):
+    def __call__(self, parser, namespace, values, option_string=None):
+        print(version_text())
+        parser.exit()
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="symtop", description="symtop-gen: derive, verify and "
                                  "simulate the spin dynamics of a conically shielded spacecraft")
+    ap.add_argument("--version", action=_Version, nargs=0,
+                    help="print the version of symtop-gen and of what it runs on, and exit")
     sub = ap.add_subparsers(dest="cmd", required=True)
     c = sub.add_parser("check", help="verify the memo's equations and the dynamics (make check)")
     c.add_argument("--out", default="build", help="folder for check_report.md (default ./build)")
