@@ -4,13 +4,19 @@ VENV   := .venv
 VPY    := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 DOCS_STAMP := $(VENV)/.installed-docs
+# the lowest supported versions of the runtime dependencies (pyproject.toml's lower bounds),
+# in their own virtual environment with their own caches of compiled code
+LOWEST := .venv-lowest
+LOWEST_PY := $(LOWEST)/bin/python
+LOWEST_STAMP := $(LOWEST)/.installed
+LOWEST_ENV := NUMBA_CACHE_DIR=$(CURDIR)/$(LOWEST)/numba-cache SYMTOP_GEN_CACHE_DIR=$(CURDIR)/$(LOWEST)/symtop-cache
 export PYTHONHASHSEED := 0
 
-.PHONY: all env derive check test bench results docs clean
+.PHONY: all env derive check test bench results docs dist env-lowest test-lowest clean
 
 all: check
 
-$(STAMP): pyproject.toml
+$(STAMP): pyproject.toml symtop_gen/_version.py
 	$(PYTHON) -m venv $(VENV)
 	$(VPY) -m pip install -q --upgrade pip
 	$(VPY) -m pip install -q -e ".[test,results]"
@@ -47,5 +53,29 @@ docs: $(DOCS_STAMP)
 	rm -rf build/docs build/docs-doctrees
 	$(VPY) -m sphinx -W --keep-going -j 2 -b html -d build/docs-doctrees docs build/docs
 
+## sdist and wheel into dist/ (python -m build: the wheel is built from the sdist)
+dist: $(STAMP)
+	rm -rf dist
+	$(VPY) -m build --outdir dist
+
+$(LOWEST_STAMP): pyproject.toml .ci/lowest_constraints.py
+	rm -rf $(LOWEST)
+	$(PYTHON) -m venv $(LOWEST)
+	$(LOWEST_PY) -m pip install -q --upgrade pip
+	$(PYTHON) .ci/lowest_constraints.py > $(LOWEST)/constraints.txt
+	$(LOWEST_PY) -m pip install -q -c $(LOWEST)/constraints.txt -e ".[test,results]"
+	$(LOWEST_PY) -m pip list --format=freeze > $(LOWEST)/installed.txt
+	touch $(LOWEST_STAMP)
+
+env-lowest: $(LOWEST_STAMP)
+
+## the lowest supported numpy, scipy, numba/llvmlite, sympy, mpmath, tqdm: symtop check (the
+## memo's equations and the numerics; generated/ by source hash when SymPy differs) and the
+## test suite, less what installs the built wheel (that resolves the newest versions)
+test-lowest: $(LOWEST_STAMP)
+	@grep -i -E '^(numpy|scipy|numba|llvmlite|sympy|mpmath|tqdm)==' $(LOWEST)/installed.txt | tr '\n' ' '; echo
+	$(LOWEST_ENV) $(LOWEST_PY) -m symtop_gen.verify.check --out build/lowest
+	$(LOWEST_ENV) $(LOWEST_PY) -m pytest -p no:cacheprovider --durations=10 -m "not built_wheel"
+
 clean:
-	rm -rf build .pytest_cache
+	rm -rf build dist .pytest_cache
