@@ -152,7 +152,9 @@ def main(argv=None):
     ap = argparse.ArgumentParser(prog="python -m symtop_gen.derive")
     ap.add_argument("--out", default=str(GENERATED_DIR), help="output folder")
     ap.add_argument("--check", action="store_true",
-                    help="regenerate into a temporary folder and fail with a diff if stale")
+                    help="fail if generated/ is stale: with the SymPy its headers name, "
+                    "regenerate into a temporary folder and diff; with another, compare the "
+                    "headers' source hashes with the derivation sources")
     args = ap.parse_args(argv)
     if args.check:
         st = staleness(Path(args.out))
