@@ -291,7 +291,11 @@ def test_built_wheel_passes_its_own_check(dist, tmp_path):
     out = run(symtop, "check", "--out", tmp_path / "report")
     report = (tmp_path / "report" / "check_report.md").read_text()
     assert "check passed" in out
-    assert "generated/: " in report and "STALE" not in report
+    # the clean environment has the newest SymPy: the headers' one (bytes compared), or a newer
+    # release (source hashes compared, and said)
+    assert re.search(r"^generated/ (is current \(SymPy [^:]+: regenerated|written by SymPy .* byte "
+                     r"comparison not applicable)", report, re.M), report[:600]
+    assert "STALE" not in report
     assert re.search(r"^\d+ rows: \d+ agree, \d+ errata", report, re.M)
     (work / "run.toml").write_text(_RUN_TOML)
     run(symtop, "simulate", "--config", "run.toml", "--days", "30", "--out", "run.csv")

@@ -176,7 +176,7 @@ def main(argv=None):
         print(stale.detail)
         failures.append(stale.message)
     print(stale.message + ".")
-    lines += [f"generated/: {'' if stale.ok else '**STALE** '}{stale.message}.", ""]
+    lines += [("" if stale.ok else "**STALE**: ") + stale.message + ".", ""]
     print("== memo equations: derived vs printed")
     from symtop_gen.derive.verify import rows, table_markdown
     rs = rows()
