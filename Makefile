@@ -71,11 +71,15 @@ env-lowest: $(LOWEST_STAMP)
 
 ## the lowest supported numpy, scipy, numba/llvmlite, sympy, mpmath, tqdm: symtop check (the
 ## memo's equations and the numerics; generated/ by source hash when SymPy differs) and the
-## test suite, less what installs the built wheel (that resolves the newest versions)
+## test suite, less two tests: the one that installs the built wheel (its clean environment
+## resolves the newest versions) and the bench script's smoke run (a benchmark of the newest
+## versions; numba < 0.68 compiles the specialised cores again in each of its fresh processes,
+## over 10 minutes on 2 shared cores)
 test-lowest: $(LOWEST_STAMP)
 	@grep -i -E '^(numpy|scipy|numba|llvmlite|sympy|mpmath|tqdm)==' $(LOWEST)/installed.txt | tr '\n' ' '; echo
 	$(LOWEST_ENV) $(LOWEST_PY) -m symtop_gen.verify.check --out build/lowest
-	$(LOWEST_ENV) $(LOWEST_PY) -m pytest -p no:cacheprovider --durations=10 -m "not built_wheel"
+	$(LOWEST_ENV) $(LOWEST_PY) -m pytest -p no:cacheprovider --durations=10 -m "not built_wheel" \
+		--deselect tests/test_ensembles.py::test_bench_quick_runs
 
 clean:
 	rm -rf build dist .pytest_cache

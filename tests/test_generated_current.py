@@ -86,10 +86,13 @@ def test_a_changed_derivation_source_is_caught_without_regenerating(tmp_path):
 
 
 def _other_sympy_copy(tmp_path, fake="0.0.1"):
+    """A copy of generated/ whose headers say SymPy ``fake`` wrote it (whatever SymPy did)."""
+    import re
     g = tmp_path / "g"
     shutil.copytree(ROOT / "generated", g)
     for p in g.glob("*.py"):
-        p.write_text(p.read_text().replace(f"# SymPy {sympy.__version__};", f"# SymPy {fake};", 1))
+        p.write_text(re.sub(r"^# SymPy \S+;", f"# SymPy {fake};", p.read_text(), count=1,
+                            flags=re.M))
     return g
 
 

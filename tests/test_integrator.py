@@ -241,12 +241,17 @@ def test_vector_atol_t0_nonzero_and_first_step_match_scipy():
 
 
 def test_initial_step_matches_scipy():
+    import inspect
+
     from scipy.integrate._ivp.common import select_initial_step
+    # SciPy's private helper: t_bound and max_step came in with SciPy 1.14 (1.13 has neither)
+    bounds = ((5.0, np.inf) if "t_bound" in inspect.signature(select_initial_step).parameters
+              else ())
     for mu, y0 in [(5.0, [2.0, 0.0]), (0.3, [1e-3, 4.0])]:
         r = integrate(vdp, y0, (0.0, 5.0), [mu], keep_steps=True, max_steps=1)
         f = vdp_py(mu)
         y0a = np.array(y0)
-        h = select_initial_step(lambda t, y: np.asarray(f(t, y)), 0.0, y0a, 5.0, np.inf,
+        h = select_initial_step(lambda t, y: np.asarray(f(t, y)), 0.0, y0a, *bounds,
                                 np.asarray(f(0.0, y0a)), 1, 7, RTOL, ATOL)
         s = scipy_dop853(f, (0.0, 5.0), y0)
         # the first step is h (not rejected) or a 0.2..1 multiple after rejections
