@@ -126,6 +126,8 @@ def main(path):
         rev = "?"
     data["_meta/commit"] = np.array(rev)
     data["_meta/cpu"] = np.array(cpu_model())
+    import numba
+    data["_meta/numba"] = np.array(numba.__version__)
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     np.savez_compressed(path, **data)
 

@@ -3,13 +3,14 @@ models x propagators x formulations of scripts/system_baseline.py, recorded by t
 per-model drivers (the commit and CPU are in the file), run again through st.simulate.
 
 Bit for bit where the arithmetic is unchanged (every case: the same generated functions, the same
-integrator calls); on another CPU model, where numba may compile other instructions, within the
-runs' tolerance instead.  The only intended difference: pressure-field runs now report the drift
+integrator calls) and the machine code can be (the numba version and CPU model of the file);
+with another numba or CPU, which may compile other instructions, within the runs' tolerance.  The only intended difference: pressure-field runs now report the drift
 of their axial rate (memo eq. 20), which they did not before.
 """
 import sys
 from pathlib import Path
 
+import numba
 import numpy as np
 import pytest
 
@@ -18,7 +19,9 @@ sys.path.insert(0, str(ROOT / "scripts"))
 import system_baseline as B  # noqa: E402
 
 BASELINE = np.load(ROOT / "tests" / "data" / "system_baseline.npz")
-SAME_CPU = str(BASELINE["_meta/cpu"]) == B.cpu_model()
+#: the same machine code is expected only from the same numba on the same CPU model
+SAME_BUILD = (str(BASELINE["_meta/cpu"]) == B.cpu_model()
+              and str(BASELINE["_meta/numba"]) == numba.__version__)
 #: keys a case reports now that the former drivers did not
 NEW_KEYS = {"fields": {"drift.axial_rate"}, "fields_noeval": {"drift.axial_rate"}}
 
@@ -37,9 +40,9 @@ def test_same_results_as_the_former_drivers(name):
         a, b = BASELINE[f"{name}/{k}"], new[k]
         if a.dtype.kind in "US":
             assert str(a) == str(b), k
-        elif SAME_CPU:
+        elif SAME_BUILD:
             np.testing.assert_array_equal(b, a, err_msg=k)
-        else:     # another CPU: numba may fuse operations differently
+        else:     # another numba or CPU: operations may be fused differently
             np.testing.assert_allclose(b, a, rtol=1e-7, atol=1e-9, err_msg=k)
 
 
