@@ -69,14 +69,14 @@ def test_constant_single_field_equals_fused_rhs():
 
 def test_simulate_fields_runs_and_validates(series):
     y0 = np.array([0.0, st.FAME_SUN_ANGLE, 0.0, 0.0, 0.0, W])
-    r = MF.simulate_fields(SC, y0, 3600.0, series, t_eval=np.linspace(0, 3600.0, 5))
+    r = st.simulate_fields(SC, y0, 3600.0, series, t_eval=np.linspace(0, 3600.0, 5))
     assert r.status == 0 and r.stop_reason is None and r.y.shape == (6, 5)
     with pytest.raises(ValueError, match="within every series' grid"):
-        MF.simulate_fields(SC, y0, series[0].t_end + 1.0, series)
+        st.simulate_fields(SC, y0, series[0].t_end + 1.0, series)
     with pytest.raises(ValueError, match="non-empty"):
-        MF.simulate_fields(SC, y0, 100.0, [])
+        st.simulate_fields(SC, y0, 100.0, [])
     with pytest.raises(ValueError, match="t_end"):
-        MF.simulate_fields(SC, y0, -1.0, series)
+        st.simulate_fields(SC, y0, -1.0, series)
 
 
 def test_beyond_grid_is_nan_not_extrapolated(series):
@@ -94,6 +94,6 @@ def test_stops_when_shield_partly_lit():
     ph = np.stack([np.zeros(n), -np.sin(ang), -np.cos(ang)], axis=1)   # Sun toward +Y
     s = PressureSeries(0.0, 60.0, np.full(n, 4.5e-6), ph, "radiation", {}, 0)
     y0 = np.array([0.0, math.radians(35.0), 0.0, 0.0, 0.0, W])   # axis tilted toward -Y
-    r = MF.simulate_fields(SC, y0, s.t_end, [s])
+    r = st.simulate_fields(SC, y0, s.t_end, [s])
     assert r.status == 1 and r.stop_reason == "shield_partly_lit"
     assert r.t_final < s.t_end

@@ -24,6 +24,12 @@ SAME_BUILD = (str(BASELINE["_meta/cpu"]) == B.cpu_model()
               and str(BASELINE["_meta/numba"]) == numba.__version__)
 #: keys a case reports now that the former drivers did not
 NEW_KEYS = {"fields": {"drift.axial_rate"}, "fields_noeval": {"drift.axial_rate"}}
+#: cases whose machine code depends on how numba compiled their callees in this process: the
+#: pressure-field interpolation (environment.pressure.pressure_at) is inlined into rhs_fields,
+#: and a fresh compile inside the full suite forms its multiply-adds differently from a
+#: process that loads it from the cache.  Run alone they are bit for bit; in the suite they
+#: differ by up to 5.7e-12 relative after 2.5 days (measured), so they are held to 1e-9.
+COMPILE_ORDER_DEPENDENT = {"fields", "fields_noeval"}
 
 
 def _keys(name):
@@ -40,8 +46,10 @@ def test_same_results_as_the_former_drivers(name):
         a, b = BASELINE[f"{name}/{k}"], new[k]
         if a.dtype.kind in "US":
             assert str(a) == str(b), k
-        elif SAME_BUILD:
+        elif SAME_BUILD and name not in COMPILE_ORDER_DEPENDENT:
             np.testing.assert_array_equal(b, a, err_msg=k)
+        elif SAME_BUILD:
+            np.testing.assert_allclose(b, a, rtol=1e-9, atol=1e-15, err_msg=k)
         else:     # another numba or CPU: operations may be fused differently
             np.testing.assert_allclose(b, a, rtol=1e-7, atol=1e-9, err_msg=k)
 
