@@ -322,6 +322,10 @@ def astrometry(spans, ref2_by_span, quick, hy):
 N_SAMPLES = 100000
 
 
+EXACT_SETUP_BUDGET = 10e-3      # s per st.exact_motion set-up
+EXACT_SAMPLE_BUDGET = 2e-6      # s per evaluated sample (ExactMotion.state on 1e5 times)
+
+
 def exact_section(hy, quick=False):
     """Report lines: each propagator's error against st.exact_motion over a year (final state
     and the max over 1e5 samples where the propagator gives dense output), and the exact
@@ -416,6 +420,13 @@ def exact_section(hy, quick=False):
     L.append(f"| {N_SAMPLES} samples over {days:g} d (numba kernel) | {t_eval_all * 1e3:.2f} ms "
              f"= {per * 1e9:.0f} ns per sample |")
     L.append(f"| set-up + {N_SAMPLES} samples | {(t_setup + t_eval_all) * 1e3:.2f} ms |")
+    L.append("")
+    # the speed budgets that were once asserted in tests/test_exact.py (timing belongs here):
+    # set-up < 10 ms, an evaluated sample < 2 us (~0.3 us measured on a quiet machine)
+    for what, got, budget in (("set-up", t_setup, EXACT_SETUP_BUDGET),
+                              ("per sample", per, EXACT_SAMPLE_BUDGET)):
+        L.append(f"- exact {what}: {got * 1e6:.3g} us, budget {budget * 1e6:.3g} us: "
+                 f"{got / budget:.2f} of it ({'within' if got <= budget else 'OVER'} budget)")
     L.append("")
     good = [(tm, tol) for tol, tm, ge, _ in hy_rows
             if ge[0] <= TARGET[0] and ge[1] <= TARGET[1] and ge[2] <= TARGET[2]]

@@ -1,7 +1,6 @@
 """st.exact_motion: the exact solution of the fully lit model (derive/exact.py), its elliptic
 functions, and the exact design figures (symtop_gen/design.py)."""
 import math
-import time
 
 import mpmath
 import numpy as np
@@ -163,21 +162,14 @@ def test_closed_form_mean_rates_agree():
         assert wpsi == pytest.approx(ex._pr[X.I_WPSI], rel=1e-13)
 
 
-def test_mean_rate_against_eq57_and_speed():
+def test_mean_rate_against_eq57():
+    """The exact mean rate against memo eq. 57 (first order in Omega_phi/Omega_psi).  Its speed
+    (set-up < 10 ms, < 2 us per sample) is reported by `make bench` (scripts/bench.py --exact)."""
     sc, y0, p, P = CASES["fame, axis at rest"]
     ex = st.exact_motion(sc, y0, p, P)
     e57 = st.precession_rate(sc, y0[1], W, p, P)
     rel = abs(e57 - ex.mean_precession_rate) / abs(ex.mean_precession_rate)
     assert rel < 10 * abs(ex.mean_precession_rate / W)
-    t0 = time.perf_counter()
-    for _ in range(20):
-        st.exact_motion(sc, y0, p, P)
-    assert (time.perf_counter() - t0) / 20 < 10e-3
-    t = np.linspace(0.0, 365 * 86400.0, 100000)
-    ex.state(t)
-    t0 = time.perf_counter()
-    ex.state(t)
-    assert (time.perf_counter() - t0) / t.size < 2e-6      # ~0.3 us measured; slack for load
 
 
 def test_drift_reports_energy_and_L_p_under_torque():
