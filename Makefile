@@ -6,7 +6,7 @@ STAMP  := $(VENV)/.installed
 DOCS_STAMP := $(VENV)/.installed-docs
 export PYTHONHASHSEED := 0
 
-.PHONY: all env derive check test bench results docs clean
+.PHONY: all env derive check test bench mutate results docs clean
 
 all: check
 
@@ -33,6 +33,11 @@ test: $(STAMP)
 ## benchmarks (not tests): ratios against baselines run in the same process
 bench: $(STAMP)
 	$(VPY) scripts/bench.py
+
+## mutation run (not CI; long): each curated mutant of scripts/mutants.py against the numerical
+## tests in a dedicated worktree (build/mutate/tree); writes docs/reference/mutations.md
+mutate: $(STAMP)
+	nice -n 10 $(VPY) scripts/mutate.py $(ARGS)
 
 ## build/results/report.md: plots and tables; ARGS=--full for larger ensembles
 results: $(STAMP)

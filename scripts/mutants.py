@@ -1,0 +1,322 @@
+"""The curated mutation list of ``make mutate`` (scripts/mutate.py).
+
+Each mutant replaces the snippet ``old`` by ``new`` once in ``file`` (inside function ``scope``
+when given; the snippet must occur exactly once there).  A derive/ mutant is followed by the
+regeneration of every generated module whose header names the file.  ``first``: the test files
+expected to kill it, run first (then every other numerical test).
+
+Kinds: sign (a flipped sign or operator), factor (a changed constant factor), exponent, swap
+(exchanged arguments or components), drop (a term or factor removed).
+"""
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Mutant:
+    id: str
+    file: str
+    old: str
+    new: str
+    why: str
+    first: tuple = ()
+    scope: str = None
+
+
+T_SUN = "tests/test_sunline.py"
+T_EXACT = "tests/test_exact.py"
+T_REF = "tests/test_references.py"
+T_TORQ = "tests/test_torques.py"
+T_DIFF = "tests/test_design_and_diffuse.py"
+T_RHS = "tests/test_rhs.py"
+T_DYN = "tests/test_dynamics.py"
+T_PL = "tests/test_partly_lit.py"
+T_SC = "tests/test_scaled.py"
+T_TAY = "tests/test_taylor.py"
+T_INT = "tests/test_integrator.py"
+T_GB = "tests/test_general_body.py"
+T_Q = "tests/test_quaternion.py"
+T_INS = "tests/test_instrument.py"
+T_LR = "tests/test_linear_response.py"
+T_PROP = "tests/test_properties.py"
+T_FLD = "tests/test_fields.py"
+T_NOISE = "tests/test_noise.py"
+T_MF = "tests/test_multifield.py"
+
+D = []      # derive/: regenerated
+G = []      # generated/ edited directly
+R = []      # the runtime's own formulas
+
+
+def _d(id, file, old, new, why, first=(), scope=None):
+    D.append(Mutant(id, file, old, new, why, tuple(first), scope))
+
+
+def _g(id, file, scope, old, new, why, first=()):
+    G.append(Mutant(id, file, old, new, why, tuple(first), scope))
+
+
+def _r(id, file, old, new, why, first=(), scope=None):
+    R.append(Mutant(id, file, old, new, why, tuple(first), scope))
+
+
+# ------------------------------------------------------------------------------- derive/
+_d("sunline-pressure-exponent", "derive/emit_sunline.py",
+   "K = to_ref(S.P * scale * (KC1", "K = to_ref(S.P / scale * (KC1",
+   "exponent: Sun-line torque P (1 AU/r)^2 -> P (r/1 AU)^2", [T_SUN, T_REF])
+_d("orbit-pressure-scale-exponent", "derive/earth_orbit.py",
+   "scale = sp.simplify((a_orb / r) ** 2)", "scale = sp.simplify((a_orb / r) ** 3)",
+   "exponent: (a/r)^2 -> (a/r)^3 in the orbit's pressure scale", [T_SUN, T_REF])
+_d("orbit-true-anomaly-sign", "derive/earth_orbit.py",
+   "b = e_orb / (1 + sp.sqrt(1 - e_orb ** 2))", "b = e_orb / (1 - sp.sqrt(1 - e_orb ** 2) / 2)",
+   "factor: the continuous true anomaly's b = e/(1 + sqrt(1-e^2)) changed", [T_SUN])
+_d("orbit-lambda-rate-swap", "derive/earth_orbit.py",
+   "dlam = sp.simplify((p[0] * v[1] - p[1] * v[0]) / r ** 2)",
+   "dlam = sp.simplify((p[0] * v[1] - p[1] * v[0]) / r ** 2 * (1 - e_orb ** 2))",
+   "factor: lambda' times (1 - e^2)", [T_SUN])
+_d("diffuse-lambert-factor", "derive/surface_force.py",
+   "D * sp.Rational(2, 3) * N", "D * sp.Rational(1, 3) * N",
+   "factor: Lambertian reaction 2/3 D -> 1/3 D (k0 and every diffuse torque)", [T_REF, T_DIFF])
+_d("torque-coefficient-k0-sign", "derive/codegen.py",
+   "    return sp.factor(k1), sp.factor(k0)\n", "    return sp.factor(k1), -sp.factor(k0)\n",
+   "sign: k0 (the diffuse-cone coefficient) flipped where it is emitted", [T_REF, T_DIFF])
+_d("precession-eq57-factor", "derive/precession.py",
+   "return precession_rate_first_order().subs(S.K2, G_total() * g_functions()[2])",
+   "return precession_rate_first_order().subs(S.K2, 2 * G_total() * g_functions()[2])",
+   "factor: eq. 57's K_2 = G g_2 -> 2 G g_2 (precession_rate, precession_rate_sunline)",
+   [T_REF, T_DYN])
+_d("nulling-residual-exponent", "derive/precession.py",
+   "G_total() * S.I_xy * sp.sin(S.alpha) / (sp.pi * S.P)",
+   "G_total() * S.I_xy * sp.sin(S.alpha) ** 2 / (sp.pi * S.P) + S.h / 100",
+   "drop/shift: eq. 61's residual G I sin(alpha)/(pi P) gets + h/100", [T_REF, T_DYN])
+_d("sunline-precession-shift-sign", "derive/emit_sunline.py",
+   "return [w, d1, d2, (o0 + r1).subs(vals), (o0 + r1 + r2).subs(vals)]",
+   "return [w, d1, d2, (o0 - r1).subs(vals), (o0 - r1 + r2).subs(vals)]",
+   "sign: first-order Sun-line precession shift", [T_SUN])
+_d("instrument-viewport-swap", "derive/instrument.py",
+   "return R_body().T * sp.Matrix([sp.cos(g), sp.sin(g), 0])",
+   "return R_body().T * sp.Matrix([sp.sin(g), sp.cos(g), 0])",
+   "swap: viewport body azimuth (cos g, sin g) -> (sin g, cos g)", [T_INS])
+_d("instrument-ecliptic-swap", "derive/instrument.py",
+   "return [sp.atan2(u_X, u_Z), sp.asin(u_Y)]", "return [sp.atan2(u_Z, u_X), sp.asin(u_Y)]",
+   "swap: atan2 arguments of the ecliptic longitude", [T_INS])
+_d("instrument-emit-nutation", "derive/emit_instrument.py",
+   "[I.nutation_rate()], scalar=True", "[2 * I.nutation_rate()], scalar=True",
+   "factor: torque-free coning rate doubled where it is emitted", [T_INS])
+_d("partly-lit-emit-top", "derive/emit_partly_lit.py",
+   "(k_top, dark_margin() <= 0), (k_part + k_top, True))",
+   "(k_top, dark_margin() <= 0), (k_part - k_top, True))",
+   "sign: the flat top's torque in the partly lit branch", [T_PL, T_REF])
+_d("scaled-state-rate-sign", "derive/scaled_state.py",
+   "return [out[0] - W_phi, out[1], out[2] - W_psi, out[3], out[4], out[5]]",
+   "return [out[0] - W_phi, out[1], out[2] + W_psi, out[3], out[4], out[5]]",
+   "sign: u' = psi' - W_psi -> psi' + W_psi (rhs_scaled, Taylor)", [T_SC, T_TAY])
+_d("general-body-fused-sign", "derive/general_body.py",
+   "return S.P * (KC1 * pb[2] + KC0) * Z_HAT.cross(pb)",
+   "return S.P * (KC1 * pb[2] - KC0) * Z_HAT.cross(pb)",
+   "sign: k0 in the general body's (and quaternion's) fused torque", [T_GB, T_REF])
+_d("quaternion-conjugate", "derive/quaternion.py",
+   "return sp.Matrix([a[0], -a[1], -a[2], -a[3]])", "return sp.Matrix([a[0], -a[1], a[2], -a[3]])",
+   "sign: one component of the quaternion conjugate", [T_Q])
+_d("taylor-cos-recurrence-sign", "derive/taylor.py",
+   'ind + f"    a{c_} -= ja{s_}*R{s_}[k - j]"]', 'ind + f"    a{c_} += ja{s_}*R{s_}[k - j]"]',
+   "sign: Taylor recurrence of cos (looped kernels)", [T_TAY])
+_d("taylor-unrolled-square-factor", "derive/taylor.py",
+   "e = f\"2.0*({' + '.join(terms)})\"", "e = f\"3.0*({' + '.join(terms)})\"",
+   "factor: square's Cauchy product 2 sum -> 3 sum (unrolled kernels)", [T_TAY])
+_d("dop853-error-norm-factor", "derive/dop853_kernels.py",
+   '"    return abs(h) * e5sq / math.sqrt((e5sq + 0.01 * e3sq) * n)"',
+   '"    return abs(h) * e5sq / math.sqrt((e5sq + 0.01 * e3sq) * n) / 3.0"',
+   "factor: DOP853 error norm / 3 (steps too long for the tolerance)", [T_INT])
+_d("exact-quartic-energy-factor", "derive/exact.py",
+   "E0 = S.I_xy * (dth0 ** 2 + dph0 ** 2 * s0 ** 2) / 2 + S.I_z * w3 ** 2 / 2 + V0",
+   "E0 = S.I_xy * (dth0 ** 2 + dph0 ** 2 * s0 ** 2) / 2 + S.I_z * w3 ** 2 / 2 - V0",
+   "sign: the potential in the exact solution's energy (quartic coefficients)", [T_EXACT])
+_d("exact-potential-factor", "derive/exact.py",
+   "return -S.P * (KC1 * u ** 2 / 2 + KC0 * u)", "return -S.P * (KC1 * u ** 2 + KC0 * u)",
+   "factor: V(u) = -P (k1 u^2/2 + k0 u) -> -P (k1 u^2 + k0 u)", [T_EXACT, T_PROP])
+_d("linear-response-error-swap", "derive/linear_response.py",
+   "return sp.Matrix([A[2, 1], A[0, 2], A[1, 0]])", "return sp.Matrix([A[2, 1], A[1, 0], A[0, 2]])",
+   "swap: attitude error components about node-y and spin axis", [T_LR])
+_d("linear-response-jacobian-swap", "derive/linear_response.py",
+   "return fused_rhs().jacobian(list(STATE))",
+   "return fused_rhs().jacobian([S.phi, S.theta, S.psi, S.dphi, S.dpsi, S.dtheta])",
+   "swap: the Jacobian's theta' and psi' columns", [T_LR])
+
+# ------------------------------------------------------------------------------- generated/
+GS = "generated/shield_torque.py"
+_g("gen-body-direction-sign", GS, "body_direction", "out[2] = _x1*_x3*p_ref[0] - _x1*_x7*p_ref[1]",
+   "out[2] = _x1*_x3*p_ref[0] + _x1*_x7*p_ref[1]", "sign: p_body,z's p_Y term", [T_TORQ])
+_g("gen-torque-cone-sign", GS, "torque_cone", "out[1] = _x18*pb[0]", "out[1] = -_x18*pb[0]",
+   "sign: cone torque y component", [T_TORQ])
+_g("gen-torque-top-factor", GS, "torque_top", "out[1] = _x0*pb[0]", "out[1] = 1.01*_x0*pb[0]",
+   "factor: top torque y component x 1.01", [T_TORQ])
+_g("gen-torque-total-drop", GS, "torque_total", "out[0] = -_x1*_x21 - _x1*_x3",
+   "out[0] = -_x1*_x21", "drop: the top's part of the total torque's x component", [T_TORQ])
+_g("gen-lit-margins-swap", GS, "lit_margins",
+   "out[0] = -pb[2]*math.sin(geom[3]) - math.sqrt(pb[0]*pb[0] + pb[1]*pb[1])*math.cos(geom[3])",
+   "out[0] = -pb[2]*math.cos(geom[3]) - math.sqrt(pb[0]*pb[0] + pb[1]*pb[1])*math.sin(geom[3])",
+   "swap: sin/cos of alpha in the cone's lit margin", [T_TORQ, T_PL])
+_g("gen-validity-margins-z-sign", GS, "validity_margins_z", "out[1] = -_x0", "out[1] = _x0",
+   "sign: top lit margin (p_hat along Z)", [T_DYN, T_PL])
+_g("gen-k0-sign", GS, "torque_coefficients", "out[1] = -(1.0/9.0)*math.pi", "out[1] = (1.0/9.0)*math.pi",
+   "sign: k0", [T_REF, T_DIFF])
+_g("gen-k1-factor", GS, "torque_coefficients", "out[0] = ((1.0/3.0))*math.pi", "out[0] = ((1.0/3.1))*math.pi",
+   "factor: k1 x 3/3.1", [T_REF])
+_g("gen-G-parts-top-sign", GS, "G_parts", "out[1] = -_x10*_x6*geom[2]*(geom[5] - 1.0)",
+   "out[1] = -_x10*_x6*geom[2]*(geom[5] + 1.0)", "sign: (A_T - 1) -> (A_T + 1) in G_T", [T_REF, T_DYN])
+GR = "generated/symtop_rhs.py"
+_g("gen-rhs-theta-torque-sign", GR, "rhs_symtop", "- p[5]*_x0*_x9*(_x1*p[4]", "+ p[5]*_x0*_x9*(_x1*p[4]",
+   "sign: the torque term of theta''", [T_RHS, T_DYN])
+_g("gen-rhs-k0-drop", GR, "rhs_symtop", "_x9 = p[7] + p[6]*", "_x9 = p[6]*",
+   "drop: k0 in the fused right-hand side", [T_RHS, T_REF])
+_g("gen-rhs-psi-sign", GR, "rhs_symtop", "out[5] = y[4]*_x11 - _x10*_x2", "out[5] = y[4]*_x11 + _x10*_x2",
+   "sign: psi'' = theta' phi' sin - phi'' cos", [T_RHS, T_DYN])
+_g("gen-rhs-z-inertia-swap", GR, "rhs_symtop_z", "_x4 = p[0] - p[1]", "_x4 = p[1] - p[0]",
+   "swap: I_xy - I_z -> I_z - I_xy (p_hat along Z)", [T_RHS, T_DYN])
+_g("gen-rhs-z-k0-sign", GR, "rhs_symtop_z", "(_x2*p[6]*p[4] + p[7])", "(_x2*p[6]*p[4] - p[7])",
+   "sign: k0 (p_hat along Z)", [T_RHS, T_REF])
+_g("gen-accel-symtop-sign", GR, "accel_symtop", "out[1] = K[0]*_x1*_x6 - K[1]*_x0*_x6",
+   "out[1] = K[0]*_x1*_x6 + K[1]*_x0*_x6", "sign: K_y in theta''", [T_RHS, T_FLD])
+_g("gen-invariants-energy-factor", "generated/invariants.py", "invariants",
+   "out[1] = ((1.0/2.0))*inertia[1]*_x2", "out[1] = inertia[1]*_x2", "factor: I_z Omega_z^2/2 -> I_z Omega_z^2",
+   [T_DYN, T_PROP])
+_g("gen-precession-factor", "generated/precession.py", "precession_rate", "return -(-_x5*_x6*geom[2]*(geom[5] - 1.0)",
+   "return -(-_x5*_x6*geom[2]*(geom[5] - 1.1)", "factor: (A_T - 1) -> (A_T - 1.1) in eq. 57", [T_REF, T_DYN])
+_g("gen-nulling-derivative-sign", "generated/precession.py", "nulling_residual", "out[1] = -geom[5]*_x23",
+   "out[1] = geom[5]*_x23", "sign: a term of dG/dalpha (Newton/bracketing of eq. 61)", [T_DYN, T_EXACT])
+GX = "generated/exact.py"
+_g("gen-quartic-a0-factor", GX, "quartic_coefficients", "out[0] = _x0*_x1", "out[0] = 1.1*_x0*_x1",
+   "factor: a_0 = s0^2 theta0'^2 x 1.1", [T_EXACT])
+_g("gen-quartic-a2-factor", GX, "quartic_coefficients", "- 5.0*_x1*_x9", "- 4.0*_x1*_x9",
+   "factor: a term of a_2", [T_EXACT])
+_g("gen-energy-potential-sign", GX, "energy_Lp", "- k[0]*(((1.0/2.0))*_x20*_x20*k[1] + _x20*k[2])",
+   "+ k[0]*(((1.0/2.0))*_x20*_x20*k[1] + _x20*k[2])", "sign: V(u) in E = T + V", [T_EXACT, T_PROP])
+_g("gen-potential-swap", GX, "potential_fully_lit", "return -k[0]*(k[2]*u + ((1.0/2.0))*k[1]*u*u)",
+   "return -k[0]*(k[1]*u + ((1.0/2.0))*k[2]*u*u)", "swap: k1 and k0 in V(u)", [T_PROP, T_EXACT])
+_g("gen-k-gradient-factor", GX, "torque_coefficient_gradients", "out[2] = _x18*(-geom[4]*_x25",
+   "out[2] = 1.01*_x18*(-geom[4]*_x25", "factor: dk1/dh x 1.01", [T_EXACT])
+GG = "generated/general_body.py"
+_g("gen-general-accel-sign", GG, "accel_general", "out[2] = K[2]*_x42", "out[2] = -K[2]*_x42",
+   "sign: K_z in psi'' (any body)", [T_GB])
+_g("gen-general-rhs-drop", GG, "rhs_general", "out[3] = -p[0]*_x10*_x25 - p[0]*_x30*_x8",
+   "out[3] = -p[0]*_x10*_x25", "drop: a term of phi'' (any body)", [T_GB])
+_g("gen-general-invariants-swap", GG, "invariants_general", "out[1] = _x5", "out[1] = _x4",
+   "swap: Omega_y reported as Omega_x", [T_GB])
+GQ = "generated/quaternion.py"
+_g("gen-quat-kinematics-sign", GQ, "rhs_quat", "out[1] = ((1.0/2.0))*(y[4]*y[0] - y[5]*y[3]",
+   "out[1] = ((1.0/2.0))*(y[4]*y[0] + y[5]*y[3]", "sign: q' = q (x) omega / 2, q1 row", [T_Q, T_GB])
+_g("gen-quat-euler-eq-swap", GQ, "rhs_quat", "out[6] = p[0]*y[5]*_x23 - _x0*_x23",
+   "out[6] = p[1]*y[5]*_x23 - _x0*_x23", "swap: I_x -> I_y in Omega_z'", [T_Q, T_GB])
+_g("gen-quat-body-direction-factor", GQ, "body_direction_quat", "+ _x14*(-_x1 + 2.0*q[1]*q[2])",
+   "+ _x14*(-_x1 + 2.1*q[1]*q[2])", "factor: a rotation-matrix entry of R(q)", [T_Q])
+_g("gen-quat-to-euler-swap", GQ, "quat_to_euler", "out[0] = math.atan2(_x3*_x8, -_x10*_x8)",
+   "out[0] = math.atan2(-_x10*_x8, _x3*_x8)", "swap: atan2 arguments of phi", [T_Q])
+_g("gen-rates-to-omega-sign", GQ, "rates_to_omega", "out[1] = -y[4]*_x1 + _x0*_x2",
+   "out[1] = y[4]*_x1 + _x0*_x2", "sign: theta' term of Omega_y (eq. 14)", [T_Q])
+_g("gen-omega-to-rates-sign", GQ, "omega_to_rates", "out[1] = omega[0]*_x2 - omega[1]*_x0",
+   "out[1] = omega[0]*_x2 + omega[1]*_x0", "sign: eq. 14 inverted, theta'", [T_Q])
+_g("gen-invariants-quat-factor", GQ, "invariants_quat", "+ ((1.0/2.0))*inertia3[2]*_x2",
+   "+ inertia3[2]*_x2", "factor: I_z Omega_z^2/2 -> I_z Omega_z^2", [T_Q, T_GB])
+GI = "generated/instrument.py"
+_g("gen-spin-axis-sign", GI, "spin_axis", "out[1] = -_x0*math.cos(angles[0])",
+   "out[1] = _x0*math.cos(angles[0])", "sign: spin axis Y component", [T_INS])
+_g("gen-scan-phase-sign", GI, "scan_phase", "out[1] = -_x0 + angles[2]", "out[1] = _x0 + angles[2]",
+   "sign: the following viewport's phase", [T_INS])
+_g("gen-transit-functions-swap", GI, "transit_functions", "- star[0]*(_x6 + _x7*_x9)",
+   "- star[1]*(_x6 + _x7*_x9)", "swap: star component in g_1", [T_INS])
+_g("gen-star-direction-swap", GI, "star_direction", "out[0] = _x0*math.sin(lonlat[0])",
+   "out[0] = _x0*math.cos(lonlat[0])", "swap: sin -> cos of the longitude", [T_INS])
+_g("gen-angle-between-swap", GI, "angle_between", "return math.atan2(math.sqrt(",
+   "return math.atan2(0.5*math.sqrt(", "factor: |u x v| / 2 in the angle", [T_INS])
+GL = "generated/linear_response.py"
+_g("gen-jacobian-entry-factor", GL, "jacobian_symtop", "out[3] = 1.0", "out[3] = 1.01",
+   "factor: d phi'/d phi' = 1 -> 1.01", [T_LR])
+_g("gen-attitude-jacobian-factor", GL, "attitude_error_jacobian", "out[1] = 1.0", "out[1] = -1.0",
+   "sign: an entry of the attitude error's Jacobian", [T_LR])
+GP = "generated/partly_lit.py"
+_g("gen-shadow-arc-sign", GP, "shadow_arc", "out[2] = -_x1/math.pi + 1.0", "out[2] = _x1/math.pi",
+   "sign: the lit fraction 1 - gamma_d/pi -> gamma_d/pi", [T_PL])
+_g("gen-partial-lit-fraction-factor", GP, "torque_cone_partial", "_x60 = _x33*(-math.atan2(_x42, -_x8)/math.pi + 1.0)",
+   "_x60 = _x33*(-math.atan2(_x42, -_x8)/math.pi + 1.01)", "factor: the specular part's lit fraction",
+   [T_PL])
+_g("gen-partial-rhs-theta-sign", GP, "rhs_symtop_any", "- y[5]*_x85 - _x6*_x80*_x82",
+   "- y[5]*_x85 + _x6*_x80*_x82", "sign: the torque term of theta'' (any lit fraction)", [T_PL])
+GSC = "generated/scaled_state.py"
+_g("gen-scaled-rhs-sign", GSC, "rhs_scaled", "out[5] = y[4]*_x14 - _x13*_x3", "out[5] = y[4]*_x14 + _x13*_x3",
+   "sign: u'' in the scaled state", [T_SC])
+_g("gen-scaled-to-plain-sign", GSC, "to_plain", "out[2] = w[1]*t + y[2]", "out[2] = -w[1]*t + y[2]",
+   "sign: psi = u + W_psi t", [T_SC])
+_g("gen-spin-mean-rate-sign", GSC, "spin_mean_rate", "return Omega_z - W_phi*math.cos(theta)",
+   "return Omega_z + W_phi*math.cos(theta)", "sign: W_psi = Omega_z - W_phi cos(theta)", [T_SC, T_TAY])
+GL2 = "generated/sunline.py"
+_g("gen-sunline-pressure-drop", GL2, "rhs_symtop_sunline", "p[5]*_x24*_x44*_x45*_x51",
+   "p[5]*_x44*_x45*_x51", "drop: (1 AU/r)^2 in phi''s torque term", [T_SUN, T_REF])
+_g("gen-orbit-scale-exponent", GL2, "orbit_state", "out[4] = _x38", "out[4] = 1.0/_x38",
+   "exponent: (1 AU/r)^2 -> (r/1 AU)^2 in orbit_state", [T_SUN])
+_g("gen-sunline-accel-rate-sign", GL2, "accel_symtop_sunline", "+ y[4]*_x1*lam_rates[0]*(_x7 + 1.0)",
+   "- y[4]*_x1*lam_rates[0]*(_x7 + 1.0)", "sign: lambda' Coriolis-like term of phi''", [T_SUN])
+_g("gen-sunline-invariants-factor", GL2, "invariants_sunline", "out[1] = ((1.0/2.0))*inertia[1]*_x5",
+   "out[1] = inertia[1]*_x5", "factor: I_z Omega_z^2/2 in the Sun-line energy", [T_SUN])
+_g("gen-sunline-precession-shift-factor", GL2, "precession_rate_sunline", "_x39 = 1.0/_x6", "_x39 = 1.1/_x6",
+   "factor: the first-order shift x 1.1", [T_SUN])
+GT = "generated/taylor_scaled.py"
+_g("gen-taylor-alpha-trig-swap", GT, "alpha_trig", "out[0] = math.sin(geom[3])", "out[0] = math.cos(geom[3])",
+   "swap: sin(alpha) -> cos(alpha) in the Taylor lit margin", [T_TAY])
+_g("gen-taylor-z-constant-factor", GT, "taylor_scaled_z", "_c5 = 2.0*p[0]", "_c5 = 2.1*p[0]",
+   "factor: a constant of the Taylor recurrences", [T_TAY])
+_g("gen-dop853-weight-factor", "generated/dop853_kernels.py", "step_stages_6",
+   "y_new[3] = y[3] + ((((0.054293734116568765 * k0[3]", "y_new[3] = y[3] + ((((0.05429373 * k0[3]",
+   "factor: one weight of the 6-state DOP853 step to 7 digits", [T_INT])
+_g("gen-dop853-7-weight-factor", "generated/dop853_kernels.py", "step_stages_7",
+   "y_new[4] = y[4] + ((((0.054293734116568765 * k0[4]", "y_new[4] = y[4] + ((((0.05429 * k0[4]",
+   "factor: one weight of the 7-state DOP853 step (quaternion state)", [T_INT, T_Q])
+
+# ------------------------------------------------------------------------------- runtime
+RX = "symtop_gen/models/exact.py"
+_r("exact-theta-rate-sign", RX, "dth = -dxdu * nu / s", "dth = dxdu * nu / s",
+   "sign: theta' of the exact solution", [T_EXACT])
+_r("exact-one-root-factor", RX, "den = (1.0 - cn) + rho * (1.0 + cn)", "den = (1.0 - cn) + 1.01 * rho * (1.0 + cn)",
+   "factor: one-real-root branch's denominator, rho x 1.01", [T_EXACT])
+_r("exact-one-root-rate-drop", RX, "2.0 * rho * D * sn * dn / (den * den)", "2.0 * D * sn * dn / (den * den)",
+   "drop: rho in dx/du of the one-real-root branch", [T_EXACT])
+_r("exact-three-root-swap", RX, "den = 1.0 - z3 * cn * cn", "den = 1.0 - z3 * sn * sn",
+   "swap: cn -> sn in the three-real-roots branch", [T_EXACT])
+_r("exact-sin2-sign", RX, "one_m_c2 = pr[I_S0SQ] - 2.0 * c0 * x - x * x",
+   "one_m_c2 = pr[I_S0SQ] - 2.0 * c0 * x + x * x", "sign: 1 - c^2 = s0^2 - 2 c0 x - x^2", [T_EXACT])
+_r("exact-psi-rate-sign", RX, "return dphi, pr[I_W3] - (c0 + x) * dphi",
+   "return dphi, pr[I_W3] + (c0 + x) * dphi", "sign: psi' = Omega_z - c phi'", [T_EXACT])
+_r("exact-landen-sign", RX, "phi = (math.asin(t) + phi) / 2.0", "phi = (math.asin(t) - phi) / 2.0",
+   "sign: descending Landen sweep of the Jacobi functions", [T_EXACT], scope="ellpj")
+_r("exact-carlson-rj-factor", RX, "3.0 / 22.0, 3.0 / 26.0", "3.0 / 22.0, 3.0 / 25.0",
+   "factor: a coefficient of Carlson's R_J series", [T_EXACT])
+RS = "symtop_gen/models/shield.py"
+_r("partly-lit-potential-jacobian", RS, "acc += wi / 2 * (out[1] / q) * 2 * sq",
+   "acc += wi / 2 * (out[1] / q) * sq", "drop: the factor 2 s of du = 2 (u - u_b) s ds", [T_PL, T_PROP])
+_r("partly-lit-potential-substitution", RS, "uu = ub + (u - ub) * sq * sq", "uu = ub + (u - ub) * sq",
+   "exponent: u = u_b + (u - u_b) s^2 -> s", [T_PL, T_PROP])
+_r("partly-lit-potential-sign", RS, "return v - acc * (u - ub)", "return v + acc * (u - ub)",
+   "sign: V(u) = V(u_b) - int k du", [T_PL, T_PROP])
+RP = "symtop_gen/environment/pressure.py"
+_r("pressure-inverse-square", RP, "P = self.P_1au * np.maximum(1.0 + delta, 0.0) / r**2",
+   "P = self.P_1au * np.maximum(1.0 + delta, 0.0) * r**2", "exponent: P (1 AU/r)^2 -> P (r/1 AU)^2",
+   [T_FLD, T_MF])
+_r("pressure-wind-speed-exponent", RP, "(speed_rel**2 if self.use_relative_speed else V**2)",
+   "(speed_rel**3 / V if self.use_relative_speed else V**2)", "exponent: m N v^2 -> m N v^3/V",
+   [T_FLD, T_MF])
+_r("pressure-aberration-sign", RP, "v_rel[:, 0] += self.v_orb", "v_rel[:, 0] -= self.v_orb",
+   "sign: the wind's aberration by the orbital speed", [T_FLD, T_MF])
+_r("pressure-kepler-distance", RP, "res.flat[i] = a_au / math.sqrt(st[4])", "res.flat[i] = a_au * math.sqrt(st[4])",
+   "exponent: r/a = 1/sqrt((a/r)^2) -> sqrt", [T_FLD, T_MF])
+RD = "symtop_gen/design.py"
+_r("design-sensitivity-index", RD, "float(dTdk[0] * grad[i] + dTdk[1] * grad[6 + i])",
+   "float(dTdk[0] * grad[i] + dTdk[1] * grad[i])", "swap: dk0/dg -> dk1/dg in the period sensitivity",
+   [T_EXACT])
+_r("design-sensitivity-inertia-step", RD, "period(sc_=sc.replace(**{name: v - h}))) / (2 * h)",
+   "period(sc_=sc.replace(**{name: v - h}))) / h", "factor: central difference / (2h) -> / h (I_xy, I_z)",
+   [T_EXACT])
+_r("design-tolerance-rss", RD, "fraction * T / (abs(sens[k]) * math.sqrt(n))",
+   "fraction * T / (abs(sens[k]) * n)", "exponent: equal-share RSS tolerance / sqrt(n) -> / n", [T_EXACT])
+_r("design-cone-angle-period", RD, "want = flat_sense * 2 * math.pi / T", "want = flat_sense * math.pi / T",
+   "factor: 2 pi / T -> pi / T in cone_angle_for", [T_EXACT])
+
+MUTANTS = D + G + R
