@@ -83,6 +83,7 @@ def prepare_tree(tree):
         "-e", "*.nbc", "-e", "build", "-e", "*.egg-info"], cwd=tree)
     changed = sh(["git", "diff", "--name-only", "HEAD"], cwd=ROOT).stdout.split()
     untracked = sh(["git", "ls-files", "--others", "--exclude-standard"], cwd=ROOT).stdout.split()
+    untracked = [u for u in untracked if not any(part.startswith(".") for part in Path(u).parts)]
     for rel in changed + untracked:
         src, dst = ROOT / rel, tree / rel
         if src.exists():
@@ -266,7 +267,7 @@ class Journal:
         return True
 
 
-FAIL_RE = re.compile(r"^(?:FAILED|ERROR) (\S+)", re.M)
+FAIL_RE = re.compile(r"^(?:FAILED|ERROR) (.+?)(?: - .*)?$", re.M)
 
 
 def run_pytest(tree, files, env, timeout):
