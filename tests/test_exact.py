@@ -108,6 +108,44 @@ def test_against_compiled_dop853(name):
     assert np.max(np.abs(ex.state(0.0)[:, 0] - y0)) < 1e-15
 
 
+def _samples_between_turning_points(ex, n_periods=(0, 3, 8, 11)):
+    """Times where |theta'| is at least 60 % of its largest value over a nutation period (away
+    from the turning points, where theta' = 0 and a wrong theta' would not show), in the
+    periods n_periods."""
+    T = ex.nutation_period
+    tau = np.linspace(0.0, T, 401)[:-1]
+    dth = ex.state(tau)[4]
+    big = tau[np.abs(dth) >= 0.6 * np.max(np.abs(dth))]
+    picks = big[[0, len(big) // 3, (2 * len(big)) // 3, -1]]
+    return np.sort(np.array([p + k * T for p, k in zip(picks, n_periods)])), np.max(np.abs(dth))
+
+
+# measured worst (the integrator's error, rtol 1e-13), nutations crossing alpha and the slow top /
+# the others: angles 3.2e-10 / 6.3e-13 rad, theta' 9.8e-9 / 2.4e-9 of its amplitude, phi' and
+# psi' 4.4e-13 / 4.4e-15 rad/s; limits 3e-9 / 6e-12 rad, 1e-7 / 2.5e-8 amplitudes, 5e-12 /
+# 5e-14 rad/s (margins 9-11x)
+LIMITS_WIDE = (3e-9, 1e-7, 5e-12)
+LIMITS = (6e-12, 2.5e-8, 5e-14)
+@pytest.mark.parametrize("name", [n for n in CASES if n != "torque-free"] + ["big crossing"])
+def test_state_and_rates_between_turning_points(name):
+    """The exact state against the compiled DOP853 (rtol 1e-13) at times where theta' is large
+    (>= 60 % of its amplitude, every case including those started at rest, whose samples at
+    multiples of the period are all turning points): phi, theta, psi and all three rates.  A
+    wrong sign of theta' would be off by >= 1.2 amplitudes, 1e7 times the limit."""
+    sc, y0, p, P = BIG_CROSSING if name == "big crossing" else CASES[name]
+    ex = st.exact_motion(sc, y0, p, P)
+    tt, amp = _samples_between_turning_points(ex)
+    r = st.simulate(sc, y0, tt[-1], p, P, rtol=1e-13, atol=1e-15, t_eval=tt)
+    assert r.status == 0
+    ye = ex.state(tt)
+    assert np.all(np.abs(ye[4]) >= 0.6 * amp) and amp > 0
+    d = np.abs(ye - r.y)
+    lim = LIMITS_WIDE if ex.regime == "crossing" or name.startswith("slow") else LIMITS
+    assert np.max(d[:3]) < lim[0], (name, d.max(axis=1))
+    assert np.max(d[4]) < lim[1] * amp, (name, d[4].max() / amp)
+    assert np.max(d[[3, 5]]) < lim[2], (name, d.max(axis=1))
+
+
 def test_against_taylor_reference_10_days():
     sc, y0, p, P = CASES["fame, axis at rest"]
     ex = st.exact_motion(sc, y0, p, P)
