@@ -56,14 +56,35 @@ def test_asymmetric_body_torque_free_invariants_and_quaternion_agreement(fame):
     assert np.ptp(wz) > 1e-9 * abs(wz[0])
 
 
-def test_asymmetric_body_with_torque_runs(fame):
+def test_asymmetric_body_with_torque_keeps_its_integrals(fame):
+    """An asymmetric body under the shield torque, p_hat fixed: E = T + V(u) and L . p_hat are
+    integrals for any rigid body (K = -V'(u) z_hat x p_hat does work -dV/dt and has no component
+    along p_hat), checked along the run from the body's own invariants_general.  Measured over
+    the day: E drift 1.6e-13 of E (1.4e-10 of V; limit 2e-12 of E, margin 12x), L . p_hat
+    drift 1.3e-10 of itself (limit 1e-9, margin 7x); the Sun angle stays within 9.5e-4 rad of
+    the symmetric top's (the unequal transverse moments' nutation; limit 3e-3, margin 3x)."""
+    from symtop_gen.generated import exact as GE
+    from symtop_gen.generated import general_body as GG
+    from symtop_gen.generated import shield_torque as GS
     sc, y0, p, P, w = fame
     body = st.GeneralSpacecraft.from_spacecraft(sc, I_x=100.0, I_y=118.0)
-    r = st.simulate_general(body, y0, 86400.0, p, P)
-    assert r.status == 0 and np.all(np.isfinite(r.y_final))
-    rs = st.simulate(sc, y0, 86400.0, p, P)
-    # the Sun angle stays near 35 deg; nearby the symmetric top's
-    assert abs(r.y_final[1] - rs.y_final[1]) < 0.05
+    t = np.linspace(0.0, 86400.0, 49)
+    r = st.simulate_general(body, y0, 86400.0, p, P, t_eval=t)
+    assert r.status == 0 and np.all(np.isfinite(r.y))
+    rs = st.simulate(sc, y0, 86400.0, p, P, t_eval=t)
+    assert np.max(np.abs(r.y[1] - rs.y[1])) < 3e-3
+    k = np.empty(2)
+    GS.torque_coefficients(sc.geom, k)
+    kk = np.array([P, k[0], k[1]])
+    inv = np.empty(8)
+    E, Lp = [], []
+    for y in r.y.T:
+        GG.invariants_general(y, np.array([100.0, 118.0, sc.I_z]), inv)
+        E.append(inv[3] + GE.potential_fully_lit(st.body_direction(*y[:3], p)[2], kk))
+        Lp.append(inv[5:8] @ p)
+    E, Lp = np.array(E), np.array(Lp)
+    assert np.max(np.abs(E - E[0])) < 2e-12 * abs(E[0])
+    assert np.max(np.abs(Lp - Lp[0])) < 1e-9 * abs(Lp[0])
 
 
 @pytest.mark.parametrize("kw, name", [

@@ -28,7 +28,7 @@ def test_generated_rhs_is_the_plain_rhs_in_scaled_variables(fame):
         fs, fp = np.empty(6), np.empty(6)
         GX.rhs_scaled(t, ys, np.concatenate([pv[:N_P], W]), fs)
         GR.rhs_symtop(t, yp, pv, fp)
-        np.testing.assert_allclose(fs[3:], fp[3:], rtol=1e-6, atol=1e-22)
+        np.testing.assert_allclose(fs[3:], fp[3:], rtol=3e-14, atol=0)   # measured 1.5e-15, margin 20x
         np.testing.assert_allclose(fs[:3] + [W[0], 0, W[1]], fp[:3], rtol=1e-12, atol=0)
 
 
