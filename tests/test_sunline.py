@@ -152,7 +152,9 @@ def test_kepler_run_differs_from_circular(fame):
     rc = st.simulate_sunline(sc, y0, T, p, P)
     rk = st.simulate_sunline(sc, y0, T, p, P, orbit="kepler")     # perihelion: more pressure
     assert rc.success and rk.success
-    assert rk.y_final[0] != rc.y_final[0]
+    # signed: the node runs ahead near perihelion (sized in tests/test_references.py,
+    # test_sunline_precession_modulation_follows_the_orbit)
+    assert rk.y_final[0] - rc.y_final[0] > 0
 
 
 # ------------------------------------------------------------------ validation

@@ -224,7 +224,16 @@ def main(argv=None):
             record(name, value, limit, ok)
     lines += ["## Numerical checks", ""] + num + ["", "The precession bound is 3 |Omega_phi / ((1 - beta) "
               "Omega_psi)|: the fast-top result (eq 57) drops terms of relative order "
-              "Omega_phi/Omega_psi.", "", f"Elapsed: {time.time() - t0:.0f} s."]
+              "Omega_phi/Omega_psi.", ""]
+    print("== independent references of the generated modules (tests that compare against them)")
+    from symtop_gen.verify.references import table_markdown as references_table
+    t3 = references_table()
+    print(t3)
+    lines += ["## Independent references", "", "What each generated module is checked against "
+              "by the test suite, built without the derive/ code that produced it "
+              "(symtop_gen/verify/references.py; the mutation run, docs/reference/mutations.md, "
+              "shows which tests catch a wrong formula):", "", t3, "",
+              f"Elapsed: {time.time() - t0:.0f} s."]
     out = Path(args.out) / "check_report.md"
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text("\n".join(lines) + "\n")

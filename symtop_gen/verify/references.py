@@ -1,0 +1,132 @@
+"""What each generated module is checked against: one place, printed by `make check`.
+
+For every module of generated/ (derive/registry.py GENERATED): the independent references --
+each built without the derive/ code that produced the module (a quadrature written from the
+physics, another library, a closed form of the literature, a conservation law, a second
+derivation route) -- and the test node that compares against it.  tests/test_references.py
+holds the table to the registry (every module has an entry) and to the tests (every named test
+exists).  The mutation run (`make mutate`, docs/reference/mutations.md) shows which of these
+tests catch a wrong formula.
+"""
+
+#: {generated module: [(reference, test node id)]}
+REFERENCES = {
+    "constants": [
+        ("SciPy's CODATA / IAU constants and the memo's numbers (f_Sun, wind N, V, V_orb)",
+         "tests/test_references.py::test_constants_against_scipy_codata_and_the_memo"),
+    ],
+    "shield_torque": [
+        ("surface-force quadrature written in the test (specular + Lambertian + absorbed, "
+         "complex-step surface normals), every optics option on",
+         "tests/test_references.py::test_k1_u_plus_k0_against_torque_and_quadrature"),
+        ("the same quadrature: k0 as the diffuse-cone change of the torque",
+         "tests/test_references.py::test_k0_is_the_diffuse_cone_term_of_the_quadrature"),
+        ("SciPy's Rotation ('ZXZ') for body_direction",
+         "tests/test_references.py::test_euler_matrix_is_scipy_rotation"),
+        ("make check's 2-D quadrature of r x dF (symtop_gen/verify/check.py)",
+         "tests/test_torques.py::test_generated_torque_matches_quadrature"),
+    ],
+    "symtop_rhs": [
+        ("Euler's equations I w' + w x I w = K with w from rotation matrices and K from the "
+         "surface quadrature", "tests/test_references.py::"
+         "test_accelerations_satisfy_eulers_equations_with_the_quadrature_torque"),
+        ("SciPy's DOP853 on the same equations (the integrator, not the formulas)",
+         "tests/test_dynamics.py::test_compiled_agrees_with_scipy"),
+    ],
+    "invariants": [
+        ("T = w.I w/2, |I w|, R^T I w with w from rotation matrices", "tests/test_references.py::"
+         "test_accelerations_satisfy_eulers_equations_with_the_quadrature_torque"),
+    ],
+    "precession": [
+        ("the exact mean precession rate of the full equations (a second route to eq. 57: "
+         "the solution, not the fast-top expansion)",
+         "tests/test_exact.py::test_mean_rate_against_eq57"),
+        ("the integrated equations of motion (30 days)",
+         "tests/test_dynamics.py::test_mean_precession_matches_eq57"),
+        ("the nulling angle stops the integrated precession",
+         "tests/test_dynamics.py::test_nulling_angle_stops_precession"),
+    ],
+    "instrument": [
+        ("a star placed on the scan circle at a known phase (geometry built in the test)",
+         "tests/test_instrument.py::test_transit_of_star_on_scan_circle_at_known_phase"),
+        ("round trip longitude/latitude -> unit vector -> longitude/latitude",
+         "tests/test_instrument.py::test_ecliptic_round_trip"),
+    ],
+    "partly_lit": [
+        ("Romberg quadrature of the lit part of the cone",
+         "tests/test_partly_lit.py::test_vs_romberg_quadrature"),
+        ("continuity with the fully lit closed form (the fully lit side's own step)",
+         "tests/test_properties.py::test_torque_continuous_across_the_lit_boundary"),
+    ],
+    "scaled_state": [
+        ("the plain equations of motion in the scaled variables (chain rule, numerically)",
+         "tests/test_scaled.py::test_generated_rhs_is_the_plain_rhs_in_scaled_variables"),
+        ("st.simulate on the plain state", "tests/test_scaled.py::test_agrees_with_simulate"),
+    ],
+    "sunline": [
+        ("Kepler's equation solved by SciPy (brentq): E, lambda', lambda'', (a/r)^2",
+         "tests/test_sunline.py::test_orbit_state_against_kepler"),
+        ("(1 AU/r)^2 = 1/(1 -+ e)^2 at perihelion / aphelion and st.torque at 1 AU",
+         "tests/test_references.py::test_sunline_pressure_is_inverse_square_of_the_distance"),
+        ("the circular-orbit motion on the clock int (a/r)^2 dt (Kepler's second law)",
+         "tests/test_references.py::test_sunline_precession_modulation_follows_the_orbit"),
+        ("inertial L conserved without torque (rotated by lambda about Y)",
+         "tests/test_sunline.py::test_torque_free_momentum_fixed_inertially"),
+    ],
+    "general_body": [
+        ("Euler's equations with unequal moments and the quadrature torque",
+         "tests/test_references.py::"
+         "test_accelerations_satisfy_eulers_equations_with_the_quadrature_torque"),
+        ("E = T + V and L.p conserved for any rigid body under the shield torque",
+         "tests/test_general_body.py::test_asymmetric_body_with_torque_keeps_its_integrals"),
+    ],
+    "quaternion": [
+        ("SciPy's Rotation.from_quat, complex-step R', Euler's equations with the quadrature "
+         "torque", "tests/test_references.py::"
+         "test_quaternion_module_against_scipy_rotation_and_eulers_equations"),
+        ("the Euler-angle formulation (a second derivation route)",
+         "tests/test_quaternion.py::test_quaternion_agrees_with_euler_fame"),
+    ],
+    "taylor_scaled": [
+        ("the compiled DOP853 on the scaled state (another method)",
+         "tests/test_taylor.py::test_agrees_with_simulate_scaled"),
+        ("SymPy's series of the solution (differentiation, not recurrences)",
+         "tests/test_taylor.py::test_kernel_reproduces_the_sympy_series"),
+    ],
+    "taylor_unrolled": [
+        ("the looped recurrences (an independently emitted form)",
+         "tests/test_taylor.py::test_unrolled_kernels_are_the_looped_ones"),
+        ("the compiled DOP853 on the scaled state",
+         "tests/test_taylor.py::test_agrees_with_simulate_scaled"),
+    ],
+    "exact": [
+        ("the compiled DOP853 on the equations of motion, theta' where it is large",
+         "tests/test_exact.py::test_state_and_rates_between_turning_points"),
+        ("mpmath's and SciPy's Jacobi functions and Carlson integrals (the runtime's)",
+         "tests/test_exact.py::test_jacobi_against_mpmath"),
+        ("finite differences of the exact period (design sensitivities)",
+         "tests/test_exact.py::test_period_sensitivities_against_finite_differences"),
+    ],
+    "dop853_kernels": [
+        ("SciPy's DOP853 tableau and steps", "tests/test_integrator.py::test_coefficients_identical_to_scipy"),
+        ("closed-form solutions (harmonic oscillator, Kepler e = 0.5)",
+         "tests/test_integrator.py::test_harmonic_oscillator_matches_scipy_and_exact"),
+    ],
+    "linear_response": [
+        ("finite differences of the right-hand side",
+         "tests/test_linear_response.py::test_emitted_jacobian_against_finite_differences"),
+        ("a Monte Carlo of the nonlinear equations",
+         "tests/test_linear_response.py::test_predicted_psd_against_a_small_monte_carlo"),
+        ("the instrument's transit times (attitude error along scan)",
+         "tests/test_linear_response.py::test_along_scan_error_is_the_timing_error_times_the_scan_rate"),
+    ],
+}
+
+
+def table_markdown():
+    """The mapping as a markdown table: module | reference | test."""
+    lines = ["| generated module | independent reference | test |", "|---|---|---|"]
+    for module, refs in REFERENCES.items():
+        for i, (ref, node) in enumerate(refs):
+            lines.append("| %s | %s | `%s` |" % (module if i == 0 else "", ref, node))
+    return "\n".join(lines)
