@@ -428,10 +428,14 @@ def main(argv=None):
     nb_env.pop("NUMBA_CACHE_DIR", None)
     nb_env["PYTHONHASHSEED"] = "0"
     nb_env["PYTHONDONTWRITEBYTECODE"] = "1"
+    def on_term(signum, frame):
+        raise KeyboardInterrupt
+
+    signal.signal(signal.SIGTERM, on_term)
     if not args.no_baseline:
         files = numerical_test_files(tree)
         print("baseline (unmutated) run of %d test files ..." % len(files), flush=True)
-        env = dict(nb_env, SYMTOP_GEN_CACHE_DIR=str(tree / ".cache-cores"))
+        env = dict(nb_env, SYMTOP_GEN_CACHE_DIR=str(tree / "build" / "cores"))
         ok, node, dt = run_pytest(tree, files, env, 3 * args.timeout)
         if not ok:
             print("the unmutated tree fails %s: fix that first" % node)
@@ -440,11 +444,6 @@ def main(argv=None):
     rows = read_rows(args.table) if args.merge else {}
     journal = Journal(JOURNAL)
     stop = {"flag": False}
-
-    def on_term(signum, frame):
-        raise KeyboardInterrupt
-
-    signal.signal(signal.SIGTERM, on_term)
     t_all = time.time()
     try:
         for i, m in enumerate(todo, 1):
