@@ -287,8 +287,8 @@ _r("exact-psi-rate-sign", RX, "return dphi, pr[I_W3] - (c0 + x) * dphi",
    "return dphi, pr[I_W3] + (c0 + x) * dphi", "sign: psi' = Omega_z - c phi'", [T_EXACT])
 _r("exact-landen-sign", RX, "phi = (math.asin(t) + phi) / 2.0", "phi = (math.asin(t) - phi) / 2.0",
    "sign: descending Landen sweep of the Jacobi functions", [T_EXACT], scope="ellpj")
-_r("exact-carlson-rj-factor", RX, "3.0 / 22.0, 3.0 / 26.0", "3.0 / 22.0, 3.0 / 25.0",
-   "factor: a coefficient of Carlson's R_J series", [T_EXACT])
+_r("exact-carlson-rj-factor", RX, "c1, c2, c3, c4 = 3.0 / 14.0,", "c1, c2, c3, c4 = 3.0 / 13.0,",
+   "factor: the first coefficient of Carlson's R_J series, 3/14 -> 3/13", [T_EXACT])
 RS = "symtop_gen/models/shield.py"
 _r("partly-lit-potential-jacobian", RS, "acc += wi / 2 * (out[1] / q) * 2 * sq",
    "acc += wi / 2 * (out[1] / q) * sq", "drop: the factor 2 s of du = 2 (u - u_b) s ds", [T_PL, T_PROP])

@@ -269,14 +269,23 @@ def test_period_sensitivities_against_finite_differences():
     sc = st.FAME
     th = st.FAME_SUN_ANGLE
     sens = design.precession_period_sensitivities(sc, th, W, MZ, P1)
-    for name, h in (("h", 1e-4), ("alpha", 1e-6), ("albedo_cone", 1e-5)):
+    for name, h in (("h", 1e-4), ("alpha", 1e-6), ("albedo_cone", 1e-5), ("albedo_top", 1e-5),
+                    ("I_xy", 1e-3), ("I_z", 1e-3)):
         v = getattr(sc, name)
         Tp = [2 * math.pi / abs(design.exact_precession_rate(sc.replace(**{name: v + s * h}),
                                                             th, W, MZ, P1)) for s in (1, -1)]
         fd = (Tp[0] - Tp[1]) / (2 * h)
         assert sens[name] == pytest.approx(fd, rel=1e-5), name
+    assert sens["T"] == pytest.approx(2 * math.pi / abs(design.exact_precession_rate(sc, th, W, MZ, P1)),
+                                      rel=1e-15)
+    # the tolerances hold the period to 1 %: one at a time |dT/dx| dx = 0.01 T, and the
+    # equal shares combined in quadrature sqrt(sum (dT/dx dx)^2) = 0.01 T
     tol = design.period_tolerances(sens)
     assert set(tol) == set(design.SENSITIVITY_PARAMS)
+    one = [abs(sens[k]) * tol[k][0] for k in tol if sens[k]]
+    assert np.allclose(one, 0.01 * sens["T"], rtol=1e-14)
+    rss = math.sqrt(sum((sens[k] * tol[k][1]) ** 2 for k in tol if sens[k]))
+    assert rss == pytest.approx(0.01 * sens["T"], rel=1e-14)
 
 
 # ---------------------------------------------------------------------------- nulling at pi/2

@@ -27,7 +27,7 @@ N_ORB = 2 * math.pi / SIDEREAL_YEAR
 
 
 # ------------------------------------------------------------------ surface-force quadrature
-def surface_torque(sc, pb, P, n_r=12, n_g=192):
+def surface_torque(sc, pb, P, n_r=12, n_g=192, surfaces=("cone", "top")):
     """Torque (body frame, N m) of pressure P flowing along the body-frame unit vector pb on the
     shield (a cone frustum from radius a at height h outwards to radius b, half-opening alpha)
     and its flat top (a disk of radius a at height h), by quadrature of r x dF.
@@ -52,8 +52,10 @@ def surface_torque(sc, pb, P, n_r=12, n_g=192):
         return np.stack([R * np.cos(g), R * np.sin(g), sc.h + 0 * R * g], -1)
 
     K = np.zeros(3)
-    for surf, r0, r1, A, Dl in ((cone, sc.a, sc.b, sc.albedo_cone, sc.diffuse_cone),
-                                (disk, 0.0, sc.a, sc.albedo_top, sc.diffuse_top)):
+    for name, surf, r0, r1, A, Dl in (("cone", cone, sc.a, sc.b, sc.albedo_cone, sc.diffuse_cone),
+                                      ("top", disk, 0.0, sc.a, sc.albedo_top, sc.diffuse_top)):
+        if name not in surfaces:
+            continue
         R = 0.5 * (r1 - r0) * xg + 0.5 * (r1 + r0)
         wR = 0.5 * (r1 - r0) * wg
         RR, GG = np.meshgrid(R, gam, indexing="ij")
@@ -151,6 +153,35 @@ def test_k0_is_the_diffuse_cone_term_of_the_quadrature():
     dg = (k[0] - k00[0]) * pb[2] + (k[1] - k00[1])
     assert dq == pytest.approx(dg, rel=1e-13)
     assert k[0] == k00[0] and abs(k[1] - k00[1]) == pytest.approx(abs(dg), rel=1e-15)
+
+
+def test_G_parts_and_nulling_residual_against_the_quadrature():
+    """memo eq. (54): the specular torque scalar of each surface is k = I_xy G g0, g0 = -p_z, so
+    G_C and G_T (generated G_parts) are the quadrature's cone and top torques divided by
+    I_xy (-p_z) (z_hat x p_body); eq. (61)'s residual is G I_xy sin(alpha) / (pi P) and its
+    derivative is the central difference of the residual in alpha.  Measured 3.7e-15, 6.7e-16
+    and 5.2e-11 relative (limits 1e-13, 1e-13, 1e-9: margins 27x, 150x, 19x)."""
+    from symtop_gen.generated import precession as GP
+    rng = np.random.default_rng(31)
+    G = np.empty(2)
+    res, res_p, res_m = np.empty(2), np.empty(2), np.empty(2)
+    for _ in range(6):
+        sc, ang, p, pb = random_optics_case(rng)
+        sc = sc.replace(diffuse_cone=0.0, diffuse_top=0.0)
+        GS.G_parts(sc.geom, sc.inertia, P1, G)
+        zxp_y = pb[0]
+        for i, part in enumerate(("cone", "top")):
+            kq = surface_torque(sc, pb, P1, surfaces=(part,))[1] / zxp_y
+            assert G[i] == pytest.approx(kq / (sc.I_xy * -pb[2]), rel=1e-13), part
+        geom = sc.geom[:6]
+        GP.nulling_residual(sc.alpha, geom, res)
+        assert res[0] == pytest.approx(G.sum() * sc.I_xy * math.sin(sc.alpha) / (math.pi * P1),
+                                       rel=1e-13)
+        h = 1e-5
+        GP.nulling_residual(sc.alpha + h, geom, res_p)
+        GP.nulling_residual(sc.alpha - h, geom, res_m)
+        fd = (res_p[0] - res_m[0]) / (2 * h)
+        assert res[1] == pytest.approx(fd, rel=1e-9)
 
 
 # ------------------------------------------------------------------ Kepler orbit and pressure
@@ -405,3 +436,69 @@ def test_constants_against_scipy_codata_and_the_memo():
     assert C.RADIATION_PRESSURE_1AU == pytest.approx(1.3533e6 * 1e-3 / sc_.c, rel=1e-15)
     assert C.WIND_PRESSURE_MEMO == pytest.approx(C.PROTON_MASS * 1e7 * 4e5 ** 2, rel=1e-15)
     assert C.WIND_ABERRATION_MEMO == pytest.approx(math.atan(29.78 / 400), rel=1e-15)
+
+
+def test_invariants_of_the_other_formulations_against_rotation_matrices():
+    """invariants_general, invariants_quat and invariants_sunline against w from the rotation
+    matrices (-R' R^T, complex step): (w, T = w.I w/2, |I w|, L_ref = R^T I w); the Sun-line
+    body rate adds R (0, lambda', 0), the frame's turn about +Y.  Measured 1.0e-15 relative
+    at worst (limit 1e-13, margin 100x)."""
+    from symtop_gen.generated import general_body as GGB
+    from symtop_gen.generated import quaternion as GQ
+    rng = np.random.default_rng(41)
+    for _ in range(6):
+        ang = rng.uniform(0.2, 2.9, 3)
+        rates = rng.normal(scale=1e-3, size=3)
+        y = np.concatenate([ang, rates])
+        I = np.array([rng.uniform(50, 150), rng.uniform(50, 150), rng.uniform(50, 250)])
+        w = body_rate(ang, rates, np.zeros(3), 0.0)
+        R = euler_matrix(ang)
+        T, L = 0.5 * w @ (I * w), I * w
+        out = np.empty(8)
+        GGB.invariants_general(y, I, out)
+        ref = np.concatenate([w, [T, np.linalg.norm(L)], R.T @ L])
+        assert np.max(np.abs(out - ref) / np.maximum(np.abs(ref), 1e-30)) < 1e-13
+        q = np.empty(4)
+        GQ.euler_to_quat(ang, q)
+        oq = np.empty(6)
+        GQ.invariants_quat(np.concatenate([q, w]), I, oq)
+        refq = np.concatenate([[T, np.linalg.norm(L)], R.T @ L, [1.0]])
+        assert np.max(np.abs(oq - refq) / np.abs(refq)) < 1e-13
+        Is = np.array([I[0], I[2]])
+        dlam = 2e-7
+        ws = w + R @ np.array([0.0, dlam, 0.0])
+        Ls = np.array([I[0], I[0], I[2]]) * ws
+        os_ = np.empty(6)
+        GL.invariants_sunline(y, Is, dlam, os_)
+        refs = np.concatenate([[ws[2], 0.5 * ws @ Ls, np.linalg.norm(Ls)], R.T @ Ls])
+        assert np.max(np.abs(os_ - refs) / np.abs(refs)) < 1e-13
+
+
+def test_attitude_error_against_rotation_matrices_and_differences():
+    """generated attitude_error: the skew part's vee of N Rp^T R N^T (N = Rx(theta) Rz(phi), the
+    node frame) built from the rotation matrices above; attitude_error_jacobian against central
+    differences of attitude_error.  Measured 9e-17 and 1.5e-10 (limits 1e-14 and 1e-9: margins
+    100x, 7x; the difference quotient's round-off)."""
+    from symtop_gen.generated import linear_response as GLR
+    rng = np.random.default_rng(43)
+    for _ in range(6):
+        ang = rng.uniform(0.3, 2.8, 3)
+        angp = ang + rng.normal(scale=1e-3, size=3)
+        e = np.empty(3)
+        GLR.attitude_error(ang, angp, e)
+        N = _Rx(ang[1]) @ _Rz(ang[0])
+        Dn = N @ euler_matrix(angp).T @ euler_matrix(ang) @ N.T
+        A = (Dn - Dn.T) / 2
+        assert np.max(np.abs(e - [A[2, 1], A[0, 2], A[1, 0]])) < 1e-14
+        J = np.empty(9)
+        GLR.attitude_error_jacobian(ang, J)
+        h = 1e-6
+        fd = np.empty((3, 3))
+        for j in range(3):
+            ep, em = np.empty(3), np.empty(3)
+            d = np.zeros(3)
+            d[j] = h
+            GLR.attitude_error(ang, ang + d, ep)
+            GLR.attitude_error(ang, ang - d, em)
+            fd[:, j] = (ep - em) / (2 * h)
+        assert np.max(np.abs(J.reshape(3, 3) - fd)) < 1e-9

@@ -23,6 +23,9 @@ REFERENCES = {
          "tests/test_references.py::test_k0_is_the_diffuse_cone_term_of_the_quadrature"),
         ("SciPy's Rotation ('ZXZ') for body_direction",
          "tests/test_references.py::test_euler_matrix_is_scipy_rotation"),
+        ("the quadrature per surface for G_C, G_T (memo eq. 54) and eq. 61's residual, its "
+         "alpha-derivative by central differences",
+         "tests/test_references.py::test_G_parts_and_nulling_residual_against_the_quadrature"),
         ("make check's 2-D quadrature of r x dF (symtop_gen/verify/check.py)",
          "tests/test_torques.py::test_generated_torque_matches_quadrature"),
     ],
@@ -36,6 +39,8 @@ REFERENCES = {
     "invariants": [
         ("T = w.I w/2, |I w|, R^T I w with w from rotation matrices", "tests/test_references.py::"
          "test_accelerations_satisfy_eulers_equations_with_the_quadrature_torque"),
+        ("the same for invariants_general, invariants_quat, invariants_sunline (other modules)",
+         "tests/test_references.py::test_invariants_of_the_other_formulations_against_rotation_matrices"),
     ],
     "precession": [
         ("the exact mean precession rate of the full equations (a second route to eq. 57: "
@@ -43,6 +48,8 @@ REFERENCES = {
          "tests/test_exact.py::test_mean_rate_against_eq57"),
         ("the integrated equations of motion (30 days)",
          "tests/test_dynamics.py::test_mean_precession_matches_eq57"),
+        ("eq. 61's residual from the quadrature's G, its derivative by central differences",
+         "tests/test_references.py::test_G_parts_and_nulling_residual_against_the_quadrature"),
         ("the nulling angle stops the integrated precession",
          "tests/test_dynamics.py::test_nulling_angle_stops_precession"),
     ],
@@ -70,6 +77,8 @@ REFERENCES = {
          "tests/test_references.py::test_sunline_pressure_is_inverse_square_of_the_distance"),
         ("the circular-orbit motion on the clock int (a/r)^2 dt (Kepler's second law)",
          "tests/test_references.py::test_sunline_precession_modulation_follows_the_orbit"),
+        ("invariants_sunline: the body rate of the rotation matrices plus R (0, lambda', 0)",
+         "tests/test_references.py::test_invariants_of_the_other_formulations_against_rotation_matrices"),
         ("inertial L conserved without torque (rotated by lambda about Y)",
          "tests/test_sunline.py::test_torque_free_momentum_fixed_inertially"),
     ],
@@ -77,6 +86,8 @@ REFERENCES = {
         ("Euler's equations with unequal moments and the quadrature torque",
          "tests/test_references.py::"
          "test_accelerations_satisfy_eulers_equations_with_the_quadrature_torque"),
+        ("invariants_general against w from rotation matrices",
+         "tests/test_references.py::test_invariants_of_the_other_formulations_against_rotation_matrices"),
         ("E = T + V and L.p conserved for any rigid body under the shield torque",
          "tests/test_general_body.py::test_asymmetric_body_with_torque_keeps_its_integrals"),
     ],
@@ -115,6 +126,8 @@ REFERENCES = {
     "linear_response": [
         ("finite differences of the right-hand side",
          "tests/test_linear_response.py::test_emitted_jacobian_against_finite_differences"),
+        ("rotation matrices (the node frame's skew part) and central differences",
+         "tests/test_references.py::test_attitude_error_against_rotation_matrices_and_differences"),
         ("a Monte Carlo of the nonlinear equations",
          "tests/test_linear_response.py::test_predicted_psd_against_a_small_monte_carlo"),
         ("the instrument's transit times (attitude error along scan)",
