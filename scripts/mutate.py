@@ -61,6 +61,13 @@ EXCLUDED = {
     "tests/test_verify.py": "symbolic: make check's verdict rows",
 }
 
+#: single tests left out for the same reason: they run scripts or clusters, not formulas
+DESELECTED = {
+    "tests/test_ensembles.py::test_bench_quick_runs": "runs scripts/bench.py --quick",
+    "tests/test_fluctuations.py::test_dask_equals_local": "Dask cluster = local loop",
+    "tests/test_fluctuations.py::test_results_quick_smoke": "the results report's files",
+}
+
 DEFAULT_TREE = ROOT / "build" / "mutate" / "tree"
 JOURNAL = ROOT / "build" / "mutate" / "journal.json"
 DEFAULT_TABLE = ROOT / "docs" / "reference" / "mutations.md"
@@ -275,6 +282,9 @@ def run_pytest(tree, files, env, timeout):
     t0 = time.time()
     cmd = [str(tree / ".venv" / "bin" / "python"), "-m", "pytest", "-x", "-q", "-p",
            "no:cacheprovider", "-rfE", "--no-header"] + list(files)
+    for node in DESELECTED:
+        if node.split("::")[0] in files:
+            cmd += ["--deselect", node]
     try:
         r = subprocess.run(cmd, cwd=tree, env=env, text=True, capture_output=True,
                            timeout=timeout, start_new_session=True)
@@ -357,7 +367,7 @@ def write_table(path, rows, meta):
         "formulas; the numerical tests run against it (`pytest -x`, the mutant's likely killers "
         "first), the staleness test and the tests that read no number left out:",
         "",
-    ] + ["- `%s` (%s)" % (k, v) for k, v in EXCLUDED.items()] + [
+    ] + ["- `%s` (%s)" % (k, v) for k, v in {**EXCLUDED, **DESELECTED}.items()] + [
         "",
         "%d mutants: %d killed, %d survived, %d timed out, %d errors; %s."
         % (len(rows), killed, sum(r["result"] == "survived" for r in rows.values()),
