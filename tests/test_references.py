@@ -89,7 +89,8 @@ def random_optics_case(rng):
         v = rng.normal(size=3)
         p = v / np.linalg.norm(v)
         pb = st.body_direction(*ang, p)
-        m = st.models.shield.lit_margins(sc, pb)
+        m = np.empty(2)
+        GS.lit_margins(pb, sc.geom, m)
         if m[0] > 0.05 and m[1] > 0.05:
             return sc, ang, p, pb
 
