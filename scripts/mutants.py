@@ -320,3 +320,74 @@ _r("design-cone-angle-period", RD, "want = flat_sense * 2 * math.pi / T", "want 
    "factor: 2 pi / T -> pi / T in cone_angle_for", [T_EXACT])
 
 MUTANTS = D + G + R
+
+# ------------------------------------------------------------------------------- first tests
+# The likely killer of each mutant as a test node (run first, alone: a killed mutant costs one
+# test, not a file); the mutant's files above stay as the fallback before the rest.
+R_ = "tests/test_references.py::"
+N_TORQUE = R_ + "test_k1_u_plus_k0_against_torque_and_quadrature"
+N_EULER = R_ + "test_accelerations_satisfy_eulers_equations_with_the_quadrature_torque"
+N_INV = R_ + "test_invariants_of_the_other_formulations_against_rotation_matrices"
+N_QUAT = R_ + "test_quaternion_module_against_scipy_rotation_and_eulers_equations"
+N_G = R_ + "test_G_parts_and_nulling_residual_against_the_quadrature"
+N_ATT = R_ + "test_attitude_error_against_rotation_matrices_and_differences"
+N_SUNP = R_ + "test_sunline_pressure_is_inverse_square_of_the_distance"
+N_ORBIT = "tests/test_sunline.py::test_orbit_state_against_kepler"
+N_SHIFT = "tests/test_sunline.py::test_precession_period_shift_matches_expectation"
+N_EXACT = "tests/test_exact.py::test_state_and_rates_between_turning_points"
+N_E57 = "tests/test_exact.py::test_mean_rate_against_eq57"
+N_SENS = "tests/test_exact.py::test_period_sensitivities_against_finite_differences"
+N_DESIGN = "tests/test_exact.py::test_exact_design_figures"
+N_ROMBERG = "tests/test_partly_lit.py::test_vs_romberg_quadrature"
+N_TAYLOR = "tests/test_taylor.py::test_agrees_with_simulate_scaled"
+N_SCALED = "tests/test_scaled.py::test_generated_rhs_is_the_plain_rhs_in_scaled_variables"
+N_JAC = "tests/test_linear_response.py::test_emitted_jacobian_against_finite_differences"
+FIRST = {
+    "sunline-pressure-exponent": [N_SUNP], "orbit-pressure-scale-exponent": [N_ORBIT],
+    "orbit-true-anomaly-sign": [N_ORBIT], "orbit-lambda-rate-swap": [N_ORBIT],
+    "diffuse-lambert-factor": [N_TORQUE], "torque-coefficient-k0-sign": [N_TORQUE],
+    "precession-eq57-factor": [N_E57], "nulling-residual-exponent": [N_G],
+    "sunline-precession-shift-sign": [N_SHIFT], "partly-lit-emit-top": [N_ROMBERG],
+    "scaled-state-rate-sign": [N_SCALED], "general-body-fused-sign": [N_EULER],
+    "quaternion-conjugate": [N_QUAT], "taylor-cos-recurrence-sign": [N_TAYLOR],
+    "taylor-unrolled-square-factor": [N_TAYLOR],
+    "dop853-error-norm-factor": ["tests/test_integrator.py::test_harmonic_oscillator_matches_scipy_and_exact"],
+    "exact-quartic-energy-factor": [N_EXACT], "exact-potential-factor": [N_EXACT],
+    "linear-response-error-swap": [N_ATT], "linear-response-jacobian-swap": [N_JAC],
+    "gen-body-direction-sign": [R_ + "test_euler_matrix_is_scipy_rotation"],
+    "gen-torque-cone-sign": [N_TORQUE], "gen-torque-top-factor": [N_TORQUE],
+    "gen-torque-total-drop": [N_TORQUE], "gen-k0-sign": [N_TORQUE], "gen-k1-factor": [N_TORQUE],
+    "gen-G-parts-top-sign": [N_G], "gen-nulling-derivative-sign": [N_G],
+    "gen-rhs-theta-torque-sign": [N_EULER], "gen-rhs-k0-drop": [N_EULER],
+    "gen-rhs-psi-sign": [N_EULER], "gen-rhs-z-inertia-swap": [N_EULER], "gen-rhs-z-k0-sign": [N_EULER],
+    "gen-accel-symtop-sign": [N_EULER], "gen-invariants-energy-factor": [N_EULER],
+    "gen-precession-factor": [N_E57],
+    "gen-quartic-a0-factor": [N_EXACT], "gen-quartic-a2-factor": [N_EXACT],
+    "gen-energy-potential-sign": [N_EXACT], "gen-potential-swap": [N_EXACT],
+    "gen-k-gradient-factor": [N_SENS],
+    "gen-general-accel-sign": [N_EULER], "gen-general-rhs-drop": [N_EULER],
+    "gen-general-invariants-swap": [N_INV],
+    "gen-quat-kinematics-sign": [N_QUAT], "gen-quat-euler-eq-swap": [N_QUAT],
+    "gen-quat-body-direction-factor": [N_QUAT], "gen-quat-to-euler-swap": [N_QUAT],
+    "gen-rates-to-omega-sign": [N_QUAT], "gen-omega-to-rates-sign": ["tests/test_quaternion.py"],
+    "gen-invariants-quat-factor": [N_INV],
+    "gen-jacobian-entry-factor": [N_JAC], "gen-attitude-jacobian-factor": [N_ATT],
+    "gen-partial-lit-fraction-factor": [N_ROMBERG], "gen-partial-rhs-theta-sign": ["tests/test_partly_lit.py"],
+    "gen-scaled-rhs-sign": [N_SCALED], "gen-sunline-pressure-drop": [N_SUNP],
+    "gen-orbit-scale-exponent": [N_ORBIT], "gen-sunline-invariants-factor": [N_INV],
+    "gen-sunline-precession-shift-factor": [N_SHIFT],
+    "gen-sunline-accel-rate-sign": ["tests/test_sunline.py::test_torque_free_momentum_fixed_inertially"],
+    "gen-taylor-z-constant-factor": [N_TAYLOR],
+    "gen-dop853-weight-factor": ["tests/test_dynamics.py::test_compiled_agrees_with_scipy"],
+    "gen-dop853-7-weight-factor": ["tests/test_quaternion.py::test_quaternion_agrees_with_euler_fame"],
+    "exact-theta-rate-sign": [N_EXACT], "exact-one-root-factor": [N_EXACT],
+    "exact-one-root-rate-drop": [N_EXACT], "exact-three-root-swap": [N_EXACT],
+    "exact-sin2-sign": [N_EXACT], "exact-psi-rate-sign": [N_EXACT],
+    "exact-landen-sign": ["tests/test_exact.py::test_jacobi_against_mpmath"],
+    "exact-carlson-rj-factor": ["tests/test_exact.py::test_carlson_and_complete_integrals"],
+    "design-sensitivity-index": [N_SENS], "design-sensitivity-inertia-step": [N_SENS],
+    "design-tolerance-rss": [N_SENS], "design-cone-angle-period": [N_DESIGN],
+}
+from dataclasses import replace as _replace  # noqa: E402
+
+MUTANTS = [_replace(m, first=tuple(FIRST.get(m.id, ())) + tuple(m.first)) for m in MUTANTS]

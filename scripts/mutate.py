@@ -280,6 +280,8 @@ FAIL_RE = re.compile(r"^(?:FAILED|ERROR) (.+?)(?: - .*)?$", re.M)
 def run_pytest(tree, files, env, timeout):
     """(passed, first failing node id or None, seconds); timeout -> (None, None, s)."""
     t0 = time.time()
+    if timeout <= 0:
+        return None, None, 0.0
     cmd = [str(tree / ".venv" / "bin" / "python"), "-m", "pytest", "-x", "-q", "-p",
            "no:cacheprovider", "-rfE", "--no-header"] + list(files)
     for node in DESELECTED:
@@ -339,14 +341,18 @@ def run_mutant(m, tree, journal, timeout, nb_env):
     env = dict(nb_env)
     env["SYMTOP_GEN_CACHE_DIR"] = tempfile.mkdtemp(prefix="mutate-cores-")
     try:
-        first = [f for f in m.first if f not in EXCLUDED and (tree / f).exists()]
-        rest = [f for f in numerical_test_files(tree) if f not in first]
-        left = timeout - (time.time() - t0)
-        ok, node, dt = run_pytest(tree, first, env, left)
-        stage = "first"
+        first = [f for f in m.first if f.split("::")[0] not in EXCLUDED
+                 and (tree / f.split("::")[0]).exists()]
+        nodes = [f for f in first if "::" in f]
+        files = [f for f in first if "::" not in f]
+        rest = [f for f in numerical_test_files(tree) if f not in files]
+        ok, stage = True, "first"
+        for group in (nodes, files):           # the likely killing tests alone, then their files
+            if ok and group:
+                ok, node, dt = run_pytest(tree, group, env, timeout - (time.time() - t0))
         if ok:
             left = timeout - (time.time() - t0)
-            ok, node, dt = run_pytest(tree, rest, env, left) if left > 0 else (None, None, 0)
+            ok, node, dt = run_pytest(tree, rest, env, left)
             stage = "rest"
     finally:
         shutil.rmtree(env["SYMTOP_GEN_CACHE_DIR"], ignore_errors=True)

@@ -326,7 +326,8 @@ def test_euler_matrix_is_scipy_rotation():
 
 @pytest.mark.parametrize("body", ["symmetric", "symmetric, p_hat along Z", "asymmetric"])
 def test_accelerations_satisfy_eulers_equations_with_the_quadrature_torque(body):
-    """The generated equations of motion (rhs_symtop, rhs_symtop_z, rhs_general) against
+    """The generated equations of motion (rhs_symtop, rhs_symtop_z, rhs_general; accel_symtop
+    given the quadrature's torque: the same accelerations to 1e-11) against
     Euler's equations I w' + w x (I w) = K, with w from the rotation matrices above (not from
     memo eq. 14) and K from the surface quadrature (not from memo eq. 47), every optics option
     on; T = w.I w/2 and |L| = |I w| against the generated invariants.  Measured residual
@@ -366,6 +367,10 @@ def test_accelerations_satisfy_eulers_equations_with_the_quadrature_torque(body)
         K_quad = surface_torque(sc, pb, P)
         worst = max(worst, np.linalg.norm(K_euler - K_quad) / np.linalg.norm(K_quad))
         if body != "asymmetric":
+            # accel_symtop with the quadrature's torque: the same accelerations
+            acc_k = np.empty(3)
+            GR.accel_symtop(y, K_quad, np.array([sc.I_xy, sc.I_z]), acc_k)
+            assert np.max(np.abs(acc_k - acc)) < 1e-11 * np.max(np.abs(acc))
             inv = np.empty(6)
             GI.invariants(y, np.array([sc.I_xy, sc.I_z]), inv)
             assert inv[0] == pytest.approx(w[2], rel=1e-13)
