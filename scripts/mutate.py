@@ -13,7 +13,7 @@ build/mutate/tree, detached at HEAD, plus the working tree's uncommitted edits o
 and its untracked files) with its own .venv (``make env`` there, once; the editable install maps
 symtop_gen.derive and symtop_gen.generated to that tree's derive/ and generated/).  Each mutant's
 files are restored byte for byte, with their modification times, in a ``finally`` (Ctrl-C and
-SIGTERM included); a journal (build/mutate/journal.json) restores them if the process was
+SIGTERM included); a journal (build/mutate/<tree>.journal.json) restores them if the process was
 killed outright, on the next start.
 
 Speed.  numba's on-disk cache of the tree is kept warm between mutants: for each mutant the cache
@@ -69,7 +69,9 @@ DESELECTED = {
 }
 
 DEFAULT_TREE = ROOT / "build" / "mutate" / "tree"
-JOURNAL = ROOT / "build" / "mutate" / "journal.json"
+def journal_path(tree):
+    """The journal of a tree's interrupted mutant (one per tree: runs in two trees may overlap)."""
+    return tree.parent / (tree.name + ".journal.json")
 DEFAULT_TABLE = ROOT / "docs" / "reference" / "mutations.md"
 
 
@@ -433,9 +435,9 @@ def main(argv=None):
             print("%-40s %-45s %s" % (m.id, m.file + (":" + m.scope if m.scope else ""), m.why))
         print(len(todo), "mutants")
         return 0
-    if Journal.recover(JOURNAL):
-        print("restored the files of an interrupted mutant", flush=True)
     tree = args.tree.resolve()
+    if Journal.recover(journal_path(tree)):
+        print("restored the files of an interrupted mutant", flush=True)
     head = prepare_tree(tree)
     # every edit must apply to the unmutated tree before anything runs
     for m in todo:
@@ -458,7 +460,7 @@ def main(argv=None):
             return 2
         print("baseline passes (%.0f s)" % dt, flush=True)
     rows = read_rows(args.table) if args.merge else {}
-    journal = Journal(JOURNAL)
+    journal = Journal(journal_path(tree))
     stop = {"flag": False}
     t_all = time.time()
     try:
