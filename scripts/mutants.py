@@ -371,7 +371,7 @@ FIRST = {
     "gen-quat-body-direction-factor": [N_QUAT], "gen-quat-to-euler-swap": [N_QUAT],
     "gen-rates-to-omega-sign": [N_QUAT], "gen-omega-to-rates-sign": ["tests/test_quaternion.py"],
     "gen-invariants-quat-factor": [N_INV],
-    "gen-jacobian-entry-factor": [N_JAC], "gen-attitude-jacobian-factor": [N_ATT],
+    "gen-jacobian-entry-factor": [R_ + "test_whole_jacobians_against_central_differences"], "gen-attitude-jacobian-factor": [N_ATT],
     "gen-partial-lit-fraction-factor": [N_ROMBERG], "gen-partial-rhs-theta-sign": ["tests/test_partly_lit.py"],
     "gen-scaled-rhs-sign": [N_SCALED], "gen-sunline-pressure-drop": [N_SUNP],
     "gen-orbit-scale-exponent": [N_ORBIT], "gen-sunline-invariants-factor": [N_INV],

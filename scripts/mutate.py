@@ -424,6 +424,8 @@ def main(argv=None):
     ap.add_argument("--timeout", type=float, default=900.0, help="seconds per mutant")
     ap.add_argument("--merge", action="store_true", help="keep the table's other rows")
     ap.add_argument("--list", action="store_true")
+    ap.add_argument("--merge-from", type=Path, action="append", default=[],
+                    help="add the rows of another table (a run in a second --tree); nothing runs")
     ap.add_argument("--no-baseline", action="store_true",
                     help="skip the unmutated run of every mutant's first test files")
     args = ap.parse_args(argv)
@@ -436,6 +438,14 @@ def main(argv=None):
         print(len(todo), "mutants")
         return 0
     tree = args.tree.resolve()
+    if args.merge_from:
+        rows = read_rows(args.table)
+        for other in args.merge_from:
+            rows.update(read_rows(other))
+        meta = "merged from %s" % ", ".join([str(args.table)] + [str(o) for o in args.merge_from])
+        write_table(args.table, rows, meta)
+        print("%d rows written to %s" % (len(rows), args.table))
+        return 0
     if Journal.recover(journal_path(tree)):
         print("restored the files of an interrupted mutant", flush=True)
     head = prepare_tree(tree)

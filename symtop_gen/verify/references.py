@@ -126,6 +126,8 @@ REFERENCES = {
     "linear_response": [
         ("finite differences of the right-hand side",
          "tests/test_linear_response.py::test_emitted_jacobian_against_finite_differences"),
+        ("central differences of rhs_symtop for every entry of both Jacobians",
+         "tests/test_references.py::test_whole_jacobians_against_central_differences"),
         ("rotation matrices (the node frame's skew part) and central differences",
          "tests/test_references.py::test_attitude_error_against_rotation_matrices_and_differences"),
         ("a Monte Carlo of the nonlinear equations",
