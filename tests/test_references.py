@@ -543,3 +543,39 @@ def test_whole_jacobians_against_central_differences(which):
             fd = (fp - fm) / (2 * h)
             worst = max(worst, float(np.max(np.abs(fd - Jm[:, j])) / (np.max(np.abs(Jm[:, j])) + 1e-300)))
     assert worst < 1e-7, worst
+
+
+def test_nutation_rate_is_the_coning_rate_of_the_axis_about_L():
+    """generated nutation_rate against the torque-free kinematics: with w from the rotation
+    matrices, the symmetry axis moves at |w x z| and circles L at the angle theta_L, so it
+    cones about L at |w x z| / sin(theta_L); and along a torque-free run (st.simulate, P = 0)
+    the axis' azimuth about L advances at that rate (a line fitted over 600 s: measured 5.5e-13
+    relative, limit 1e-11, margin 18x)."""
+    from symtop_gen.generated import instrument as GIN
+    rng = np.random.default_rng(53)
+    sc = st.FAME
+    for _ in range(5):
+        ang = rng.uniform(0.3, 2.8, 3)
+        rates = np.array([rng.normal() * 2e-3, rng.normal() * 2e-3, W])
+        w = body_rate(ang, rates, np.zeros(3), 0.0)
+        L = np.array([sc.I_xy, sc.I_xy, sc.I_z]) * w
+        th_L = math.atan2(math.hypot(L[0], L[1]), L[2])
+        cone = math.hypot(w[0], w[1]) / math.sin(th_L)
+        assert GIN.nutation_rate(th_L, w[2], sc.inertia) == pytest.approx(cone, rel=1e-13)
+    # along a run: the axis z_ref(t) = R^T e_z circles the fixed L at that rate
+    y0 = np.array([0.3, 0.6, 0.0, 1e-3, 5e-4, W])
+    w = body_rate(y0[:3], y0[3:], np.zeros(3), 0.0)
+    Lb = np.array([sc.I_xy, sc.I_xy, sc.I_z]) * w
+    Lr = euler_matrix(y0[:3]).T @ Lb
+    Lh = Lr / np.linalg.norm(Lr)
+    th_L = math.atan2(math.hypot(Lb[0], Lb[1]), Lb[2])
+    rate = GIN.nutation_rate(th_L, w[2], sc.inertia)
+    t = np.linspace(0.0, 600.0, 61)
+    r = st.simulate(sc, y0, t[-1], [0.0, 0.0, -1.0], 0.0, rtol=1e-12, atol=1e-14, t_eval=t)
+    e1 = np.cross(Lh, [1.0, 0.0, 0.0])
+    e1 /= np.linalg.norm(e1)
+    e2 = np.cross(Lh, e1)
+    az = np.unwrap([math.atan2(euler_matrix(y[:3]).T[:, 2] @ e2, euler_matrix(y[:3]).T[:, 2] @ e1)
+                    for y in r.y.T])
+    slope = np.polyfit(t, az, 1)[0]
+    assert slope == pytest.approx(rate, rel=1e-11)

@@ -56,6 +56,8 @@ REFERENCES = {
     "instrument": [
         ("a star placed on the scan circle at a known phase (geometry built in the test)",
          "tests/test_instrument.py::test_transit_of_star_on_scan_circle_at_known_phase"),
+        ("the torque-free coning of the axis about L (rotation matrices, a torque-free run)",
+         "tests/test_references.py::test_nutation_rate_is_the_coning_rate_of_the_axis_about_L"),
         ("round trip longitude/latitude -> unit vector -> longitude/latitude",
          "tests/test_instrument.py::test_ecliptic_round_trip"),
     ],
