@@ -373,6 +373,7 @@ FIRST = {
     "gen-invariants-quat-factor": [N_INV],
     "gen-jacobian-entry-factor": [R_ + "test_whole_jacobians_against_central_differences"], "gen-attitude-jacobian-factor": [N_ATT],
     "gen-partial-lit-fraction-factor": [N_ROMBERG], "gen-partial-rhs-theta-sign": ["tests/test_partly_lit.py"],
+    "instrument-emit-nutation": [R_ + "test_nutation_rate_is_the_coning_rate_of_the_axis_about_L"],
     "gen-scaled-rhs-sign": [N_SCALED], "gen-sunline-pressure-drop": [N_SUNP],
     "gen-orbit-scale-exponent": [N_ORBIT], "gen-sunline-invariants-factor": [N_INV],
     "gen-sunline-precession-shift-factor": [N_SHIFT],
