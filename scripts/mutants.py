@@ -114,9 +114,11 @@ _d("general-body-fused-sign", "derive/general_body.py",
    "return S.P * (KC1 * pb[2] + KC0) * Z_HAT.cross(pb)",
    "return S.P * (KC1 * pb[2] - KC0) * Z_HAT.cross(pb)",
    "sign: k0 in the general body's (and quaternion's) fused torque", [T_GB, T_REF])
-_d("quaternion-conjugate", "derive/quaternion.py",
-   "return sp.Matrix([a[0], -a[1], -a[2], -a[3]])", "return sp.Matrix([a[0], -a[1], a[2], -a[3]])",
-   "sign: one component of the quaternion conjugate", [T_Q])
+_d("quaternion-euler-psi-swap", "derive/quaternion.py",
+   'sp.atan2(_pick(R, "sin_theta_sin_psi"), _pick(R, "sin_theta_cos_psi"))]',
+   'sp.atan2(_pick(R, "sin_theta_cos_psi"), _pick(R, "sin_theta_sin_psi"))]',
+   "swap: atan2 arguments of psi from R(q) (a wrong conjugate is refused by the derivation's "
+   "own assertion, so it cannot be regenerated)", [T_Q])
 _d("taylor-cos-recurrence-sign", "derive/taylor.py",
    'ind + f"    a{c_} -= ja{s_}*R{s_}[k - j]"]', 'ind + f"    a{c_} += ja{s_}*R{s_}[k - j]"]',
    "sign: Taylor recurrence of cos (looped kernels)", [T_TAY])
@@ -349,7 +351,7 @@ FIRST = {
     "precession-eq57-factor": [N_E57], "nulling-residual-exponent": [N_G],
     "sunline-precession-shift-sign": [N_SHIFT], "partly-lit-emit-top": [N_ROMBERG],
     "scaled-state-rate-sign": [N_SCALED], "general-body-fused-sign": [N_EULER],
-    "quaternion-conjugate": [N_QUAT], "taylor-cos-recurrence-sign": [N_TAYLOR],
+    "quaternion-euler-psi-swap": [N_QUAT], "taylor-cos-recurrence-sign": [N_TAYLOR],
     "taylor-unrolled-square-factor": [N_TAYLOR],
     "dop853-error-norm-factor": ["tests/test_integrator.py::test_harmonic_oscillator_matches_scipy_and_exact"],
     "exact-quartic-energy-factor": [N_EXACT], "exact-potential-factor": [N_EXACT],
