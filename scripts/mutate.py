@@ -442,6 +442,7 @@ def main(argv=None):
         rows = read_rows(args.table)
         for other in args.merge_from:
             rows.update(read_rows(other))
+        rows = {k: v for k, v in rows.items() if k in ids}     # mutants no longer on the list go
         meta = "merged from %s" % ", ".join([str(args.table)] + [str(o) for o in args.merge_from])
         write_table(args.table, rows, meta)
         print("%d rows written to %s" % (len(rows), args.table))
