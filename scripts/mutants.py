@@ -388,7 +388,7 @@ FIRST = {
     "exact-one-root-rate-drop": [N_EXACT], "exact-three-root-swap": [N_EXACT],
     "exact-sin2-sign": [N_EXACT], "exact-psi-rate-sign": [N_EXACT],
     "exact-landen-sign": ["tests/test_exact.py::test_jacobi_against_mpmath"],
-    "exact-carlson-rj-factor": ["tests/test_exact.py::test_carlson_and_complete_integrals"],
+    "exact-carlson-rj-factor": ["tests/test_exact.py::test_carlson_rj_to_round_off"],
     "design-sensitivity-index": [N_SENS], "design-sensitivity-inertia-step": [N_SENS],
     "design-tolerance-rss": [N_SENS], "design-cone-angle-period": [N_DESIGN],
 }

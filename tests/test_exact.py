@@ -73,6 +73,20 @@ def test_carlson_and_complete_integrals():
         assert X.ellippi(n, m) == pytest.approx(float(mpmath.ellippi(n, m)), rel=5e-15)
 
 
+def test_carlson_rj_to_round_off():
+    """Carlson's R_J against mpmath (30 digits) at 400 points: measured 5.0e-16 relative at
+    worst (limit 5e-15, margin 10x); a coefficient of its series off by 7 % (3/14 -> 3/13)
+    moves it by up to 1e-13 there."""
+    rng = np.random.default_rng(9)
+    worst = 0.0
+    for _ in range(400):
+        x, y, z, p = rng.uniform(0.0, 3.0, 4) + [0, 0.01, 0.01, 0.01]
+        with mpmath.workdps(30):
+            ref = float(mpmath.elliprj(x, y, z, p))
+        worst = max(worst, abs(X.carlson_rj(x, y, z, p) - ref) / abs(ref))
+    assert worst < 5e-15, worst
+
+
 # ---------------------------------------------------------------------------- the solution
 CASES = {
     "fame, axis at rest": (st.FAME, fame_y0(), MZ, P1),
