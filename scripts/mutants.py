@@ -122,9 +122,10 @@ _d("quaternion-euler-psi-swap", "derive/quaternion.py",
 _d("taylor-cos-recurrence-sign", "derive/taylor.py",
    'ind + f"    a{c_} -= ja{s_}*R{s_}[k - j]"]', 'ind + f"    a{c_} += ja{s_}*R{s_}[k - j]"]',
    "sign: Taylor recurrence of cos (looped kernels)", [T_TAY])
-_d("taylor-unrolled-square-factor", "derive/taylor.py",
-   "e = f\"2.0*({' + '.join(terms)})\"", "e = f\"3.0*({' + '.join(terms)})\"",
-   "factor: square's Cauchy product 2 sum -> 3 sum (unrolled kernels)", [T_TAY])
+_d("taylor-unrolled-cos-sign", "derive/taylor.py",
+   'L.append(f"    x{c_}_{k} = -(" + " + ".join(', 'L.append(f"    x{c_}_{k} = (" + " + ".join(',
+   "sign: Taylor recurrence of cos (unrolled kernels; they hold no square, so the square's "
+   "factor would change nothing)", [T_TAY])
 _d("dop853-error-norm-factor", "derive/dop853_kernels.py",
    '"    return abs(h) * e5sq / math.sqrt((e5sq + 0.01 * e3sq) * n)"',
    '"    return abs(h) * e5sq / math.sqrt((e5sq + 0.01 * e3sq) * n) / 3.0"',
@@ -352,8 +353,7 @@ FIRST = {
     "sunline-precession-shift-sign": [N_SHIFT], "partly-lit-emit-top": [N_ROMBERG],
     "scaled-state-rate-sign": [N_SCALED], "general-body-fused-sign": [N_EULER],
     "quaternion-euler-psi-swap": [N_QUAT], "taylor-cos-recurrence-sign": [N_TAYLOR],
-    "taylor-unrolled-square-factor": ["tests/test_taylor.py::test_unrolled_kernels_are_the_looped_ones",
-                                      N_TAYLOR],
+    "taylor-unrolled-cos-sign": [N_TAYLOR, "tests/test_taylor.py::test_unrolled_kernels_are_the_looped_ones"],
     "dop853-error-norm-factor": ["tests/test_integrator.py::test_harmonic_oscillator_matches_scipy_and_exact"],
     "exact-quartic-energy-factor": [N_EXACT], "exact-potential-factor": [N_EXACT],
     "linear-response-error-swap": [N_ATT], "linear-response-jacobian-swap": [N_JAC],
@@ -389,6 +389,9 @@ FIRST = {
     "exact-sin2-sign": [N_EXACT], "exact-psi-rate-sign": [N_EXACT],
     "exact-landen-sign": ["tests/test_exact.py::test_jacobi_against_mpmath"],
     "exact-carlson-rj-factor": ["tests/test_exact.py::test_carlson_rj_to_round_off"],
+    "partly-lit-potential-jacobian": [R_ + "test_partly_lit_potential_is_minus_the_integral_of_the_torque"],
+    "partly-lit-potential-substitution": [R_ + "test_partly_lit_potential_is_minus_the_integral_of_the_torque"],
+    "partly-lit-potential-sign": [R_ + "test_partly_lit_potential_is_minus_the_integral_of_the_torque"],
     "design-sensitivity-index": [N_SENS], "design-sensitivity-inertia-step": [N_SENS],
     "design-tolerance-rss": [N_SENS], "design-cone-angle-period": [N_DESIGN],
 }

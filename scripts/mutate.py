@@ -332,7 +332,11 @@ def run_mutant(m, tree, journal, timeout, nb_env):
         if r.returncode != 0:
             return dict(result="error", detail="regeneration failed: " + r.stderr.strip()[-300:],
                         seconds=time.time() - t0, regenerated=names)
+        def code(text):                    # the source hash in the header changes anyway
+            return "\n".join(l for l in text.splitlines() if not l.startswith("# Derivation source hash"))
         changed = [g for g in gpaths if g.read_text() != before[g]]
+        if not [g for g in changed if code(g.read_text()) != code(before[g])]:
+            changed = []
         for g in changed:
             os.utime(g, ns=(stamp, stamp))
         if not changed:

@@ -64,6 +64,8 @@ REFERENCES = {
     "partly_lit": [
         ("Romberg quadrature of the lit part of the cone",
          "tests/test_partly_lit.py::test_vs_romberg_quadrature"),
+        ("the partly lit potential of the energy: -dV/du is st.torque's k (central differences)",
+         "tests/test_references.py::test_partly_lit_potential_is_minus_the_integral_of_the_torque"),
         ("continuity with the fully lit closed form (the fully lit side's own step)",
          "tests/test_properties.py::test_torque_continuous_across_the_lit_boundary"),
     ],
