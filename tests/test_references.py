@@ -603,4 +603,4 @@ def test_partly_lit_potential_is_minus_the_integral_of_the_torque():
         k = st.torque(sc, 0.0, th, 0.0, p, P1) @ zxp / (zxp @ zxp)
         dE = (Ep - Em) / (2 * h)
         worst = max(worst, abs(dE + k * math.sin(th)) / abs(k * math.sin(th)))
-    assert worst < 1e-7, worst
+    assert worst < 3e-9, worst
