@@ -604,3 +604,28 @@ def test_partly_lit_potential_is_minus_the_integral_of_the_torque():
         dE = (Ep - Em) / (2 * h)
         worst = max(worst, abs(dE + k * math.sin(th)) / abs(k * math.sin(th)))
     assert worst < 3e-9, worst
+
+
+def test_validity_margins_against_the_surface_normals():
+    """memo eq. (33): the margins the runs' events watch (validity_margins, validity_margins_z)
+    against cos(chi) = -p_body . N over the surface normals of the quadrature above (the cone's
+    minimum over 4096 azimuths: the grid misses the minimum by < 3e-7) and |sin(theta)|.  A run
+    whose margin starts negative never fires its event, so a wrong sign would go unnoticed by
+    the runs themselves."""
+    rng = np.random.default_rng(59)
+    g = np.linspace(0.0, 2 * np.pi, 4096, endpoint=False)
+    for along_z in (False, True):
+        for _ in range(6):
+            sc, ang, p, pb = random_optics_case(rng)
+            if along_z:
+                p = np.array([0.0, 0.0, -1.0])
+                ang[1] = rng.uniform(0.1, sc.alpha - 0.05)
+                pb = st.body_direction(*ang, p)
+            N = np.stack([math.cos(sc.alpha) * np.cos(g), math.cos(sc.alpha) * np.sin(g),
+                          np.full_like(g, math.sin(sc.alpha))], -1)
+            y = np.concatenate([ang, [0.0, 0.0, 0.0]])
+            out = np.empty(3)
+            (GS.validity_margins_z if along_z else GS.validity_margins)(y, p, sc.geom, out)
+            assert out[0] == pytest.approx(np.min(-(N @ pb)), abs=3e-7)
+            assert out[1] == pytest.approx(-pb[2], rel=1e-14)
+            assert out[2] == pytest.approx(abs(math.sin(ang[1])), rel=1e-14)

@@ -21,6 +21,8 @@ REFERENCES = {
          "tests/test_references.py::test_k1_u_plus_k0_against_torque_and_quadrature"),
         ("the same quadrature: k0 as the diffuse-cone change of the torque",
          "tests/test_references.py::test_k0_is_the_diffuse_cone_term_of_the_quadrature"),
+        ("the validity margins against cos(chi) over the quadrature's surface normals",
+         "tests/test_references.py::test_validity_margins_against_the_surface_normals"),
         ("SciPy's Rotation ('ZXZ') for body_direction",
          "tests/test_references.py::test_euler_matrix_is_scipy_rotation"),
         ("the quadrature per surface for G_C, G_T (memo eq. 54) and eq. 61's residual, its "
