@@ -369,7 +369,7 @@ FIRST = {
     "gen-quartic-a0-factor": [N_EXACT], "gen-quartic-a2-factor": [N_EXACT],
     "gen-energy-potential-sign": [N_EXACT], "gen-potential-swap": [N_EXACT],
     "gen-k-gradient-factor": [N_SENS],
-    "gen-general-accel-sign": [N_EULER], "gen-general-rhs-drop": [N_EULER],
+    "gen-general-accel-sign": [N_EULER + "[asymmetric]"], "gen-general-rhs-drop": [N_EULER],
     "gen-general-invariants-swap": [N_INV],
     "gen-quat-kinematics-sign": [N_QUAT], "gen-quat-euler-eq-swap": [N_QUAT],
     "gen-quat-body-direction-factor": [N_QUAT], "gen-quat-to-euler-swap": [N_QUAT],

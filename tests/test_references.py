@@ -366,6 +366,11 @@ def test_accelerations_satisfy_eulers_equations_with_the_quadrature_torque(body)
         K_euler = I * wd + np.cross(w, I * w)
         K_quad = surface_torque(sc, pb, P)
         worst = max(worst, np.linalg.norm(K_euler - K_quad) / np.linalg.norm(K_quad))
+        if body == "asymmetric":
+            # accel_general with the quadrature's torque: the same accelerations
+            acc_g = np.empty(3)
+            GGB.accel_general(y, K_quad, I, acc_g)
+            assert np.max(np.abs(acc_g - acc)) < 1e-11 * np.max(np.abs(acc))
         if body != "asymmetric":
             # accel_symtop with the quadrature's torque: the same accelerations
             acc_k = np.empty(3)
