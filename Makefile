@@ -12,7 +12,7 @@ LOWEST_STAMP := $(LOWEST)/.installed
 LOWEST_ENV := NUMBA_CACHE_DIR=$(CURDIR)/$(LOWEST)/numba-cache SYMTOP_GEN_CACHE_DIR=$(CURDIR)/$(LOWEST)/symtop-cache
 export PYTHONHASHSEED := 0
 
-.PHONY: all env derive check test bench results docs dist env-lowest test-lowest clean
+.PHONY: all env derive check test bench mutate results docs dist env-lowest test-lowest clean
 
 all: check
 
@@ -39,6 +39,11 @@ test: $(STAMP)
 ## benchmarks (not tests): ratios against baselines run in the same process
 bench: $(STAMP)
 	$(VPY) scripts/bench.py
+
+## mutation run (not CI; long): each curated mutant of scripts/mutants.py against the numerical
+## tests in a dedicated worktree (build/mutate/tree); writes docs/reference/mutations.md
+mutate: $(STAMP)
+	nice -n 10 $(VPY) scripts/mutate.py $(ARGS)
 
 ## build/results/report.md: plots and tables; ARGS=--full for larger ensembles
 results: $(STAMP)

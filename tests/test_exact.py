@@ -1,7 +1,6 @@
 """st.exact_motion: the exact solution of the fully lit model (derive/exact.py), its elliptic
 functions, and the exact design figures (symtop_gen/design.py)."""
 import math
-import time
 
 import mpmath
 import numpy as np
@@ -74,6 +73,20 @@ def test_carlson_and_complete_integrals():
         assert X.ellippi(n, m) == pytest.approx(float(mpmath.ellippi(n, m)), rel=5e-15)
 
 
+def test_carlson_rj_to_round_off():
+    """Carlson's R_J against mpmath (30 digits) at 400 points: measured 5.0e-16 relative at
+    worst (limit 5e-15, margin 10x); a coefficient of its series off by 7 % (3/14 -> 3/13)
+    moves it by up to 1e-13 there."""
+    rng = np.random.default_rng(9)
+    worst = 0.0
+    for _ in range(400):
+        x, y, z, p = rng.uniform(0.0, 3.0, 4) + [0, 0.01, 0.01, 0.01]
+        with mpmath.workdps(30):
+            ref = float(mpmath.elliprj(x, y, z, p))
+        worst = max(worst, abs(X.carlson_rj(x, y, z, p) - ref) / abs(ref))
+    assert worst < 5e-15, worst
+
+
 # ---------------------------------------------------------------------------- the solution
 CASES = {
     "fame, axis at rest": (st.FAME, fame_y0(), MZ, P1),
@@ -107,6 +120,44 @@ def test_against_compiled_dop853(name):
     assert np.max(d[:3]) < 1e-10 * scale, (name, d.max(axis=1))
     assert np.max(d[3:]) < 1e-13, (name, d.max(axis=1))
     assert np.max(np.abs(ex.state(0.0)[:, 0] - y0)) < 1e-15
+
+
+def _samples_between_turning_points(ex, n_periods=(0, 3, 8, 11)):
+    """Times where |theta'| is at least 60 % of its largest value over a nutation period (away
+    from the turning points, where theta' = 0 and a wrong theta' would not show), in the
+    periods n_periods."""
+    T = ex.nutation_period
+    tau = np.linspace(0.0, T, 401)[:-1]
+    dth = ex.state(tau)[4]
+    big = tau[np.abs(dth) >= 0.6 * np.max(np.abs(dth))]
+    picks = big[[0, len(big) // 3, (2 * len(big)) // 3, -1]]
+    return np.sort(np.array([p + k * T for p, k in zip(picks, n_periods)])), np.max(np.abs(dth))
+
+
+# measured worst (the integrator's error, rtol 1e-13), nutations crossing alpha and the slow top /
+# the others: angles 3.2e-10 / 6.3e-13 rad, theta' 9.8e-9 / 2.4e-9 of its amplitude, phi' and
+# psi' 4.4e-13 / 4.4e-15 rad/s; limits 3e-9 / 6e-12 rad, 1e-7 / 2.5e-8 amplitudes, 5e-12 /
+# 5e-14 rad/s (margins 9-11x)
+LIMITS_WIDE = (3e-9, 1e-7, 5e-12)
+LIMITS = (6e-12, 2.5e-8, 5e-14)
+@pytest.mark.parametrize("name", [n for n in CASES if n != "torque-free"] + ["big crossing"])
+def test_state_and_rates_between_turning_points(name):
+    """The exact state against the compiled DOP853 (rtol 1e-13) at times where theta' is large
+    (>= 60 % of its amplitude, every case including those started at rest, whose samples at
+    multiples of the period are all turning points): phi, theta, psi and all three rates.  A
+    wrong sign of theta' would be off by >= 1.2 amplitudes, 1e7 times the limit."""
+    sc, y0, p, P = BIG_CROSSING if name == "big crossing" else CASES[name]
+    ex = st.exact_motion(sc, y0, p, P)
+    tt, amp = _samples_between_turning_points(ex)
+    r = st.simulate(sc, y0, tt[-1], p, P, rtol=1e-13, atol=1e-15, t_eval=tt)
+    assert r.status == 0
+    ye = ex.state(tt)
+    assert np.all(np.abs(ye[4]) >= 0.6 * amp) and amp > 0
+    d = np.abs(ye - r.y)
+    lim = LIMITS_WIDE if ex.regime == "crossing" or name.startswith("slow") else LIMITS
+    assert np.max(d[:3]) < lim[0], (name, d.max(axis=1))
+    assert np.max(d[4]) < lim[1] * amp, (name, d[4].max() / amp)
+    assert np.max(d[[3, 5]]) < lim[2], (name, d.max(axis=1))
 
 
 def test_against_taylor_reference_10_days():
@@ -163,21 +214,14 @@ def test_closed_form_mean_rates_agree():
         assert wpsi == pytest.approx(ex._pr[X.I_WPSI], rel=1e-13)
 
 
-def test_mean_rate_against_eq57_and_speed():
+def test_mean_rate_against_eq57():
+    """The exact mean rate against memo eq. 57 (first order in Omega_phi/Omega_psi).  Its speed
+    (set-up < 10 ms, < 2 us per sample) is reported by `make bench` (scripts/bench.py --exact)."""
     sc, y0, p, P = CASES["fame, axis at rest"]
     ex = st.exact_motion(sc, y0, p, P)
     e57 = st.precession_rate(sc, y0[1], W, p, P)
     rel = abs(e57 - ex.mean_precession_rate) / abs(ex.mean_precession_rate)
     assert rel < 10 * abs(ex.mean_precession_rate / W)
-    t0 = time.perf_counter()
-    for _ in range(20):
-        st.exact_motion(sc, y0, p, P)
-    assert (time.perf_counter() - t0) / 20 < 10e-3
-    t = np.linspace(0.0, 365 * 86400.0, 100000)
-    ex.state(t)
-    t0 = time.perf_counter()
-    ex.state(t)
-    assert (time.perf_counter() - t0) / t.size < 2e-6      # ~0.3 us measured; slack for load
 
 
 def test_drift_reports_energy_and_L_p_under_torque():
@@ -239,14 +283,23 @@ def test_period_sensitivities_against_finite_differences():
     sc = st.FAME
     th = st.FAME_SUN_ANGLE
     sens = design.precession_period_sensitivities(sc, th, W, MZ, P1)
-    for name, h in (("h", 1e-4), ("alpha", 1e-6), ("albedo_cone", 1e-5)):
+    for name, h in (("h", 1e-4), ("alpha", 1e-6), ("albedo_cone", 1e-5), ("albedo_top", 1e-5),
+                    ("I_xy", 1e-3), ("I_z", 1e-3)):
         v = getattr(sc, name)
         Tp = [2 * math.pi / abs(design.exact_precession_rate(sc.replace(**{name: v + s * h}),
                                                             th, W, MZ, P1)) for s in (1, -1)]
         fd = (Tp[0] - Tp[1]) / (2 * h)
         assert sens[name] == pytest.approx(fd, rel=1e-5), name
+    assert sens["T"] == pytest.approx(2 * math.pi / abs(design.exact_precession_rate(sc, th, W, MZ, P1)),
+                                      rel=1e-15)
+    # the tolerances hold the period to 1 %: one at a time |dT/dx| dx = 0.01 T, and the
+    # equal shares combined in quadrature sqrt(sum (dT/dx dx)^2) = 0.01 T
     tol = design.period_tolerances(sens)
     assert set(tol) == set(design.SENSITIVITY_PARAMS)
+    one = [abs(sens[k]) * tol[k][0] for k in tol if sens[k]]
+    assert np.allclose(one, 0.01 * sens["T"], rtol=1e-14)
+    rss = math.sqrt(sum((sens[k] * tol[k][1]) ** 2 for k in tol if sens[k]))
+    assert rss == pytest.approx(0.01 * sens["T"], rel=1e-14)
 
 
 # ---------------------------------------------------------------------------- nulling at pi/2
