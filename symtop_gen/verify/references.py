@@ -104,6 +104,31 @@ REFERENCES = {
         ("the Euler-angle formulation (a second derivation route)",
          "tests/test_quaternion.py::test_quaternion_agrees_with_euler_fame"),
     ],
+    "sunline_bodies": [
+        ("a second derivation route: the symmetric top's own Sun-line frame terms "
+         "(derive/sunline_frame.py), which rhs_general_sunline must give at I_x = I_y",
+         "tests/test_system_description.py::"
+         "test_general_body_in_the_sunline_frame_reduces_to_the_symmetric_top"),
+        ("the Euler-angle derivation of the same motion: the quaternion state relative to the "
+         "turning frame must follow the Euler-angle run (Sun line, Kepler orbit)",
+         "tests/test_system_description.py::"
+         "test_sunline_quaternion_formulations_follow_the_euler_run"),
+        ("the same for any body (I_x != I_y): Euler angles vs quaternions",
+         "tests/test_system_description.py::"
+         "test_general_body_in_the_sunline_frame_euler_and_quaternion_agree"),
+    ],
+    "band_torque": [
+        ("a triangle-mesh reference written in the tests (flat facets, each lit or not by a ray "
+         "test against the mesh): converges as 1/N^2 to the derived k(u)",
+         "tests/test_shapes.py::test_mesh_converges_as_h_squared_to_fame_partly_lit"),
+        ("the same mesh for a closed can", "tests/test_shapes.py::"
+         "test_mesh_converges_as_h_squared_to_a_closed_can"),
+        ("the memo's cone and flat top (generated shield_torque, partly_lit): FAME built from "
+         "bands", "tests/test_shapes.py::test_fame_from_bands_equals_st_fame"),
+        ("the fused shield run of st.FAME (accel_symtop_scalar_k against rhs_symtop's "
+         "closed forms)", "tests/test_shape_simulate.py::"
+         "test_fame_from_bands_follows_fame_under_a_fixed_sun"),
+    ],
     "taylor_scaled": [
         ("the compiled DOP853 on the scaled state (another method)",
          "tests/test_taylor.py::test_agrees_with_simulate_scaled"),
