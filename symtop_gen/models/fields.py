@@ -64,8 +64,9 @@ def field_at(t, p, f, out_phat):
 
 
 @numba.njit(cache=True, nogil=True)
-def torque_fields(t, y, p, K):
-    """Sum over the fields of the generated shield torque (body frame, N m) into K."""
+def _sum_field_torques(t, y, p, quat, K):
+    """Sum over the fields of the generated shield torque (body frame, N m) into K, the
+    attitude Euler angles (generated body_direction) or a quaternion (body_direction_quat)."""
     m = int(p[2])
     K[0] = 0.0
     K[1] = 0.0
@@ -80,12 +81,21 @@ def torque_fields(t, y, p, K):
             K[1] = np.nan
             K[2] = np.nan
             return
-        GS.body_direction(y[:3], ph, pb)
+        if quat:
+            GQ.body_direction_quat(y[:4], ph, pb)
+        else:
+            GS.body_direction(y[:3], ph, pb)
         base = HEADER + PER_FIELD * f
         GS.torque_total(pb, p[base:base + 8], P, Kf)
         K[0] += Kf[0]
         K[1] += Kf[1]
         K[2] += Kf[2]
+
+
+@numba.njit(cache=True, nogil=True)
+def torque_fields(t, y, p, K):
+    """Sum over the fields of the generated shield torque (body frame, N m) into K."""
+    _sum_field_torques(t, y, p, False, K)
 
 
 @numba.njit(cache=True, nogil=True)
@@ -148,37 +158,11 @@ def rhs_fields_general(t, y, p, out):
 
 
 @numba.njit(cache=True, nogil=True)
-def torque_fields_quat(t, y, p, K):
-    """torque_fields with the attitude a quaternion: each field's direction in body components
-    by generated body_direction_quat (memo eq. 37 with R(q))."""
-    m = int(p[2])
-    K[0] = 0.0
-    K[1] = 0.0
-    K[2] = 0.0
-    ph = np.empty(3)
-    pb = np.empty(3)
-    Kf = np.empty(3)
-    for f in range(m):
-        P = field_at(t, p, f, ph)
-        if P != P:
-            K[0] = np.nan
-            K[1] = np.nan
-            K[2] = np.nan
-            return
-        GQ.body_direction_quat(y[:4], ph, pb)
-        base = HEADER + PER_FIELD * f
-        GS.torque_total(pb, p[base:base + 8], P, Kf)
-        K[0] += Kf[0]
-        K[1] += Kf[1]
-        K[2] += Kf[2]
-
-
-@numba.njit(cache=True, nogil=True)
 def rhs_fields_quat(t, y, p, out):
     """d/dt (q, Omega) with the summed torques of every field (generated quat_accel)."""
     n = p.shape[0]
     K = np.empty(3)
-    torque_fields_quat(t, y, p, K)
+    _sum_field_torques(t, y, p, True, K)
     GQ.quat_accel(y, K, p[n - FIELD_TAIL:n - 2], out)
 
 

@@ -157,7 +157,7 @@ def sunline_system(sc, env, y0, formulation, options):
     """The System of the shape ``sc`` in the Sun-line frame of ``env`` (a SunLine), Euler
     angles (one form; the quaternion state in the Sun-line frame is not yet written for
     shapes: ValueError naming the formulation)."""
-    from symtop_gen.models.sunline import orbit_vector
+    from symtop_gen.models.sunline import axial_rate_drift, orbit_vector
     from symtop_gen.models.spacecraft import check_state
     if formulation != "euler":
         raise ValueError(f"formulation: a shape in the Sun-line frame runs in Euler angles "
@@ -172,14 +172,6 @@ def sunline_system(sc, env, y0, formulation, options):
     form = Form("shape", rhs_shape_sunline, p, events=events_shape_sunline,
                 event_names=EVENT_NAMES)
 
-    def drift(start, end, stats):
-        s0, s1, inv = np.empty(5), np.empty(5), np.empty(6)
-        GL.orbit_state(float(start.t), orb, s0)
-        GL.orbit_state(float(end.t), orb, s1)
-        GL.invariants_sunline(np.asarray(start.y, dtype=np.float64), sc.inertia, s0[2], inv)
-        w0 = inv[0]
-        GL.invariants_sunline(np.asarray(end.y, dtype=np.float64), sc.inertia, s1[2], inv)
-        return {"axial_rate": abs(inv[0] - w0) / max(abs(w0), 1e-300)}
-
     return System(f"{sc!r} in {env!r}", {"shape": form}, "shape", y0,
-                  time=TimeDependence("analytic"), drift=drift, label=f"-sunline-{env.orbit}")
+                  time=TimeDependence("analytic"), drift=axial_rate_drift(orb, sc.inertia),
+                  label=f"-sunline-{env.orbit}")

@@ -124,6 +124,21 @@ def sunline_events(t, y, p, out):
     validity_events(y, p[2:5], p[5], p[N_SP:], out)
 
 
+def axial_rate_drift(orb, inertia):
+    """The drift report of a symmetric top in the Sun-line frame: axial_rate, the relative
+    change of Omega_z with the full body rate (generated invariants_sunline at lambda' of the
+    orbit; conserved: K_z = 0)."""
+    def drift(start, end, stats):
+        s0, s1, inv = np.empty(5), np.empty(5), np.empty(6)
+        GL.orbit_state(float(start.t), orb, s0)
+        GL.orbit_state(float(end.t), orb, s1)
+        GL.invariants_sunline(np.asarray(start.y, dtype=np.float64), inertia, s0[2], inv)
+        w0 = inv[0]
+        GL.invariants_sunline(np.asarray(end.y, dtype=np.float64), inertia, s1[2], inv)
+        return {"axial_rate": abs(inv[0] - w0) / max(abs(w0), 1e-300)}
+    return drift
+
+
 def system(sc, env, y0, formulation, options):
     """The System of the symmetric top ``sc`` with Euler angles measured from the Sun-line frame
     of ``env`` (a SunLine), from y0 at t = 0 (the Sun-line frame coincides with the fixed frame
@@ -145,14 +160,7 @@ def system(sc, env, y0, formulation, options):
     form = Form("fully_lit", GL.rhs_symtop_sunline, p, events=sunline_events,
                 event_names=EVENT_NAMES)
 
-    def drift(start, end, stats):
-        s0, s1, inv = np.empty(5), np.empty(5), np.empty(6)
-        GL.orbit_state(float(start.t), orb, s0)
-        GL.orbit_state(float(end.t), orb, s1)
-        GL.invariants_sunline(np.asarray(start.y, dtype=np.float64), sc.inertia, s0[2], inv)
-        w0 = inv[0]
-        GL.invariants_sunline(np.asarray(end.y, dtype=np.float64), sc.inertia, s1[2], inv)
-        return {"axial_rate": abs(inv[0] - w0) / max(abs(w0), 1e-300)}
+    drift = axial_rate_drift(orb, sc.inertia)
 
     def mean_rates():
         w_phi = float(y0[3])
