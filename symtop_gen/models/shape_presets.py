@@ -81,7 +81,10 @@ def _cap_bands(n_bands):
     Rs, apex, rim = 3.0, 0.6, 1.5
     zc = apex - Rs
     z_rim = zc + math.sqrt(Rs * Rs - rim * rim)
-    return profile_bands(sp.sqrt(Rs ** 2 - (z - zc) ** 2), z, (apex, z_rim), n=n_bands,
+    # r^2 = Rs^2 - (z - zc)^2 factored as (apex - z)(z - zc + Rs): exactly 0 at the apex in
+    # floating point too (the expanded form rounds to a tiny negative there with some SymPy
+    # versions' printing, and sqrt gives NaN)
+    return profile_bands(sp.sqrt((apex - z) * (z - zc + Rs)), z, (apex, z_rim), n=n_bands,
                          specular=0.2, diffuse=0.1)
 
 
