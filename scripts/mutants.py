@@ -322,6 +322,53 @@ _r("design-tolerance-rss", RD, "fraction * T / (abs(sens[k]) * math.sqrt(n))",
 _r("design-cone-angle-period", RD, "want = flat_sense * 2 * math.pi / T", "want = flat_sense * math.pi / T",
    "factor: 2 pi / T -> pi / T in cone_angle_for", [T_EXACT])
 
+# ------------------------------------------------------------ the Sun-line bodies and the shapes
+T_SD = "tests/test_system_description.py"
+T_SHS = "tests/test_shape_simulate.py"
+T_SH = "tests/test_shapes.py"
+DSB = "derive/sunline_bodies.py"
+_d("sunline-bodies-frame-rate-sign", DSB, "(R_body().T * (omega_sunline() - omega_body()))",
+   "(R_body().T * (omega_body() - omega_sunline()))",
+   "sign: the Sun-line frame's rate w_f (quaternions and any body in the Sun-line frame)",
+   [T_REF, T_SD], "frame_rate")
+_d("sunline-bodies-inertia-swap", DSB, "enumerate((S.I_x, S.I_y, S.I_z))",
+   "enumerate((S.I_y, S.I_x, S.I_z))", "swap: I_x <-> I_y dividing Euler's equations (any body, Sun line)",
+   [T_REF, T_SD], "general_accelerations_sunline")
+_d("sunline-bodies-quat-pressure-scale", DSB, "K = fused_torque_body(body_direction_quat()) * scale",
+   "K = fused_torque_body(body_direction_quat()) / scale",
+   "exponent: quaternion Sun-line torque P (1 AU/r)^2 -> P (r/1 AU)^2 (1 on a circular orbit)",
+   [T_REF, T_SD], "rhs_quaternion_sunline")
+DBT = "derive/band_torque.py"
+_d("band-thermal-emissivity-swap", DBT, "* (eps_lit - eps_other) / (eps_lit + eps_other)",
+   "* (eps_other - eps_lit) / (eps_lit + eps_other)",
+   "swap: lit and other face's emissivities in the thermal re-emission", [T_REF, T_SH], "thermal_coefficient")
+_d("band-thermal-factor", DBT, "- sp.Rational(2, 3) * E * P", "- sp.Rational(1, 3) * E * P",
+   "factor: thermal re-emission reaction 2/3 E -> 1/3 E", [T_REF, T_SH], "element_force_thermal")
+_d("band-lit-arc-sign", DBT, "sigma * dr * u)", "-sigma * dr * u)",
+   "sign: the lit arc's half width g (partly lit rings)", [T_REF, T_SH], "lit_half_width")
+_d("band-breakpoint-swap", DBT, "return sp.Abs(dz) / L", "return sp.Abs(dr) / L",
+   "swap: the regime breakpoint |dz|/L -> |dr|/L", [T_REF, T_SH], "breakpoint")
+GSB = "generated/sunline_bodies.py"
+_g("gen-sunline-relative-rate-sign", GSB, "relative_rate_sunline",
+   "out[1] = y[5] - _x4*(-_x1 - _x2 + _x3)", "out[1] = y[5] + _x4*(-_x1 - _x2 + _x3)",
+   "sign: the frame's rate in Omega - R(q) w_f, y row", [T_REF, T_SD])
+_g("gen-sunline-omega-body-sign", GSB, "omega_sunline_body",
+   "out[2] = y[3]*_x5 + y[5] - _x2*_x6", "out[2] = y[3]*_x5 + y[5] + _x2*_x6",
+   "sign: lambda' in the inertial Omega_z of the Sun-line Euler state", [T_REF, T_SD])
+GBT_ = "generated/band_torque.py"
+_g("gen-band-torque-direction-sign", GBT_, "torque_from_k", "out[0] = -_x0*pb[1]", "out[0] = _x0*pb[1]",
+   "sign: x component of K = P k (z x p_body)", [T_REF, T_SHS])
+_g("gen-band-scalar-accel-sign", GBT_, "accel_symtop_scalar_k", "- Pk*_x0*(_x1*p_ref[2]",
+   "+ Pk*_x0*(_x1*p_ref[2]", "sign: the torque term of theta'' for a scalar k", [T_REF, T_SHS])
+_g("gen-band-axis-cosine-sign", GBT_, "axis_cosine", "+ p_ref[2]*math.cos(y[1])",
+   "- p_ref[2]*math.cos(y[1])", "sign: p_Z cos(theta) in u = z . p_body", [T_REF, T_SHS])
+RSS = "symtop_gen/models/shape_systems.py"
+_r("shape-energy-potential-sign", RSS, "return inv[0] + V, ", "return inv[0] - V, ",
+   "sign: the drift report's energy T + V(u) -> T - V(u) for a shape", [T_SHS], "_drift")
+_r("shape-sunline-pressure-exponent", RSS, "_torque(pb, p[5] * orb[4], p[HEAD_SUNLINE:], K)",
+   "_torque(pb, p[5] / orb[4], p[HEAD_SUNLINE:], K)",
+   "exponent: a shape's Sun-line pressure P (1 AU/r)^2 -> P (r/1 AU)^2", [T_SHS], "rhs_shape_sunline")
+
 MUTANTS = D + G + R
 
 # ------------------------------------------------------------------------------- first tests
@@ -369,7 +416,7 @@ FIRST = {
     "gen-quartic-a0-factor": [N_EXACT], "gen-quartic-a2-factor": [N_EXACT],
     "gen-energy-potential-sign": [N_EXACT], "gen-potential-swap": [N_EXACT],
     "gen-k-gradient-factor": [N_SENS],
-    "gen-general-accel-sign": [N_EULER + "[asymmetric]"], "gen-general-rhs-drop": [N_EULER],
+    "gen-general-accel-sign": [R_ + "test_accelerations_for_an_arbitrary_torque_with_an_axial_part[asymmetric]"], "gen-general-rhs-drop": [N_EULER],
     "gen-general-invariants-swap": [N_INV],
     "gen-quat-kinematics-sign": [N_QUAT], "gen-quat-euler-eq-swap": [N_QUAT],
     "gen-quat-body-direction-factor": [N_QUAT], "gen-quat-to-euler-swap": [N_QUAT],

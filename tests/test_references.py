@@ -386,6 +386,40 @@ def test_accelerations_satisfy_eulers_equations_with_the_quadrature_torque(body)
     assert worst < 1e-10, worst
 
 
+@pytest.mark.parametrize("body", ["symmetric", "asymmetric"])
+def test_accelerations_for_an_arbitrary_torque_with_an_axial_part(body):
+    """accel_general and accel_symtop (memo eq. 15 solved for the angles' second derivatives)
+    given an arbitrary body torque K with all three components of one size -- an axial part
+    K_z too, which the shield's torque never has -- against Euler's equations I w' + w x (I w)
+    = K with w from the rotation matrices (as above, not from memo eq. 14).  Measured residual
+    1.4e-12 (symmetric) and 4.8e-12 (asymmetric) of |K| (limit 1e-10, margin 21x; the
+    finite-difference step for w' sets it); a wrong sign or factor on any component of K, K_z
+    included, is of order 1."""
+    from symtop_gen.generated import general_body as GGB
+    from symtop_gen.generated import symtop_rhs as GR
+    rng = np.random.default_rng({"symmetric": 11, "asymmetric": 12}[body])
+    worst = 0.0
+    for _ in range(8):
+        ang = np.array([rng.uniform(-3, 3), rng.uniform(0.3, 2.8), rng.uniform(-3, 3)])
+        rates = rng.normal(scale=1e-3, size=3)
+        I = np.array([100.0, 100.0, 140.0]) if body == "symmetric" else \
+            np.array([80.0, 115.0, 140.0])
+        K = rng.normal(scale=1e-4, size=3)
+        y = np.concatenate([ang, rates])
+        acc = np.empty(3)
+        if body == "symmetric":
+            GR.accel_symtop(y, K, np.array([I[0], I[2]]), acc)
+        else:
+            GGB.accel_general(y, K, I, acc)
+        hs = 0.2
+        w = body_rate(ang, rates, acc, 0.0)
+        wd = (8 * (body_rate(ang, rates, acc, hs) - body_rate(ang, rates, acc, -hs))
+              - (body_rate(ang, rates, acc, 2 * hs) - body_rate(ang, rates, acc, -2 * hs))) / (12 * hs)
+        K_euler = I * wd + np.cross(w, I * w)
+        worst = max(worst, np.linalg.norm(K_euler - K) / np.linalg.norm(K))
+    assert worst < 1e-10, worst
+
+
 def test_quaternion_module_against_scipy_rotation_and_eulers_equations():
     """generated/quaternion.py against SciPy's rotations and Euler's equations: R(q) of
     euler_to_quat is the Euler matrix (q* v q: the transpose of SciPy's active matrix);
