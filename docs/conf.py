@@ -2,7 +2,9 @@
 
 Tool choices (see docs/README.md): MyST-markdown pages; the tutorial and the how-to guides are
 MyST-NB text notebooks (``file_format: mystnb``) executed at every build, so a broken example
-fails the build; autodoc + napoleon for the reference; the furo theme.
+fails the build; autodoc + napoleon for the reference; the furo theme; MathJax served by the
+site itself (docs/_ext/offline_mathjax.py copies MathJax 3 into _static/mathjax), never from a
+CDN.
 """
 import os
 import sys
@@ -10,6 +12,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "docs" / "_ext"))
 os.environ.setdefault("PYTHONHASHSEED", "0")
 
 project = "symtop-gen"
@@ -26,11 +29,15 @@ extensions = [
     "sphinx.ext.autodoc",
     "sphinx.ext.napoleon",
     "sphinx.ext.mathjax",
+    "offline_mathjax",          # docs/_ext: MathJax 3 copied into _static/mathjax (no CDN)
     "sphinx.ext.viewcode",
 ]
 
 exclude_patterns = ["_build", "README.md", "guide", "**.ipynb_checkpoints"]
 source_suffix = {".md": "myst-nb", ".rst": "restructuredtext"}
+
+# --- MathJax: a file of the site (docs/_ext/offline_mathjax.py puts it there), not a CDN URL
+mathjax_path = "mathjax/tex-chtml.js"
 
 # --- MyST
 myst_enable_extensions = ["dollarmath", "amsmath", "colon_fence", "deflist"]

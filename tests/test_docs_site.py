@@ -87,3 +87,57 @@ def test_tutorial_renders_in_chromium(tmp_path):
     # and the page is the tutorial, not an error page
     html = TUTORIAL.read_text(encoding="utf-8")
     assert re.search(r"<h1>Tutorial", html)
+
+
+class _Scripts(HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.srcs = []
+
+    def handle_starttag(self, tag, attrs):
+        if tag == "script":
+            src = dict(attrs).get("src")
+            if src:
+                self.srcs.append(src)
+
+
+MATH_PAGE = SITE / "background" / "axisymmetric_shapes.html"
+
+
+def test_mathjax_is_served_by_the_site_itself():
+    """Every page's MathJax script is a file of the site (_static/mathjax), never a CDN URL:
+    the equations render offline."""
+    _require_site()
+    mathjax_pages = 0
+    for page in SITE.rglob("*.html"):
+        parser = _Scripts()
+        parser.feed(page.read_text(encoding="utf-8"))
+        for src in parser.srcs:
+            url = urlparse(src)
+            assert url.scheme in ("", "file") and not url.netloc, f"{page.name} loads {src}"
+            if "mathjax" in src.lower():
+                mathjax_pages += 1
+                f = (page.parent / unquote(url.path)).resolve()
+                assert f.is_file() and f.stat().st_size > 100_000, f"{src} of {page.name}: {f}"
+    assert mathjax_pages >= 3, f"only {mathjax_pages} pages load MathJax"
+
+
+def test_equations_render_offline_in_chromium():
+    """The background page on shapes, opened from disk in headless Chromium with every host
+    name unresolvable: MathJax typesets its equations (mjx-container elements in the DOM)."""
+    _require_site()
+    exe = _chromium()
+    if exe is None:
+        pytest.skip("chromium is not installed (Debian: apt-get install chromium)")
+    assert "$$" in (ROOT / "docs" / "background" / "axisymmetric_shapes.md").read_text()
+    profile = tempfile.mkdtemp(prefix="chromium-profile-")
+    cmd = [exe, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+           "--no-first-run", "--disable-background-networking", "--disable-component-update",
+           "--disable-sync", "--host-resolver-rules=MAP * ~NOTFOUND", f"--user-data-dir={profile}",
+           "--virtual-time-budget=20000", "--dump-dom", MATH_PAGE.as_uri()]
+    try:
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+    finally:
+        shutil.rmtree(profile, ignore_errors=True)
+    n = p.stdout.count("<mjx-container")
+    assert n >= 3, f"{n} typeset equations (exit {p.returncode}): {p.stderr[-1500:]}"
