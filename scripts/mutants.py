@@ -331,8 +331,8 @@ _d("sunline-bodies-frame-rate-sign", DSB, "(R_body().T * (omega_sunline() - omeg
    "(R_body().T * (omega_body() - omega_sunline()))",
    "sign: the Sun-line frame's rate w_f (quaternions and any body in the Sun-line frame)",
    [T_REF, T_SD], "frame_rate")
-_d("sunline-bodies-inertia-swap", DSB, "enumerate((S.I_x, S.I_y, S.I_z))",
-   "enumerate((S.I_y, S.I_x, S.I_z))", "swap: I_x <-> I_y dividing Euler's equations (any body, Sun line)",
+_d("sunline-bodies-domega-sign", DSB, "S.dOm_x: dw[0], ", "S.dOm_x: -dw[0], ",
+   "sign: Omega_x' in Euler's equations of any body in the Sun-line frame",
    [T_REF, T_SD], "general_accelerations_sunline")
 _d("sunline-bodies-quat-pressure-scale", DSB, "K = fused_torque_body(body_direction_quat()) * scale",
    "K = fused_torque_body(body_direction_quat()) / scale",
@@ -348,6 +348,28 @@ _d("band-lit-arc-sign", DBT, "sigma * dr * u)", "-sigma * dr * u)",
    "sign: the lit arc's half width g (partly lit rings)", [T_REF, T_SH], "lit_half_width")
 _d("band-breakpoint-swap", DBT, "return sp.Abs(dz) / L", "return sp.Abs(dr) / L",
    "swap: the regime breakpoint |dz|/L -> |dr|/L", [T_REF, T_SH], "breakpoint")
+_d("sunline-frame-rate-sign", "derive/sunline_frame.py", "R_body() * sp.Matrix([0, S.dlam, 0])",
+   "R_body() * sp.Matrix([0, -S.dlam, 0])",
+   "sign: the Sun-line frame's rate in Omega = eq. 14 + R (0, lambda', 0)", [T_SUN, T_REF], "omega_sunline")
+_d("cone-optics-swap", "derive/cone_torque.py", "element_force(p_body, N, A=A, D=D, dS=area_element())",
+   "element_force(p_body, N, A=D, D=A, dS=area_element())",
+   "swap: the cone's absorbed and diffuse fractions (memo eqs. 40-47)", [T_REF, T_DIFF], "force_density")
+_d("flattop-radius-factor", "derive/flattop_torque.py", "er = sp.integrate(sp.expand(e), (S.r_top, 0, S.a))",
+   "er = sp.integrate(sp.expand(e), (S.r_top, 0, sp.Rational(101, 100) * S.a))",
+   "factor: the flat top's radius a -> 1.01 a in its torque integral (memo eq. 49)", [T_REF, T_TORQ], "top_torque")
+_d("emit-general-energy-factor", "derive/emit_general_body.py", "[(w.T * I * w)[0] / 2, ",
+   "[(w.T * I * w)[0], ", "factor: kinetic energy w.I w/2 -> w.I w (any body's invariants)", [T_REF, T_GB])
+_d("emit-quaternion-rates-swap", "derive/emit_quaternion.py",
+   '[("y", S.ANGLES + S.RATES)], list(omega_body())),',
+   '[("y", S.ANGLES + S.RATES)], list(omega_body())[::-1]),',
+   "swap: Omega_x <-> Omega_z in rates_to_omega", [T_REF, T_Q])
+_d("emit-scaled-spin-rate-sign", "derive/emit_scaled_state.py", "[spin_mean_rate()], scalar=True)",
+   "[-spin_mean_rate()], scalar=True)", "sign: the spin mean rate W_psi of the scaled state", [T_SC, T_TAY])
+_d("emit-sunline-bodies-omega-drop", "derive/emit_sunline_bodies.py", "list(D.omega_sunline_body())",
+   "list(D.omega_sunline_body().subs(S.dlam, 0))",
+   "drop: the frame's rate in the Sun-line Euler state's inertial Omega", [T_REF, T_SD])
+_d("emit-band-axis-cosine-swap", "derive/emit_band_torque.py", "[to_ref(sp.Matrix([S.p_bx, S.p_by, S.p_bz]))[2]",
+   "[to_ref(sp.Matrix([S.p_bx, S.p_by, S.p_bz]))[0]", "swap: u = z . p_body -> x . p_body", [T_REF, T_SHS])
 GSB = "generated/sunline_bodies.py"
 _g("gen-sunline-relative-rate-sign", GSB, "relative_rate_sunline",
    "out[1] = y[5] - _x4*(-_x1 - _x2 + _x3)", "out[1] = y[5] + _x4*(-_x1 - _x2 + _x3)",
