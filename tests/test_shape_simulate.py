@@ -64,6 +64,45 @@ def test_fame_from_bands_in_the_sunline_frame():
     assert np.max(np.abs(a.y - b.y)) < 1e-10
 
 
+@pytest.mark.parametrize("formulation", ["quaternion", "auto"])
+def test_fame_from_bands_in_the_sunline_quaternion_formulations(formulation):
+    """The shape's quaternion state relative to the Sun-line frame (its kernel k(u), the frame's
+    rate through generated relative_rate_sunline) against st.FAME's own Sun-line quaternion
+    form (generated rhs_quat_sunline: the cone-and-top closed forms fused by the derivation),
+    on a Kepler orbit, and against the shape's Euler run."""
+    env = st.SunLine(Z, P, orbit="kepler", mean_anomaly0=1.0)
+    a = st.simulate(st.FAME, Y0, 2 * DAY, env, t_eval=TE, propagator=TIGHT,
+                    formulation=formulation)
+    b = st.simulate(BANDS, Y0, 2 * DAY, env, t_eval=TE, propagator=TIGHT,
+                    formulation=formulation)
+    e = st.simulate(BANDS, Y0, 2 * DAY, env, t_eval=TE, propagator=TIGHT)
+    assert a.status == 0 and b.status == 0 and b.y_quat is not None
+    # measured 4.5e-13 rad (quaternion) and 1.6e-12 (auto: Euler throughout) against st.FAME,
+    # 8.8e-11 against the shape's Euler run: margins 11x or more
+    assert np.max(np.abs(a.y - b.y)) < 2e-11
+    assert np.max(np.abs(b.y - e.y)) < 1e-9
+    # K_z = 0 exactly: Omega_z held to round-off; |q| drifts 4.0e-12 over the two days
+    assert b.drift["axial_rate"] < 1e-14 and b.drift["quaternion_norm"] < 4e-11
+
+
+def test_a_shape_through_the_pole_in_the_sunline_frame():
+    """The axis cones to within 1e-4 rad of the frame's pole (p_hat along -Z: Sun angle =
+    theta).  "auto" starts in Euler angles and hands over to quaternions near the pole; it
+    follows the quaternion-only run."""
+    env = st.SunLine(Z, P)
+    y0 = [0.3, 0.15, 0.0, 0.0104, 0.0, SPIN]
+    te = np.linspace(0.0, 1200.0, 49)
+    q = st.simulate(BANDS, y0, 1200.0, env, t_eval=te, propagator=TIGHT, formulation="quaternion")
+    a = st.simulate(BANDS, y0, 1200.0, env, t_eval=te, propagator=TIGHT, formulation="auto")
+    assert q.status == 0 and a.status == 0
+    assert [s[2] for s in a.segments][:2] == ["euler", "quaternion"]
+    fine = st.simulate(BANDS, y0, 1200.0, env, t_eval=np.linspace(0.0, 1200.0, 2401),
+                       propagator=TIGHT, formulation="quaternion")
+    assert np.min(fine.y[1]) < 2e-4               # measured 9.3e-5 rad from the pole
+    # measured 1.0e-13: margin 100x
+    assert np.max(np.abs(a.y_quat - q.y_quat)) < 1e-11
+
+
 def test_an_ensemble_of_a_shape_is_its_single_runs():
     Ps = P * np.array([0.9, 1.1])
     te = TE / 4
@@ -90,5 +129,3 @@ def test_what_a_shape_does_not_run_is_refused_by_name():
         st.simulate(BANDS, Y0, DAY, Z, P, propagator=st.Taylor())
     with pytest.raises(ValueError, match="Exact cannot run"):
         st.simulate(BANDS, Y0, DAY, Z, P, propagator=st.Exact())
-    with pytest.raises(ValueError, match="Euler angles only"):
-        st.simulate(BANDS, Y0, DAY, st.SunLine(Z, P), formulation="quaternion")

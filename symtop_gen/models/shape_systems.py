@@ -1,5 +1,5 @@
 """Any axisymmetric spacecraft (a Shape of bands, symtop_gen.models.shape) compiled to a System:
-the fixed Sun in every formulation, and the Sun-line frame in Euler angles.
+the fixed Sun and the Sun-line frame, each in every formulation.
 
 No physics here: the torque is K = P k(u) (z_hat x p_hat_body) with k from the shape's kernel
 ``k_of_u`` (the generated band closed forms, derive/band_torque.py) and generated
@@ -8,7 +8,10 @@ or ``body_direction_quat``; the accelerations generated ``accel_symtop`` (memo e
 ``quat_accel`` (Euler's equations, q' = q (x) (0, Omega)/2) -- under a fixed Sun in Euler
 angles the psi-free fused form ``accel_symtop_scalar_k`` with u from ``axis_cosine`` -- or, in
 the Sun-line frame,
-``accel_symtop_sunline`` with lambda', lambda'' and (1 AU/r)^2 from generated ``orbit_state``.
+``accel_symtop_sunline`` with lambda', lambda'' and (1 AU/r)^2 from generated ``orbit_state``;
+the quaternion state in the Sun-line frame (q relative to the frame, Omega the inertial body
+rate) takes q' = q (x) (0, Omega - R(q) (0, lambda', 0))/2 with generated
+``relative_rate_sunline`` (derive/sunline_bodies.py) and Euler's equations from ``quat_accel``.
 
 Parameters: p = (I_xy, I_z, p_X, p_Y, p_Z, P, [n_orb, e_orb, M_0], s_lo, s_hi) + the shape's
 packed k_params() (its first three entries: number of faces, u_lo, u_hi).
@@ -27,6 +30,7 @@ from symtop_gen.generated import band_torque as GBT
 from symtop_gen.generated import quaternion as GQ
 from symtop_gen.generated import shield_torque as GS
 from symtop_gen.generated import sunline as GL
+from symtop_gen.generated import sunline_bodies as GSB
 from symtop_gen.models.shape import k_of_u
 from symtop_gen.models.system import Form, System, TimeDependence
 
@@ -105,6 +109,33 @@ def events_shape_sunline(t, y, p, out):
     out[2] = abs(math.sin(y[1])) - p[6]
 
 
+@numba.njit(cache=True)
+def rhs_shape_quat_sunline(t, y, p, out):
+    """d/dt (q, Omega) of the shape's symmetric top, q relative to the Sun-line frame, Omega the
+    inertial body rate, p_hat fixed in the frame, pressure P (1 AU/r)^2: Euler's equations of
+    generated quat_accel for K = P k(u) (z x p_body); q' the same function's
+    q (x) (0, w)/2 evaluated at w = Omega - R(q) (0, lambda', 0) (generated
+    relative_rate_sunline)."""
+    orb, pb, K, I3 = np.empty(5), np.empty(3), np.empty(3), np.empty(3)
+    GL.orbit_state(t, p[8:11], orb)
+    GQ.body_direction_quat(y[:4], p[2:5], pb)
+    _torque(pb, p[5] * orb[4], p[HEAD_SUNLINE:], K)
+    I3[0], I3[1], I3[2] = p[0], p[0], p[1]
+    GQ.quat_accel(y, K, I3, out)
+    yr, dq = y.copy(), np.empty(7)
+    GSB.relative_rate_sunline(y, orb[2], yr[4:7])
+    GQ.quat_accel(yr, K, I3, dq)
+    out[0], out[1], out[2], out[3] = dq[0], dq[1], dq[2], dq[3]
+
+
+@numba.njit(cache=True)
+def events_shape_quat_sunline(t, y, p, out):
+    pb = np.empty(3)
+    GQ.body_direction_quat(y[:4], p[2:5], pb)
+    _range_events(pb[2], p[HEAD_SUNLINE:], out)
+    out[2] = p[7] - GQ.sin_theta_quat(y[:4])
+
+
 def _check_start(sc, u, name="y0 / p_hat"):
     lo, hi = sc.u_range
     if not lo <= u <= hi:
@@ -154,24 +185,41 @@ def fixed_sun_system(sc, env, y0, formulation, options):
 
 
 def sunline_system(sc, env, y0, formulation, options):
-    """The System of the shape ``sc`` in the Sun-line frame of ``env`` (a SunLine), Euler
-    angles (one form; the quaternion state in the Sun-line frame is not yet written for
-    shapes: ValueError naming the formulation)."""
-    from symtop_gen.models.sunline import axial_rate_drift, orbit_vector
-    from symtop_gen.models.spacecraft import check_state
-    if formulation != "euler":
-        raise ValueError(f"formulation: a shape in the Sun-line frame runs in Euler angles "
-                         f"only (formulation='euler'), got {formulation!r}")
-    y0 = check_state(y0, "y0")
+    """The System of the shape ``sc`` in the Sun-line frame of ``env`` (a SunLine): Euler angles
+    measured from the frame (formulation "euler", one form), the quaternion state relative to
+    the frame ("quaternion"), or both switched near the poles ("auto"), as
+    general_body.attitude_system does.  Drift: axial_rate (Omega_z, conserved: K_z = 0) and, with
+    a quaternion state, quaternion_norm."""
+    from symtop_gen.models import general_body as GBM
+    from symtop_gen.models.spacecraft import THETA_MIN, check_state
+    from symtop_gen.models.sunline import SunLineFrame, axial_rate_drift, orbit_vector
     orb = orbit_vector(env.orbit, env.eccentricity, env.mean_anomaly0, env.year)
+    if formulation == "euler":
+        y0 = check_state(y0, "y0")
+        pb = np.empty(3)
+        GS.body_direction(y0[:3], env.p_hat, pb)
+        _check_start(sc, pb[2])
+        p = np.concatenate([sc.inertia, env.p_hat, [env.P, THETA_MIN, 2.0], orb, sc.k_params()])
+        form = Form("shape", rhs_shape_sunline, p, events=events_shape_sunline,
+                    event_names=EVENT_NAMES)
+        return System(f"{sc!r} in {env!r}", {"shape": form}, "shape", y0,
+                      time=TimeDependence("analytic"), drift=axial_rate_drift(orb, sc.inertia),
+                      label=f"-sunline-{env.orbit}")
+    frame = SunLineFrame(orb)
+    ye0, yq0 = GBM.start_state(y0, formulation, frame)
+    s_lo, s_hi = GBM.pole_limits(formulation, options.switch_angle)
     pb = np.empty(3)
-    GS.body_direction(y0[:3], env.p_hat, pb)
+    GQ.body_direction_quat(yq0[:4], env.p_hat, pb)
     _check_start(sc, pb[2])
-    from symtop_gen.models.spacecraft import THETA_MIN
-    p = np.concatenate([sc.inertia, env.p_hat, [env.P, THETA_MIN, 2.0], orb, sc.k_params()])
-    form = Form("shape", rhs_shape_sunline, p, events=events_shape_sunline,
-                event_names=EVENT_NAMES)
+    p = np.concatenate([sc.inertia, env.p_hat, [env.P, s_lo, s_hi], orb, sc.k_params()])
 
-    return System(f"{sc!r} in {env!r}", {"shape": form}, "shape", y0,
-                  time=TimeDependence("analytic"), drift=axial_rate_drift(orb, sc.inertia),
-                  label=f"-sunline-{env.orbit}")
+    def drift(yq0_, end, norm_dev):
+        w0, w1 = float(yq0_[6]), float(end.y_quat[6])
+        return {"quaternion_norm": norm_dev, "axial_rate": abs(w1 - w0) / max(abs(w0), 1e-300)}
+
+    return GBM.attitude_system(
+        f"{sc!r} in {env!r}", formulation, ye0, yq0, s_lo,
+        (rhs_shape_sunline, p, events_shape_sunline),
+        (rhs_shape_quat_sunline, p, events_shape_quat_sunline), drift, frame=frame,
+        event_names=(EVENT_NAMES, QUAT_EVENT_NAMES), time=TimeDependence("analytic"),
+        label=f"-sunline-{env.orbit}")
