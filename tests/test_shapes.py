@@ -284,6 +284,27 @@ def test_mesh_converges_as_h_squared_to_a_closed_can():
     assert all(abs(o - 2.0) < 0.1 for o in orders), orders
 
 
+def test_mesh_converges_as_h_squared_with_every_optics_option():
+    """A closed can with specular, diffuse and absorbed parts on every face and thermal
+    re-emission with unequal front and back emissivities (McInnes's model; the cylinder's
+    emission is what gives it a torque): the mesh, which computes the re-emission on its own
+    (mesh_reference._thermal), converges to k(u) as 1/N^2: measured relative errors 1.2e-2,
+    3.0e-3, 7.6e-4, orders 1.994 and 1.998; the re-emission is 13% of k."""
+    hot = Optics(specular=0.1, diffuse=0.3, emissivity=0.8)
+    sh = Shape([Band((0.0, 0.5), (0.6, 0.5), front=Optics(0.2, 0.1, 0.7), back=Optics(0.0, 0.0, 0.3)),
+                Band((0.6, 0.5), (0.6, -0.9), front=hot, back=Optics(emissivity=0.2)),
+                Band((0.6, -0.9), (0.0, -0.9), front=Optics(0.3, 0.2, 0.9), back=Optics(emissivity=0.1))])
+    sc = AxisymmetricSpacecraft(sh, I_xy=100.0, I_z=120.0)
+    errs, orders = _orders(sc, -0.4, (12, 24, 48), 0.25)
+    assert errs[-1] < 2e-3
+    assert all(abs(o - 2.0) < 0.1 for o in orders), orders
+    # the re-emission is a sizeable part of k here (so the comparison sees it)
+    cold = Shape([Band(b.p0, b.p1, front=Optics(b.front.specular, b.front.diffuse),
+                       back=Optics(b.back.specular, b.back.diffuse)) for b in sh.bands])
+    k_cold = AxisymmetricSpacecraft(cold, I_xy=100.0, I_z=120.0).k(-0.4, 1.0)
+    assert abs(sc.k(-0.4, 1.0) - k_cold) > 0.05 * abs(k_cold)
+
+
 def test_kernel_compiles_inside_a_propagators_own_function():
     """The interface as a propagator uses it: k_of_u and torque_from_k called from njit code."""
     import numba
