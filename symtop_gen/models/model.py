@@ -160,9 +160,8 @@ class PressureFields(Environment):
 
     def system(self, spacecraft, y0, formulation, options):
         if _is_shape(spacecraft):
-            raise ValueError("spacecraft: PressureFields run the cone-and-top shield's optics per "
-                             "field (the solar wind absorbed); a shape of bands runs in FixedSun "
-                             "and SunLine")
+            from symtop_gen.models import shape_fields
+            return shape_fields.system(spacecraft, self, y0, formulation, options)
         from symtop_gen.models import fields
         return fields.system(spacecraft, self, y0, formulation, options)
 
