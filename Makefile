@@ -28,9 +28,11 @@ env: $(STAMP)
 derive: $(STAMP)
 	$(VPY) -m symtop_gen.derive
 
-## is generated/ current, every memo equation vs the derivation, numerical checks
+## is generated/ current, every memo equation vs the derivation, numerical checks; then the
+## cores of the documented models compiled into the cache (a user's first run loads them)
 check: $(STAMP)
 	$(VPY) -m symtop_gen.verify.check
+	$(VPY) -m symtop_gen.cli cache --precompile
 
 ## the test suite
 test: $(STAMP)

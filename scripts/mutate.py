@@ -53,6 +53,7 @@ EXCLUDED = {
     "tests/test_generated_current.py": "staleness: generated/ vs derive/ byte for byte",
     "tests/test_architecture.py": "import layers",
     "tests/test_disk_cache.py": "cache machinery",
+    "tests/test_precompile.py": "cache machinery",
     "tests/test_docs_site.py": "rendered documentation",
     "tests/test_cli.py": "command line",
     "tests/test_hostile_input.py": "error messages for bad input",

@@ -249,9 +249,16 @@ def cmd_simulate(args):
 
 
 def cmd_cache(args):
-    """``symtop cache [--clear | --prune DAYS]``."""
+    """``symtop cache [--clear | --prune DAYS | --precompile [--only NAME ...]]``."""
     from symtop_gen.propagators import specialise as SP
-    if args.clear:
+    if args.precompile:
+        from symtop_gen.precompile import precompile
+        print("compiling the cores of the documented models (symtop_gen/precompile.py):")
+        t = sum(dt for _, dt in precompile(only=args.only))
+        print(f"done in {t:.0f} s")
+    elif args.only:
+        raise ValueError("--only goes with --precompile")
+    elif args.clear:
         n, b = SP.clear_cache()
         print(f"removed {n} cached cores ({b / 1e6:.1f} MB)")
     elif args.prune is not None:
@@ -304,11 +311,15 @@ def main(argv=None):
     s.add_argument("--out", required=True, help="output file: .npz or .csv")
     s.add_argument("--plot", default=None, help="also write the quick-look figure (.png)")
     k = sub.add_parser("cache", help="show the cache of compiled cores (--clear empties it, "
-                       "--prune removes what was not used for N days)")
+                       "--prune removes what was not used for N days, --precompile fills it)")
     g = k.add_mutually_exclusive_group()
     g.add_argument("--clear", action="store_true", help="remove every cached core")
     g.add_argument("--prune", type=float, default=None, metavar="DAYS",
                    help="remove the cores not used for DAYS days")
+    g.add_argument("--precompile", action="store_true",
+                   help="compile and cache the cores of the documented models (make check does)")
+    k.add_argument("--only", nargs="+", default=None, metavar="NAME",
+                   help="with --precompile: only these runs of symtop_gen.precompile.CATALOGUE")
     r = sub.add_parser("results", help="write build/results/report.md (make results; --quick, "
                        "--full, --seed N, ...)", add_help=False)
     r.add_argument("rest", nargs=argparse.REMAINDER)

@@ -1,0 +1,144 @@
+"""Compile ahead of time the cores users' first runs would otherwise compile.
+
+A model's first ``st.simulate`` in a new cache compiles its specialised core (DOP853's step
+loop with the model's right-hand side and events inlined, symtop_gen/propagators/specialise.py)
+and the generated functions it calls: 15-50 s of CPU per model.  numba keeps the machine code
+on disk, so each is compiled once per installed source tree.  :func:`precompile` runs every
+model of the catalogue below for a few minutes of simulated time, which compiles and caches
+them; ``make check`` calls it (``symtop cache --precompile``) after its checks, so that a user's
+first run of any of these models loads its core instead of compiling it.
+
+The catalogue covers what the documentation runs: the memo's FAME under a fixed Sun (fully lit
+and across the partly lit boundary; Euler angles, quaternions, auto, the detrended state, the
+Taylor method, the exact solution, a parallel ensemble), in the Sun-line frame (circular and
+Kepler orbits; Euler angles and quaternions), under pressure fields, a body with three
+different moments, and FAME built from bands (fixed Sun and Sun line).  Anything else compiles
+at its first run, as before.
+"""
+import math
+import time
+
+import numpy as np
+
+__all__ = ["CATALOGUE", "precompile"]
+
+_P = 4.514e-6
+_Z = [0.0, 0.0, -1.0]
+_SHORT = 600.0          # s of simulated time: enough to compile, nothing to wait for
+
+
+def _api():
+    """The public calls, from their modules (this module is not imported by symtop_gen)."""
+    from types import SimpleNamespace
+
+    from symtop_gen.models.general_body import GeneralSpacecraft
+    from symtop_gen.models.model import PressureFields, SunLine
+    from symtop_gen.models.spacecraft import FAME, FAME_SPIN_PERIOD, FAME_SUN_ANGLE
+    from symtop_gen.propagation import DOP853, Exact, Taylor
+    from symtop_gen.simulation import simulate
+    return SimpleNamespace(**locals())
+
+
+def _y0():
+    st = _api()
+    return [0.0, st.FAME_SUN_ANGLE, 0.0, 0.0, 0.0, 2 * math.pi / st.FAME_SPIN_PERIOD]
+
+
+def _fixed(**kw):
+    st = _api()
+    return lambda: st.simulate(st.FAME, _y0(), _SHORT, _Z, _P, **kw)
+
+
+def _partly_lit():
+    st = _api()
+    y0 = [0.0, st.FAME.alpha - 0.002, 0.0, 0.0, 2e-5, 2 * math.pi / st.FAME_SPIN_PERIOD]
+    return st.simulate(st.FAME, y0, _SHORT, _Z, _P)
+
+
+def _ensemble():
+    st = _api()
+    return st.simulate(st.FAME, np.tile(_y0(), (2, 1)), _SHORT, _Z, _P * np.array([0.9, 1.1]))
+
+
+def _sunline(orbit, **kw):
+    st = _api()
+    return lambda: st.simulate(st.FAME, _y0(), _SHORT, st.SunLine(_Z, _P, orbit=orbit), **kw)
+
+
+def _fields():
+    st = _api()
+    from symtop_gen.environment.pressure import RadiationField, SolarWindField
+    env = st.PressureFields([RadiationField().realize(0.0, 3600.0, 300.0, seed=1),
+                             SolarWindField().realize(0.0, 3600.0, 300.0, seed=2)])
+    return st.simulate(st.FAME, _y0(), _SHORT, env)
+
+
+def _general():
+    st = _api()
+    sc = st.GeneralSpacecraft.from_spacecraft(st.FAME, I_x=100.0, I_y=110.0)
+    return st.simulate(sc, _y0(), _SHORT, _Z, _P)
+
+
+def _bands(env):
+    st = _api()
+    from symtop_gen.models.shape import from_spacecraft
+    sc = from_spacecraft(st.FAME)
+    where = (_Z, _P) if env == "fixed" else (st.SunLine(_Z, _P),)
+    return lambda: st.simulate(sc, _y0(), _SHORT, *where)
+
+
+def _catalogue():
+    st = _api()
+    return [
+        ("FAME, fixed Sun", _fixed()),
+        ("FAME, fixed Sun, across the partly lit boundary", _partly_lit),
+        ("FAME, fixed Sun, quaternions", _fixed(formulation="quaternion")),
+        ("FAME, fixed Sun, auto", _fixed(formulation="auto")),
+        ("FAME, fixed Sun, detrended state", _fixed(propagator=st.DOP853(state="scaled"))),
+        ("FAME, fixed Sun, Taylor", _fixed(propagator=st.Taylor())),
+        ("FAME, fixed Sun, exact solution", _fixed(propagator=st.Exact())),
+        ("FAME, fixed Sun, parallel ensemble", _ensemble),
+        ("FAME, Sun line, circular orbit", _sunline("circular")),
+        ("FAME, Sun line, Kepler orbit", _sunline("kepler")),
+        ("FAME, Sun line, quaternions", _sunline("circular", formulation="quaternion")),
+        ("FAME, pressure fields", _fields),
+        ("a body with three moments, fixed Sun", _general),
+        ("FAME from bands, fixed Sun", _bands("fixed")),
+        ("FAME from bands, Sun line", _bands("sunline")),
+    ]
+
+
+#: the names of the runs :func:`precompile` makes
+CATALOGUE = ("FAME, fixed Sun", "FAME, fixed Sun, across the partly lit boundary",
+             "FAME, fixed Sun, quaternions", "FAME, fixed Sun, auto",
+             "FAME, fixed Sun, detrended state", "FAME, fixed Sun, Taylor",
+             "FAME, fixed Sun, exact solution", "FAME, fixed Sun, parallel ensemble",
+             "FAME, Sun line, circular orbit", "FAME, Sun line, Kepler orbit",
+             "FAME, Sun line, quaternions", "FAME, pressure fields",
+             "a body with three moments, fixed Sun", "FAME from bands, fixed Sun",
+             "FAME from bands, Sun line")
+
+
+def precompile(only=None, echo=print):
+    """Run the catalogue's models (or those named in ``only``) once each, compiling and caching
+    their cores; returns [(name, seconds)].  Raises RuntimeError naming a run that failed."""
+    runs = _catalogue()
+    names = [n for n, _ in runs]
+    assert tuple(names) == CATALOGUE, names
+    if only is not None:
+        unknown = sorted(set(only) - set(names))
+        if unknown:
+            raise ValueError(f"only: unknown runs {unknown}; valid names: {list(names)}")
+    out = []
+    for name, run in runs:
+        if only is not None and name not in only:
+            continue
+        t0 = time.perf_counter()
+        r = run()
+        dt = time.perf_counter() - t0
+        if np.any(np.asarray(r.status) < 0):
+            raise RuntimeError(f"precompile: the run {name!r} failed: {r.message}")
+        out.append((name, dt))
+        if echo is not None:
+            echo(f"  {name}: {dt:.1f} s")
+    return out
