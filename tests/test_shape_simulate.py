@@ -124,6 +124,23 @@ def test_a_shape_stops_where_it_would_shade_itself():
         st.simulate(sc, [0.0, math.radians(hi_deg) + 0.05, 0.0, 0.0, 0.0, 0.01], DAY, Z, P)
 
 
+@pytest.mark.parametrize("where, formulation", [("fixed", "euler"), ("fixed", "quaternion"),
+                                                 ("fixed", "auto"), ("sunline", "euler"),
+                                                 ("sunline", "quaternion")])
+def test_a_run_leaving_the_range_stops_at_its_end(where, formulation):
+    """FAME from bands nutating across Sun angle 90 deg (the end of its range, u = 0): the run
+    stops there by its event, in every formulation and frame -- the crossing step completes
+    (the right-hand side holds k at the range's end beyond it) instead of shrinking forever on
+    k's NaN."""
+    y0 = [0.0, math.radians(89.5), 0.0, 0.0, 2e-4, SPIN]
+    env = (Z, P) if where == "fixed" else (st.SunLine(Z, P),)
+    r = st.simulate(BANDS, y0, DAY, *env, formulation=formulation, propagator=TIGHT)
+    assert r.status == 1 and r.stop_reason == "sun_angle_above_range"
+    assert 40.0 < r.t_final < 50.0                     # measured 44.32 s
+    u = st.body_direction(*r.y_final[:3], np.array(Z))[2]
+    assert abs(u) < 1e-12, u                           # measured 6e-17
+
+
 def test_what_a_shape_does_not_run_is_refused_by_name():
     with pytest.raises(ValueError, match="Taylor cannot run"):
         st.simulate(BANDS, Y0, DAY, Z, P, propagator=st.Taylor())

@@ -21,7 +21,8 @@ length of the field's packed k parameters here):
 
 Validity: the torque is exact where no part of the shape shades another (u in the shape's
 u_range) for every field with P > 0; the events ``sun_angle_below_range`` /
-``sun_angle_above_range`` stop the run there (never extrapolated: see _k_held_at_the_range), the Euler form stops at
+``sun_angle_above_range`` stop the run there (never extrapolated: see
+shape_systems.k_held_at_the_range), the Euler form stops at
 |sin theta| = s_lo (``theta_singular``, or the switch to quaternions in "auto"), and the run
 stops with ``left_series_grid`` outside a series' grid (the right-hand side is NaN there).
 """
@@ -33,18 +34,9 @@ from symtop_gen.generated import quaternion as GQ
 from symtop_gen.generated import shield_torque as GS
 from symtop_gen.generated import symtop_rhs as GR
 from symtop_gen.models.fields import HEADER, PER_FIELD, _check_series, field_at, grid_span
-from symtop_gen.models.shape import AxisymmetricSpacecraft, Band, Shape, k_of_u
-from symtop_gen.models.shape_systems import EVENT_NAMES, QUAT_EVENT_NAMES
+from symtop_gen.models.shape import AxisymmetricSpacecraft, Band, Shape
+from symtop_gen.models.shape_systems import EVENT_NAMES, QUAT_EVENT_NAMES, k_held_at_the_range
 from symtop_gen.models.system import TimeDependence
-
-
-@numba.njit(cache=True, nogil=True)
-def _k_held_at_the_range(u, q):
-    """k_of_u with u held inside the shape's range [q[1], q[2]].  Only the step that crosses
-    the range's end sees a held value: its stages may lie beyond it, the range event locates
-    the crossing on that step and the run stops there, so no reported state lies beyond the
-    range (k_of_u itself is NaN there, and a NaN stage would only shrink the step forever)."""
-    return k_of_u(min(max(u, q[1]), q[2]), q)
 
 
 @numba.njit(cache=True, nogil=True)
@@ -65,7 +57,7 @@ def _field_torques(t, y, p, quat, K):
             GS.body_direction(y[:3], ph, pb)
         base = HEADER + PER_FIELD * f
         off, n = int(p[base]), int(p[base + 1])
-        GBT.torque_from_k(pb, _k_held_at_the_range(pb[2], p[off:off + n]), P, Kf)
+        GBT.torque_from_k(pb, k_held_at_the_range(pb[2], p[off:off + n]), P, Kf)
         K[0] += Kf[0]
         K[1] += Kf[1]
         K[2] += Kf[2]

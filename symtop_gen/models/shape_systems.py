@@ -18,7 +18,8 @@ packed k_params() (its first three entries: number of faces, u_lo, u_hi).
 
 Validity.  The torque is exact where no part of the shape shades another, u in the shape's
 u_range: the events ``sun_angle_below_range`` (u < u_lo) and ``sun_angle_above_range``
-(u > u_hi) stop the run there, never extrapolating; the Euler forms stop at |sin theta| = s_lo
+(u > u_hi) stop the run there, never extrapolating (see k_held_at_the_range); the Euler
+forms stop at |sin theta| = s_lo
 (``theta_singular``, or the switch to quaternions in "auto").
 """
 import math
@@ -47,8 +48,18 @@ def _range_events(u, q, out):
 
 
 @numba.njit(cache=True)
+def k_held_at_the_range(u, q):
+    """k_of_u with u held inside the shape's range [q[1], q[2]], for the right-hand sides.
+    Only a step that crosses the range's end sees a held value: its stages may lie beyond it,
+    the range event locates the crossing on that step and the run stops there, so no reported
+    state lies beyond the range.  (k_of_u itself is NaN there, and a step with a NaN stage is
+    only shrunk, forever: the run would never reach the event.)"""
+    return k_of_u(min(max(u, q[1]), q[2]), q)
+
+
+@numba.njit(cache=True)
 def _torque(pb, P, q, K):
-    GBT.torque_from_k(pb, k_of_u(pb[2], q), P, K)
+    GBT.torque_from_k(pb, k_held_at_the_range(pb[2], q), P, K)
 
 
 @numba.njit(cache=True)
@@ -58,7 +69,7 @@ def rhs_shape(t, y, p, out):
     axis_cosine (memo eq. 37)."""
     acc = np.empty(3)
     u = GBT.axis_cosine(y, p[2:5])
-    GBT.accel_symtop_scalar_k(y, p[2:5], p[0:2], p[5] * k_of_u(u, p[HEAD:]), acc)
+    GBT.accel_symtop_scalar_k(y, p[2:5], p[0:2], p[5] * k_held_at_the_range(u, p[HEAD:]), acc)
     out[0], out[1], out[2] = y[3], y[4], y[5]
     out[3], out[4], out[5] = acc[0], acc[1], acc[2]
 
