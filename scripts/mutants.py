@@ -345,15 +345,15 @@ _d("band-thermal-emissivity-swap", DBT, "* (eps_lit - eps_other) / (eps_lit + ep
 _d("band-thermal-factor", DBT, "- sp.Rational(2, 3) * E * P", "- sp.Rational(1, 3) * E * P",
    "factor: thermal re-emission reaction 2/3 E -> 1/3 E", [T_REF, T_SH], "element_force_thermal")
 _d("band-lit-arc-sign", DBT, "sigma * dr * u)", "-sigma * dr * u)",
-   "sign: the lit arc's half width g (partly lit rings)", [T_REF, T_SH], "lit_half_width")
+   "sign: the lit arc's half width g (partly lit rings)", [T_SH, T_REF], "lit_half_width")
 _d("band-breakpoint-swap", DBT, "return sp.Abs(dz) / L", "return sp.Abs(dr) / L",
    "swap: the regime breakpoint |dz|/L -> |dr|/L", [T_REF, T_SH], "breakpoint")
 _d("sunline-frame-rate-sign", "derive/sunline_frame.py", "R_body() * sp.Matrix([0, S.dlam, 0])",
    "R_body() * sp.Matrix([0, -S.dlam, 0])",
    "sign: the Sun-line frame's rate in Omega = eq. 14 + R (0, lambda', 0)", [T_SUN, T_REF], "omega_sunline")
-_d("cone-optics-swap", "derive/cone_torque.py", "element_force(p_body, N, A=A, D=D, dS=area_element())",
-   "element_force(p_body, N, A=D, D=A, dS=area_element())",
-   "swap: the cone's absorbed and diffuse fractions (memo eqs. 40-47)", [T_REF, T_DIFF], "force_density")
+_d("cone-area-factor", "derive/cone_torque.py", "return on_shield_range(sp.sqrt(sp.simplify(n.dot(n))))",
+   "return on_shield_range(sp.Rational(101, 100) * sp.sqrt(sp.simplify(n.dot(n))))",
+   "factor: the cone's area element dS x 1.01 (memo eqs. 40-47)", [T_REF, T_DIFF], "area_element")
 _d("flattop-radius-factor", "derive/flattop_torque.py", "er = sp.integrate(sp.expand(e), (S.r_top, 0, S.a))",
    "er = sp.integrate(sp.expand(e), (S.r_top, 0, sp.Rational(101, 100) * S.a))",
    "factor: the flat top's radius a -> 1.01 a in its torque integral (memo eq. 49)", [T_REF, T_TORQ], "top_torque")
@@ -464,6 +464,7 @@ FIRST = {
     "partly-lit-potential-sign": [R_ + "test_partly_lit_potential_is_minus_the_integral_of_the_torque"],
     "design-sensitivity-index": [N_SENS], "design-sensitivity-inertia-step": [N_SENS],
     "design-tolerance-rss": [N_SENS], "design-cone-angle-period": [N_DESIGN],
+    "band-lit-arc-sign": ["tests/test_shapes.py::test_fame_from_bands_equals_st_fame"],
 }
 from dataclasses import replace as _replace  # noqa: E402
 

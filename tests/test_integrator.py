@@ -101,6 +101,12 @@ def nan_after(t, y, p, out):
     out[0] = -y[0] if t < p[0] else np.nan
 
 
+@njit
+def nan_beyond(t, y, p, out):
+    """y' = p[0] while y <= 1, NaN beyond: a model used past its validity with no event."""
+    out[0] = p[0] if y[0] <= 1.0 else np.nan
+
+
 def scipy_dop853(fun, t_span, y0, rtol=RTOL, atol=ATOL, **kw):
     sol = solve_ivp(fun, t_span, y0, method="DOP853", rtol=rtol, atol=atol, **kw)
     assert sol.success
@@ -404,6 +410,17 @@ def test_non_finite_status():
     # derivative already non-finite at t0
     r0 = integrate(nan_after, [1.0], (0.0, 2.0), [-1.0])
     assert r0.status == -3 and r0.n_steps == 0 and r0.t_final == 0.0
+
+
+def test_non_finite_ahead_of_the_state_stops_the_run():
+    """The right-hand side is NaN just beyond y = 1 (a state, not a time, limit): near it the
+    accepted steps shrink until y no longer moves in floating point while t creeps on, and the
+    run would take ~1e12 steps.  It stops with NON_FINITE after MAX_NONFINITE_TRIALS
+    rejected trials instead (measured: 1381 steps), where y reaches 1."""
+    r = integrate(nan_beyond, [1.0 - 1e-9], (0.0, 1.0), [2e-4])
+    assert r.status == -3 and "non-finite" in r.message
+    assert r.n_rejected > I.MAX_NONFINITE_TRIALS and r.n_steps < 100_000
+    assert abs(r.t_final - 5e-6) < 1e-9 and r.y_final[0] <= 1.0    # measured 3.8e-10 past it
 
 
 # --------------------------------------------------------------------------

@@ -26,7 +26,11 @@ Method (all of it compiled with ``numba.njit``; there is no Python per step)
   be smaller than ``10*ulp(t)``; the last step is clipped to hit ``t_end``.
   A trial step whose state or error estimate is not finite is rejected and the
   step shrunk by the minimum factor 0.2 (which is what SciPy ends up doing
-  implicitly, since ``max(0.2, nan) == 0.2``).
+  implicitly, since ``max(0.2, nan) == 0.2``).  After ``MAX_NONFINITE_TRIALS``
+  such rejections in one run the run stops with ``NON_FINITE``: a right-hand side
+  that is NaN just ahead of the state (a model used beyond its validity with no
+  event to stop it) is otherwise approached by ever smaller accepted steps whose
+  end the floating-point state cannot move past -- a run that never ends.
 * Initial step: SciPy's ``select_initial_step`` (Hairer, Nørsett & Wanner,
   Sec. II.4) with error-estimator order 7, unless ``first_step`` is given.
 * Dense output: SciPy's ``Dop853DenseOutput`` (7th-order polynomial in
@@ -110,6 +114,9 @@ STATUS_MESSAGES = {
     MAX_STEPS: "max_steps exceeded",
     NON_FINITE: "non-finite state",
 }
+
+#: non-finite trial steps allowed in one run before it stops with NON_FINITE (module docstring)
+MAX_NONFINITE_TRIALS = 1000
 
 # Step-size controller constants (SciPy rk.py).
 _SAFETY = 0.9
@@ -202,7 +209,7 @@ _SOLVER_CACHE: dict = {}
 
 _CORE_PROLOGUE = """\
 from symtop_gen.propagators.dop853 import (
-    EVENT, MAX_STEPS, NON_FINITE, STEP_TOO_SMALL, SUCCESS, _ERROR_ESTIMATOR_ORDER, _EVENT_MAXITER,
+    EVENT, MAX_NONFINITE_TRIALS, MAX_STEPS, NON_FINITE, STEP_TOO_SMALL, SUCCESS, _ERROR_ESTIMATOR_ORDER, _EVENT_MAXITER,
     _EVENT_XTOL, _INTERPOLATOR_POWER, _MAX_FACTOR, _MIN_FACTOR, _N_STAGES, _N_STAGES_EXTENDED,
     _SAFETY, _all_finite, _append_step, _dense_eval, _err_power, _rms_scaled)
 """
@@ -330,6 +337,7 @@ def core(y0, t0, t_end, p, t_eval, rtol, atol, max_steps, first_step,
     n_steps = 0
     n_rhs = 0
     n_rejected = 0
+    n_nonfinite = 0
     j_eval = 0
     event_index = -1
     t_event = np.nan
@@ -398,6 +406,9 @@ def core(y0, t0, t_end, p, t_eval, rtol, atol, max_steps, first_step,
                 nonfinite = True
                 rejected = True
                 n_rejected += 1
+                n_nonfinite += 1
+                if n_nonfinite > MAX_NONFINITE_TRIALS:
+                    break
                 h_abs *= _MIN_FACTOR
                 continue
             nonfinite = False
