@@ -10,6 +10,18 @@ import sympy as sp
 from symtop_gen.derive.codegen import _src
 
 
+def precession_scalar_k(Pk):
+    """memo eq. (57), Omega_phi = -K_2 / (Omega_psi (beta - 1) sin theta) (derive/precession.py),
+    with K_2 = Pk c_2 the torque term of eq. 52 for K = Pk (z_hat x p_body)
+    (derive/equations_of_motion.py) and beta = (I_xy - I_z)/I_xy (memo eq. 16)."""
+    from symtop_gen.derive import symbols as S
+    from symtop_gen.derive.codegen import BETA
+    from symtop_gen.derive.equations_of_motion import _torque_term_factors
+    from symtop_gen.derive.precession import precession_rate_first_order
+    w = precession_rate_first_order().subs(S.K2, Pk * _torque_term_factors()[1])
+    return sp.simplify(w.subs(BETA))
+
+
 def module_band_torque():
     from symtop_gen.codegen.emitter import Function
     from symtop_gen.derive import band_torque as B
@@ -65,6 +77,25 @@ def module_band_torque():
                  "reference-frame p_hat, inertia = (I_xy, I_z).",
                  [("y", STATE), ("p_ref", P_REF), ("inertia", INERTIA), ("Pk", Pk)],
                  [e.subs({KC1: 0, KC0: Pk, S.P: 1}) for e in fused_accelerations()]),
+        Function("accel_symtop_scalar_k_z", "accel_symtop_scalar_k for p_hat along the "
+                 "reference Z axis (p_X = p_Y = 0 substituted, so phi drops out; p_ref[0], "
+                 "p_ref[1] are not read): memo eqs. (18), (51)-(54) fused for K = Pk "
+                 "(z_hat x p_hat_body).",
+                 [("y", STATE), ("p_ref", P_REF), ("inertia", INERTIA), ("Pk", Pk)],
+                 [e.subs({KC1: 0, KC0: Pk, S.P: 1}).subs({S.p_X: 0, S.p_Y: 0})
+                  for e in fused_accelerations()]),
+        Function("axis_cosine_z", "axis_cosine for p_hat along the reference Z axis (memo eq. "
+                 "37, p_X = p_Y = 0): u = cos theta p_Z.",
+                 [("y", STATE), ("p_ref", P_REF)],
+                 [to_ref(sp.Matrix([S.p_bx, S.p_by, S.p_bz]))[2].subs(S.psi, 0)
+                  .subs({S.p_X: 0, S.p_Y: 0})], scalar=True),
+        Function("precession_rate_scalar_k", "memo eq. (57) for a torque K = Pk (z_hat x "
+                 "p_hat_body) with the scalar Pk = P k(u) (N m) given: the fast-top precession "
+                 "rate Omega_phi (rad/s) at inclination theta, node phi, spin rate Omega_psi = "
+                 "psi' (rad/s); K_2 = Pk c_2 (derive/equations_of_motion.py, memo eq. 52).",
+                 [("theta", S.theta), ("phi", S.phi), ("spin_rate", S.dpsi), ("Pk", Pk),
+                  ("inertia", INERTIA), ("p_ref", P_REF)], [precession_scalar_k(Pk)],
+                 scalar=True),
         Function("axis_cosine", "u = z_hat . p_hat_body (memo eq. 37, its z component): "
                  "cos theta p_Z + sin theta (sin phi p_X - cos phi p_Y), psi-free.",
                  [("y", STATE), ("p_ref", P_REF)],
@@ -75,4 +106,4 @@ def module_band_torque():
             "memo's cone and flat top are special bands).", fns,
             _src("surface_force", "band_torque", "emit_band_torque", "codegen", "rotations",
                  "kinematics", "rigid_body", "cone_geometry", "cone_torque", "flattop_torque",
-                 "equations_of_motion", "verify"), consts)
+                 "equations_of_motion", "precession", "verify"), consts)

@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
-# Produced by `make derive` (python -m symtop_gen.derive) from: derive/band_torque.py, derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/emit_band_torque.py, derive/equations_of_motion.py, derive/flattop_torque.py, derive/kinematics.py, derive/rigid_body.py, derive/rotations.py, derive/surface_force.py, derive/verify.py, symtop_gen/codegen/emitter.py
-# SymPy 1.14.0; total operation count after CSE: 1094
-# Derivation source hash: 0be3edc26002e54e
+# Produced by `make derive` (python -m symtop_gen.derive) from: derive/band_torque.py, derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/emit_band_torque.py, derive/equations_of_motion.py, derive/flattop_torque.py, derive/kinematics.py, derive/precession.py, derive/rigid_body.py, derive/rotations.py, derive/surface_force.py, derive/verify.py, symtop_gen/codegen/emitter.py
+# SymPy 1.14.0; total operation count after CSE: 1146
+# Derivation source hash: 616bc53f6d8a585f
 """Torque of the pressure on one band of an axisymmetric shape (beyond the memo; the memo's cone and flat top are special bands)."""
 import math
 
@@ -407,6 +407,43 @@ def accel_symtop_scalar_k(y, p_ref, inertia, Pk, out):
     out[0] = _x7
     out[1] = y[3]*y[3]*_x0*_x1*_x2*_x4 + y[3]*y[5]*_x0*_x1*_x4 - y[5]*_x8 - Pk*_x0*(_x1*p_ref[2] + _x2*_x5*p_ref[1] - _x2*_x6*p_ref[0])
     out[2] = y[4]*_x8 - _x2*_x7
+
+
+@numba.njit(cache=True, fastmath=False, error_model='numpy')
+def accel_symtop_scalar_k_z(y, p_ref, inertia, Pk, out):
+    """accel_symtop_scalar_k for p_hat along the reference Z axis (p_X = p_Y = 0 substituted, so phi drops out; p_ref[0], p_ref[1] are not read): memo eqs. (18), (51)-(54) fused for K = Pk (z_hat x p_hat_body).
+
+    Operation count after CSE: 37.
+    """
+    _x0 = 1.0/inertia[0]
+    _x1 = math.sin(y[1])
+    _x2 = math.cos(y[1])
+    _x3 = y[3]*y[4]*_x2
+    _x4 = inertia[0] - inertia[1]
+    _x5 = _x0*(inertia[0]*y[5]*y[4] - inertia[0]*_x3 - y[5]*y[4]*_x4 - _x3*_x4)/_x1
+    _x6 = y[3]*_x1
+    out[0] = _x5
+    out[1] = y[3]*y[3]*_x0*_x1*_x2*_x4 + y[3]*y[5]*_x0*_x1*_x4 - y[5]*_x6 - Pk*_x0*_x1*p_ref[2]
+    out[2] = y[4]*_x6 - _x2*_x5
+
+
+@numba.njit(cache=True, fastmath=False, error_model='numpy')
+def axis_cosine_z(y, p_ref):
+    """axis_cosine for p_hat along the reference Z axis (memo eq. 37, p_X = p_Y = 0): u = cos theta p_Z.
+
+    Operation count after CSE: 2.
+    """
+    return p_ref[2]*math.cos(y[1])
+
+
+@numba.njit(cache=True, fastmath=False, error_model='numpy')
+def precession_rate_scalar_k(theta, phi, spin_rate, Pk, inertia, p_ref):
+    """memo eq. (57) for a torque K = Pk (z_hat x p_hat_body) with the scalar Pk = P k(u) (N m) given: the fast-top precession rate Omega_phi (rad/s) at inclination theta, node phi, spin rate Omega_psi = psi' (rad/s); K_2 = Pk c_2 (derive/equations_of_motion.py, memo eq. 52).
+
+    Operation count after CSE: 13.
+    """
+    _x0 = 1.0/math.tan(theta)
+    return Pk*(_x0*p_ref[0]*math.sin(phi) - _x0*p_ref[1]*math.cos(phi) - p_ref[2])/(inertia[1]*spin_rate)
 
 
 @numba.njit(cache=True, fastmath=False, error_model='numpy')
