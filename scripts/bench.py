@@ -661,6 +661,31 @@ def shapes_section(quick=False):
         t_s = best(loop_shield, pbs, st.FAME.geom, partly, out)
         t_b = best(loop_bands, pbs, fame.k_params(), out)
         L.append(f"| {label} | {t_s:.0f} | {t_b:.0f} | {t_b / t_s:.2f} |")
+    # the whole run: a 30-day st.simulate of FAME from bands against st.FAME's, interleaved
+    days = 1.0 if quick else 30.0
+    sim_reps = 3 if quick else 15
+    y0 = [0.0, st.FAME_SUN_ANGLE, 0.0, 0.0, 0.0, W]
+    rows = []
+    for label, yy, pp in (("35 deg (fully lit)", y0, P),
+                          ("79.99 deg, nutating through the 80 deg breakpoint",
+                           [0.0, math.radians(79.99), 0.0, 0.0, 2e-6, W], 50 * P)):
+        span = days * DAY if yy is y0 else 0.1 * DAY
+        n_reps = sim_reps if yy is y0 else max(3, sim_reps // 3)
+        for sc in (st.FAME, fame):
+            st.simulate(sc, yy, span / 30, P_HAT, pp)                # JIT
+        ts = {0: [], 1: []}
+        for _ in range(n_reps):
+            for i, sc in enumerate((st.FAME, fame)):
+                t0 = time.perf_counter()
+                r = st.simulate(sc, yy, span, P_HAT, pp)
+                ts[i].append(time.perf_counter() - t0)
+                assert r.status == 0, r.message
+        m0, m1 = float(np.median(ts[0])), float(np.median(ts[1]))
+        rows.append(f"| {label}, {span / DAY:g} d | {m0 * 1e3:.1f} | {m1 * 1e3:.1f} | {m1 / m0:.2f} |")
+    L += ["", f"`st.simulate` (DOP853, Euler angles, rtol 1e-10), medians of {sim_reps} (the "
+          "breakpoint row: fewer) interleaved runs.  Target: FAME from bands within 1.5x of st.FAME.", "",
+          "| FAME, Sun angle, span | st.FAME (ms) | from bands (ms) | ratio |",
+          "|---|---:|---:|---:|", *rows]
     return L + [""]
 
 
@@ -679,7 +704,7 @@ def main(argv=None):
     ap.add_argument("--linear-response", action="store_true",
                     help="only the linear-response prediction against its Monte Carlo, ~1 min")
     ap.add_argument("--shapes", action="store_true",
-                    help="only the axisymmetric-shape torque kernel against the shield torque, ~10 s")
+                    help="only the axisymmetric shapes: the torque kernel against the shield torque and FAME from bands against st.FAME in st.simulate, ~1 min")
     a = ap.parse_args(argv)
     for flag, title, section, default_name in (
             (a.shapes, "--shapes", lambda: shapes_section(a.quick), "bench_shapes.md"),
@@ -971,6 +996,7 @@ def main(argv=None):
     L += astro
     L += exact_section(hy, quick)
     L += linear_response_section(quick)
+    L += shapes_section(quick)
     if not quick:
         L += cold_start()
     L.append("One-off costs: building the derivation's expressions in SymPy "

@@ -50,9 +50,17 @@ def test_fame_from_bands_across_the_partly_lit_boundary():
     a = st.simulate(st.FAME, y0, DAY, Z, P, t_eval=te, propagator=TIGHT)
     b = st.simulate(BANDS, y0, DAY, Z, P, t_eval=te, propagator=TIGHT)
     assert len(a.crossings) > 100 and b.status == 0
-    # the band kernel holds both sides of the boundary in one closed form (no restart);
-    # measured 6.3e-10 rad against the restarting cone-and-top run: margin 8x
+    # the shape's Euler form restarts at every breakpoint of k, as st.FAME's model restarts at
+    # the lit / partly-lit boundary: the same crossings
+    assert len(b.crossings) == len(a.crossings)
+    assert {c for _, c in b.crossings} == {"breakpoint"}
+    assert np.allclose([t for t, _ in a.crossings], [t for t, _ in b.crossings], rtol=0,
+                       atol=1e-3)
     assert np.max(np.abs(a.y - b.y)) < 5e-9
+    # the single-form kernel (k_of_u: the pieces searched) holds both sides too
+    q = st.simulate(BANDS, y0, DAY, Z, P, t_eval=te, propagator=TIGHT, formulation="auto")
+    assert q.status == 0 and not q.crossings
+    assert np.max(np.abs(q.y - b.y)) < 5e-9
 
 
 def test_fame_from_bands_in_the_sunline_frame():

@@ -45,8 +45,10 @@ from symtop_gen.models.spacecraft import (_finite, as_float_array, check_fractio
 
 #: floats per exposed face in the packed parameters (generated band_face_coefficients)
 FACE_STRIDE = GB.N_COEF
-#: packed parameter header: (number of faces, u_lo, u_hi)
-HEADER = 3
+#: packed parameter header: (number of exposed faces, u_lo, u_hi, number of pieces)
+HEADER = 4
+#: floats per piece between breakpoints: (upper end, a0, a1, a2, offset, number partly lit)
+PIECE_STRIDE = 6
 
 
 # ----------------------------------------------------------------------------- optics, bands
@@ -290,27 +292,102 @@ class Shape:
 
 
 # ----------------------------------------------------------------------------- the kernel
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model='numpy')
 def k_of_u(u, q):
     """k(u), m^3 per unit pressure (K = P k(u) (z_hat x p_hat_body), u = z_hat . p_hat_body),
     for the packed shape q = AxisymmetricSpacecraft.k_params(): the sum over the exposed faces
-    of the generated closed forms (derive/band_torque.py), each face's form chosen by generated
-    face_regime from its coefficient vector.  O(faces) per call, no quadrature.  NaN outside
-    q's range [q[1], q[2]] (part of the shape would shade another)."""
-    if not (u >= q[1] and u <= q[2]):
+    of the generated closed forms (derive/band_torque.py).  Between two breakpoints every
+    face keeps its regime, so the shape is packed per piece: the fully lit polynomials
+    (c5 + c6 u) and cylinder forms (c7 + c8 u + c9 q) of its faces summed once into
+    a0 + a1 u + a2 q, and the coefficient vectors of the faces that are partly lit there
+    (generated face_k_partial).  Per call: a binary search over the pieces, three flops, and
+    one closed form per partly lit face; no quadrature, no allocation.  NaN outside q's range
+    [q[1], q[2]] (part of the shape would shade another)."""
+    return k_of_u_at(u, q, 0)
+
+
+@numba.njit(cache=True, error_model='numpy')
+def k_of_u_at(u, p, o):
+    """:func:`k_of_u` for the packed shape stored in p from index o on (q = p[o:], without
+    making the view: the form a right-hand side calls, p its parameter vector)."""
+    if not (u >= p[o + 1] and u <= p[o + 2]):
         return math.nan
-    n = int(q[0])
-    acc = 0.0
-    for i in range(n):
-        c = q[HEADER + FACE_STRIDE * i:HEADER + FACE_STRIDE * (i + 1)]
-        regime = GB.face_regime(u, c)
-        if regime == 1.0:
-            acc += GB.face_k_full(u, c)
-        elif regime == 2.0:
-            acc += GB.face_k_partial(u, c)
-        elif regime == 3.0:
-            acc += GB.face_k_cylinder(u, c)
-    return acc
+    lo, hi = 0, int(p[o + 3]) - 1
+    while lo < hi:                       # the first piece whose upper end is >= u
+        mid = (lo + hi) // 2
+        if u <= p[o + HEADER + PIECE_STRIDE * mid]:
+            hi = mid
+        else:
+            lo = mid + 1
+    b = o + HEADER + PIECE_STRIDE * lo
+    k = p[b + 1] + p[b + 2] * u
+    if p[b + 3] != 0.0:
+        k += p[b + 3] * math.sqrt(max(0.0, 1.0 - u * u))
+    n = int(p[b + 5])
+    if n:
+        off = o + int(p[b + 4])
+        for i in range(n):
+            k += GB.face_k_partial(u, p[off + FACE_STRIDE * i:off + FACE_STRIDE * (i + 1)])
+    return k
+
+
+#: a piece's block in a right-hand side's parameters (piece_blocks): (u_lo event threshold,
+#: u_hi event threshold, a0, a1, a2, number of partly lit faces, their vectors)
+PIECE_BLOCK_HEAD = 6
+
+
+@numba.njit(cache=True, error_model='numpy')
+def k_piece_polynomial(u, p, o):
+    """k(u) on a piece where every face is fully lit or dark (piece_blocks, block at p[o]):
+    a0 + a1 u, the sum of the faces' generated fully lit polynomials (derive/band_torque.py)."""
+    return p[o + 2] + p[o + 3] * u
+
+
+@numba.njit(cache=True, error_model='numpy')
+def k_piece(u, p, o):
+    """k(u) on one piece between breakpoints (piece_blocks, block at p[o]): a0 + a1 u + a2 q
+    (the fully lit and cylinder faces' generated forms summed) plus the generated
+    face_k_partial of each face partly lit there (derive/band_torque.py)."""
+    k = p[o + 2] + p[o + 3] * u + p[o + 4] * math.sqrt(max(0.0, 1.0 - u * u))
+    off = o + PIECE_BLOCK_HEAD
+    for i in range(int(p[o + 5])):
+        k += GB.face_k_partial(u, p[off + FACE_STRIDE * i:off + FACE_STRIDE * (i + 1)])
+    return k
+
+
+def pack_pieces(u_range, cuts, faces):
+    """The packed array q read by :func:`k_of_u` for the exposed faces' coefficient vectors
+    ``faces`` (generated band_face_coefficients) on ``u_range``, split at the sorted ``cuts``
+    (the breakpoints with the range's ends).  Each face's regime on a piece is the generated
+    face_regime at the piece's midpoint (between breakpoints it does not change: it changes
+    only where |u| = u_b or, for an annulus, where u = 0).  Layout: HEADER floats (number of
+    exposed faces, u_lo, u_hi, number of pieces), then per piece PIECE_STRIDE floats (upper
+    end, a0, a1, a2, index in q of its first partly lit face's vector, their number), then
+    those vectors, FACE_STRIDE floats each."""
+    cuts = [float(c) for c in cuts]
+    pieces, blocks = [], []
+    at = HEADER + PIECE_STRIDE * (len(cuts) - 1)
+    for x0, x1 in zip(cuts[:-1], cuts[1:]):
+        mid = 0.5 * (x0 + x1)
+        a = [0.0, 0.0, 0.0]
+        part = []
+        for c in faces:
+            regime = GB.face_regime(mid, c)
+            if regime == 1.0:
+                a[0] += c[5]
+                a[1] += c[6]
+            elif regime == 3.0:
+                a[0] += c[7]
+                a[1] += c[8]
+                a[2] += c[9]
+            elif regime == 2.0:
+                part.append(c)
+        pieces.append([x1, *a, float(at if part else 0), float(len(part))])
+        blocks += part
+        at += FACE_STRIDE * len(part)
+    head = [float(len(faces)), float(u_range[0]), float(u_range[1]), float(len(pieces))]
+    return np.concatenate([np.array(head), np.array(pieces, dtype=np.float64).ravel(),
+                           *[np.asarray(c, dtype=np.float64) for c in blocks]])
 
 
 @numba.njit(cache=True)
@@ -361,8 +438,8 @@ class AxisymmetricSpacecraft:
             c = np.empty(FACE_STRIDE)
             GB.band_face_coefficients(b.segment, b.face(sigma), c)
             faces.append(c)
-        self._q = np.concatenate([np.array([len(faces), *self.u_range], dtype=np.float64),
-                                  *faces]) if faces else np.array([0.0, *self.u_range])
+        self._faces = faces
+        self._q = pack_pieces(self.u_range, self.breakpoints(), faces)
         self._q.setflags(write=False)
 
     # -------------------------------------------------------------------------- interface
@@ -376,10 +453,30 @@ class AxisymmetricSpacecraft:
         return (self.I_xy - self.I_z) / self.I_xy
 
     def k_params(self):
-        """The packed float64 array q read by ``k_of_u(u, q)``: (number of exposed faces,
-        u_lo, u_hi, then per face its N_COEF coefficients, generated band_face_coefficients).
-        A copy."""
+        """The packed float64 array q read by ``k_of_u(u, q)`` (layout: :func:`pack_pieces`;
+        q[0] the number of exposed faces, q[1:3] = u_range).  A copy."""
         return np.array(self._q)
+
+    def piece_blocks(self):
+        """One entry per piece of u_range between breakpoints, in increasing u: (u_lo, u_hi,
+        polynomial, block) with block the float64 array read by :func:`k_piece` (or, when
+        polynomial is True -- no cylinder and no partly lit face there -- by
+        :func:`k_piece_polynomial`): (u_lo, u_hi, a0, a1, a2, number of partly lit faces, their
+        coefficient vectors), the same numbers as k_params() (pack_pieces).  A right-hand side
+        that runs on one piece and restarts at its ends reads k without a search or a branch."""
+        q = self._q
+        n = int(q[3])
+        out = []
+        lo = self.u_range[0]
+        for j in range(n):
+            b = HEADER + PIECE_STRIDE * j
+            hi, a0, a1, a2, off, m = q[b:b + PIECE_STRIDE]
+            m = int(m)
+            faces = q[int(off):int(off) + FACE_STRIDE * m] if m else np.empty(0)
+            block = np.concatenate([[lo, hi, a0, a1, a2, float(m)], faces])
+            out.append((float(lo), float(hi), bool(m == 0 and a2 == 0.0), block))
+            lo = hi
+        return out
 
     @property
     def sun_angle_range(self):

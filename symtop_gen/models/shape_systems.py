@@ -11,7 +11,11 @@ the Sun-line frame,
 ``accel_symtop_sunline`` with lambda', lambda'' and (1 AU/r)^2 from generated ``orbit_state``.
 
 Parameters: p = (I_xy, I_z, p_X, p_Y, p_Z, P, [n_orb, e_orb, M_0], s_lo, s_hi) + the shape's
-packed k_params() (its first three entries: number of faces, u_lo, u_hi).
+packed k_params() (its first three entries: number of faces, u_lo, u_hi) -- or, for the Euler
+form under a fixed Sun, one piece's block (piece_blocks): that form runs on one piece of
+u_range between breakpoints and restarts on the next at each (``breakpoint_below`` /
+``breakpoint_above``, crossings "breakpoint"), as the memo's model restarts at the lit /
+partly-lit boundary, so no step straddles a kink of k and k is read without a search.
 
 Validity.  The torque is exact where no part of the shape shades another, u in the shape's
 u_range: the events ``sun_angle_below_range`` (u < u_lo) and ``sun_angle_above_range``
@@ -27,8 +31,9 @@ from symtop_gen.generated import band_torque as GBT
 from symtop_gen.generated import quaternion as GQ
 from symtop_gen.generated import shield_torque as GS
 from symtop_gen.generated import sunline as GL
-from symtop_gen.models.shape import k_of_u
-from symtop_gen.models.system import Form, System, TimeDependence
+from symtop_gen.models.shape import k_of_u, k_of_u_at, k_piece, k_piece_polynomial
+from symtop_gen.models.shield import along_z
+from symtop_gen.models.system import RESTART, Form, System, TimeDependence, Transition
 
 EVENT_NAMES = ("sun_angle_below_range", "sun_angle_above_range", "theta_singular")
 QUAT_EVENT_NAMES = ("sun_angle_below_range", "sun_angle_above_range", "theta_safe")
@@ -52,17 +57,128 @@ def rhs_shape(t, y, p, out):
     """dy/dt of the shape's symmetric top under a fixed Sun: memo eqs. (18), (51)-(54) fused
     for K = P k(u) (z x p_body) (generated accel_symtop_scalar_k, psi-free), u from generated
     axis_cosine (memo eq. 37)."""
-    acc = np.empty(3)
     u = GBT.axis_cosine(y, p[2:5])
-    GBT.accel_symtop_scalar_k(y, p[2:5], p[0:2], p[5] * k_of_u(u, p[HEAD:]), acc)
+    GBT.accel_symtop_scalar_k(y, p[2:5], p[0:2], p[5] * k_of_u_at(u, p, HEAD), out[3:])
     out[0], out[1], out[2] = y[3], y[4], y[5]
-    out[3], out[4], out[5] = acc[0], acc[1], acc[2]
+
+
+@numba.njit(cache=True)
+def rhs_shape_z(t, y, p, out):
+    """rhs_shape for p_hat along the reference Z axis (generated accel_symtop_scalar_k_z and
+    axis_cosine_z: p_X = p_Y = 0 substituted, phi drops out)."""
+    u = GBT.axis_cosine_z(y, p[2:5])
+    GBT.accel_symtop_scalar_k_z(y, p[2:5], p[0:2], p[5] * k_of_u_at(u, p, HEAD), out[3:])
+    out[0], out[1], out[2] = y[3], y[4], y[5]
 
 
 @numba.njit(cache=True)
 def events_shape(t, y, p, out):
     _range_events(GBT.axis_cosine(y, p[2:5]), p[HEAD:], out)
     out[2] = abs(math.sin(y[1])) - p[6]
+
+
+@numba.njit(cache=True)
+def events_shape_z(t, y, p, out):
+    _range_events(GBT.axis_cosine_z(y, p[2:5]), p[HEAD:], out)
+    out[2] = abs(math.sin(y[1])) - p[6]
+
+
+# ---------------------------------------------------------------- one form per piece (Euler)
+# The Euler form under a fixed Sun runs on one piece of u_range between breakpoints at a time
+# and restarts on the next at each breakpoint (as the memo's model restarts at the lit /
+# partly-lit boundary): no step straddles a kink of k, and k is read without a search or a
+# branch.  Parameters: HEAD floats, then the piece's block (AxisymmetricSpacecraft.piece_blocks).
+PIECE_EVENT_NAMES = ("breakpoint_below", "breakpoint_above", "theta_singular")
+
+
+@numba.njit(cache=True)
+def rhs_piece(t, y, p, out):
+    """rhs_shape on one piece (generated axis_cosine, accel_symtop_scalar_k; k_piece)."""
+    u = GBT.axis_cosine(y, p[2:5])
+    GBT.accel_symtop_scalar_k(y, p[2:5], p[0:2], p[5] * k_piece(u, p, HEAD), out[3:])
+    out[0], out[1], out[2] = y[3], y[4], y[5]
+
+
+@numba.njit(cache=True)
+def rhs_piece_z(t, y, p, out):
+    """rhs_piece for p_hat along Z (generated axis_cosine_z, accel_symtop_scalar_k_z)."""
+    u = GBT.axis_cosine_z(y, p[2:5])
+    GBT.accel_symtop_scalar_k_z(y, p[2:5], p[0:2], p[5] * k_piece(u, p, HEAD), out[3:])
+    out[0], out[1], out[2] = y[3], y[4], y[5]
+
+
+@numba.njit(cache=True)
+def rhs_piece_polynomial(t, y, p, out):
+    """rhs_piece on a piece with fully lit and dark faces only (k_piece_polynomial)."""
+    u = GBT.axis_cosine(y, p[2:5])
+    GBT.accel_symtop_scalar_k(y, p[2:5], p[0:2], p[5] * k_piece_polynomial(u, p, HEAD), out[3:])
+    out[0], out[1], out[2] = y[3], y[4], y[5]
+
+
+@numba.njit(cache=True)
+def rhs_piece_polynomial_z(t, y, p, out):
+    """rhs_piece_polynomial for p_hat along Z."""
+    u = GBT.axis_cosine_z(y, p[2:5])
+    GBT.accel_symtop_scalar_k_z(y, p[2:5], p[0:2], p[5] * k_piece_polynomial(u, p, HEAD),
+                                out[3:])
+    out[0], out[1], out[2] = y[3], y[4], y[5]
+
+
+@numba.njit(cache=True)
+def _piece_events(u, p, out):
+    out[0] = u - p[HEAD] if p[HEAD] > -1.0 else 1.0
+    out[1] = p[HEAD + 1] - u if p[HEAD + 1] < 1.0 else 1.0
+
+
+@numba.njit(cache=True)
+def events_piece(t, y, p, out):
+    _piece_events(GBT.axis_cosine(y, p[2:5]), p, out)
+    out[2] = abs(math.sin(y[1])) - p[6]
+
+
+@numba.njit(cache=True)
+def events_piece_z(t, y, p, out):
+    _piece_events(GBT.axis_cosine_z(y, p[2:5]), p, out)
+    out[2] = abs(math.sin(y[1])) - p[6]
+
+
+def _piecewise_euler_system(sc, env, ye0, yq0, head, drift):
+    """The Euler-angle System of the shape under a fixed Sun, one form per piece of u_range
+    (``piece_blocks``), RESTART at each breakpoint (crossing "breakpoint"); the ends of
+    u_range stop the run (``sun_angle_below_range`` / ``sun_angle_above_range``)."""
+    from symtop_gen.models import general_body as GBM
+    z = along_z(env.p_hat)
+    blocks = sc.piece_blocks()
+    u0 = float(GBT.axis_cosine(ye0, env.p_hat))
+    start = 0
+    while start < len(blocks) - 1 and u0 > blocks[start][1]:
+        start += 1
+    forms = {}
+    last = len(blocks) - 1
+    for j, (lo, hi, poly, block) in enumerate(blocks):
+        if poly:
+            rhs = rhs_piece_polynomial_z if z else rhs_piece_polynomial
+        else:
+            rhs = rhs_piece_z if z else rhs_piece
+        names = ("sun_angle_below_range" if j == 0 else "breakpoint_below",
+                 "sun_angle_above_range" if j == last else "breakpoint_above", "theta_singular")
+        on = {}
+        if j > 0:
+            on["breakpoint_below"] = Transition(RESTART, f"piece_{j - 1}", crossing="breakpoint")
+        if j < last:
+            on["breakpoint_above"] = Transition(RESTART, f"piece_{j + 1}", crossing="breakpoint")
+        forms[f"piece_{j}"] = Form(f"piece_{j}", rhs, np.concatenate([head, block]),
+                                   events=events_piece_z if z else events_piece,
+                                   event_names=names, on_event=on,
+                                   report=GBM._euler_report(GBM.FixedFrame), kind="euler")
+    norm_dev = abs(float(np.linalg.norm(yq0[:4])) - 1.0)
+    return System(f"{sc!r} in {env!r}", forms, f"piece_{start}", ye0,
+                  drift=lambda s0, end, stats: drift(yq0, end, max(norm_dev,
+                                                                   stats.get("norm_dev", 0.0))),
+                  record_segments=True, initial_carry={"last": (ye0[0], ye0[2]),
+                                                       "norm_dev": norm_dev},
+                  start_report=(ye0, yq0),
+                  crossing_message="crossed a breakpoint of k(u) {n} times")
 
 
 @numba.njit(cache=True)
@@ -146,10 +262,15 @@ def fixed_sun_system(sc, env, y0, formulation, options):
     pb = np.empty(3)
     GQ.body_direction_quat(yq0[:4], env.p_hat, pb)
     _check_start(sc, pb[2])
-    p = np.concatenate([sc.inertia, env.p_hat, [env.P, s_lo, s_hi], sc.k_params()])
+    head = np.concatenate([sc.inertia, env.p_hat, [env.P, s_lo, s_hi]])
+    if formulation == "euler":
+        return _piecewise_euler_system(sc, env, ye0, yq0, head, _drift(sc, env.p_hat, env.P))
+    p = np.concatenate([head, sc.k_params()])
+    # chosen per run, not by a branch inside compiled code (as shield.fully_lit_functions)
+    euler = (rhs_shape_z, p, events_shape_z) if along_z(env.p_hat) else (rhs_shape, p, events_shape)
     return GBM.attitude_system(
         f"{sc!r} in {env!r}", formulation, ye0, yq0, s_lo,
-        (rhs_shape, p, events_shape), (rhs_shape_quat, p, events_shape_quat),
+        euler, (rhs_shape_quat, p, events_shape_quat),
         _drift(sc, env.p_hat, env.P), event_names=(EVENT_NAMES, QUAT_EVENT_NAMES))
 
 
