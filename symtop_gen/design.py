@@ -277,3 +277,108 @@ def period_tolerances(sens, fraction=0.01):
     return {k: (fraction * T / abs(sens[k]) if sens[k] else math.inf,
                 fraction * T / (abs(sens[k]) * math.sqrt(n)) if sens[k] else math.inf)
             for k in names}
+
+
+# ---------------------------------------------------------------------------- any shape
+#: the optics parameters of shape_period_sensitivities, per band (its front face)
+BAND_OPTICS_PARAMS = ("specular", "diffuse")
+
+
+def _check_shape(sc):
+    from symtop_gen.models.shape import AxisymmetricSpacecraft
+    if not isinstance(sc, AxisymmetricSpacecraft):
+        raise ValueError(f"sc must be a symtop_gen.AxisymmetricSpacecraft, got {type(sc).__name__}")
+
+
+def shape_precession_rate(sc, theta, spin_rate, p_hat, P, phi=0.0):
+    """memo eq. (57) for any axisymmetric shape: the fast-top precession rate Omega_phi (rad/s)
+    at inclination theta, node phi, spin rate Omega_psi = psi' (rad/s), with the torque
+    K = P k(u) (z_hat x p_hat_body) of the shape (generated precession_rate_scalar_k, k from the
+    band closed forms, derive/band_torque.py).  For st.FAME's shape it is design.precession_rate.
+    Specular, diffuse and thermal optics alike (eq. 57 needs only K).
+
+    Raises ValueError naming the argument for invalid input, a zero spin_rate, or a Sun angle
+    outside the shape's range (part of it would shade another)."""
+    from symtop_gen.generated import band_torque as GB
+    _check_shape(sc)
+    theta = check_theta(theta)
+    spin_rate = _finite("spin_rate", spin_rate)
+    if spin_rate == 0.0:
+        raise ValueError("spin_rate must be nonzero, rad/s (the fast-top result, memo eq. 57, "
+                         "divides by it)")
+    p_hat, P, phi = check_unit_vector("p_hat", p_hat), check_pressure(P), _finite("phi", phi)
+    y = np.array([phi, theta, 0.0, 0.0, 0.0, spin_rate])
+    u = float(min(1.0, max(-1.0, GB.axis_cosine(y, p_hat))))
+    Pk = sc.k(sc._check_u(u, "u (from theta, phi and p_hat)"), P)
+    return float(GB.precession_rate_scalar_k(theta, phi, spin_rate, Pk, sc.inertia, p_hat))
+
+
+def nulling_sun_angles(sc):
+    """The Sun angles (rad, from body +z: cos xi = -u) where the shape's torque vanishes for
+    every orientation about the Sun line, so the precession of memo eq. (57) is nulled (the
+    generalisation of eqs. 60-61, in the Sun angle): the sign changes of k(u) on the shape's
+    range (AxisymmetricSpacecraft.k_roots), increasing.  Empty when k keeps its sign."""
+    _check_shape(sc)
+    return np.sort(np.arccos(np.clip(-sc.k_roots(), -1.0, 1.0)))
+
+
+def _rebuilt(sc, move=None, optics=None):
+    """sc with the profile vertex move = (vertex, index 0 for r / 1 for z, value) moved in
+    every band that ends there, or band optics = (band index, name, value) changed."""
+    from symtop_gen.models.shape import AxisymmetricSpacecraft, Band, Optics, Shape
+    bands = []
+    for i, b in enumerate(sc.shape.bands):
+        p0, p1, front, back = b.p0, b.p1, b.front, b.back
+        if move is not None:
+            v, j, val = move
+            def mv(p):  # noqa: E306
+                return tuple(val if k == j else p[k] for k in (0, 1)) if p == v else p
+            p0, p1 = mv(p0), mv(p1)
+        if optics is not None and optics[0] == i:
+            o = {"specular": front.specular, "diffuse": front.diffuse,
+                 "emissivity": front.emissivity, optics[1]: optics[2]}
+            same = back is front
+            front = Optics(**o)
+            back = front if same else back
+        bands.append(Band(p0, p1, front=front, back=back))
+    return AxisymmetricSpacecraft(Shape(bands), I_xy=sc.I_xy, I_z=sc.I_z)
+
+
+def shape_period_sensitivities(sc, theta, spin_rate, p_hat, P, phi=0.0, rel_step=1e-5):
+    """dT/dparameter for the fast-top precession period T = 2 pi / |Omega_phi| of
+    :func:`shape_precession_rate` (memo eq. 57), s per unit of the parameter, as a dict:
+    "T": T itself; ((r, z), "r") and ((r, z), "z"): a vertex (r, z) of the profile (a band end
+    point, m) moved in r or z, in every band that ends there, so that touching bands stay
+    touching (no r for a vertex on the axis); (i, "specular"), (i, "diffuse"): the front
+    optics of band i (a band whose back carries its front's optics keeps doing so).
+    Central differences, the shape rebuilt with the parameter moved by +-h, h = rel_step times
+    the shape's size (m) or rel_step (optics): truncation O(h^2).  A move that makes the
+    shape invalid (optics above 1, bands crossing) or takes the Sun angle out of the moved
+    shape's range gives NaN for that parameter.
+
+    Raises ValueError as shape_precession_rate, and where the precession is nulled."""
+    w0 = shape_precession_rate(sc, theta, spin_rate, p_hat, P, phi)
+    if w0 == 0.0:
+        raise ValueError("theta/p_hat: the precession is nulled at this Sun angle (Omega_phi = "
+                         "0), the period is infinite")
+    out = {"T": 2 * math.pi / abs(w0)}
+
+    def diff(h, build):
+        try:
+            Tp, Tm = (2 * math.pi / abs(shape_precession_rate(build(s), theta, spin_rate, p_hat,
+                                                              P, phi)) for s in (h, -h))
+        except (ValueError, ZeroDivisionError):
+            return math.nan
+        return (Tp - Tm) / (2 * h)
+    vertices = sorted({p for b in sc.shape.bands for p in (b.p0, b.p1)})
+    h = rel_step * sc.shape.scale
+    for v in vertices:
+        for j, name in ((0, "r"), (1, "z")):
+            if j == 0 and v[0] == 0.0:
+                continue
+            out[(v, name)] = diff(h, lambda s: _rebuilt(sc, move=(v, j, v[j] + s)))
+    for i, b in enumerate(sc.shape.bands):
+        for name in BAND_OPTICS_PARAMS:
+            x = getattr(b.front, name)
+            out[(i, name)] = diff(rel_step, lambda s: _rebuilt(sc, optics=(i, name, x + s)))
+    return out
