@@ -265,6 +265,21 @@ def cmd_cache(args):
     return 0
 
 
+def cmd_check_shape(args):
+    """``symtop check --spacecraft my.toml``: the checks of that [shape] (verify.shapes.
+    shape_checks), printed and written to OUT/shape_check_report.md; exit 0 iff all pass."""
+    from symtop_gen.models.shape_config import load_spacecraft
+    from symtop_gen.verify.shapes import shape_checks, shape_checks_markdown
+    sc = load_spacecraft(args.spacecraft)
+    rows = shape_checks(sc)
+    text = "\n".join(shape_checks_markdown(sc, rows, f"`{args.spacecraft}`"))
+    print(text)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "shape_check_report.md").write_text(text)
+    return 0 if all(r[3] for r in rows) else 1
+
+
 def version_text():
     """``symtop --version``: the package's version (symtop_gen/_version.py, the one place it is
     written) and the versions of what it runs on, read from the installed metadata (nothing is
@@ -297,6 +312,10 @@ def main(argv=None):
     sub = ap.add_subparsers(dest="cmd", required=True)
     c = sub.add_parser("check", help="verify the memo's equations and the dynamics (make check)")
     c.add_argument("--out", default="build", help="folder for check_report.md (default ./build)")
+    c.add_argument("--spacecraft", default=None, metavar="TOML",
+                   help="check this file's [shape] instead: closed form vs direct quadrature, "
+                   "the torque's direction, k continuous at the breakpoints, energy along a "
+                   "run; writes OUT/shape_check_report.md")
     s = sub.add_parser("simulate", help="run a model from a TOML file")
     s.add_argument("--config", required=True, help="TOML file (model, spacecraft, initial, "
                    "pressure, orbit, fields, ensemble, integrator)")
@@ -317,6 +336,8 @@ def main(argv=None):
         argv = ["results", "--"] + argv[1:]
     args = ap.parse_args(argv)
     try:
+        if args.cmd == "check" and args.spacecraft is not None:
+            return cmd_check_shape(args)
         if args.cmd == "check":
             from symtop_gen.verify.check import main as check_main
             return check_main(["--out", args.out])

@@ -173,3 +173,23 @@ def test_a_bad_shape_table_is_named(tmp_path):
     both.write_text("[spacecraft]\nalpha = 1.0\n" + SHAPE_TOML)
     r = run("simulate", "--config", str(both), "--days", "0.5", "--out", str(out), cwd=ROOT)
     assert r.returncode == 2 and "not both" in r.stderr
+
+
+def test_check_a_shape_writes_its_checks(tmp_path):
+    """symtop check --spacecraft: the closed form against a direct quadrature, the torque's
+    direction, k continuous at the breakpoints and the energy along a run, printed and written."""
+    cfg = tmp_path / "s.toml"
+    cfg.write_text(SHAPE_TOML)
+    r = run("check", "--spacecraft", str(cfg), "--out", str(tmp_path / "rep"), cwd=ROOT)
+    assert r.returncode == 0, r.stderr
+    text = (tmp_path / "rep" / "shape_check_report.md").read_text()
+    assert text == r.stdout.rstrip("\n") and "all checks pass" in text
+    for what in ("direct quadrature of every exposed face", "z_hat x p_body",
+                 "continuous at the 1 interior breakpoint", "energy T + V(u)"):
+        assert what in text
+    assert text.count("| ok |") == 6
+    bad = tmp_path / "b.toml"
+    bad.write_text(SHAPE_TOML.replace("specular = 0.3", "specular = 1.3"))
+    r = run("check", "--spacecraft", str(bad), "--out", str(tmp_path / "rep2"), cwd=ROOT)
+    assert r.returncode == 2 and "shape.band[1]" in r.stderr and "specular" in r.stderr
+    assert not (tmp_path / "rep2").exists()

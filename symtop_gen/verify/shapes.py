@@ -21,6 +21,15 @@ def face_torque_quadrature(band, sigma, A, D, E, u, n_s=6, n_g=40):
 
     band = (r0, z0, r1, z1); the face's normal is sigma (-dz cos g, -dz sin g, dr)/L; force per
     element P cos(chi) dS [p - A (p - 2 (p.N) N) - (2/3)(D + E) N] on the lit side."""
+    q = math.sqrt(max(0.0, 1.0 - u * u))
+    return face_torque_vector_quadrature(band, sigma, A, D, E, u, n_s, n_g)[1] / q if q > 0 \
+        else float("nan")
+
+
+def face_torque_vector_quadrature(band, sigma, A, D, E, u, n_s=6, n_g=40):
+    """The whole torque (3,) of one face at p = (q, 0, u), unit pressure, by the direct
+    quadrature of :func:`face_torque_quadrature` (no symmetry assumed: its x and z components
+    are what the symmetry argument says vanish)."""
     from scipy.optimize import brentq
     r0, z0, r1, z1 = band
     dr, dz = r1 - r0, z1 - z0
@@ -66,7 +75,7 @@ def face_torque_quadrature(band, sigma, A, D, E, u, n_s=6, n_g=40):
                 X = np.array([r * math.cos(g), r * math.sin(g), z0 + s * dz])
                 dS = r * L
                 K += wsi * wgi * np.cross(X, cc * dS * F_dir)
-    return K[1] / q if q > 0 else float("nan")
+    return K
 
 
 def _random_band(rng):
@@ -209,3 +218,90 @@ def numeric_checks():
         ("  and C^1 there: one-sided slopes over 1e-7: max |s+ - s-| / max |k'| (a kink would "
          "give O(1))", slope, 1e-2, slope <= 1e-2),
     ]
+
+
+# ----------------------------------------------------------------------- one shape's checks
+def shape_checks(sc, n=16, seed=31, run_days=0.25):
+    """The checks of one AxisymmetricSpacecraft (``symtop check --spacecraft``): a list of
+    (check, measured, tolerance, ok).
+
+    1. k(u) (the closed forms, packed per piece) against the direct quadrature of every exposed
+       face (face_torque_vector_quadrature) at n random u in u_range, max relative to max |k|;
+    2. the quadrature torque along z_hat x p: its x and z components (p = (q, 0, u)) relative
+       to |K|; and st.torque at n random states: K . z_hat and the angle to z_hat x p_body;
+    3. k continuous at every interior breakpoint: |k(b + d) - k(b - d)| / max |k|, d = 1e-12;
+    4. the energy T + V(u) along a st.simulate run (DOP853 1e-12 / 1e-14, run_days days, 10-min
+       spin, 1 AU radiation pressure along -Z, the Sun angle mid-range): its relative drift."""
+    import symtop_gen as st
+    from symtop_gen.generated.constants import RADIATION_PRESSURE_1AU
+    from symtop_gen.models.shape import AxisymmetricSpacecraft
+    if not isinstance(sc, AxisymmetricSpacecraft):
+        raise ValueError(f"sc must be a symtop_gen.AxisymmetricSpacecraft, got {type(sc).__name__}")
+    rng = np.random.default_rng(seed)
+    lo, hi = sc.u_range
+    us = rng.uniform(max(lo, -0.999), min(hi, 0.999), n)
+    scale = float(np.max(np.abs(sc.k(np.linspace(lo, hi, 401), 1.0))))
+    scale = scale if scale > 0 else 1.0
+    rows = []
+    worst = axial = 0.0
+    for u in us:
+        K = np.zeros(3)
+        for i, sigma in sc.shape.exposed:
+            b = sc.shape.bands[i]
+            f = b.face(sigma)
+            K += face_torque_vector_quadrature(tuple(b.segment), sigma, f[1], f[2], f[3], u)
+        q = math.sqrt(1.0 - u * u)
+        worst = max(worst, abs(sc.k(u, 1.0) - K[1] / q) / scale)
+        axial = max(axial, max(abs(K[0]), abs(K[2])) / max(float(np.linalg.norm(K)), scale * q))
+    rows.append(("k(u) closed form vs direct quadrature of every exposed face, "
+                 f"{n} random u, max |diff| / max|k|", worst, 1e-11, worst <= 1e-11))
+    rows.append(("direct quadrature: torque components off z_hat x p (x, z at p = (q, 0, u)) "
+                 "/ |K|", axial, 1e-12, axial <= 1e-12))
+    kz = ang = 0.0
+    for _ in range(n):
+        v = rng.normal(size=3)
+        p = v / np.linalg.norm(v)
+        ang3 = rng.uniform(0.05, 3.09, 3)
+        pb = st.body_direction(*ang3, p)
+        if not lo <= pb[2] <= hi or abs(pb[2]) > 0.999:
+            continue
+        K = st.torque(sc, *ang3, p, 1.0)
+        d = np.cross([0.0, 0.0, 1.0], pb)
+        nK = float(np.linalg.norm(K))
+        if nK == 0.0:
+            continue
+        kz = max(kz, abs(K[2]) / nK)
+        ang = max(ang, float(np.linalg.norm(np.cross(K, d))) / (nK * float(np.linalg.norm(d))))
+    rows.append(("st.torque: axial component K . z_hat / |K| at random states", kz, 1e-15,
+                 kz <= 1e-15))
+    rows.append(("st.torque: sine of the angle between K and z_hat x p_body", ang, 1e-14,
+                 ang <= 1e-14))
+    jump = 0.0
+    for b in sc.breakpoints()[1:-1]:
+        d = 1e-12
+        jump = max(jump, abs(sc.k(min(b + d, hi), 1.0) - sc.k(max(b - d, lo), 1.0)) / scale)
+    nb = len(sc.breakpoints()) - 2
+    rows.append((f"k continuous at the {nb} interior breakpoint(s): max |k(b+d) - k(b-d)| / "
+                 "max|k|, d = 1e-12", jump, 1e-9, jump <= 1e-9))
+    u_mid = 0.5 * (max(lo, -0.99) + min(hi, 0.99))
+    y0 = [0.0, math.acos(-u_mid), 0.0, 0.0, 0.0, 2 * math.pi / 600.0]
+    r = st.simulate(sc, y0, run_days * 86400.0, [0.0, 0.0, -1.0], RADIATION_PRESSURE_1AU,
+                    propagator=st.DOP853(1e-12, 1e-14))
+    e = float(r.drift["energy"]) if r.status == 0 else math.inf
+    rows.append((f"energy T + V(u) along a {run_days:g}-day run (Sun angle "
+                 f"{math.degrees(math.acos(-u_mid)):.4g} deg, 10-min spin, DOP853 1e-12): "
+                 "relative drift", e, 1e-10, e <= 1e-10))
+    return rows
+
+
+def shape_checks_markdown(sc, rows, source=""):
+    """The report of shape_checks as Markdown lines."""
+    L = [f"# Checks of the shape {source}".rstrip(), "",
+         f"{len(sc.shape)} band(s), {len(sc.shape.exposed)} exposed face(s), u_range "
+         f"[{sc.u_range[0]:.12g}, {sc.u_range[1]:.12g}] (Sun angle "
+         f"{math.degrees(sc.sun_angle_range[0]):.6g}-{math.degrees(sc.sun_angle_range[1]):.6g} "
+         "deg).", "", "| check | measured | tolerance | |", "|---|---:|---:|---|"]
+    for name, v, tol, ok in rows:
+        L.append(f"| {name} | {v:.2e} | {tol:.0e} | {'ok' if ok else 'FAILED'} |")
+    L += ["", "all checks pass" if all(r[3] for r in rows) else "SOME CHECKS FAILED", ""]
+    return L
