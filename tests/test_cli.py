@@ -183,7 +183,7 @@ def test_check_a_shape_writes_its_checks(tmp_path):
     r = run("check", "--spacecraft", str(cfg), "--out", str(tmp_path / "rep"), cwd=ROOT)
     assert r.returncode == 0, r.stderr
     text = (tmp_path / "rep" / "shape_check_report.md").read_text()
-    assert text == r.stdout.rstrip("\n") and "all checks pass" in text
+    assert text.rstrip("\n") == r.stdout.rstrip("\n") and "all checks pass" in text
     for what in ("direct quadrature of every exposed face", "z_hat x p_body",
                  "continuous at the 1 interior breakpoint", "energy T + V(u)"):
         assert what in text
