@@ -322,3 +322,38 @@ def test_potential_reference_when_zero_is_outside_the_range():
         h = 1e-5
         dV = (sc.potential(u + h, 1e-5) - sc.potential(u - h, 1e-5)) / (2 * h)
         assert -dV == pytest.approx(sc.k(u, 1e-5), rel=1e-7)
+
+
+def test_the_packed_pieces_are_the_sum_of_the_face_closed_forms():
+    """k_of_u reads the shape packed per piece between breakpoints (the fully lit and cylinder
+    faces summed once): against the plain sum of generated band_face_k over the exposed faces,
+    and each piece's block (k_piece / k_piece_polynomial, what the per-piece Euler forms read)
+    against k_of_u, on random closed shapes and the presets, breakpoints included."""
+    from symtop_gen.generated.band_torque import band_face_k
+    from symtop_gen.models import shape_presets as SP
+    from symtop_gen.models.shape import k_piece, k_piece_polynomial
+    rng = np.random.default_rng(41)
+    shapes = [AxisymmetricSpacecraft(can(), 1.0, 1.0), FAME_BANDS,
+              *(make() for make in SP.PRESETS.values())]
+    for _ in range(6):
+        r1, zt = rng.uniform(0.5, 2.0), rng.uniform(0.1, 1.0)
+        zb = zt - rng.uniform(0.1, 2.0)
+        shapes.append(AxisymmetricSpacecraft(Shape([
+            Band((0.0, zt), (r1, zb), specular=rng.uniform(0, 0.5), diffuse=rng.uniform(0, 0.4)),
+            Band((r1, zb), (r1, zb - 0.7), diffuse=0.3),
+            Band((0.0, zb - 0.7), (r1, zb - 0.7), specular=0.2)]), 1.0, 1.0))
+    for sc in shapes:
+        lo, hi = sc.u_range
+        us = np.concatenate([rng.uniform(lo, hi, 200), sc.breakpoints()])
+        scale = float(np.max(np.abs(sc.k(np.linspace(lo, hi, 201), 1.0))))
+        q = sc.k_params()
+        for u in us:
+            direct = sum(band_face_k(u, sc.shape.bands[i].segment, sc.shape.bands[i].face(s))
+                         for i, s in sc.shape.exposed)
+            assert abs(k_of_u(u, q) - direct) <= 1e-13 * scale
+        blocks = sc.piece_blocks()
+        assert blocks[0][0] == lo and blocks[-1][1] == hi
+        for (a, b, poly, block) in blocks:
+            for u in np.linspace(a, b, 7)[1:-1]:
+                k = k_piece_polynomial(u, block, 0) if poly else k_piece(u, block, 0)
+                assert abs(k - k_of_u(u, q)) <= 1e-14 * scale
