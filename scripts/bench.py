@@ -670,7 +670,7 @@ def shapes_section(quick=False):
                           ("79.99 deg, nutating through the 80 deg breakpoint",
                            [0.0, math.radians(79.99), 0.0, 0.0, 2e-6, W], 50 * P)):
         span = days * DAY if yy is y0 else 0.1 * DAY
-        n_reps = sim_reps if yy is y0 else max(3, sim_reps // 3)
+        n_reps = sim_reps if yy is y0 else 2 * sim_reps          # a short run: more reps
         for sc in (st.FAME, fame):
             st.simulate(sc, yy, span / 30, P_HAT, pp)                # JIT
         ts = {0: [], 1: []}
@@ -683,7 +683,7 @@ def shapes_section(quick=False):
         m0, m1 = float(np.median(ts[0])), float(np.median(ts[1]))
         rows.append(f"| {label}, {span / DAY:g} d | {m0 * 1e3:.1f} | {m1 * 1e3:.1f} | {m1 / m0:.2f} |")
     L += ["", f"`st.simulate` (DOP853, Euler angles, rtol 1e-10), medians of {sim_reps} (the "
-          "breakpoint row: fewer) interleaved runs.  Target: FAME from bands within 1.5x of st.FAME.", "",
+          "short breakpoint row: twice as many) interleaved runs.  Target: FAME from bands within 1.5x of st.FAME.", "",
           "| FAME, Sun angle, span | st.FAME (ms) | from bands (ms) | ratio |",
           "|---|---:|---:|---:|", *rows]
     return L + [""]
