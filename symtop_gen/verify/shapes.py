@@ -230,8 +230,11 @@ def shape_checks(sc, n=16, seed=31, run_days=0.25):
     2. the quadrature torque along z_hat x p: its x and z components (p = (q, 0, u)) relative
        to |K|; and st.torque at n random states: K . z_hat and the angle to z_hat x p_body;
     3. k continuous at every interior breakpoint: |k(b + d) - k(b - d)| / max |k|, d = 1e-12;
-    4. the energy T + V(u) along a st.simulate run (DOP853 1e-12 / 1e-14, run_days days, 10-min
-       spin, 1 AU radiation pressure along -Z, the Sun angle mid-range): its relative drift."""
+    4. the energy T + V(u) along a st.simulate run (DOP853 1e-12 / 1e-14, run_days days, 1-h
+       spin, 200 (else 20, 2) times the 1 AU radiation pressure along -Z so that V swings well
+       above the round-off of T and the nutation stays in range, the Sun angle mid-range, the
+       axis at rest): its
+       largest change over 201 samples relative to the swing of V(u) along the run."""
     import symtop_gen as st
     from symtop_gen.generated.constants import RADIATION_PRESSURE_1AU
     from symtop_gen.models.shape import AxisymmetricSpacecraft
@@ -283,14 +286,35 @@ def shape_checks(sc, n=16, seed=31, run_days=0.25):
     nb = len(sc.breakpoints()) - 2
     rows.append((f"k continuous at the {nb} interior breakpoint(s): max |k(b+d) - k(b-d)| / "
                  "max|k|, d = 1e-12", jump, 1e-9, jump <= 1e-9))
+    from symtop_gen.generated import invariants as GI
     u_mid = 0.5 * (max(lo, -0.99) + min(hi, 0.99))
-    y0 = [0.0, math.acos(-u_mid), 0.0, 0.0, 0.0, 2 * math.pi / 600.0]
-    r = st.simulate(sc, y0, run_days * 86400.0, [0.0, 0.0, -1.0], RADIATION_PRESSURE_1AU,
-                    propagator=st.DOP853(1e-12, 1e-14))
-    e = float(r.drift["energy"]) if r.status == 0 else math.inf
+    y0 = [0.0, math.acos(-u_mid), 0.0, 0.0, 0.0, 2 * math.pi / 3600.0]
+    p_hat = np.array([0.0, 0.0, -1.0])
+    # a pressure whose V swings well above the round-off of T: 200 times 1 AU's, less where
+    # that nutation leaves the shape's range
+    for boost in (200.0, 20.0, 2.0):
+        P = boost * RADIATION_PRESSURE_1AU
+        r = st.simulate(sc, y0, run_days * 86400.0, p_hat, P,
+                        propagator=st.DOP853(1e-12, 1e-14),
+                        t_eval=np.linspace(0.0, run_days * 86400.0, 201))
+        if r.status == 0:
+            break
+    if r.status != 0:
+        e = math.inf
+    else:
+        inv = np.empty(6)
+        E, V = [], []
+        for y in r.y.T:
+            GI.invariants(np.ascontiguousarray(y), sc.inertia, inv)
+            v = sc.potential(min(max(st.body_direction(y[0], y[1], y[2], p_hat)[2], lo), hi), P)
+            E.append(inv[1] + v)
+            V.append(v)
+        swing = max(V) - min(V)
+        e = float(np.max(np.abs(np.array(E) - E[0])) / swing) if swing > 0 else math.inf
     rows.append((f"energy T + V(u) along a {run_days:g}-day run (Sun angle "
-                 f"{math.degrees(math.acos(-u_mid)):.4g} deg, 10-min spin, DOP853 1e-12): "
-                 "relative drift", e, 1e-10, e <= 1e-10))
+                 f"{math.degrees(math.acos(-u_mid)):.4g} deg, 1-h spin, {boost:g}x the 1 AU pressure, "
+                 "DOP853 1e-12): "
+                 "max |E - E0| / the swing of V", e, 1e-6, e <= 1e-6))
     return rows
 
 
