@@ -54,10 +54,12 @@ def test_fame_from_bands_across_the_partly_lit_boundary():
     # the lit / partly-lit boundary: the same crossings
     assert len(b.crossings) == len(a.crossings)
     assert {c for _, c in b.crossings} == {"breakpoint"}
+    # measured: crossing times within 2e-8 s, states within 1.3e-12 rad (margin 40x)
     assert np.allclose([t for t, _ in a.crossings], [t for t, _ in b.crossings], rtol=0,
-                       atol=1e-3)
-    assert np.max(np.abs(a.y - b.y)) < 5e-9
-    # the single-form kernel (k_of_u: the pieces searched) holds both sides too
+                       atol=1e-6)
+    assert np.max(np.abs(a.y - b.y)) < 5e-11
+    # the single-form kernel (k_of_u: the pieces searched, steps straddling the kink) holds
+    # both sides too, less tightly: measured 6e-10 rad (margin 8x)
     q = st.simulate(BANDS, y0, DAY, Z, P, t_eval=te, propagator=TIGHT, formulation="auto")
     assert q.status == 0 and not q.crossings
     assert np.max(np.abs(q.y - b.y)) < 5e-9
