@@ -99,6 +99,6 @@ def test_what_a_shape_does_not_run_is_refused_by_name():
     with pytest.raises(ValueError, match="Taylor cannot run"):
         st.simulate(BANDS, Y0, DAY, Z, P, propagator=st.Taylor())
     with pytest.raises(ValueError, match="Exact cannot run"):
-        st.simulate(BANDS, Y0, DAY, Z, P, propagator=st.Exact())
+        st.simulate(BANDS, Y0, DAY, Z, P, propagator=st.Exact(), formulation="quaternion")
     with pytest.raises(ValueError, match="Euler angles only"):
         st.simulate(BANDS, Y0, DAY, st.SunLine(Z, P), formulation="quaternion")

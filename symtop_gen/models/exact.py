@@ -47,6 +47,9 @@ import numpy as np
 from symtop_gen.generated import exact as GE
 from symtop_gen.generated import partly_lit as GPL
 from symtop_gen.generated import shield_torque as GS
+from symtop_gen.models.shape import HEADER as _SHAPE_HEADER
+from symtop_gen.models.shape import PIECE_STRIDE as _SHAPE_PIECE
+from symtop_gen.models.shape import k_of_u as _shape_k
 from symtop_gen.models.shield import _check_sc
 from symtop_gen.models.spacecraft import check_pressure, check_state, check_unit_vector
 
@@ -447,7 +450,10 @@ GAUSS_X, GAUSS_W = np.polynomial.legendre.leggauss(24)
 @numba.njit(cache=True)
 def k_of_u(u, geom, P, k1, k0):
     """The torque scalar k(u) of K = k (z x p_body) (N m): fully lit P (k1 u + k0) (memo eqs.
-    47, 49), partly lit the generated lit-arc closed form (torque_total_any)."""
+    47, 49), partly lit the generated lit-arc closed form (torque_total_any).  With k1 = NaN,
+    geom is an axisymmetric shape's packed k_params() and k = P k_shape(u) (models.shape)."""
+    if k1 != k1:
+        return P * _shape_k(u, geom)
     if u <= -math.cos(geom[3]):
         return P * (k1 * u + k0)
     q = math.sqrt(max(1.0 - u * u, 0.0))
@@ -455,6 +461,39 @@ def k_of_u(u, geom, P, k1, k0):
     out = np.empty(3)
     GPL.torque_total_any(pb, geom, P, out)
     return out[1] / q
+
+
+@numba.njit(cache=True)
+def _shape_delta_v(c0, x, q, P, gx, gw):
+    """int_{c0}^{c0+x} P k du (J) for the packed shape q: Gauss-Legendre on each piece between
+    its breakpoints (q's piece ends) in t, u = a + (b - a)(1 - cos t)/2, which makes the
+    (|u| - u_b)^(3/2) terms at the breakpoints smooth; one piece: b - a = x as given (no
+    cancellation)."""
+    a, b = c0, c0 + x
+    sgn = 1.0
+    if b < a:
+        a, b = b, a
+        sgn = -1.0
+    tot = 0.0
+    lo = a
+    n = int(q[3])
+    for j in range(n + 1):
+        hi = b if j == n else min(b, q[_SHAPE_HEADER + _SHAPE_PIECE * j])
+        if hi <= lo:
+            continue
+        d = hi - lo
+        if lo == a and hi == b:
+            d = x if sgn > 0 else -x
+        acc = 0.0
+        for i in range(gx.size):
+            t = math.pi * (gx[i] + 1.0) / 2.0
+            uu = min(max(lo + d * (1.0 - math.cos(t)) / 2.0, lo), hi)
+            acc += gw[i] * _shape_k(uu, q) * math.sin(t)
+        tot += P * acc * d * math.pi / 4.0
+        lo = hi
+        if lo >= b:
+            break
+    return sgn * tot
 
 
 @numba.njit(cache=True)
@@ -473,6 +512,8 @@ def _int_partly(w0, dw, geom, P, k1, k0, gx, gw):
 def delta_v(c0, x, geom, P, k1, k0, gx, gw):
     """V(c0) - V(c0 + x) = int_{c0}^{c0+x} k du (J), without cancellation: polynomial on the
     fully lit side, Gauss in w = sqrt(u - u_b) on the partly lit side."""
+    if k1 != k1:
+        return _shape_delta_v(c0, x, geom, P, gx, gw)
     ub = -math.cos(geom[3])
     a, b = c0, c0 + x
     sgn = 1.0
@@ -865,33 +906,7 @@ class ExactMotion:
         p_hat = check_unit_vector("p_hat", p_hat)
         P = check_pressure(P)
         self.sc, self.y0, self.p_hat, self.P = sc, y0.copy(), p_hat.copy(), P
-        M, (lin, sf, sth, of, oth, ops) = _rotation_to_pole(p_hat)
-        if lin:
-            yp = np.array([sf * y0[0] + of, sth * y0[1] + oth, y0[2] + ops,
-                           sf * y0[3], sth * y0[4], y0[5]])
-            # theta into (0, pi): Rz(psi) Rx(-th) Rz(phi) = Rz(psi + pi) Rx(th) Rz(phi + pi)
-            th = math.remainder(yp[1], 2 * math.pi)
-            ext = 0.0
-            if th < 0:
-                yp = np.array([yp[0] + math.pi, -th, yp[2] + math.pi, yp[3], -yp[4], yp[5]])
-                ext = math.pi
-            else:
-                yp[1] = th
-            self._lin = True
-        else:
-            R = _euler_matrix_py(y0[0], y0[1], y0[2]) @ M.T
-            ph, th, ps = _euler_from_matrix(R)
-            w = _omega_body(y0)
-            yp = np.array([ph, th, ps, *_rates_from_omega(w, th, ps)])
-            ext = 0.0
-            self._lin = False
-        self._yp0 = yp
-        ph0, th0, ps0, dph0, dth0, dps0 = yp
-        if not 0.0 < th0 < math.pi or math.sin(th0) < 1e-6:
-            raise ValueError("y0: the symmetry axis is along p_hat (theta = 0 or pi from the Sun "
-                             "line); the Euler-angle solution is singular there")
-        c0, s0 = math.cos(th0), math.sin(th0)
-        w3 = dps0 + dph0 * c0
+        M, sf, sth, ph0, th0, ps0, dph0, dth0, c0, s0, w3, ext = self._to_pole(y0, p_hat)
         I1, I3 = sc.I_xy, sc.I_z
         k = np.empty(2)
         GS.torque_coefficients(sc.geom, k)
@@ -1028,6 +1043,39 @@ class ExactMotion:
                          f"{math.degrees(math.acos(min(1.0, -c2))):.6f} deg < alpha = "
                          f"{math.degrees(sc.alpha):.6f} deg): the closed form holds for all t")
 
+    def _to_pole(self, y0, p_hat):
+        """The state y0 in the frame whose Z axis is p_hat (theta in (0, pi)): sets _lin and
+        _yp0; returns (M, s_phi, s_theta, phi0, theta0, psi0, phi0', theta0', c0, s0, Omega_z,
+        ext).  ValueError where the symmetry axis is along p_hat."""
+        M, (lin, sf, sth, of, oth, ops) = _rotation_to_pole(p_hat)
+        if lin:
+            yp = np.array([sf * y0[0] + of, sth * y0[1] + oth, y0[2] + ops,
+                           sf * y0[3], sth * y0[4], y0[5]])
+            # theta into (0, pi): Rz(psi) Rx(-th) Rz(phi) = Rz(psi + pi) Rx(th) Rz(phi + pi)
+            th = math.remainder(yp[1], 2 * math.pi)
+            ext = 0.0
+            if th < 0:
+                yp = np.array([yp[0] + math.pi, -th, yp[2] + math.pi, yp[3], -yp[4], yp[5]])
+                ext = math.pi
+            else:
+                yp[1] = th
+            self._lin = True
+        else:
+            R = _euler_matrix_py(y0[0], y0[1], y0[2]) @ M.T
+            ph, th, ps = _euler_from_matrix(R)
+            w = _omega_body(y0)
+            yp = np.array([ph, th, ps, *_rates_from_omega(w, th, ps)])
+            ext = 0.0
+            self._lin = False
+        self._yp0 = yp
+        ph0, th0, ps0, dph0, dth0, dps0 = yp
+        if not 0.0 < th0 < math.pi or math.sin(th0) < 1e-6:
+            raise ValueError("y0: the symmetry axis is along p_hat (theta = 0 or pi from the Sun "
+                             "line); the Euler-angle solution is singular there")
+        c0, s0 = math.cos(th0), math.sin(th0)
+        w3 = dps0 + dph0 * c0
+        return M, sf, sth, ph0, th0, ps0, dph0, dth0, c0, s0, w3, ext
+
     # ------------------------------------------------------------------ helpers
     def _fill_mapping(self, arr, idx):
         """The pole -> caller frame map into arr at idx = (gen, s_phi, o_phi, s_theta, o_theta,
@@ -1070,8 +1118,9 @@ class ExactMotion:
         sc, P = self.sc, self.P
         st_ = self._st
         c0, s0, dth0, dph0, w3 = (float(v) for v in st_)
-        kk = np.array([P, self.k1, self.k0])
-        geom, inertia = sc.geom, sc.inertia
+        shape = getattr(self, "_shape_q", None)        # an axisymmetric shape (ShapeExactMotion)
+        kk = np.array([P, math.nan, math.nan] if shape is not None else [P, self.k1, self.k0])
+        geom, inertia = (shape if shape is not None else sc.geom), sc.inertia
 
         def f(x):
             return f_general(x, st_, inertia, geom, kk, GAUSS_X, GAUSS_W)
@@ -1080,7 +1129,8 @@ class ExactMotion:
         a = self.quartic
         step0 = max(abs(a[1]) / max(abs(a[2]), 1e-300), math.sqrt(abs(a[0]) / max(abs(a[2]), 1e-300)),
                     1e-12)
-        lim = {1.0: min(-c0 - 1e-12, 1.0 - c0 - 1e-12), -1.0: -1.0 - c0 + 1e-12}
+        u_lo, u_hi = getattr(self, "_u_limits", (-1.0, 0.0))
+        lim = {1.0: min(u_hi - c0 - 1e-12, 1.0 - c0 - 1e-12), -1.0: max(-1.0, u_lo) - c0 + 1e-12}
 
         def root(sgn):
             if a[0] == 0.0 and (fp0 * sgn <= 0.0):
@@ -1089,8 +1139,19 @@ class ExactMotion:
             while True:
                 x = sgn * min(step, abs(lim[sgn]))
                 if f(x)[0] < 0.0:
+                    if lo == 0.0 and f0 == 0.0:
+                        # x = 0 is itself a turning point (f(0) = 0): bracket the other one
+                        # from just inside, where f > 0, not from 0 (Brent would return 0)
+                        lo = x * 1e-6
+                        while f(lo)[0] <= 0.0 and abs(lo) > 1e-300:
+                            lo *= 1e-3
                     return brentq(lambda v: f(v)[0], lo, x, xtol=1e-300, rtol=8.9e-16)
                 if abs(x) >= abs(lim[sgn]):
+                    if shape is not None:
+                        raise ValueError("y0: the nutation leaves the shape's range of Sun "
+                                         "angles (where part of it would shade another) or "
+                                         "reaches theta = 0 or pi about p_hat; exact_motion "
+                                         "needs the whole nutation inside that range")
                     if sgn > 0:
                         raise ValueError("y0: the nutation reaches the Sun angle of 90 deg (the "
                                          "flat top unlit); exact_motion supports the lit top "
@@ -1112,10 +1173,17 @@ class ExactMotion:
                 raise ValueError("y0: the nutation reaches theta = 0 or pi (the symmetry axis "
                                  "along p_hat), where the Euler-angle solution is singular")
             self._check_lit_c(cc, "y0", turning=True)
-        ub = -math.cos(sc.alpha)
-        if c1 < ub < c2:
-            self._init_crossing(x1, x2, c1, c2, ub)
-            return
+        if shape is not None:
+            inside = [b for b in sc.breakpoints() if c1 < b < c2]
+            if inside:
+                raise ValueError(f"y0: the nutation (u from {c1:.9g} to {c2:.9g}) crosses the "
+                                 f"breakpoint(s) {inside} of the shape's k(u); exact_motion of a "
+                                 "shape needs the whole nutation between two breakpoints")
+        else:
+            ub = -math.cos(sc.alpha)
+            if c1 < ub < c2:
+                self._init_crossing(x1, x2, c1, c2, ub)
+                return
         N = 32
         while True:
             h, F, G = _chi_samples(N, x1, D, st_, inertia, geom, kk, GAUSS_X, GAUSS_W)
@@ -1160,6 +1228,15 @@ class ExactMotion:
         self.nutation_period = T
         self.elliptic_parameter = math.nan
         self._finish(c1, c2, fbar / hbar, gbar / hbar, pq[J_STH], pq[J_OTH])
+        if shape is not None:
+            self.regime = "partly lit"
+            self.case = "shape (quadrature, chi series)"
+            self.validity = ("the whole nutation between two breakpoints of k(u), inside the "
+                             "shape's range (Sun angle between "
+                             f"{math.degrees(math.acos(min(1.0, -c1))):.6f} and "
+                             f"{math.degrees(math.acos(min(1.0, -c2))):.6f} deg): the quadrature "
+                             "representation holds for all t")
+            return
         self.validity = ("partly lit over part of the nutation (Sun angle between "
                          f"{math.degrees(math.acos(min(1.0, -c1))):.6f} and "
                          f"{math.degrees(math.acos(min(1.0, -c2))):.6f} deg, alpha = "
@@ -1367,6 +1444,73 @@ class ExactMotion:
         return wphi, wpsi
 
 
+class ShapeExactMotion(ExactMotion):
+    """The exact motion of any axisymmetric shape (symtop_gen.AxisymmetricSpacecraft) with
+    p_hat fixed (beyond the memo): K = P k(u) (z_hat x p_hat_body) has the potential
+    V(u) = -P int k du, so the motion reduces to quadratures as for the partly lit shield
+    (ExactMotion's chi representation), with k the shape's closed forms and V by Gauss
+    quadrature between its breakpoints.  Attributes and state(t) as ExactMotion's; regime
+    "partly lit" (the quadrature representation).
+
+    Supported: the whole nutation inside the shape's range and between two breakpoints of k
+    (where k is analytic), a bounded nutation with theta' or phi' off the steady value, theta
+    away from 0 and pi about p_hat, P > 0.  Otherwise ValueError naming y0."""
+
+    def __init__(self, sc, y0, p_hat, P):
+        from symtop_gen.models.shape import AxisymmetricSpacecraft
+        if not isinstance(sc, AxisymmetricSpacecraft):
+            raise ValueError(f"sc must be a symtop_gen.AxisymmetricSpacecraft, got "
+                             f"{type(sc).__name__}")
+        y0 = check_state(y0)
+        p_hat = check_unit_vector("p_hat", p_hat)
+        P = check_pressure(P)
+        if P == 0.0:
+            raise ValueError("P must be > 0 for the exact motion of a shape (P = 0: the free "
+                             "top, use st.FAME's exact_motion or a propagator)")
+        self.sc, self.y0, self.p_hat, self.P = sc, y0.copy(), p_hat.copy(), P
+        M, sf, sth, ph0, th0, ps0, dph0, dth0, c0, s0, w3, ext = self._to_pole(y0, p_hat)
+        self._shape_q = sc.k_params()
+        self._u_limits = sc.u_range
+        self._check_lit_c(c0, "y0")
+        # the quartic of the tangent torque P (k1 u + k0) at u = c0: only the scale of the
+        # first bracketing step of the turning points
+        h = 1e-7
+        lo, hi = sc.u_range
+        ua, ub = max(lo, c0 - h), min(hi, c0 + h)
+        self.k1 = float((sc.k(ub, 1.0) - sc.k(ua, 1.0)) / (ub - ua))
+        self.k0 = float(sc.k(c0, 1.0) - self.k1 * c0)
+        self._st = np.array([c0, s0, dth0, dph0, w3])
+        self._map = (sf, sth, ext, M, ph0, th0, ps0)
+        a = np.empty(5)
+        GE.quartic_coefficients(self._st, sc.inertia, np.array([P, self.k1, self.k0]), a)
+        self.quartic = a.copy()
+        self._init_partly_lit()
+
+    def _check_lit_c(self, c, name, turning=False):
+        lo, hi = self.sc.u_range
+        if not lo <= c <= hi:
+            where = "the nutation's turning point" if turning else "the initial state"
+            raise ValueError(f"{name}: u = {c:.9g} at {where} is outside the shape's range "
+                             f"[{lo:.9g}, {hi:.9g}], where part of it would shade another")
+        return False
+
+    def invariants(self, y):
+        """(Omega_z, E = T + V, L . p_hat) at a state y (caller's frame), V the shape's
+        potential (AxisymmetricSpacecraft.potential)."""
+        from symtop_gen.generated import invariants as GI
+        from symtop_gen.models.shield import body_direction
+        y = np.ascontiguousarray(y, dtype=np.float64)
+        inv = np.empty(6)
+        GI.invariants(y, self.sc.inertia, inv)
+        lo, hi = self.sc.u_range
+        u = min(max(float(body_direction(y[0], y[1], y[2], self.p_hat)[2]), lo), hi)
+        return float(inv[0]), float(inv[1] + self.sc.potential(u, self.P)), \
+            float(np.dot(inv[3:6], self.p_hat))
+
+    def closed_form_rates(self):
+        return None
+
+
 def _euler_matrix_py(ph, th, ps):
     return np.asarray(_euler_matrix(ph, th, ps))
 
@@ -1381,5 +1525,9 @@ def exact_motion(sc, y0, p_hat, P):
     representation) or crossing alpha (piecewise Chebyshev), the flat top lit, theta away from 0 and pi about p_hat, a bounded
     nutation; specular and diffuse optics; any fixed p_hat; P >= 0.  Otherwise ValueError naming
     the parameter and what is supported.  A nutation crossing the lit / partly lit boundary
-    is represented piecewise (regime "crossing")."""
+    is represented piecewise (regime "crossing").  For an axisymmetric shape
+    (st.AxisymmetricSpacecraft): ShapeExactMotion."""
+    from symtop_gen.models.shape import AxisymmetricSpacecraft
+    if isinstance(sc, AxisymmetricSpacecraft):
+        return ShapeExactMotion(sc, y0, p_hat, P)
     return ExactMotion(sc, y0, p_hat, P)

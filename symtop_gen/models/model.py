@@ -86,6 +86,8 @@ class FixedSun(Environment):
     def extras(self, spacecraft, formulation):
         if formulation == "euler" and isinstance(spacecraft, Spacecraft):
             return frozenset(("taylor", "exact", "mean_rates"))
+        if formulation == "euler" and _is_shape(spacecraft):
+            return frozenset(("exact",))
         return frozenset()
 
 

@@ -33,7 +33,8 @@ from symtop_gen.generated import shield_torque as GS
 from symtop_gen.generated import sunline as GL
 from symtop_gen.models.shape import k_of_u, k_of_u_at, k_piece, k_piece_polynomial
 from symtop_gen.models.shield import along_z
-from symtop_gen.models.system import RESTART, Form, System, TimeDependence, Transition
+from symtop_gen.models.system import (RESTART, Form, ReportedState, System, TimeDependence,
+                                      Transition)
 
 EVENT_NAMES = ("sun_angle_below_range", "sun_angle_above_range", "theta_singular")
 QUAT_EVENT_NAMES = ("sun_angle_below_range", "sun_angle_above_range", "theta_safe")
@@ -172,9 +173,17 @@ def _piecewise_euler_system(sc, env, ye0, yq0, head, drift):
                                    event_names=names, on_event=on,
                                    report=GBM._euler_report(GBM.FixedFrame), kind="euler")
     norm_dev = abs(float(np.linalg.norm(yq0[:4])) - 1.0)
+
+    def system_drift(s0, end, stats):
+        if end.y_quat is None:               # the exact motion reports Euler states only
+            end = ReportedState(end.t, end.y, GBM.FixedFrame.to_quaternion(end.t, end.y))
+        return drift(yq0, end, max(norm_dev, stats.get("norm_dev", 0.0)))
+
+    def exact():
+        from symtop_gen.models.exact import exact_motion
+        return exact_motion(sc, ye0, env.p_hat, env.P)
     return System(f"{sc!r} in {env!r}", forms, f"piece_{start}", ye0,
-                  drift=lambda s0, end, stats: drift(yq0, end, max(norm_dev,
-                                                                   stats.get("norm_dev", 0.0))),
+                  drift=system_drift, extras={"exact": exact},
                   record_segments=True, initial_carry={"last": (ye0[0], ye0[2]),
                                                        "norm_dev": norm_dev},
                   start_report=(ye0, yq0),
