@@ -682,6 +682,33 @@ def shapes_section(quick=False):
                 assert r.status == 0, r.message
         m0, m1 = float(np.median(ts[0])), float(np.median(ts[1]))
         rows.append(f"| {label}, {span / DAY:g} d | {m0 * 1e3:.1f} | {m1 * 1e3:.1f} | {m1 / m0:.2f} |")
+    # st.exact_motion: the cost per sample of state(t), FAME from bands (the quadrature / chi
+    # representation) against st.FAME's elliptic closed form, and the Gaia-like preset
+    from symtop_gen import design
+    gaia = SP.gaia_like_sunshield()
+    wg = 2 * math.pi / SP.GAIA_SPIN_PERIOD
+    wp = design.shape_precession_rate(gaia, SP.GAIA_SUN_ANGLE, wg, P_HAT, P)
+    ex_rows = []
+    n_t = 10 ** 4 if quick else 10 ** 5
+    tt = np.linspace(0.0, 30 * DAY, n_t)
+    for label, sc, yy in (("st.FAME (elliptic closed form)", st.FAME, y0),
+                          ("FAME from bands (quadrature)", fame, y0),
+                          ("gaia_like_sunshield, 45 deg, 6 h spin", gaia,
+                           [0.0, SP.GAIA_SUN_ANGLE, 0.0, 1.05 * wp, 0.0, wg])):
+        t0 = time.perf_counter()
+        ex = st.exact_motion(sc, yy, P_HAT, P)
+        t_build = time.perf_counter() - t0
+        ex.state(tt[:10])
+        ts = []
+        for _ in range(reps):
+            t0 = time.perf_counter()
+            ex.state(tt)
+            ts.append(time.perf_counter() - t0)
+        ex_rows.append(f"| {label} | {t_build * 1e3:.1f} | {float(np.median(ts)) / n_t * 1e9:.0f} |")
+    L += ["", f"`st.exact_motion`: construction (ms, once, the compiled code from the disk "
+          f"cache) and `state(t)` cost per sample (ns, median of {reps}, {n_t} samples over "
+          "30 days).", "", "| motion | build (ms) | per sample (ns) |",
+          "|---|---:|---:|", *ex_rows]
     L += ["", f"`st.simulate` (DOP853, Euler angles, rtol 1e-10), medians of {sim_reps} (the "
           "short breakpoint row: twice as many) interleaved runs.  Target: FAME from bands within 1.5x of st.FAME.", "",
           "| FAME, Sun angle, span | st.FAME (ms) | from bands (ms) | ratio |",
