@@ -705,8 +705,8 @@ def shapes_section(quick=False):
             ex.state(tt)
             ts.append(time.perf_counter() - t0)
         ex_rows.append(f"| {label} | {t_build * 1e3:.1f} | {float(np.median(ts)) / n_t * 1e9:.0f} |")
-    L += ["", f"`st.exact_motion`: construction (ms, once, the compiled code from the disk "
-          f"cache) and `state(t)` cost per sample (ns, median of {reps}, {n_t} samples over "
+    L += ["", f"`st.exact_motion`: construction (ms; the first shape's includes loading its "
+          f"compiled code from the disk cache) and `state(t)` cost per sample (ns, median of {reps}, {n_t} samples over "
           "30 days).", "", "| motion | build (ms) | per sample (ns) |",
           "|---|---:|---:|", *ex_rows]
     L += ["", f"`st.simulate` (DOP853, Euler angles, rtol 1e-10), medians of {sim_reps} (the "
