@@ -661,6 +661,58 @@ def shapes_section(quick=False):
         t_s = best(loop_shield, pbs, st.FAME.geom, partly, out)
         t_b = best(loop_bands, pbs, fame.k_params(), out)
         L.append(f"| {label} | {t_s:.0f} | {t_b:.0f} | {t_b / t_s:.2f} |")
+    # the whole run: a 30-day st.simulate of FAME from bands against st.FAME's, interleaved
+    days = 1.0 if quick else 30.0
+    sim_reps = 3 if quick else 15
+    y0 = [0.0, st.FAME_SUN_ANGLE, 0.0, 0.0, 0.0, W]
+    rows = []
+    for label, yy, pp in (("35 deg (fully lit)", y0, P),
+                          ("79.99 deg, nutating through the 80 deg breakpoint",
+                           [0.0, math.radians(79.99), 0.0, 0.0, 2e-6, W], 50 * P)):
+        span = days * DAY if yy is y0 else 0.1 * DAY
+        n_reps = sim_reps if yy is y0 else 2 * sim_reps          # a short run: more reps
+        for sc in (st.FAME, fame):
+            st.simulate(sc, yy, span / 30, P_HAT, pp)                # JIT
+        ts = {0: [], 1: []}
+        for _ in range(n_reps):
+            for i, sc in enumerate((st.FAME, fame)):
+                t0 = time.perf_counter()
+                r = st.simulate(sc, yy, span, P_HAT, pp)
+                ts[i].append(time.perf_counter() - t0)
+                assert r.status == 0, r.message
+        m0, m1 = float(np.median(ts[0])), float(np.median(ts[1]))
+        rows.append(f"| {label}, {span / DAY:g} d | {m0 * 1e3:.1f} | {m1 * 1e3:.1f} | {m1 / m0:.2f} |")
+    # st.exact_motion: the cost per sample of state(t), FAME from bands (the quadrature / chi
+    # representation) against st.FAME's elliptic closed form, and the Gaia-like preset
+    from symtop_gen import design
+    gaia = SP.gaia_like_sunshield()
+    wg = 2 * math.pi / SP.GAIA_SPIN_PERIOD
+    wp = design.shape_precession_rate(gaia, SP.GAIA_SUN_ANGLE, wg, P_HAT, P)
+    ex_rows = []
+    n_t = 10 ** 4 if quick else 10 ** 5
+    tt = np.linspace(0.0, 30 * DAY, n_t)
+    for label, sc, yy in (("st.FAME (elliptic closed form)", st.FAME, y0),
+                          ("FAME from bands (quadrature)", fame, y0),
+                          ("gaia_like_sunshield, 45 deg, 6 h spin", gaia,
+                           [0.0, SP.GAIA_SUN_ANGLE, 0.0, 1.05 * wp, 0.0, wg])):
+        t0 = time.perf_counter()
+        ex = st.exact_motion(sc, yy, P_HAT, P)
+        t_build = time.perf_counter() - t0
+        ex.state(tt[:10])
+        ts = []
+        for _ in range(reps):
+            t0 = time.perf_counter()
+            ex.state(tt)
+            ts.append(time.perf_counter() - t0)
+        ex_rows.append(f"| {label} | {t_build * 1e3:.1f} | {float(np.median(ts)) / n_t * 1e9:.0f} |")
+    L += ["", f"`st.exact_motion`: construction (ms; the first shape's includes loading its "
+          f"compiled code from the disk cache) and `state(t)` cost per sample (ns, median of {reps}, {n_t} samples over "
+          "30 days).", "", "| motion | build (ms) | per sample (ns) |",
+          "|---|---:|---:|", *ex_rows]
+    L += ["", f"`st.simulate` (DOP853, Euler angles, rtol 1e-10), medians of {sim_reps} (the "
+          "short breakpoint row: twice as many) interleaved runs.  Target: FAME from bands within 1.5x of st.FAME.", "",
+          "| FAME, Sun angle, span | st.FAME (ms) | from bands (ms) | ratio |",
+          "|---|---:|---:|---:|", *rows]
     return L + [""]
 
 
@@ -679,7 +731,7 @@ def main(argv=None):
     ap.add_argument("--linear-response", action="store_true",
                     help="only the linear-response prediction against its Monte Carlo, ~1 min")
     ap.add_argument("--shapes", action="store_true",
-                    help="only the axisymmetric-shape torque kernel against the shield torque, ~10 s")
+                    help="only the axisymmetric shapes: the torque kernel against the shield torque and FAME from bands against st.FAME in st.simulate, ~1 min")
     a = ap.parse_args(argv)
     for flag, title, section, default_name in (
             (a.shapes, "--shapes", lambda: shapes_section(a.quick), "bench_shapes.md"),
@@ -971,6 +1023,7 @@ def main(argv=None):
     L += astro
     L += exact_section(hy, quick)
     L += linear_response_section(quick)
+    L += shapes_section(quick)
     if not quick:
         L += cold_start()
     L.append("One-off costs: building the derivation's expressions in SymPy "

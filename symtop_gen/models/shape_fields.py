@@ -56,8 +56,7 @@ def _field_torques(t, y, p, quat, K):
         else:
             GS.body_direction(y[:3], ph, pb)
         base = HEADER + PER_FIELD * f
-        off, n = int(p[base]), int(p[base + 1])
-        GBT.torque_from_k(pb, k_held_at_the_range(pb[2], p[off:off + n]), P, Kf)
+        GBT.torque_from_k(pb, k_held_at_the_range(pb[2], p, int(p[base])), P, Kf)
         K[0] += Kf[0]
         K[1] += Kf[1]
         K[2] += Kf[2]
