@@ -40,17 +40,27 @@ def _precession_expectation():
     return [w, d1, d2, (o0 + r1).subs(vals), (o0 + r1 + r2).subs(vals)]
 
 
-def module_sunline():
+def fused_accelerations_sunline(scale):
+    """(phi'', theta'', psi'') of the symmetric top, Euler angles from the Sun-line frame
+    (memo eq. (18) plus derive/sunline_frame.py's frame terms), under the fully lit torque
+    K = P scale (k1 p_z + k0)(z_hat x p_body) of memo eqs. (51)-(54) with the pressure scaled
+    by ``scale`` ((1 AU/r)^2); lambda', lambda'' still the symbols S.dlam, S.ddlam."""
     from symtop_gen.derive.cone_torque import to_ref
+    from symtop_gen.derive.sunline_frame import symmetric_top_accelerations_sunline
+    acc = symmetric_top_accelerations_sunline().subs(BETA)
+    zxp = sp.Matrix([-S.p_by, S.p_bx, 0])
+    K = to_ref(S.P * scale * (KC1 * S.p_bz + KC0) * zxp)
+    return acc.subs({S.K_x: K[0], S.K_y: K[1], S.K_z: K[2]})
+
+
+def module_sunline():
     from symtop_gen.derive.kinematics import omega_body  # noqa: F401  (cached by sunline_frame)
     from symtop_gen.derive.rotations import R_body
     from symtop_gen.derive.sunline_frame import omega_sunline, symmetric_top_accelerations_sunline
     from symtop_gen.codegen.emitter import Function
     acc = symmetric_top_accelerations_sunline().subs(BETA)
     E, lam, dlam, ddlam, scale = orbit_outputs()
-    zxp = sp.Matrix([-S.p_by, S.p_bx, 0])
-    K = to_ref(S.P * scale * (KC1 * S.p_bz + KC0) * zxp)
-    acc_K = acc.subs({S.K_x: K[0], S.K_y: K[1], S.K_z: K[2]}).subs({S.dlam: dlam, S.ddlam: ddlam})
+    acc_K = fused_accelerations_sunline(scale).subs({S.dlam: dlam, S.ddlam: ddlam})
     Ks = (S.K_x, S.K_y, S.K_z)
     w = omega_sunline()
     I = sp.diag(S.I_xy, S.I_xy, S.I_z)

@@ -95,16 +95,16 @@ def _rate_split(num, rates):
     return sp.expand(num - free), free
 
 
-def _series_cost(e):
+def _series_cost(e, state=SCALED_STATE, params=SCALED_PARAMS):
     """Cauchy-type operations (products, quotients, sin/cos pairs) of e decomposed alone."""
-    d = Decomposition(SCALED_STATE, S.t, SCALED_PARAMS)
+    d = Decomposition(state, S.t, params)
     d.handle(e)
     c = d.counts()
     return (sum(c.get(k, 0) for k in ("mul", "sq", "div")) + 2 * c.get("sincos", 0),
             sp.count_ops(e))
 
 
-def _compact(num, den, st, ct, rates):
+def _compact(num, den, st, ct, rates, back=None, state=SCALED_STATE, params=SCALED_PARAMS):
     """The cheapest (fewest Cauchy-type operations) of a few exact forms of num/den: num's
     rate part and rate-free part each factored, as is or reduced modulo sin^2 + cos^2 = 1
     (either power eliminated), their common factors pulled out or not; or the whole fraction
@@ -120,8 +120,40 @@ def _compact(num, den, st, ct, rates):
     cands.append(sp.factor_terms(pieces[0] + pieces[1]) / sp.factor(den))
     for r in reds:
         cands.append(sp.factor(r(num) / den))
-    back = _atoms()[2]
-    return min(cands, key=lambda e: _series_cost(e.xreplace(back)))
+    back = _atoms()[2] if back is None else back
+    return min(cands, key=lambda e: _series_cost(e.xreplace(back), state, params))
+
+
+def rewrite(exprs, state=SCALED_STATE, params=SCALED_PARAMS, angles=()):
+    """(phi_dd symbol, expressions): a detrended RHS rewritten exactly for the Taylor
+    decomposition.  exprs: d/dt of state = (v, theta, u, v', theta', u', extra...), the first
+    six on the scaled state of derive/scaled_state.py, any further ones (auxiliary states, e.g.
+    an orbit's anomaly) kept as they are; ``angles``: auxiliary states that enter only through
+    their sin and cos (atoms while rewriting).  psi'' is written as -cos(theta) phi'' + R with
+    R = psi'' + cos(theta) phi'' simplified by SymPy; phi_dd stands for expression 3."""
+    fwd, rates, back, (st, ct), (sa, ca), (wphi, wpsi) = _atoms()
+    fwd, back = dict(fwd), dict(back)
+    for x in angles:
+        s_, c_ = sp.Dummy(f"s_{x}", real=True), sp.Dummy(f"c_{x}", real=True)
+        fwd.update({sp.sin(x): s_, sp.cos(x): c_})
+        back.update({s_: sp.sin(x), c_: sp.cos(x)})
+    dth = SCALED_STATE[4]
+    acc = [sp.expand(e.xreplace(fwd).xreplace(rates)) for e in exprs[3:6]]
+    left = set().union(*(a.free_symbols for a in acc)) & (set(state) - {dth} | {S.t})
+    if left:
+        raise AssertionError(f"atoms not captured: {left}")
+    kw = dict(back=back, state=state, params=params)
+    out = []
+    for e in acc[:2]:
+        n, d = sp.fraction(sp.together(e))
+        out.append(_compact(sp.expand(n), d, st, ct, (dth, wphi, wpsi), **kw))
+    # psi'' = -cos(theta) phi'' + R, R from SymPy (K_z = 0: the axial integral, memo eq. 20)
+    n, d = sp.fraction(sp.together(acc[2] + ct * acc[0]))
+    R = _compact(sp.expand(n), d, st, ct, (dth, wphi, wpsi), **kw)
+    phi_dd = sp.Symbol("phi_dd", real=True)
+    out.append(-ct * phi_dd + R)
+    out = [e.xreplace(back) for e in out]
+    return phi_dd, list(exprs[:3]) + out + list(exprs[6:])
 
 
 @lru_cache(maxsize=None)
@@ -130,36 +162,23 @@ def taylor_form(variant="taylor_scaled"):
     decomposition (memo eqs. 18, 51-54; psi'' via the axial integral, memo eq. 20).  The
     expressions are in t, SCALED_STATE, SCALED_PARAMS and the symbol phi_dd, which stands for
     expression 3 (v'' = phi'')."""
-    exprs = outputs(variant)
-    fwd, rates, back, (st, ct), (sa, ca), (wphi, wpsi) = _atoms()
-    dth = SCALED_STATE[4]
-    acc = [sp.expand(e.xreplace(fwd).xreplace(rates)) for e in exprs[3:]]
-    left = set().union(*(a.free_symbols for a in acc)) & (set(SCALED_STATE) - {dth} | {S.t})
-    if left:
-        raise AssertionError(f"atoms not captured: {left}")
-    out = []
-    for e in acc[:2]:
-        n, d = sp.fraction(sp.together(e))
-        out.append(_compact(sp.expand(n), d, st, ct, (dth, wphi, wpsi)))
-    # psi'' = -cos(theta) phi'' + R, R from SymPy (K_z = 0: the axial integral, memo eq. 20)
-    n, d = sp.fraction(sp.together(acc[2] + ct * acc[0]))
-    R = _compact(sp.expand(n), d, st, ct, (dth, wphi, wpsi))
-    phi_dd = sp.Symbol("phi_dd", real=True)
-    out.append(-ct * phi_dd + R)
-    out = [e.xreplace(back) for e in out]
-    return phi_dd, list(exprs[:3]) + out
+    return rewrite(outputs(variant))
 
 
-def check_rewrite(variant="taylor_scaled"):
-    """True when every rewritten output equals rhs_scaled's (exactly, mod sin^2 + cos^2 = 1)."""
+def rewrite_residuals(phi_dd, new, old):
+    """Each rewritten output against the original (True: equal exactly, mod sin^2 + cos^2 = 1,
+    derive.verify.trig_poly_zero)."""
     from symtop_gen.derive.verify import trig_poly_zero
-    phi_dd, new = taylor_form(variant)
-    old = outputs(variant)
     new = [e.xreplace({phi_dd: new[3]}) for e in new]
     v = SCALED_STATE[0]
     a = sp.Symbol("a_phi", real=True)     # phi = v + W_phi t as one angle for the trig test
     sub = {v: a - MEAN_RATES[0] * S.t}
-    res = [trig_poly_zero(sp.together(sp.expand(n - o).xreplace(sub))) for n, o in zip(new, old)]
+    return [trig_poly_zero(sp.together(sp.expand(n - o).xreplace(sub))) for n, o in zip(new, old)]
+
+
+def check_rewrite(variant="taylor_scaled"):
+    """True when every rewritten output equals rhs_scaled's (exactly, mod sin^2 + cos^2 = 1)."""
+    res = rewrite_residuals(*taylor_form(variant), outputs(variant))
     return res == [True] * 6, res
 
 
@@ -334,8 +353,18 @@ class Decomposition:
 def decomposition(variant="taylor_scaled"):
     """(Decomposition, output handles) of the scaled RHS: one CSE pass over taylor_form()'s
     outputs (phi_dd shared), then the elementary operations."""
-    phi_dd, outs = taylor_form(variant)
-    d = Decomposition(SCALED_STATE, S.t, SCALED_PARAMS)
+    return decompose(*taylor_form(variant))
+
+
+def decompose(phi_dd, outs, state=SCALED_STATE, params=SCALED_PARAMS, aux=()):
+    """(Decomposition, output handles) of rewritten outputs (``rewrite``): one CSE pass
+    (phi_dd shared), then the elementary operations.  ``aux``: (symbol, expression) pairs of
+    series the outputs use by name (e.g. an orbit's lambda'(nu)), decomposed first."""
+    d = Decomposition(state, S.t, params)
+    if aux:
+        arepl, ared = sp.cse([e for _, e in aux], symbols=sp.numbered_symbols("_a"),
+                             order="canonical")
+        d.run(list(arepl) + [(s, e) for (s, _), e in zip(aux, ared)], [])
     repl, red = sp.cse(outs, symbols=sp.numbered_symbols("_w"), order="canonical")
     # phi_dd is output 3 itself: define it from the reduced output before the rest uses it
     d.run(repl, [])
@@ -350,19 +379,31 @@ def decomposition(variant="taylor_scaled"):
 # ---------------------------------------------------------------------------------------------
 class TaylorKernel:
     """A generated item that renders itself (symtop_gen.emitter.render_module): the numba
-    kernel filling C[:, 0..order] with the normalized Taylor coefficients."""
+    kernel filling C[:, 0..order] with the normalized Taylor coefficients.
 
-    def __init__(self, variant):
+    Default: the scaled RHS's variant ``variant`` (VARIANTS).  Another model passes
+    ``decomposed`` (a callable returning ``decompose``'s answer), its ``state`` and ``params``
+    symbols and ``doc`` (the docstring's first sentence, up to the semicolon)."""
+
+    def __init__(self, variant, decomposed=None, state=SCALED_STATE, params=SCALED_PARAMS,
+                 doc=None):
         self.name = variant
         self.op_count = 0
         self.n_rows = 0
         self.counts = {}
+        self.decomposed = decomposed or (lambda: decomposition(variant))
+        self.state, self.params = tuple(state), tuple(params)
+        self.doc = doc or ("memo eqs. (18), (51)-(54) in the scaled state (beyond the memo): the "
+                           "normalized Taylor coefficients C[i, k] = x_i^(k)(t)/k!, k = 0..order, "
+                           "of the state x = (v, theta, u, v', theta', u') at y, time t, p = "
+                           f"SCALED_PARAMS; {VARIANTS[variant][1]}")
 
     def render(self):
         from symtop_gen.codegen.emitter import ArrayArgPrinter, _symbol_map
-        d, outs = decomposition(self.name)
+        d, outs = self.decomposed()
+        N_STATE = len(self.state)
         self.n_rows = d.n_rows
-        smap = _symbol_map([("t", S.t), ("y", SCALED_STATE), ("p", SCALED_PARAMS)])
+        smap = _symbol_map([("t", S.t), ("y", self.state), ("p", self.params)])
         pr = ArrayArgPrinter(smap)
         # constants: one CSE pass of their own, computed once per call
         crepl, cred = sp.cse(d.consts, symbols=sp.numbered_symbols("_k"), order="canonical")
@@ -502,11 +543,9 @@ class TaylorKernel:
             return L
 
         ops_desc = ", ".join(f"{n} {k}" for k, n in sorted(counts.items()) if k != "time")
-        doc = (f"memo eqs. (18), (51)-(54) in the scaled state (beyond the memo): the "
-               "normalized Taylor coefficients C[i, k] = x_i^(k)(t)/k!, k = 0..order, of the "
-               "state x = (v, theta, u, v', theta', u') at y, time t, p = SCALED_PARAMS; "
-               f"{VARIANTS[self.name][1]}.\n\n"
-               f"    C: float64[N_ROWS >= {d.n_rows}, >= order + 1], rows 0-5 the state, the rest "
+        doc = (f"{self.doc}.\n\n"
+               f"    C: float64[N_ROWS >= {d.n_rows}, >= order + 1], rows 0-{N_STATE - 1} the "
+               "state, the rest "
                "the elementary operations' series (work space); order >= 1.  Nothing is allocated.\n"
                f"    Elementary operations per order: {ops_desc}; "
                f"{const_ops} operations on parameters once per call "

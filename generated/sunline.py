@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m symtop_gen.derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/earth_orbit.py, derive/emit_sunline.py, derive/equations_of_motion.py, derive/flattop_torque.py, derive/kinematics.py, derive/precession.py, derive/rigid_body.py, derive/rotations.py, derive/sunline_frame.py, derive/surface_force.py, symtop_gen/codegen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 886
-# Derivation source hash: a5d68add7c409dcc
+# Derivation source hash: aea2d29eebebd434
 """Sun-line frame and Earth's orbit (beyond the memo)."""
 import math
 

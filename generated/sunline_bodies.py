@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m symtop_gen.derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/earth_orbit.py, derive/emit_general_body.py, derive/emit_sunline.py, derive/emit_sunline_bodies.py, derive/flattop_torque.py, derive/general_body.py, derive/kinematics.py, derive/quaternion.py, derive/rigid_body.py, derive/rotations.py, derive/sunline_bodies.py, derive/sunline_frame.py, derive/surface_force.py, symtop_gen/codegen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 1336
-# Derivation source hash: e2a44ad111a5b3d2
+# Derivation source hash: 2e9843f6fe1fde09
 """Any rigid body and the quaternion state in the Sun-line frame (beyond the memo)."""
 import math
 
