@@ -141,6 +141,17 @@ REFERENCES = {
         ("the compiled DOP853 on the scaled state",
          "tests/test_taylor.py::test_agrees_with_simulate_scaled"),
     ],
+    "taylor_sunline": [
+        ("the compiled DOP853 on generated rhs_symtop_sunline (plain state, the orbit by Newton "
+         "on Kepler's equation at every call), circular and Kepler orbits",
+         "tests/test_taylor_sunline.py::test_agrees_with_dop853_on_the_plain_equations"),
+        ("Kepler's equation solved by SciPy and the true anomaly's half-angle formula: the "
+         "start anomaly, lambda', lambda'', (1 AU/r)^2 at nu, and nu carried by the kernel",
+         "tests/test_taylor_sunline.py::test_true_anomaly_against_keplers_equation"),
+        ("generated rhs_symtop_sunline and its central differences along the flow (the first "
+         "two Taylor coefficients)",
+         "tests/test_taylor_sunline.py::test_first_coefficients_are_the_sunline_rhs"),
+    ],
     "exact": [
         ("the compiled DOP853 on the equations of motion, theta' where it is large",
          "tests/test_exact.py::test_state_and_rates_between_turning_points"),

@@ -1,0 +1,260 @@
+"""Taylor-mode recurrences of the symmetric top in the Sun-line frame on the detrended state
+(beyond the memo): what ``python -m symtop_gen.derive`` emits into generated/taylor_sunline.py.
+
+The right-hand side is generated rhs_symtop_sunline's (derive/emit_sunline.py: memo eq. (18) plus
+the exact frame terms of derive/sunline_frame.py, the fully lit torque of memo eqs. (51)-(54)
+scaled by (1 AU/r)^2) on the scaled state of derive/scaled_state.py, phi = v + W_phi t,
+psi = u + W_psi t.  The orbit enters through lambda', lambda'' and (1 AU/r)^2.  rhs_symtop_sunline
+takes them from the eccentric anomaly E(t), Newton's method on Kepler's equation at every call:
+a Taylor method cannot differentiate that.  Here they are functions of the true anomaly nu
+instead, carried as a seventh state with its own differential equation:
+
+* the focal equation r = a (1 - e^2)/(1 + e cos nu) and Kepler's second law r^2 lambda' = h
+  with h = r(E)^2 lambda'(E) from derive/earth_orbit.py's rates (E-free: checked there and here),
+  so lambda' = nu' = h / r(nu)^2;
+* lambda'' = d lambda'/d nu * nu' (chain rule);
+* (1 AU/r)^2 = (a / r(nu))^2 (a = 1 AU).
+
+``orbit_rates_nu`` derives them and ``check_rows`` proves they are earth_orbit's functions of E
+at nu = nu(E) (derive/earth_orbit.true_anomaly).  The circular orbit is e = 0 of the same
+expressions: lambda' = n, lambda'' = 0, (1 AU/r)^2 = 1, the equations autonomous in the Sun-line
+frame apart from phi = v + W_phi t, and nu is not needed (six states).
+
+Kernels (VARIANTS): circular and Kepler, each for any p_hat fixed in the Sun-line frame and for
+p_hat along its Z axis (p_X = p_Y = 0, e.g. radiation (0, 0, -1): fewer operations).  The
+recurrences are built by derive/taylor.py (``rewrite``, ``decompose``, ``TaylorKernel``), the
+rewrite proved exact (``rewrite_residuals``).
+
+Parameter layout TAYLOR_SUNLINE_PARAMS = codegen.PARAMS + (W_phi, W_psi) + (n_orb, e_orb)
+(e_orb not read by the circular kernels).  State: SCALED_STATE (circular) or SCALED_STATE + (nu,)
+(Kepler).
+"""
+from functools import lru_cache
+
+import sympy as sp
+
+from symtop_gen.derive import symbols as S
+from symtop_gen.derive.codegen import PARAM_NAMES, PARAMS, _src
+from symtop_gen.derive.earth_orbit import E_an, a_orb, e_orb, n_orb, rates, true_anomaly
+from symtop_gen.derive.scaled_state import MEAN_RATES, SCALED_STATE, scaled_rhs
+
+nu = sp.Symbol("nu", real=True)
+ORBIT_TAYLOR = (n_orb, e_orb)
+TAYLOR_SUNLINE_PARAMS = PARAMS + MEAN_RATES + ORBIT_TAYLOR
+TAYLOR_SUNLINE_PARAM_NAMES = PARAM_NAMES + ("W_phi", "W_psi", "n_orb", "e_orb")
+STATE_CIRCULAR = SCALED_STATE
+STATE_KEPLER = SCALED_STATE + (nu,)
+ORBITS = ("circular", "kepler")
+#: kernel name -> (orbit, p_hat substitution, what it is for)
+VARIANTS = {
+    "taylor_sunline_circular": ("circular", (), "circular orbit, any p_hat"),
+    "taylor_sunline_circular_z": ("circular", ((S.p_X, 0), (S.p_Y, 0)),
+                                  "circular orbit, p_hat along the Sun-line Z axis "
+                                  "(p_X = p_Y = 0); p[2], p[3] are not read"),
+    "taylor_sunline_kepler": ("kepler", (), "Kepler orbit, any p_hat"),
+    "taylor_sunline_kepler_z": ("kepler", ((S.p_X, 0), (S.p_Y, 0)),
+                                "Kepler orbit, p_hat along the Sun-line Z axis "
+                                "(p_X = p_Y = 0); p[2], p[3] are not read"),
+}
+
+
+def focal_radius():
+    """r(nu) = a (1 - e^2)/(1 + e cos nu), the focal equation (checked against r(E) in
+    derive/earth_orbit.check_rows)."""
+    return a_orb * (1 - e_orb ** 2) / (1 + e_orb * sp.cos(nu))
+
+
+@lru_cache(maxsize=None)
+def areal_constant():
+    """h = r^2 lambda' from earth_orbit's r(E) = a (1 - e cos E) and lambda'(E) (Kepler's second
+    law: E-free)."""
+    h = sp.simplify((a_orb * (1 - e_orb * sp.cos(E_an))) ** 2 * rates()[0])
+    if E_an in h.free_symbols:
+        raise AssertionError(f"r^2 lambda' depends on E: {h}")
+    return h
+
+
+@lru_cache(maxsize=None)
+def orbit_rates_nu():
+    """(lambda', lambda'', (1 AU/r)^2) as functions of the true anomaly nu (a = 1 AU):
+    lambda' = h / r(nu)^2 (Kepler's second law with the focal equation), lambda'' = d lambda'/d nu
+    * lambda' (nu' = lambda'), (a/r(nu))^2."""
+    r = focal_radius()
+    dlam = sp.factor(areal_constant() / r ** 2)
+    ddlam = sp.factor(sp.diff(dlam, nu) * dlam)
+    scale = sp.factor((a_orb / r) ** 2)
+    out = (dlam, ddlam, scale)
+    if any(a_orb in e.free_symbols for e in out):
+        raise AssertionError("the orbit rates depend on the semi-major axis")
+    return out
+
+
+def orbit_rates(orbit):
+    """(lambda', lambda'', (1 AU/r)^2) of the orbit: orbit_rates_nu, at e = 0 for "circular"."""
+    out = orbit_rates_nu()
+    if orbit == "circular":
+        out = tuple(sp.simplify(e.subs(e_orb, 0)) for e in out)
+        if any(nu in e.free_symbols for e in out):
+            raise AssertionError("circular orbit rates depend on nu")
+    return out
+
+
+@lru_cache(maxsize=None)
+def plain_accelerations():
+    """(phi'', theta'', psi'') of generated rhs_symtop_sunline with lambda', lambda'' and the
+    pressure scale left as symbols (S.dlam, S.ddlam, scale), at psi = 0 (exact: they do not depend
+    on psi, proved here as derive.codegen.fused_accelerations does for memo eq. 18), tan and the
+    double angles written with sin and cos of phi and theta."""
+    from symtop_gen.derive.emit_sunline import fused_accelerations_sunline
+    from symtop_gen.derive.verify import trig_poly_zero
+    scale = sp.Symbol("scale", positive=True)
+    acc = fused_accelerations_sunline(scale)
+    proved = [trig_poly_zero(sp.together(sp.diff(e, S.psi))) for e in acc]
+    if proved != [True] * 3:
+        raise AssertionError(f"Sun-line accelerations depend on psi: {proved}")
+    acc = acc.subs(S.psi, 0).replace(sp.tan, lambda x: sp.sin(x) / sp.cos(x))
+    acc = [sp.expand(sp.expand_trig(e)) for e in acc]
+    return scale, tuple(acc)
+
+
+#: lambda', lambda'', (1 AU/r)^2 by name in the Kepler kernels' rewrite: each one series of
+#: nu, computed once per order (derive.taylor.decompose's aux)
+ORBIT_SYMBOLS = sp.symbols("L_1 L_2 Q_r", real=True)
+
+
+def _orbit_subs(variant, named):
+    """{dlam, ddlam, scale symbol: value}: the orbit's expressions (circular: constants), or
+    for the Kepler orbit with ``named`` the ORBIT_SYMBOLS."""
+    orbit = VARIANTS[variant][0]
+    scale = plain_accelerations()[0]
+    vals = ORBIT_SYMBOLS if (named and orbit == "kepler") else orbit_rates(orbit)
+    return dict(zip((S.dlam, S.ddlam, scale), vals))
+
+
+@lru_cache(maxsize=None)
+def outputs(variant, named=False):
+    """d/dt of the state (v, theta, u, v', theta', u'[, nu]) of the variant: generated
+    rhs_symtop_sunline's accelerations on the scaled state (derive.scaled_state.scaled_rhs) with
+    the orbit's lambda', lambda'', (1 AU/r)^2 of ``orbit_rates`` (``named``: the Kepler orbit's
+    as ORBIT_SYMBOLS) and, on the Kepler orbit, nu' = lambda'."""
+    sub = VARIANTS[variant][1]
+    acc = plain_accelerations()[1]
+    rep = _orbit_subs(variant, named)
+    plain = list(S.RATES) + [e.xreplace(rep).xreplace(dict(sub)) for e in acc]
+    out = scaled_rhs(plain)
+    if VARIANTS[variant][0] == "kepler":
+        out.append(rep[S.dlam])
+    return tuple(out)
+
+
+def _aux(variant):
+    if VARIANTS[variant][0] != "kepler":
+        return ()
+    return tuple(zip(ORBIT_SYMBOLS, orbit_rates("kepler")))
+
+
+def _state(variant):
+    return STATE_KEPLER if VARIANTS[variant][0] == "kepler" else STATE_CIRCULAR
+
+
+@lru_cache(maxsize=None)
+def taylor_form(variant):
+    """(phi_dd, expressions): the variant's outputs rewritten exactly for the recurrences
+    (derive.taylor.rewrite; psi'' via the axial integral of memo eq. (20) where it holds)."""
+    from symtop_gen.derive.taylor import rewrite
+    return rewrite(outputs(variant, True), _state(variant),
+                   TAYLOR_SUNLINE_PARAMS + tuple(s for s, _ in _aux(variant)),
+                   angles=(nu,) if VARIANTS[variant][0] == "kepler" else ())
+
+
+def check_rewrite(variant):
+    """(ok, residuals): each rewritten output equals ``outputs`` exactly."""
+    from symtop_gen.derive.taylor import rewrite_residuals
+    out = outputs(variant)
+    phi_dd, new = taylor_form(variant)
+    back = dict(_aux(variant))
+    res = rewrite_residuals(phi_dd, [e.xreplace(back) for e in new], out)
+    return res == [True] * len(out), res
+
+
+@lru_cache(maxsize=None)
+def decomposition(variant):
+    from symtop_gen.derive.taylor import decompose
+    return decompose(*taylor_form(variant), _state(variant), TAYLOR_SUNLINE_PARAMS,
+                     aux=_aux(variant))
+
+
+def kernel(variant):
+    """The TaylorKernel of a variant."""
+    from symtop_gen.derive.taylor import TaylorKernel
+    state = "(v, theta, u, v', theta', u', nu)" if VARIANTS[variant][0] == "kepler" else \
+        "(v, theta, u, v', theta', u')"
+    doc = ("memo eq. (18) with the Sun-line frame terms and memo eqs. (51)-(54) in the scaled "
+           "state (beyond the memo; derive/taylor_sunline.py): the normalized Taylor "
+           "coefficients C[i, k] = x_i^(k)(t)/k!, k = 0..order, of the state x = "
+           f"{state} at y, time t, p = TAYLOR_SUNLINE_PARAMS; {VARIANTS[variant][2]}")
+    return TaylorKernel(variant, lambda: decomposition(variant), _state(variant),
+                        TAYLOR_SUNLINE_PARAMS, doc)
+
+
+def initial_true_anomaly():
+    """nu at t = 0 from the mean anomaly M_0: derive/earth_orbit.py's continuous nu(E) at
+    E(M_0) by its unrolled Newton solution of Kepler's equation (the start state only)."""
+    from symtop_gen.derive.earth_orbit import M0, eccentric_anomaly
+    return true_anomaly().subs(E_an, eccentric_anomaly(M0))
+
+
+def module_taylor_sunline():
+    """generated/taylor_sunline.py: the Sun-line Taylor recurrences and the start anomaly."""
+    from symtop_gen.codegen.emitter import Function
+    from symtop_gen.derive.earth_orbit import M0
+    ks = [kernel(v) for v in VARIANTS]
+    for k in ks:
+        k.render()                 # fixes n_rows and counts for the constants below
+        ok, res = check_rewrite(k.name)
+        if not ok:
+            raise AssertionError(f"{k.name}: Taylor rewrite differs from the Sun-line RHS: {res}")
+    dlam, ddlam, scale = orbit_rates_nu()
+    consts = {"STATE_CIRCULAR": ("v", "theta", "u", "dv", "dtheta", "du"),
+              "STATE_KEPLER": ("v", "theta", "u", "dv", "dtheta", "du", "nu"),
+              "TAYLOR_SUNLINE_PARAMS": TAYLOR_SUNLINE_PARAM_NAMES,
+              "N_ROWS": max(k.n_rows for k in ks),
+              "KERNEL_ORBIT": {v: VARIANTS[v][0] for v in VARIANTS},
+              "OPERATIONS": {k.name: tuple(sorted(k.counts.items())) for k in ks}}
+    fns = [Function("true_anomaly_start", "nu at t = 0 (rad) of the Kepler orbit with mean "
+                    "anomaly M_0 at t = 0 and eccentricity e_orb (continuous nu(E) of "
+                    "derive/earth_orbit.py at E(M_0) by unrolled Newton; 0 <= e_orb <= "
+                    "ECCENTRICITY_MAX of generated/sunline.py).",
+                    [("M_0", M0), ("e_orb", e_orb)], [initial_true_anomaly()], scalar=True),
+           Function("orbit_rates_nu", "out = (lambda' (rad/s), lambda'' (rad/s^2), (1 AU/r)^2) "
+                    "at true anomaly nu: Kepler's second law with the focal equation "
+                    "(derive/taylor_sunline.py).", [("nu", nu), ("orbit", ORBIT_TAYLOR)],
+                    [dlam, ddlam, scale])]
+    return ("Taylor-method recurrences of the symmetric top in the Sun-line frame on the scaled "
+            "state, circular and Kepler orbits (beyond the memo); see derive/taylor_sunline.py.  "
+            "N_ROWS rows of work space serve every kernel.", ks + fns,
+            _src("rotations", "kinematics", "rigid_body", "cone_geometry", "surface_force",
+                 "cone_torque", "flattop_torque", "codegen", "verify", "scaled_state",
+                 "equations_of_motion", "sunline_frame", "earth_orbit", "emit_sunline", "taylor",
+                 "taylor_sunline"),
+            consts)
+
+
+def check_rows():
+    """make check rows (beyond the memo): the orbit rates in nu are earth_orbit's in E at
+    nu = nu(E), and each kernel's rewrite is exact."""
+    from symtop_gen.derive.verify import Row, equal
+    rows = []
+    nu_E = true_anomaly()
+    for name, a, b in zip(("lambda'", "lambda''", "(a/r)^2"), orbit_rates_nu(), rates()):
+        ok, how = equal(a.subs(nu, nu_E), b, point_subs={e_orb: sp.Rational(1, 7)})
+        rows.append(Row("taylor-sunline-orbit", f"{name}(nu) at nu = nu(E) = {name}(E) "
+                        "(focal equation + Kepler II; at e = 1/7)",
+                        "agrees" if ok else "erratum", how or "differs"))
+    res = {v: check_rewrite(v) for v in VARIANTS}
+    ok = all(r[0] for r in res.values())
+    rows.append(Row("taylor-sunline", "Taylor form of the Sun-line RHS on the scaled state "
+                    "(memo eq. 18 + frame terms, eqs. 51-54) = the RHS it was built from",
+                    "agrees" if ok else "erratum",
+                    "identically (mod sin^2 + cos^2 = 1)" if ok else f"differs: {res}"))
+    return rows
