@@ -13,8 +13,10 @@ DOP853         compiled Dormand-Prince 8(5,3), rtol/atol; state="scaled"  every 
                integrates with the mean rates taken out (long runs)       ensembles in parallel
 SciPy          scipy.integrate.solve_ivp(method="DOP853") on the same     every model (slow:
                generated functions: the reference                         for checking)
-Taylor         compiled adaptive Taylor method on the scaled state, tol   fixed Sun, symmetric
-                                                                          top, fully lit, euler
+Taylor         compiled adaptive Taylor method on the scaled state, tol   fixed Sun or Sun line
+                                                                          (circular, Kepler):
+                                                                          symmetric top, fully
+                                                                          lit, euler
 Exact          the closed-form solution of the memo's model (elliptic     fixed Sun, symmetric
                functions; no error growth)                                top, euler
 =============  ========================================================  ======================
@@ -412,9 +414,9 @@ class Taylor(Propagator):
     time_unit  s, > 0: the time unit of the step-size norm
     max_steps  integer >= 1
 
-    Runs any System that brings Taylor-coefficient kernels (the extra "taylor"): today the
-    fixed-Sun symmetric top in Euler angles with the shield fully lit (the run stops where it is
-    not).
+    Runs any System that brings Taylor-coefficient kernels (the extra "taylor"): the symmetric
+    top in Euler angles with the shield fully lit (the run stops where it is not) under a fixed
+    Sun, and in the Sun-line frame on the circular and the Kepler orbit.
 
     Raises ValueError naming the option (tol, time_unit, max_steps) and its valid range;
     propagate raises ValueError for a model whose System has no Taylor form."""
@@ -452,12 +454,13 @@ class Taylor(Propagator):
         order = taylor_order(self.tol)
         w = _mean_rates(system, self.mean_rates)
         tf = system.extras["taylor"](order, w)
-        T = self.time_unit
-        weights = np.array([1.0, 1.0, 1.0, T, T, T])
+        n = tf.y0.size
+        weights = np.ones(n)
+        weights[list(tf.rate_rows)] = self.time_unit
         te = np.empty(0) if t_eval is None else np.ascontiguousarray(t_eval, dtype=np.float64)
         core = make_taylor_solver(tf.kernel, tf.n_rows, tf.events, len(tf.event_names))
-        y_eval = np.full((6, te.size), np.nan)
-        y_fin = np.empty(6)
+        y_eval = np.full((n, te.size), np.nan)
+        y_fin = np.empty(n)
         t0 = float(system.t0)
         status, t_final, n_filled, n_steps, ev, h_min, h_max = core(
             tf.y0, t0, t_end, tf.params, np.int64(order), weights, te,

@@ -179,7 +179,9 @@ def test_ensembles_of_every_model_are_their_single_runs(fields, which, monkeypat
 # ------------------------------------------------------------------ refusals by name
 def test_propagators_refuse_what_a_system_does_not_bring(fields):
     with pytest.raises(ValueError, match="Taylor cannot run.*use DOP853"):
-        st.simulate(st.FAME, Y0, DAY, KEPLER, propagator=st.Taylor())
+        st.simulate(st.FAME, Y0, DAY, fields, propagator=st.Taylor())
+    with pytest.raises(ValueError, match="Taylor cannot run.*'quaternion'.*use DOP853"):
+        st.simulate(st.FAME, Y0, DAY, KEPLER, propagator=st.Taylor(), formulation="quaternion")
     with pytest.raises(ValueError, match="Exact cannot run.*Taylor"):
         st.simulate(st.FAME, Y0, DAY, fields, propagator=st.Exact())
     with pytest.raises(ValueError, match="scaled state.*quaternion"):

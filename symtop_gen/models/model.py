@@ -129,7 +129,7 @@ class SunLine(Environment):
 
     def extras(self, spacecraft, formulation):
         if formulation == "euler" and isinstance(spacecraft, Spacecraft):
-            return frozenset(("mean_rates",))
+            return frozenset(("mean_rates", "taylor"))
         return frozenset()
 
 

@@ -14,15 +14,19 @@ import numba
 import numpy as np
 
 from symtop_gen.generated import constants as C
+from symtop_gen.generated import scaled_state as GX
 from symtop_gen.generated import shield_torque as GS
 from symtop_gen.generated import sunline as GL
-from symtop_gen.models.system import Form, System, TimeDependence
-from symtop_gen.models.shield import _check_sc, body_direction, check_lit, validity_events
-from symtop_gen.models.spacecraft import (_finite, check_pressure, check_state, check_t_end, check_t_eval,
-                                   check_unit_vector)
+from symtop_gen.generated import taylor_scaled as GT
+from symtop_gen.generated import taylor_sunline as GTS
+from symtop_gen.models.system import Form, System, TaylorForm, TimeDependence
+from symtop_gen.models.shield import N_P, _check_sc, body_direction, check_lit, validity_events
+from symtop_gen.models.spacecraft import (THETA_MIN, _finite, check_pressure, check_state,
+                                          check_t_end, check_t_eval, check_unit_vector)
 
 ORBITS = ("circular", "kepler")
 N_SP = len(GL.SUNLINE_PARAMS)
+N_TP = len(GTS.TAYLOR_SUNLINE_PARAMS)      # the Taylor kernels' own parameters; events' follow
 EVENT_NAMES = ("shield_partly_lit", "top_unlit", "theta_singular")
 
 
@@ -139,6 +143,60 @@ def axial_rate_drift(orb, inertia):
     return drift
 
 
+@numba.njit(cache=True)
+def taylor_events(t, y, p, out):
+    """The validity events of sunline_events on the scaled state (generated
+    validity_margins_scaled; an auxiliary anomaly after the Euler components is not read);
+    p = TAYLOR_SUNLINE_PARAMS + geom."""
+    GX.validity_margins_scaled(t, y, p[N_P:N_P + 2], p[2:5], p[N_TP:], out)
+    if not p[5] > 0.0:
+        out[0] = 1.0
+        out[1] = 1.0
+    out[2] -= THETA_MIN
+
+
+@numba.njit(cache=True)
+def taylor_events_z(t, y, p, out):
+    """taylor_events for p_hat along the Sun-line Z axis (generated validity_margins_z, phi-free);
+    p = TAYLOR_SUNLINE_PARAMS + (sin alpha, cos alpha)."""
+    GT.validity_margins_z(y, p[2:5], p[N_TP:N_TP + 2], out)
+    if not p[5] > 0.0:
+        out[0] = 1.0
+        out[1] = 1.0
+    out[2] -= THETA_MIN
+
+
+def taylor_form(sc, y0, p_hat, P, orb, w):
+    """The fully lit Sun-line form's Taylor recurrences (generated/taylor_sunline.py,
+    derive/taylor_sunline.py) on the scaled state with mean rates w.  Circular orbit: the six
+    scaled states; Kepler orbit: the true anomaly nu as a seventh state (nu(0) from the mean
+    anomaly at t = 0, generated true_anomaly_start), its own equation nu' = lambda'(nu) in the
+    kernel.  For p_hat along Z (or no pressure) the kernel with p_X = p_Y = 0 and its phi-free
+    margins."""
+    from symtop_gen.models.scaled import _to_plain_columns
+    w = np.asarray(w, dtype=np.float64)
+    head = params_vector_sunline(sc, p_hat, P, orb)[:N_P]
+    p = np.concatenate([head, w, orb[:2]])
+    ys0 = np.empty(6)
+    GX.from_plain(0.0, np.asarray(y0, dtype=np.float64), w, ys0)
+    kepler = orb[1] != 0.0
+    if kepler:
+        ys0 = np.append(ys0, GTS.true_anomaly_start(float(orb[2]), float(orb[1])))
+    z = P == 0.0 or p_hat[0] == p_hat[1] == 0.0
+    name = "taylor_sunline_" + ("kepler" if kepler else "circular") + ("_z" if z else "")
+    if z and p_hat[0] == p_hat[1] == 0.0:
+        events = taylor_events_z
+        g = np.empty(2)
+        GT.alpha_trig(sc.geom, g)
+        p = np.concatenate([p, g])
+    else:
+        events = taylor_events
+        p = np.concatenate([p, sc.geom])
+    plain = _to_plain_columns(w)
+    return TaylorForm(getattr(GTS, name), GTS.N_ROWS, events, EVENT_NAMES, p, ys0, w,
+                      lambda t, ys: plain(t, ys[:6]))
+
+
 def system(sc, env, y0, formulation, options):
     """The System of the symmetric top ``sc`` with Euler angles measured from the Sun-line frame
     of ``env`` (a SunLine), from y0 at t = 0 (the Sun-line frame coincides with the fixed frame
@@ -146,7 +204,8 @@ def system(sc, env, y0, formulation, options):
     invalid (shield partly lit, top unlit, theta at 0 or pi).  Drift: axial_rate, the relative
     change of Omega_z with the full body rate (conserved: K_z = 0).  Extras: mean_rates, the
     detrended state's default rates (the second-order Sun-line precession rate, else phi'(0),
-    and psi'(0)).
+    and psi'(0)); taylor, the generated Taylor recurrences on the detrended state
+    (:func:`taylor_form`).
 
     Other formulations and any rigid body (a GeneralSpacecraft): :func:`attitude_system`.
 
@@ -171,7 +230,9 @@ def system(sc, env, y0, formulation, options):
 
     return System(f"symmetric top in {env!r}", {"fully_lit": form}, "fully_lit", y0,
                   time=TimeDependence("analytic"), drift=drift,
-                  extras={"mean_rates": mean_rates}, label=f"-sunline-{env.orbit}")
+                  extras={"mean_rates": mean_rates,
+                          "taylor": lambda order, w: taylor_form(sc, y0, p_hat, P, orb, w)},
+                  label=f"-sunline-{env.orbit}")
 
 
 class SunLineFrame:

@@ -219,7 +219,10 @@ class Detrended:
 class TaylorForm:
     """What the Taylor propagator needs of a form: the generated Taylor-coefficient kernel
     (n_rows rows of recurrences), its events (> 0 while valid) and parameters, the start
-    state on the detrended state (mean rates w) and to_plain as Detrended's."""
+    state on the detrended state (mean rates w) and to_plain as Detrended's.  The state may
+    carry auxiliary components after the Euler ones (e.g. an orbit's true anomaly), which
+    to_plain drops; ``rate_rows``: the rows weighted by the time unit in the step-size norm
+    (the rates)."""
     kernel: Any
     n_rows: int
     events: Any
@@ -228,6 +231,7 @@ class TaylorForm:
     y0: np.ndarray
     w: np.ndarray
     to_plain: Callable
+    rate_rows: tuple = (3, 4, 5)
 
 
 PARTLY_LIT_MODES = ("continue", "stop")
