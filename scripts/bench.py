@@ -41,6 +41,12 @@ year against it (st.simulate DOP853, st.simulate_scaled, st.simulate_taylor, hey
 installed), and its own cost -- set-up, per sample, 1e5 samples over a year -- next to heyoka.py's
 fastest astrometry-grade run on the same 1e5 samples (propagate_grid).
 
+Sun-line model (scripts/bench_sunline.py; alone: --sunline): st.Taylor on the symmetric top in
+the Sun-line frame, circular and Kepler orbits, against heyoka.py on its own model of the same
+physics (written there, not from derive/), each side's fastest setting meeting the astrometry
+grade (365 d, axis <= 1e-9 rad, phase <= 1e-8 rad) and the engineering grade (30 d, 1e-10),
+against heyoka in long double; heyoka's JIT in its own column.  Skipped without heyoka.
+
 Cold start: what a new process costs before its first result, each in fresh subprocesses
 (median of 5 wall times, the specialised cores already in the disk cache, plus one run with an
 empty SYMTOP_GEN_CACHE_DIR and NUMBA_CACHE_DIR): `import symtop_gen` + a first 30-day
@@ -48,7 +54,7 @@ st.simulate, the same with st.simulate_taylor, and `symtop simulate --config run
 --out x.npz`.
 
 Usage: scripts/bench.py [--quick] [--out build/bench.md] [--no-heyoka] [--ensemble N] [--astrometry]
-                        [--exact] [--cold-start]
+                        [--exact] [--cold-start] [--sunline]
 --quick: tiny spans, one run each, a small ensemble, no heyoka (a smoke run).
 --astrometry: only the astrometry comparison (and its reference), about a minute.
 --exact: only the exact-solution section, about a minute.
@@ -664,6 +670,13 @@ def shapes_section(quick=False):
     return L + [""]
 
 
+def sunline_section(hy, quick=False):
+    """Report lines of scripts/bench_sunline.py (st.Taylor vs heyoka.py on the Sun-line model)."""
+    sys.path.insert(0, str(ROOT / "scripts"))
+    import bench_sunline
+    return bench_sunline.section(hy, quick)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true", help="tiny spans, one run each (smoke run)")
@@ -680,7 +693,28 @@ def main(argv=None):
                     help="only the linear-response prediction against its Monte Carlo, ~1 min")
     ap.add_argument("--shapes", action="store_true",
                     help="only the axisymmetric-shape torque kernel against the shield torque, ~10 s")
+    ap.add_argument("--sunline", action="store_true",
+                    help="only the Sun-line comparison (st.Taylor vs heyoka.py, circular and "
+                    "Kepler orbits, two grades), ~10 min")
     a = ap.parse_args(argv)
+    if a.sunline:
+        hy = None
+        if not (a.quick or a.no_heyoka):
+            try:
+                import heyoka as hy
+            except ImportError:
+                log("heyoka not importable: the Sun-line comparison is skipped "
+                    "(pip install -e \".[bench]\")")
+        text = "\n".join(["# `scripts/bench.py --sunline`", "", f"Machine: {machine()}.  Date: "
+                          f"{time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}.", ""]
+                         + sunline_section(hy, a.quick)
+                         + [f"Load average at the end: {os.getloadavg()[0]:.2f}."])
+        print(text)
+        out = Path(a.out if a.out != str(ROOT / "build" / "bench.md")
+                   else ROOT / "build" / "bench_sunline.md")
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(text)
+        return 0
     for flag, title, section, default_name in (
             (a.shapes, "--shapes", lambda: shapes_section(a.quick), "bench_shapes.md"),
             (a.linear_response, "--linear-response", lambda: linear_response_section(a.quick),
@@ -971,6 +1005,7 @@ def main(argv=None):
     L += astro
     L += exact_section(hy, quick)
     L += linear_response_section(quick)
+    L += sunline_section(hy, quick)
     if not quick:
         L += cold_start()
     L.append("One-off costs: building the derivation's expressions in SymPy "
