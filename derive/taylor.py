@@ -124,13 +124,15 @@ def _compact(num, den, st, ct, rates, back=None, state=SCALED_STATE, params=SCAL
     return min(cands, key=lambda e: _series_cost(e.xreplace(back), state, params))
 
 
-def rewrite(exprs, state=SCALED_STATE, params=SCALED_PARAMS, angles=()):
+def rewrite(exprs, state=SCALED_STATE, params=SCALED_PARAMS, angles=(), spin_rate=True):
     """(phi_dd symbol, expressions): a detrended RHS rewritten exactly for the Taylor
     decomposition.  exprs: d/dt of state = (v, theta, u, v', theta', u', extra...), the first
     six on the scaled state of derive/scaled_state.py, any further ones (auxiliary states, e.g.
     an orbit's anomaly) kept as they are; ``angles``: auxiliary states that enter only through
     their sin and cos (atoms while rewriting).  psi'' is written as -cos(theta) phi'' + R with
-    R = psi'' + cos(theta) phi'' simplified by SymPy; phi_dd stands for expression 3."""
+    R = psi'' + cos(theta) phi'' simplified by SymPy; phi_dd stands for expression 3.
+    ``spin_rate=False``: the state has no u' (psi' is an expression of the others, e.g. by the
+    axial integral): exprs = (v', theta', u', v'', theta'', extra...), two accelerations."""
     fwd, rates, back, (st, ct), (sa, ca), (wphi, wpsi) = _atoms()
     fwd, back = dict(fwd), dict(back)
     for x in angles:
@@ -138,7 +140,8 @@ def rewrite(exprs, state=SCALED_STATE, params=SCALED_PARAMS, angles=()):
         fwd.update({sp.sin(x): s_, sp.cos(x): c_})
         back.update({s_: sp.sin(x), c_: sp.cos(x)})
     dth = SCALED_STATE[4]
-    acc = [sp.expand(e.xreplace(fwd).xreplace(rates)) for e in exprs[3:6]]
+    n_acc = 3 if spin_rate else 2
+    acc = [sp.expand(e.xreplace(fwd).xreplace(rates)) for e in exprs[3:3 + n_acc]]
     left = set().union(*(a.free_symbols for a in acc)) & (set(state) - {dth} | {S.t})
     if left:
         raise AssertionError(f"atoms not captured: {left}")
@@ -147,13 +150,14 @@ def rewrite(exprs, state=SCALED_STATE, params=SCALED_PARAMS, angles=()):
     for e in acc[:2]:
         n, d = sp.fraction(sp.together(e))
         out.append(_compact(sp.expand(n), d, st, ct, (dth, wphi, wpsi), **kw))
-    # psi'' = -cos(theta) phi'' + R, R from SymPy (K_z = 0: the axial integral, memo eq. 20)
-    n, d = sp.fraction(sp.together(acc[2] + ct * acc[0]))
-    R = _compact(sp.expand(n), d, st, ct, (dth, wphi, wpsi), **kw)
     phi_dd = sp.Symbol("phi_dd", real=True)
-    out.append(-ct * phi_dd + R)
+    if spin_rate:
+        # psi'' = -cos(theta) phi'' + R, R from SymPy (K_z = 0: the axial integral, memo eq. 20)
+        n, d = sp.fraction(sp.together(acc[2] + ct * acc[0]))
+        R = _compact(sp.expand(n), d, st, ct, (dth, wphi, wpsi), **kw)
+        out.append(-ct * phi_dd + R)
     out = [e.xreplace(back) for e in out]
-    return phi_dd, list(exprs[:3]) + out + list(exprs[6:])
+    return phi_dd, list(exprs[:3]) + out + list(exprs[3 + n_acc:])
 
 
 @lru_cache(maxsize=None)

@@ -20,14 +20,21 @@ at nu = nu(E) (derive/earth_orbit.true_anomaly).  The circular orbit is e = 0 of
 expressions: lambda' = n, lambda'' = 0, (1 AU/r)^2 = 1, the equations autonomous in the Sun-line
 frame apart from phi = v + W_phi t, and nu is not needed (six states).
 
+The spin rate is no state: K_z = 0, so the axial body rate Omega_z (inertial, body z) is
+constant (memo eqs. (19)-(20) with the Sun-line body rate of derive/sunline_frame.py), and
+psi' = Omega_z - phi' cos(theta) - lambda' (R e_Y)_z follows from the others
+(``spin_rate_axial``).  The state is (v, theta, u, v', theta'[, nu]) with Omega_z a parameter:
+the phase psi = u + W_psi t then drifts only through phi' and theta (a truncation error in a
+carried psi' would integrate into the phase), and psi'' is never computed.
+
 Kernels (VARIANTS): circular and Kepler, each for any p_hat fixed in the Sun-line frame and for
 p_hat along its Z axis (p_X = p_Y = 0, e.g. radiation (0, 0, -1): fewer operations).  The
 recurrences are built by derive/taylor.py (``rewrite``, ``decompose``, ``TaylorKernel``), the
 rewrite proved exact (``rewrite_residuals``).
 
-Parameter layout TAYLOR_SUNLINE_PARAMS = codegen.PARAMS + (W_phi, W_psi) + (n_orb, e_orb)
-(e_orb not read by the circular kernels).  State: SCALED_STATE (circular) or SCALED_STATE + (nu,)
-(Kepler).
+Parameter layout TAYLOR_SUNLINE_PARAMS = codegen.PARAMS + (W_phi, W_psi) + (n_orb, e_orb) +
+(Omega_z,) (e_orb not read by the circular kernels).  State: STATE_CIRCULAR = (v, theta, u, v',
+theta') or STATE_KEPLER = STATE_CIRCULAR + (nu,).
 """
 from functools import lru_cache
 
@@ -36,14 +43,14 @@ import sympy as sp
 from symtop_gen.derive import symbols as S
 from symtop_gen.derive.codegen import PARAM_NAMES, PARAMS, _src
 from symtop_gen.derive.earth_orbit import E_an, a_orb, e_orb, n_orb, rates, true_anomaly
-from symtop_gen.derive.scaled_state import MEAN_RATES, SCALED_STATE, scaled_rhs
+from symtop_gen.derive.scaled_state import MEAN_RATES, SCALED_STATE, scaled_rhs, substitution
 
 nu = sp.Symbol("nu", real=True)
 ORBIT_TAYLOR = (n_orb, e_orb)
-TAYLOR_SUNLINE_PARAMS = PARAMS + MEAN_RATES + ORBIT_TAYLOR
-TAYLOR_SUNLINE_PARAM_NAMES = PARAM_NAMES + ("W_phi", "W_psi", "n_orb", "e_orb")
-STATE_CIRCULAR = SCALED_STATE
-STATE_KEPLER = SCALED_STATE + (nu,)
+TAYLOR_SUNLINE_PARAMS = PARAMS + MEAN_RATES + ORBIT_TAYLOR + (S.Om_z,)
+TAYLOR_SUNLINE_PARAM_NAMES = PARAM_NAMES + ("W_phi", "W_psi", "n_orb", "e_orb", "Omega_z")
+STATE_CIRCULAR = SCALED_STATE[:5]
+STATE_KEPLER = SCALED_STATE[:5] + (nu,)
 ORBITS = ("circular", "kepler")
 #: kernel name -> (orbit, p_hat substitution, what it is for)
 VARIANTS = {
@@ -117,6 +124,30 @@ def plain_accelerations():
     return scale, tuple(acc)
 
 
+@lru_cache(maxsize=None)
+def spin_rate_axial():
+    """psi' from the axial body rate: Omega_z of derive/sunline_frame.omega_sunline (memo eq. 14
+    plus the frame's rate R (0, lambda', 0)) = S.Om_z, solved for psi' (memo eq. 20 in the
+    Sun-line frame)."""
+    from symtop_gen.derive.sunline_frame import omega_sunline
+    sol = sp.solve(sp.Eq(omega_sunline()[2], S.Om_z), S.dpsi)
+    if len(sol) != 1:
+        raise AssertionError(f"psi' from Omega_z: {sol}")
+    return sp.expand(sol[0])
+
+
+def axial_integral_residual():
+    """d Omega_z/dt along the Sun-line equations of motion (derive/sunline_frame.py) with
+    K_z = 0: must vanish (Omega_z is then a constant of the motion, memo eq. 19)."""
+    from symtop_gen.derive.sunline_frame import omega_sunline, symmetric_top_accelerations_sunline
+    from symtop_gen.derive.verify import trig_poly_zero
+    w = omega_sunline()[2]
+    acc = symmetric_top_accelerations_sunline().subs(S.K_z, 0)
+    d = (sum(sp.diff(w, a) * r for a, r in zip(S.ANGLES, S.RATES))
+         + sum(sp.diff(w, r) * x for r, x in zip(S.RATES, acc)) + sp.diff(w, S.dlam) * S.ddlam)
+    return trig_poly_zero(sp.together(sp.expand(d)))
+
+
 #: lambda', lambda'', (1 AU/r)^2 by name in the Kepler kernels' rewrite: each one series of
 #: nu, computed once per order (derive.taylor.decompose's aux)
 ORBIT_SYMBOLS = sp.symbols("L_1 L_2 Q_r", real=True)
@@ -133,15 +164,18 @@ def _orbit_subs(variant, named):
 
 @lru_cache(maxsize=None)
 def outputs(variant, named=False):
-    """d/dt of the state (v, theta, u, v', theta', u'[, nu]) of the variant: generated
-    rhs_symtop_sunline's accelerations on the scaled state (derive.scaled_state.scaled_rhs) with
+    """d/dt of the state (v, theta, u, v', theta'[, nu]) of the variant: generated
+    rhs_symtop_sunline's accelerations with psi' = spin_rate_axial() on the scaled state
+    (derive.scaled_state.scaled_rhs; u' = psi' - W_psi) with
     the orbit's lambda', lambda'', (1 AU/r)^2 of ``orbit_rates`` (``named``: the Kepler orbit's
     as ORBIT_SYMBOLS) and, on the Kepler orbit, nu' = lambda'."""
     sub = VARIANTS[variant][1]
     acc = plain_accelerations()[1]
     rep = _orbit_subs(variant, named)
-    plain = list(S.RATES) + [e.xreplace(rep).xreplace(dict(sub)) for e in acc]
-    out = scaled_rhs(plain)
+    ax = {S.dpsi: spin_rate_axial()}
+    plain = [S.dphi, S.dtheta, ax[S.dpsi]] + [e.xreplace(ax) for e in acc]
+    plain = [e.xreplace(rep).xreplace(dict(sub)) for e in plain]
+    out = scaled_rhs(plain)[:5]              # psi'' not needed: psi' is no state
     if VARIANTS[variant][0] == "kepler":
         out.append(rep[S.dlam])
     return tuple(out)
@@ -160,11 +194,11 @@ def _state(variant):
 @lru_cache(maxsize=None)
 def taylor_form(variant):
     """(phi_dd, expressions): the variant's outputs rewritten exactly for the recurrences
-    (derive.taylor.rewrite; psi'' via the axial integral of memo eq. (20) where it holds)."""
+    (derive.taylor.rewrite; two accelerations: psi' is no state)."""
     from symtop_gen.derive.taylor import rewrite
     return rewrite(outputs(variant, True), _state(variant),
                    TAYLOR_SUNLINE_PARAMS + tuple(s for s, _ in _aux(variant)),
-                   angles=(nu,) if VARIANTS[variant][0] == "kepler" else ())
+                   angles=(nu,) if VARIANTS[variant][0] == "kepler" else (), spin_rate=False)
 
 
 def check_rewrite(variant):
@@ -187,8 +221,8 @@ def decomposition(variant):
 def kernel(variant):
     """The TaylorKernel of a variant."""
     from symtop_gen.derive.taylor import TaylorKernel
-    state = "(v, theta, u, v', theta', u', nu)" if VARIANTS[variant][0] == "kepler" else \
-        "(v, theta, u, v', theta', u')"
+    state = "(v, theta, u, v', theta', nu)" if VARIANTS[variant][0] == "kepler" else \
+        "(v, theta, u, v', theta')"
     doc = ("memo eq. (18) with the Sun-line frame terms and memo eqs. (51)-(54) in the scaled "
            "state (beyond the memo; derive/taylor_sunline.py): the normalized Taylor "
            "coefficients C[i, k] = x_i^(k)(t)/k!, k = 0..order, of the state x = "
@@ -204,6 +238,16 @@ def initial_true_anomaly():
     return true_anomaly().subs(E_an, eccentric_anomaly(M0))
 
 
+def plain_state(orbit):
+    """(phi, theta, psi, phi', theta', psi') of the kernels' state at time t: phi = v + W_phi t,
+    psi = u + W_psi t, phi' = v' + W_phi (derive.scaled_state.to_plain) and psi' =
+    spin_rate_axial() with the orbit's lambda'."""
+    from symtop_gen.derive.scaled_state import to_plain
+    dlam = orbit_rates(orbit)[0]
+    psi_rate = spin_rate_axial().xreplace({S.dlam: dlam}).xreplace(substitution())
+    return to_plain()[:5] + [psi_rate]
+
+
 def module_taylor_sunline():
     """generated/taylor_sunline.py: the Sun-line Taylor recurrences and the start anomaly."""
     from symtop_gen.codegen.emitter import Function
@@ -215,8 +259,8 @@ def module_taylor_sunline():
         if not ok:
             raise AssertionError(f"{k.name}: Taylor rewrite differs from the Sun-line RHS: {res}")
     dlam, ddlam, scale = orbit_rates_nu()
-    consts = {"STATE_CIRCULAR": ("v", "theta", "u", "dv", "dtheta", "du"),
-              "STATE_KEPLER": ("v", "theta", "u", "dv", "dtheta", "du", "nu"),
+    consts = {"STATE_CIRCULAR": ("v", "theta", "u", "dv", "dtheta"),
+              "STATE_KEPLER": ("v", "theta", "u", "dv", "dtheta", "nu"),
               "TAYLOR_SUNLINE_PARAMS": TAYLOR_SUNLINE_PARAM_NAMES,
               "N_ROWS": max(k.n_rows for k in ks),
               "KERNEL_ORBIT": {v: VARIANTS[v][0] for v in VARIANTS},
@@ -230,6 +274,13 @@ def module_taylor_sunline():
                     "at true anomaly nu: Kepler's second law with the focal equation "
                     "(derive/taylor_sunline.py).", [("nu", nu), ("orbit", ORBIT_TAYLOR)],
                     [dlam, ddlam, scale])]
+    for orbit, state in (("circular", STATE_CIRCULAR), ("kepler", STATE_KEPLER)):
+        fns.append(Function(f"to_plain_{orbit}", "out = the plain state (phi, theta, psi, phi', "
+                            f"theta', psi') of the {orbit} kernels' state y at time t "
+                            "(p = TAYLOR_SUNLINE_PARAMS): psi' from the axial body rate Omega_z "
+                            "(memo eq. 20 in the Sun-line frame).",
+                            [("t", S.t), ("y", state), ("p", TAYLOR_SUNLINE_PARAMS)],
+                            plain_state(orbit)))
     return ("Taylor-method recurrences of the symmetric top in the Sun-line frame on the scaled "
             "state, circular and Kepler orbits (beyond the memo); see derive/taylor_sunline.py.  "
             "N_ROWS rows of work space serve every kernel.", ks + fns,
@@ -251,6 +302,10 @@ def check_rows():
         rows.append(Row("taylor-sunline-orbit", f"{name}(nu) at nu = nu(E) = {name}(E) "
                         "(focal equation + Kepler II; at e = 1/7)",
                         "agrees" if ok else "erratum", how or "differs"))
+    ok = axial_integral_residual()
+    rows.append(Row("taylor-sunline-axial", "d Omega_z/dt = 0 along the Sun-line equations with "
+                    "K_z = 0 (psi' from Omega_z; memo eqs. 19-20)", "agrees" if ok else "erratum",
+                    "identically (mod sin^2 + cos^2 = 1)" if ok else "does not vanish"))
     res = {v: check_rewrite(v) for v in VARIANTS}
     ok = all(r[0] for r in res.values())
     rows.append(Row("taylor-sunline", "Taylor form of the Sun-line RHS on the scaled state "

@@ -63,25 +63,34 @@ def test_agrees_with_dop853_on_the_plain_equations(fame, orbit, p_hat, days, bou
     np.testing.assert_allclose(b.y[:3], a.y[:3], rtol=0, atol=bound)
     np.testing.assert_allclose(b.y[3:], a.y[3:], rtol=0, atol=bound * 1e-2)
     np.testing.assert_allclose(b.y_final, a.y_final, rtol=0, atol=bound)
-    assert b.drift["axial_rate"] <= 1e-13           # K_z = 0: Omega_z (full body rate) kept
+    assert b.drift["axial_rate"] <= 1e-14           # K_z = 0: Omega_z is the kernels' constant
 
 
 def _kernel_case(orbit, p_hat, rng):
-    """(kernel name, t, scaled state, kernel params, plain state, plain params, W)."""
-    from symtop_gen.generated import scaled_state as GX
+    """(kernel name, t, kernel state, kernel params, plain state, plain params, W).  The plain
+    state is built here: phi = v + W_phi t, psi = u + W_psi t, phi' = v' + W_phi and psi' from
+    the axial body rate, Omega_z = psi' + phi' cos(theta) + lambda' (R e_Y)_z with
+    (R e_Y)_z = -sin(theta) cos(phi) for R = Rz(psi) Rx(theta) Rz(phi)."""
     from symtop_gen.generated.constants import RADIATION_PRESSURE_1AU
     sc = st.FAME
     P = RADIATION_PRESSURE_1AU * rng.uniform(1e3, 1e4)        # large: the torque terms count
     e = E_ORB if orbit == "kepler" else None
     orb = orbit_vector(orbit, e, M0 if orbit == "kepler" else 0.0)
     W = np.array([rng.normal(scale=1e-5), 2 * math.pi / st.FAME_SPIN_PERIOD])
+    Om_z = W[1] * rng.uniform(0.9, 1.1)
     t = rng.uniform(0.0, 30 * DAY)
     ys = np.array([rng.normal(), rng.uniform(0.5, 0.9), rng.normal(), 1e-4 * rng.normal(),
-                   1e-4 * rng.normal(), 1e-4 * rng.normal()])
-    y = np.empty(6)
-    GX.to_plain(t, ys, W, y)
+                   1e-4 * rng.normal()])
+    s = np.empty(5)
+    GL.orbit_state(t, orb, s)
+    phi, th, dphi = ys[0] + W[0] * t, ys[1], ys[3] + W[0]
+    y = np.array([phi, th, ys[2] + W[1] * t, dphi, ys[4],
+                  Om_z - dphi * math.cos(th) + s[2] * math.sin(th) * math.cos(phi)])
+    inv = np.empty(6)
+    GL.invariants_sunline(y, sc.inertia, s[2], inv)
+    assert abs(inv[0] - Om_z) <= 1e-15
     pv = params_vector_sunline(sc, p_hat, P, orb)
-    pk = np.concatenate([pv[:N_P], W, orb[:2]])
+    pk = np.concatenate([pv[:N_P], W, orb[:2], [Om_z]])
     if orbit == "kepler":
         ys = np.append(ys, true_anomaly_kepler(t))
     name = f"taylor_sunline_{orbit}" + ("_z" if p_hat[0] == p_hat[1] == 0.0 else "")
@@ -91,9 +100,10 @@ def _kernel_case(orbit, p_hat, rng):
 @pytest.mark.parametrize("orbit", ["circular", "kepler"])
 @pytest.mark.parametrize("p_hat", [Z, TILTED], ids=["z", "tilted"])
 def test_first_coefficients_are_the_sunline_rhs(orbit, p_hat):
-    """C[:, 1] = the plain rhs_symtop_sunline in the scaled state (v' = phi' - W_phi, ...;
-    nu' = lambda' of Newton's orbit), 2 C[:, 2] = its time derivative along the flow by central
-    differences (error O(h^2))."""
+    """C[:, 1] = the plain rhs_symtop_sunline in the kernel's state (v' = phi' - W_phi, theta',
+    u' = psi' - W_psi, phi'', theta''; nu' = lambda' of Newton's orbit), 2 C[:, 2] = its time
+    derivative along the flow (psi'' from rhs_symtop_sunline, the accelerations' by central
+    differences, error O(h^2)); generated to_plain gives the state built here."""
     rng = np.random.default_rng(7 if orbit == "kepler" else 3)
     name, t, ys, pk, y, pp, W = _kernel_case(orbit, p_hat, rng)
     order = 6
@@ -104,20 +114,21 @@ def test_first_coefficients_are_the_sunline_rhs(orbit, p_hat):
     GL.rhs_symtop_sunline(t, y, pp, f)
     orb = np.empty(5)
     GL.orbit_state(t, pp[N_P:], orb)
-    first = np.array([f[0] - W[0], f[1], f[2] - W[1], f[3], f[4], f[5]] + [orb[2]] * (n - 6))
+    first = np.array([f[0] - W[0], f[1], f[2] - W[1], f[3], f[4]] + [orb[2]] * (n - 5))
+    yp = np.empty(6)
+    getattr(GTS, f"to_plain_{orbit}")(t, ys, pk, yp)
+    np.testing.assert_allclose(yp, y, rtol=1e-15, atol=1e-18)
     np.testing.assert_array_equal(C[:n, 0], ys)
-    np.testing.assert_allclose(C[:n, 1], first, rtol=1e-12, atol=1e-12 * np.abs(first[3:6]).max())
+    np.testing.assert_allclose(C[:n, 1], first, rtol=1e-12, atol=1e-12 * np.abs(first[3:5]).max())
     h = 1.0
     fp, fm = np.empty(6), np.empty(6)
     GL.rhs_symtop_sunline(t + h, y + h * f, pp, fp)
     GL.rhs_symtop_sunline(t - h, y - h * f, pp, fm)
-    dacc = (fp[3:] - fm[3:]) / (2 * h)
-    second = np.concatenate([f[3:], dacc, [orb[3]] * (n - 6)])
-    np.testing.assert_allclose(2 * C[:3, 2], second[:3], rtol=1e-12, atol=1e-25)
-    np.testing.assert_allclose(2 * C[3:6, 2], second[3:6], rtol=0,
-                               atol=1e-4 * np.abs(dacc).max())
-    if n == 7:
-        np.testing.assert_allclose(2 * C[6, 2], orb[3], rtol=1e-12)
+    dacc = (fp[3:5] - fm[3:5]) / (2 * h)
+    np.testing.assert_allclose(2 * C[:3, 2], f[3:], rtol=1e-12, atol=1e-25)
+    np.testing.assert_allclose(2 * C[3:5, 2], dacc, rtol=0, atol=1e-4 * np.abs(dacc).max())
+    if n == 6:
+        np.testing.assert_allclose(2 * C[5, 2], orb[3], rtol=1e-12)
 
 
 def test_true_anomaly_against_keplers_equation(fame):
@@ -136,14 +147,14 @@ def test_true_anomaly_against_keplers_equation(fame):
     system = st.Model(sc, env("kepler")).system(y0)
     order = taylor_order(2.0 ** -52)
     tf = system.extras["taylor"](order, system.extras["mean_rates"]())
-    assert tf.y0.size == 7 and tf.kernel is GTS.taylor_sunline_kepler_z
+    assert tf.y0.size == 6 and tf.kernel is GTS.taylor_sunline_kepler_z
     core = make_taylor_solver(tf.kernel, tf.n_rows, tf.events, len(tf.event_names))
     T = 60 * DAY
-    y_fin = np.empty(7)
-    status, t_final, *_ = core(tf.y0, 0.0, T, tf.params, np.int64(order), np.ones(7),
-                               np.empty(0), np.int64(10 ** 7), np.empty((7, 0)), y_fin)
+    y_fin = np.empty(6)
+    status, t_final, *_ = core(tf.y0, 0.0, T, tf.params, np.int64(order), np.ones(6),
+                               np.empty(0), np.int64(10 ** 7), np.empty((6, 0)), y_fin)
     assert status == 0 and t_final == T
-    assert abs(y_fin[6] - true_anomaly_kepler(T)) < 1e-12
+    assert abs(y_fin[5] - true_anomaly_kepler(T)) < 1e-12
 
 
 def test_kepler_at_zero_eccentricity_is_the_circular_run(fame):

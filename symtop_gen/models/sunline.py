@@ -146,7 +146,7 @@ def axial_rate_drift(orb, inertia):
 @numba.njit(cache=True)
 def taylor_events(t, y, p, out):
     """The validity events of sunline_events on the scaled state (generated
-    validity_margins_scaled; an auxiliary anomaly after the Euler components is not read);
+    validity_margins_scaled reads v, theta, u only);
     p = TAYLOR_SUNLINE_PARAMS + geom."""
     GX.validity_margins_scaled(t, y, p[N_P:N_P + 2], p[2:5], p[N_TP:], out)
     if not p[5] > 0.0:
@@ -166,19 +166,42 @@ def taylor_events_z(t, y, p, out):
     out[2] -= THETA_MIN
 
 
+def _plain_columns(to_plain, p):
+    """to_plain(t, ys) of the kernels' states: columns (n, k) at the times t (k,), or one
+    state (n,) at a scalar t; generated to_plain_circular / to_plain_kepler."""
+    def convert(t, ys):
+        ys = np.asarray(ys, dtype=np.float64)
+        if ys.ndim == 1:
+            out = np.empty(6)
+            to_plain(float(t), np.ascontiguousarray(ys), p, out)
+            return out
+        y = np.empty((6, ys.shape[1]))
+        col = np.empty(6)
+        for j in range(ys.shape[1]):
+            to_plain(float(t[j]), np.ascontiguousarray(ys[:, j]), p, col)
+            y[:, j] = col
+        return y
+    return convert
+
+
 def taylor_form(sc, y0, p_hat, P, orb, w):
     """The fully lit Sun-line form's Taylor recurrences (generated/taylor_sunline.py,
-    derive/taylor_sunline.py) on the scaled state with mean rates w.  Circular orbit: the six
-    scaled states; Kepler orbit: the true anomaly nu as a seventh state (nu(0) from the mean
-    anomaly at t = 0, generated true_anomaly_start), its own equation nu' = lambda'(nu) in the
-    kernel.  For p_hat along Z (or no pressure) the kernel with p_X = p_Y = 0 and its phi-free
-    margins."""
-    from symtop_gen.models.scaled import _to_plain_columns
+    derive/taylor_sunline.py) on the scaled state (v, theta, u, v', theta') with mean rates w:
+    psi' is no state but follows from the axial body rate Omega_z, constant (K_z = 0) and taken
+    from y0 (generated invariants_sunline).  Kepler orbit: the true anomaly nu as a sixth state
+    (nu(0) from the mean anomaly at t = 0, generated true_anomaly_start), its own equation
+    nu' = lambda'(nu) in the kernel.  For p_hat along Z (or no pressure) the kernel with
+    p_X = p_Y = 0 and its phi-free margins."""
     w = np.asarray(w, dtype=np.float64)
+    y0 = np.asarray(y0, dtype=np.float64)
     head = params_vector_sunline(sc, p_hat, P, orb)[:N_P]
-    p = np.concatenate([head, w, orb[:2]])
+    s0, inv = np.empty(5), np.empty(6)
+    GL.orbit_state(0.0, orb, s0)
+    GL.invariants_sunline(y0, sc.inertia, s0[2], inv)
+    p = np.concatenate([head, w, orb[:2], [inv[0]]])
     ys0 = np.empty(6)
-    GX.from_plain(0.0, np.asarray(y0, dtype=np.float64), w, ys0)
+    GX.from_plain(0.0, y0, w, ys0)
+    ys0 = ys0[:5]
     kepler = orb[1] != 0.0
     if kepler:
         ys0 = np.append(ys0, GTS.true_anomaly_start(float(orb[2]), float(orb[1])))
@@ -192,9 +215,10 @@ def taylor_form(sc, y0, p_hat, P, orb, w):
     else:
         events = taylor_events
         p = np.concatenate([p, sc.geom])
-    plain = _to_plain_columns(w)
-    return TaylorForm(getattr(GTS, name), GTS.N_ROWS, events, EVENT_NAMES, p, ys0, w,
-                      lambda t, ys: plain(t, ys[:6]))
+    to_plain = _plain_columns(GTS.to_plain_kepler if kepler else GTS.to_plain_circular,
+                              p[:N_TP])
+    return TaylorForm(getattr(GTS, name), GTS.N_ROWS, events, EVENT_NAMES, p, ys0, w, to_plain,
+                      rate_rows=(3, 4))
 
 
 def system(sc, env, y0, formulation, options):
