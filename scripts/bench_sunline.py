@@ -162,9 +162,8 @@ def section(hy, quick=False):
     """Report lines of the Sun-line bench."""
     L = ["### Sun-line model (symmetric top, Sun-line frame): st.Taylor vs heyoka.py", ""]
     if quick:
-        r = st.simulate(SC, Y0, 0.1 * DAY, environment("kepler"), propagator=st.Taylor())
-        L += [f"--quick: st.Taylor on the Kepler Sun line over 0.1 d: {r.message}, "
-              f"{r.n_steps} steps (no heyoka, no grades).", ""]
+        # the smoke run's time budget has no room for compiling the Sun-line kernels
+        L += ["--quick: not run (scripts/bench.py --sunline, or make bench, runs it).", ""]
         return L
     if hy is None:
         L += ["heyoka.py not importable (pip install -e \".[bench]\"): the Sun-line comparison "
