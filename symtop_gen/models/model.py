@@ -131,7 +131,7 @@ class SunLine(Environment):
 
     def extras(self, spacecraft, formulation):
         if formulation == "euler" and isinstance(spacecraft, Spacecraft):
-            return frozenset(("mean_rates",))
+            return frozenset(("mean_rates", "taylor"))
         return frozenset()
 
 
