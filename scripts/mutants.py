@@ -368,8 +368,9 @@ _d("emit-scaled-spin-rate-sign", "derive/emit_scaled_state.py", "[spin_mean_rate
 _d("emit-sunline-bodies-omega-drop", "derive/emit_sunline_bodies.py", "list(D.omega_sunline_body())",
    "list(D.omega_sunline_body().subs(S.dlam, 0))",
    "drop: the frame's rate in the Sun-line Euler state's inertial Omega", [T_REF, T_SD])
-_d("emit-band-axis-cosine-swap", "derive/emit_band_torque.py", "[to_ref(sp.Matrix([S.p_bx, S.p_by, S.p_bz]))[2]",
-   "[to_ref(sp.Matrix([S.p_bx, S.p_by, S.p_bz]))[0]", "swap: u = z . p_body -> x . p_body", [T_REF, T_SHS])
+_d("emit-band-axis-cosine-swap", "derive/emit_band_torque.py",
+   "[to_ref(sp.Matrix([S.p_bx, S.p_by, S.p_bz]))[2].subs(S.psi, 0)], scalar=True)",
+   "[to_ref(sp.Matrix([S.p_bx, S.p_by, S.p_bz]))[0].subs(S.psi, 0)], scalar=True)", "swap: u = z . p_body -> x . p_body", [T_REF, T_SHS])
 GSB = "generated/sunline_bodies.py"
 _g("gen-sunline-relative-rate-sign", GSB, "relative_rate_sunline",
    "out[1] = y[5] - _x4*(-_x1 - _x2 + _x3)", "out[1] = y[5] + _x4*(-_x1 - _x2 + _x3)",
@@ -390,6 +391,32 @@ _r("shape-energy-potential-sign", RSS, "return inv[0] + V, ", "return inv[0] - V
 _r("shape-sunline-pressure-exponent", RSS, "_torque(pb, p[5] * orb[4], p[HEAD_SUNLINE:], K)",
    "_torque(pb, p[5] / orb[4], p[HEAD_SUNLINE:], K)",
    "exponent: a shape's Sun-line pressure P (1 AU/r)^2 -> P (r/1 AU)^2", [T_SHS], "rhs_shape_sunline")
+
+_d("taylor-sunline-scale-exponent", "derive/taylor_sunline.py", "scale = sp.factor((a_orb / r) ** 2)",
+   "scale = sp.factor((a_orb / r) ** 3)",
+   "exponent: the Sun-line Taylor method's pressure scale (1 AU/r)^2 -> (1 AU/r)^3",
+   ["tests/test_taylor_sunline.py"], "orbit_rates_nu")
+_g("gen-taylor-sunline-ddlam-factor", "generated/taylor_sunline.py", "orbit_rates_nu",
+   "out[1] = 2.0*_x2*_x2*_x2", "out[1] = 3.0*_x2*_x2*_x2",
+   "factor: lambda'' of the true anomaly (the Sun-line Taylor method's orbit)",
+   ["tests/test_taylor_sunline.py"])
+RSH = "symtop_gen/models/shape.py"
+_r("shape-piece-linear-sign", RSH, "k = p[b + 1] + p[b + 2] * u", "k = p[b + 1] - p[b + 2] * u",
+   "sign: the linear term of a piece's summed polynomial (the searching kernel)", [T_SH, T_SHS],
+   "k_of_u_at")
+_r("shape-piece-sqrt-drop", RSH, "k = p[o + 2] + p[o + 3] * u + p[o + 4] * math.sqrt(max(0.0, 1.0 - u * u))",
+   "k = p[o + 2] + p[o + 3] * u", "drop: the cylinder faces' sqrt(1 - u^2) term of a piece",
+   [T_SHS, T_SH], "k_piece")
+_r("shape-exact-energy-sign", "symtop_gen/models/exact.py",
+   "float(inv[1] + self.sc.potential(u, self.P))", "float(inv[1] - self.sc.potential(u, self.P))",
+   "sign: a shape's exact-motion energy T + V -> T - V", ["tests/test_shape_exact.py"])
+_r("shape-precession-factor", RD, "Pk = sc.k(sc._check_u(u, \"u (from theta, phi and p_hat)\"), P)",
+   "Pk = 2 * sc.k(sc._check_u(u, \"u (from theta, phi and p_hat)\"), P)",
+   "factor: the shape's torque in its eq. 57 precession rate", ["tests/test_shape_design.py"],
+   "shape_precession_rate")
+_r("shape-nulling-sign", RD, "np.arccos(np.clip(-sc.k_roots(), -1.0, 1.0))",
+   "np.arccos(np.clip(sc.k_roots(), -1.0, 1.0))", "sign: cos xi = -u for the nulling Sun angles",
+   ["tests/test_shape_design.py"], "nulling_sun_angles")
 
 MUTANTS = D + G + R
 
