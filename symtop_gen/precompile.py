@@ -11,9 +11,9 @@ first run of any of these models loads its core instead of compiling it.
 The catalogue covers what the documentation runs: the memo's FAME under a fixed Sun (fully lit
 and across the partly lit boundary; Euler angles, quaternions, auto, the detrended state, the
 Taylor method, the exact solution, a parallel ensemble), in the Sun-line frame (circular and
-Kepler orbits; Euler angles and quaternions), under pressure fields, a body with three
-different moments, and FAME built from bands (fixed Sun and Sun line).  Anything else compiles
-at its first run, as before.
+Kepler orbits; Euler angles, quaternions and the Taylor method), under pressure fields, a body
+with three different moments, and FAME built from bands (fixed Sun and Sun line).  Anything
+else compiles at its first run, as before.
 """
 import math
 import time
@@ -101,6 +101,8 @@ def _catalogue():
         ("FAME, Sun line, circular orbit", _sunline("circular")),
         ("FAME, Sun line, Kepler orbit", _sunline("kepler")),
         ("FAME, Sun line, quaternions", _sunline("circular", formulation="quaternion")),
+        ("FAME, Sun line, circular orbit, Taylor", _sunline("circular", propagator=st.Taylor())),
+        ("FAME, Sun line, Kepler orbit, Taylor", _sunline("kepler", propagator=st.Taylor())),
         ("FAME, pressure fields", _fields),
         ("a body with three moments, fixed Sun", _general),
         ("FAME from bands, fixed Sun", _bands("fixed")),
@@ -114,7 +116,8 @@ CATALOGUE = ("FAME, fixed Sun", "FAME, fixed Sun, across the partly lit boundary
              "FAME, fixed Sun, detrended state", "FAME, fixed Sun, Taylor",
              "FAME, fixed Sun, exact solution", "FAME, fixed Sun, parallel ensemble",
              "FAME, Sun line, circular orbit", "FAME, Sun line, Kepler orbit",
-             "FAME, Sun line, quaternions", "FAME, pressure fields",
+             "FAME, Sun line, quaternions", "FAME, Sun line, circular orbit, Taylor",
+             "FAME, Sun line, Kepler orbit, Taylor", "FAME, pressure fields",
              "a body with three moments, fixed Sun", "FAME from bands, fixed Sun",
              "FAME from bands, Sun line")
 
