@@ -47,18 +47,20 @@ def _brute_roots(sc, n=200001):
     return np.sort(np.arccos(-(u[i] + u[i + 1]) / 2)), (hi - lo) / (n - 1)
 
 
-@pytest.mark.parametrize("make", [
-    lambda: from_spacecraft(st.FAME.replace(diffuse_top=0.3, diffuse_cone=0.2, h=0.1)),
-    lambda: AxisymmetricSpacecraft(Shape([Band((0.0, 0.3), (1.0, 0.3), specular=0.6),
-                                          Band((1.0, 0.3), (1.0, -1.0), diffuse=0.4),
-                                          Band((0.0, -1.0), (1.0, -1.0), specular=0.1)]),
-                                   I_xy=10.0, I_z=12.0),
-    SP.gaia_like_sunshield])
-def test_nulling_sun_angles_are_the_sign_changes_of_k(make):
+@pytest.mark.parametrize("make, n_roots", [
+    # the diffuse cone's k0 against the cone and top's k1 u: one root each, at 53.8 and 25.5 deg
+    (lambda: from_spacecraft(st.FAME.replace(diffuse_cone=0.6, albedo_cone=0.0, h=0.2)), 1),
+    (lambda: from_spacecraft(st.FAME.replace(diffuse_cone=0.3, albedo_cone=0.5, h=0.4)), 1),
+    (lambda: AxisymmetricSpacecraft(Shape([Band((0.0, 0.3), (1.0, 0.3), specular=0.6),
+                                           Band((1.0, 0.3), (1.0, -1.0), diffuse=0.4),
+                                           Band((0.0, -1.0), (1.0, -1.0), specular=0.1)]),
+                                    I_xy=10.0, I_z=12.0), 0),
+    (SP.gaia_like_sunshield, 0)])
+def test_nulling_sun_angles_are_the_sign_changes_of_k(make, n_roots):
     sc = make()
     got = design.nulling_sun_angles(sc)
     ref, du = _brute_roots(sc)
-    assert len(got) == len(ref)
+    assert len(got) == len(ref) == n_roots
     # a root within the sampling interval (dxi = du / sin xi)
     assert np.all(np.abs(got - ref) <= du / np.sin(ref))
     for xi in got:
