@@ -7,6 +7,7 @@ import os
 import subprocess
 import sys
 
+import numba
 import pytest
 
 from symtop_gen import precompile as PC
@@ -33,6 +34,10 @@ def _run(args, cache):
 
 
 def test_a_precompiled_core_is_loaded_by_the_next_process(tmp_path):
+    if tuple(int(v) for v in numba.__version__.split(".")[:2]) < (0, 68):
+        pytest.skip(f"numba {numba.__version__} compiles the specialised core again in a second "
+                    "process (numba >= 0.68 loads it from its cache): precompiling saves "
+                    "nothing there")
     out = _run(["-m", "symtop_gen.cli", "cache", "--precompile", "--only", "FAME, fixed Sun"],
                tmp_path)
     assert "FAME, fixed Sun:" in out
