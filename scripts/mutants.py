@@ -417,6 +417,9 @@ _r("shape-precession-factor", RD, "Pk = sc.k(sc._check_u(u, \"u (from theta, phi
 _r("shape-nulling-sign", RD, "np.arccos(np.clip(-sc.k_roots(), -1.0, 1.0))",
    "np.arccos(np.clip(sc.k_roots(), -1.0, 1.0))", "sign: cos xi = -u for the nulling Sun angles",
    ["tests/test_shape_design.py"], "nulling_sun_angles")
+_r("shape-parameter-sense", RD, "    want = 2 * math.pi / T\n", "    want = -2 * math.pi / T\n",
+   "sign: the signed period's sense (Omega_phi > 0 for T > 0) in the band-parameter inversion",
+   ["tests/test_shape_design.py"], "shape_parameter_for")
 
 MUTANTS = D + G + R
 
@@ -442,6 +445,7 @@ N_TAYLOR = "tests/test_taylor.py::test_agrees_with_simulate_scaled"
 N_SCALED = "tests/test_scaled.py::test_generated_rhs_is_the_plain_rhs_in_scaled_variables"
 N_JAC = "tests/test_linear_response.py::test_emitted_jacobian_against_finite_differences"
 FIRST = {
+    "shape-parameter-sense": ["tests/test_shape_design.py::test_band_parameter_for_a_period_inverts_the_memo_geometry"],
     "sunline-pressure-exponent": [N_SUNP], "orbit-pressure-scale-exponent": [N_ORBIT],
     "orbit-true-anomaly-sign": [N_ORBIT], "orbit-lambda-rate-swap": [N_ORBIT],
     "diffuse-lambert-factor": [N_TORQUE], "torque-coefficient-k0-sign": [N_TORQUE],

@@ -382,3 +382,99 @@ def shape_period_sensitivities(sc, theta, spin_rate, p_hat, P, phi=0.0, rel_step
             x = getattr(b.front, name)
             out[(i, name)] = diff(rel_step, lambda s: _rebuilt(sc, optics=(i, name, x + s)))
     return out
+
+
+def _parameter_builder(sc, parameter):
+    """(current value, build(value) -> spacecraft) for a band parameter named as in
+    :func:`shape_period_sensitivities`: ((r, z), "r" | "z") a profile vertex, (i, "specular" |
+    "diffuse") band i's front optics."""
+    vertices = {p for b in sc.shape.bands for p in (b.p0, b.p1)}
+    if (not isinstance(parameter, tuple) or len(parameter) != 2):
+        raise ValueError("parameter must be ((r, z), 'r' | 'z') for a profile vertex or "
+                         "(band index, 'specular' | 'diffuse'), got " + repr(parameter))
+    key, name = parameter
+    if name in ("r", "z"):
+        v = tuple(float(x) for x in key) if isinstance(key, (tuple, list)) else None
+        if v is None or v not in vertices:
+            raise ValueError(f"parameter: {key!r} is not a vertex of the profile (the band end "
+                             f"points: {sorted(vertices)})")
+        j = 0 if name == "r" else 1
+        if j == 0 and v[0] == 0.0:
+            raise ValueError(f"parameter: the vertex {v} is on the axis; its r stays 0")
+        return v[j], lambda x: _rebuilt(sc, move=(v, j, x))
+    if name in BAND_OPTICS_PARAMS:
+        n = len(sc.shape.bands)
+        if not isinstance(key, (int, np.integer)) or not 0 <= key < n:
+            raise ValueError(f"parameter: band index must be an integer in [0, {n - 1}], "
+                             f"got {key!r}")
+        return getattr(sc.shape.bands[key].front, name), \
+            lambda x: _rebuilt(sc, optics=(int(key), name, x))
+    raise ValueError(f"parameter: the name must be 'r', 'z', 'specular' or 'diffuse', got {name!r}")
+
+
+def shape_parameter_for(sc, precession_period, parameter, bounds, theta, spin_rate, p_hat, P,
+                        phi=0.0, n_grid=201):
+    """The value of one band parameter giving a wanted fast-top precession period (s) by memo
+    eq. (57) (:func:`shape_precession_rate`; beyond the memo): :func:`cone_angle_for`'s
+    inversion for any axisymmetric shape and any one parameter.
+
+    parameter          as the keys of :func:`shape_period_sensitivities`: ((r, z), "r" | "z")
+                       moves that profile vertex (in every band ending there), (i, "specular" |
+                       "diffuse") sets band i's front optics
+    bounds             (lo, hi), the parameter's search interval (m, or a fraction), lo < hi
+    precession_period  signed: > 0 for Omega_phi > 0 (phi increasing), < 0 for the opposite
+                       sense; an infinite period is a nulling Sun angle (nulling_sun_angles)
+    n_grid             sign changes are bracketed on n_grid points of bounds, then refined by
+                       Brent's method to 1e-14 relative
+
+    Values where the shape is invalid (bands crossing, optics above 1) or the Sun angle is
+    outside the shape's exact range are skipped.  Of several solutions the one nearest the
+    parameter's current value is returned.  Returns (value, spacecraft with that value).
+
+    Raises ValueError naming the argument for bad input, and when no value in bounds gives the
+    period (with the reachable range of rates)."""
+    from scipy.optimize import brentq
+    _check_shape(sc)
+    T = _finite("precession_period", precession_period)
+    if T == 0.0:
+        raise ValueError("precession_period must be nonzero (s); an infinite period is a "
+                         "nulling Sun angle (nulling_sun_angles)")
+    cur, build = _parameter_builder(sc, parameter)
+    try:
+        lo, hi = (_finite("bounds", b) for b in bounds)
+    except TypeError:
+        raise ValueError(f"bounds must be (lo, hi), got {bounds!r}") from None
+    if not lo < hi:
+        raise ValueError(f"bounds must have lo < hi, got ({lo}, {hi})")
+    n_grid = int(n_grid)
+    if n_grid < 3:
+        raise ValueError(f"n_grid must be an integer >= 3, got {n_grid}")
+    shape_precession_rate(sc, theta, spin_rate, p_hat, P, phi)        # validates the rest
+    want = 2 * math.pi / T
+
+    def f(x):
+        try:
+            return shape_precession_rate(build(float(x)), theta, spin_rate, p_hat, P, phi) - want
+        except ValueError:
+            return math.nan
+    grid = np.linspace(lo, hi, n_grid)
+    vals = np.array([f(x) for x in grid])
+    roots = []
+    for i in range(n_grid - 1):
+        a, b = vals[i], vals[i + 1]
+        if a == 0.0:
+            roots.append(float(grid[i]))
+        elif np.isfinite(a) and np.isfinite(b) and (a > 0) != (b > 0) and b != 0.0:
+            roots.append(float(brentq(f, grid[i], grid[i + 1], xtol=1e-14 * max(1.0, abs(hi)),
+                                      rtol=4 * np.finfo(float).eps)))
+    if vals[-1] == 0.0:
+        roots.append(float(grid[-1]))
+    if not roots:
+        ok = vals[np.isfinite(vals)] + want
+        span = (f"[{ok.min():.4g}, {ok.max():.4g}] rad/s" if ok.size else
+                "none (the shape is invalid or out of its range everywhere in bounds)")
+        raise ValueError(f"precession_period: no value of {parameter!r} in [{lo}, {hi}] gives a "
+                         f"precession period of {T:.6g} s (Omega_phi = {want:.4g} rad/s); the "
+                         f"reachable rates there: {span}")
+    x = min(roots, key=lambda r: abs(r - cur))
+    return x, build(x)

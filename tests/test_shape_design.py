@@ -103,3 +103,45 @@ def test_design_figures_refuse_bad_input_by_name():
         design.shape_precession_rate(sc, 0.5, 0.0, Z, P)
     with pytest.raises(ValueError, match="u \\(from theta, phi and p_hat\\)"):
         design.shape_precession_rate(sc, math.radians(100.0), SPIN, Z, P)
+
+
+def test_band_parameter_for_a_period_inverts_the_memo_geometry():
+    # independent route: st.FAME's generated eq. 57 (cone and top closed forms) with the changed
+    # parameter gives the wanted period; inverting over the bands' parameter must recover it
+    th = math.radians(35.0)
+    fame = from_spacecraft(st.FAME)
+    top, cone = fame.shape.bands
+    # the cone's specular fraction is st.FAME's albedo_cone
+    w = design.precession_rate(st.FAME.replace(albedo_cone=0.5), th, SPIN, Z, P)
+    x, sc = design.shape_parameter_for(fame, 2 * math.pi / w, (1, "specular"), (0.0, 0.9),
+                                       th, SPIN, Z, P)
+    assert x == pytest.approx(0.5, abs=1e-10)
+    assert sc.shape.bands[1].front.specular == x
+    # moving the rim vertex (b, z_b) out in r: the same shape as st.FAME with radius b' and the
+    # cone angle atan((b' - a) / (h - z_b))
+    b2 = 1.1 * st.FAME.b
+    al2 = math.atan2(b2 - st.FAME.a, st.FAME.h - cone.p1[1])
+    w = design.precession_rate(st.FAME.replace(b=b2, alpha=al2), th, SPIN, Z, P)
+    x, sc = design.shape_parameter_for(fame, 2 * math.pi / w, (cone.p1, "r"),
+                                       (st.FAME.a + 0.05, 2.0 * st.FAME.b), th, SPIN, Z, P)
+    assert x == pytest.approx(b2, rel=1e-10)
+    assert design.shape_precession_rate(sc, th, SPIN, Z, P) == pytest.approx(w, rel=1e-10)
+
+
+def test_band_parameter_for_a_period_refuses_by_name():
+    th = math.radians(35.0)
+    fame = from_spacecraft(st.FAME)
+    T = 2 * math.pi / design.shape_precession_rate(fame, th, SPIN, Z, P)
+    with pytest.raises(ValueError, match="no value of"):
+        design.shape_parameter_for(fame, -T, (1, "specular"), (0.0, 0.9), th, SPIN, Z, P)
+    with pytest.raises(ValueError, match="not a vertex"):
+        design.shape_parameter_for(fame, T, ((9.0, 9.0), "r"), (0.0, 1.0), th, SPIN, Z, P)
+    with pytest.raises(ValueError, match="band index"):
+        design.shape_parameter_for(fame, T, (5, "diffuse"), (0.0, 1.0), th, SPIN, Z, P)
+    with pytest.raises(ValueError, match="lo < hi"):
+        design.shape_parameter_for(fame, T, (1, "diffuse"), (0.5, 0.1), th, SPIN, Z, P)
+    with pytest.raises(ValueError, match="on the axis"):
+        design.shape_parameter_for(fame, T, (fame.shape.bands[0].p0, "r"), (0.0, 1.0), th,
+                                   SPIN, Z, P)
+    with pytest.raises(ValueError, match="precession_period must be nonzero"):
+        design.shape_parameter_for(fame, 0.0, (1, "diffuse"), (0.0, 0.5), th, SPIN, Z, P)
