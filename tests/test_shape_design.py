@@ -145,3 +145,25 @@ def test_band_parameter_for_a_period_refuses_by_name():
                                    SPIN, Z, P)
     with pytest.raises(ValueError, match="precession_period must be nonzero"):
         design.shape_parameter_for(fame, 0.0, (1, "diffuse"), (0.0, 0.5), th, SPIN, Z, P)
+
+
+def test_no_round_off_roots_where_k_vanishes_identically():
+    # a closed can symmetric about its centre of mass with the same optics everywhere: every
+    # force's line of action is balanced by its mirror image, k(u) = 0 up to round-off
+    can = AxisymmetricSpacecraft(Shape([Band((0.0, 1.0), (1.0, 1.0), specular=0.3, diffuse=0.2),
+                                        Band((1.0, 1.0), (1.0, -1.0), specular=0.3, diffuse=0.2),
+                                        Band((1.0, -1.0), (0.0, -1.0), specular=0.3, diffuse=0.2)]),
+                                 I_xy=10.0, I_z=12.0)
+    k = can.k(np.linspace(-1, 1, 101), 1.0)
+    assert np.max(np.abs(k)) < 1e-13
+    assert design.nulling_sun_angles(can).size == 0
+    # the same can with its centre of mass moved: k keeps its sign, no root either; moved and
+    # given a diffuse top against a specular side, the roots are the brute-force ones
+    lifted = AxisymmetricSpacecraft(Shape([Band((0.0, 0.7), (1.0, 0.7), diffuse=0.6),
+                                           Band((1.0, 0.7), (1.0, -1.3), specular=0.8),
+                                           Band((1.0, -1.3), (0.0, -1.3), diffuse=0.6)]),
+                                    I_xy=10.0, I_z=12.0)
+    got = design.nulling_sun_angles(lifted)
+    ref, du = _brute_roots(lifted)
+    assert len(got) == len(ref)
+    assert np.all(np.abs(got - ref) <= du / np.sin(ref))

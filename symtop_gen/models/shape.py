@@ -563,19 +563,32 @@ class AxisymmetricSpacecraft:
 
     def k_roots(self):
         """The u in u_range where k(u) = 0 changes sign (the nulling Sun directions: no
-        precession there), by bracketing on each smooth piece and Brent's method."""
+        precession there), by bracketing on each smooth piece and Brent's method.  A value
+        |k| <= 1e-12 max|k| is round-off of terms that cancel and counts as 0, so a k that
+        vanishes on an interval (a shape symmetric about its centre of mass) gives no roots
+        there; if k changes sign across such an interval, its midpoint is returned."""
         from scipy.optimize import brentq
         f = lambda v: float(k_of_u(v, self._q))  # noqa: E731
-        roots = []
         bps = self.breakpoints()
+        xs, ks = [], []
         for x0, x1 in zip(bps[:-1], bps[1:]):
-            xs = x0 + (x1 - x0) * (1 - np.cos(np.linspace(0, np.pi, 65))) / 2
-            ks = [f(x) for x in xs]
-            for xa, xb, ka, kb in zip(xs[:-1], xs[1:], ks[:-1], ks[1:]):
-                if ka == 0.0 and xa not in roots:
-                    roots.append(float(xa))
-                elif ka * kb < 0:
-                    roots.append(float(brentq(f, xa, xb, xtol=1e-15, rtol=1e-15)))
+            x = x0 + (x1 - x0) * (1 - np.cos(np.linspace(0, np.pi, 65))) / 2
+            xs.extend(x[:-1] if x1 < bps[-1] else x)
+        xs = np.array(xs)
+        ks = np.array([f(x) for x in xs])
+        floor = 1e-12 * float(np.max(np.abs(ks)))
+        ks[np.abs(ks) <= floor] = 0.0
+        roots = []
+        nz = np.nonzero(ks)[0]
+        for a, b in zip(nz[:-1], nz[1:]):
+            if ks[a] * ks[b] > 0:
+                continue
+            if b == a + 1:
+                roots.append(float(brentq(f, xs[a], xs[b], xtol=1e-15, rtol=1e-15)))
+            elif b == a + 2:
+                roots.append(float(xs[a + 1]))
+            else:
+                roots.append(0.5 * float(xs[a + 1] + xs[b - 1]))
         return np.array(sorted(set(roots)))
 
     def torque(self, phi, theta, psi, p_hat, P, part="total"):
