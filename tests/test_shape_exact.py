@@ -56,10 +56,28 @@ def test_a_sunshield_disk_exact_against_dop853():
     assert rx.drift["energy"] < 1e-12
 
 
+@pytest.mark.parametrize("y0", [[0.0, st.FAME.alpha - 0.002, 0.0, 0.0, 2e-5, SPIN],
+                                [0.4, math.radians(79.9), 0.2, 0.0, -1e-3, SPIN]])
+def test_a_nutation_across_a_breakpoint_is_fames_crossing_solution(y0):
+    # FAME from bands nutating across the lit / partly lit breakpoint u = -cos(alpha): the
+    # shape's piecewise Chebyshev pieces between breakpoints against st.FAME's own crossing
+    # representation (the generated cone and top forms, pieces in chi and s)
+    a = st.exact_motion(st.FAME, y0, Z, P)
+    b = st.exact_motion(BANDS, y0, Z, P)
+    assert a.regime == "crossing" and b.regime == "across breakpoints"
+    assert b.nutation_period == pytest.approx(a.nutation_period, rel=1e-13)
+    assert b.mean_precession_rate == pytest.approx(a.mean_precession_rate, rel=1e-11)
+    t = np.linspace(0.0, 30 * DAY, 1201)
+    sa, sb = a.state(t), b.state(t)
+    # measured 1.0e-11 rad (psi) and 2e-16 rad/s over 30 days
+    assert np.max(np.abs(sa[:3] - sb[:3])) < 1e-10
+    assert np.max(np.abs(sa[3:] - sb[3:])) < 1e-13
+    np.testing.assert_allclose(b.state(np.array([0.0]))[:, 0], y0, rtol=0, atol=1e-14)
+    E = [b.invariants(y)[1] for y in sb[:, ::40].T]
+    assert np.ptp(E) <= 1e-12 * abs(E[0])
+
+
 def test_what_the_shape_exact_motion_does_not_cover_is_refused_by_name():
-    y0 = [0.0, st.FAME.alpha - 0.002, 0.0, 0.0, 2e-5, SPIN]     # nutating across 80 deg
-    with pytest.raises(ValueError, match="crosses the breakpoint"):
-        st.exact_motion(BANDS, y0, Z, P)
     sc = SP.gaia_like_sunshield()
     w = 2 * math.pi / SP.GAIA_SPIN_PERIOD
     with pytest.raises(ValueError, match="leaves the shape's range"):

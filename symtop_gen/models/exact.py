@@ -817,6 +817,120 @@ def _chi_point(chi, x1, D, st, inertia, geom, kk, gx, gw):
     dphi = (dph0 * s0 * s0 - mu * x) / s2
     return h, dphi * h, (w3 - (c0 + x) * dphi) * h
 
+# ---------------------------------------------------------------------------- across breakpoints
+# A shape's nutation crossing breakpoints of k(u) (where k is continuous but a face changes
+# regime: its terms go as (u - u_b)^(3/2) or |u - u_b| on one side).  Half a period, chi in
+# [0, pi], is cut at the breakpoints' chi_j; on each piece chi = chi_j + L_j (1 - cos(pi s))/2,
+# s = (y + 1)/2 in [0, 1], so chi - chi_j and chi_{j+1} - chi go as s^2 and (1 - s)^2 at the
+# ends: the (chi - chi_b)^(5/2) of h (V has (u - u_b)^(5/2)) becomes analytic in y.  Per piece
+# four Chebyshev series in y: h, and t, Phi, Psi (antiderivatives of h, phi' h, psi' h in chi,
+# each started at its value at chi_j).  The pc layout is the crossing's (K_ slots; K_CHIB and
+# K_TAB unused).
+
+
+@numba.njit(cache=True)
+def _piece_chi(y, c0, L):
+    s = (y + 1.0) / 2.0
+    return c0 + L * (1.0 - math.cos(math.pi * s)) / 2.0, L * math.pi * math.sin(math.pi * s) / 4.0
+
+
+@numba.njit(cache=True)
+def _pieces_half_state(tau, meta, tstart, ser):
+    """chi in [0, pi], h(chi), Phi(chi), Psi(chi) at time tau in [0, T/2] from the turning
+    point x1: the sub-piece by bisection on the start times, y by bracketed Newton on its t
+    series.  meta[j] = (chi at the piece's start, its width L, the sub-piece's y range)."""
+    m = meta.shape[0]
+    lo_j, hi_j = 0, m - 1
+    while lo_j < hi_j:
+        mid = (lo_j + hi_j + 1) // 2
+        if tstart[mid] <= tau:
+            lo_j = mid
+        else:
+            hi_j = mid - 1
+    j = lo_j
+    c0, L, ya, yb = meta[j, 0], meta[j, 1], meta[j, 2], meta[j, 3]
+    ta, tb = tstart[j], tstart[j + 1]
+    lo, hi = ya, yb
+    v = ya + (yb - ya) * (tau - ta) / (tb - ta) if tb > ta else ya
+    for _ in range(100):
+        fv = cheb_eval(ser[j, 1], ya, yb, v) - tau
+        if fv == 0.0:
+            break
+        if fv > 0:
+            hi = v
+        else:
+            lo = v
+        chi, dchi = _piece_chi(v, c0, L)
+        d = cheb_eval(ser[j, 0], ya, yb, v) * dchi
+        nv = v - fv / d if d > 0 else 0.5 * (lo + hi)
+        if not (lo < nv < hi):
+            nv = 0.5 * (lo + hi)
+        # Newton's error after a step of 1e-11 is ~1e-22 where it converges quadratically;
+        # at a piece's end (dt/dy = 0 there) it halves per step, but chi moves by
+        # dchi/dy ~ (1 - |y|) times the step, below round-off
+        step = abs(nv - v)
+        v = nv
+        if step <= 1e-11:
+            break
+    chi, dchi = _piece_chi(v, c0, L)
+    return (chi, cheb_eval(ser[j, 0], ya, yb, v), cheb_eval(ser[j, 2], ya, yb, v),
+            cheb_eval(ser[j, 3], ya, yb, v))
+
+
+@numba.njit(cache=True)
+def pieces_kernel(t, pc, meta, tstart, ser, out):
+    """The exact state at times t for a shape's nutation across breakpoints of k (see above)."""
+    T = pc[K_T]
+    for j in range(t.size):
+        trel = t[j] + pc[K_TOFF]
+        n = math.floor(trel / T)
+        tau = trel - n * T
+        if tau < 0.0:
+            tau = 0.0
+        back = tau > 0.5 * T
+        if back:
+            tau = T - tau
+        chi, h, Fi, Gi = _pieces_half_state(tau, meta, tstart, ser)
+        if back:
+            Fi = 2.0 * pc[K_FPI] - Fi
+            Gi = 2.0 * pc[K_GPI] - Gi
+        D = pc[K_D]
+        x = pc[K_X1] + D * (1.0 - math.cos(chi)) / 2.0
+        dxdt = D * math.sin(chi) / (2.0 * h)
+        if back:
+            dxdt = -dxdt
+        c0 = pc[K_C0]
+        s2 = pc[K_S0SQ] - 2.0 * c0 * x - x * x
+        dphi = (pc[K_LAM] - pc[K_MU] * x) / s2
+        dpsi = pc[K_W3] - (c0 + x) * dphi
+        s = math.sqrt(s2)
+        th = math.atan2(s, c0 + x)
+        dth = -dxdt / s
+        ph = _secular(pc[K_PHI0], n, 2.0 * pc[K_FPI], 0.0, Fi - pc[K_F0])
+        ps = _secular(pc[K_PSI0], n, 2.0 * pc[K_GPI], 0.0, Gi - pc[K_G0])
+        if pc[K_GEN] == 0.0:
+            out[0, j] = pc[K_SPHI] * ph + pc[K_OPHI]
+            out[1, j] = pc[K_STH] * th + pc[K_OTH]
+            out[2, j] = ps + pc[K_OPSI]
+            out[3, j] = pc[K_SPHI] * dphi
+            out[4, j] = pc[K_STH] * dth
+            out[5, j] = dpsi
+        else:
+            _to_reference_m(ph, th, ps, dphi, dth, dpsi, pc[K_M0:K_M0 + 9], pc[K_PHI0],
+                            pc[K_PSI0], pc[K_REF0], pc[K_REF0 + 1], out, j)
+
+
+@numba.njit(cache=True)
+def _piece_points(y, c0, L, x1, D, st, inertia, geom, kk, gx, gw):
+    """(h, phi' h dchi/dy, psi' h dchi/dy, h dchi/dy) at the Chebyshev nodes y of one piece."""
+    out = np.empty((y.size, 4))
+    for i in range(y.size):
+        chi, dchi = _piece_chi(y[i], c0, L)
+        h, fh, gh = _chi_point(chi, x1, D, st, inertia, geom, kk, gx, gw)
+        out[i, 0], out[i, 1], out[i, 2], out[i, 3] = h, fh * dchi, gh * dchi, h * dchi
+    return out
+
+
 # ---------------------------------------------------------------------------- set-up
 def _rotation_to_pole(p_hat):
     """M (3x3) with M p_hat = e_z, and (linear?, s_phi, s_theta, o_phi, o_theta, o_psi): for
@@ -1176,9 +1290,8 @@ class ExactMotion:
         if shape is not None:
             inside = [b for b in sc.breakpoints() if c1 < b < c2]
             if inside:
-                raise ValueError(f"y0: the nutation (u from {c1:.9g} to {c2:.9g}) crosses the "
-                                 f"breakpoint(s) {inside} of the shape's k(u); exact_motion of a "
-                                 "shape needs the whole nutation between two breakpoints")
+                self._init_pieces(x1, x2, c1, c2, inside)
+                return
         else:
             ub = -math.cos(sc.alpha)
             if c1 < ub < c2:
@@ -1320,6 +1433,99 @@ class ExactMotion:
                          f"{math.degrees(sc.alpha):.6f} deg; top lit throughout): piecewise "
                          "Chebyshev representation, valid for all t")
 
+    def _init_pieces(self, x1, x2, c1, c2, inside):
+        """A shape's nutation across the breakpoints ``inside`` of k(u): Chebyshev pieces in y
+        between the breakpoints' chi (see pieces_kernel); their antiderivatives give t, Phi,
+        Psi."""
+        from numpy.polynomial import chebyshev as Ch
+        sc, P = self.sc, self.P
+        st_ = self._st
+        c0, s0, dth0, dph0, w3 = (float(v) for v in st_)
+        kk = np.array([P, math.nan, math.nan])
+        geom, inertia = self._shape_q, sc.inertia
+        D = x2 - x1
+        chis = [0.0]
+        for b in sorted(inside):
+            chis.append(2.0 * math.asin(math.sqrt(min(max((b - c0 - x1) / D, 0.0), 1.0))))
+        chis.append(math.pi)
+        cuts = np.array(chis)
+        pieces, meta = [], []
+        start = np.zeros(3)
+        starts = [start.copy()]
+
+        def fit(a, L, ya, yb, depth):
+            # degree <= 20 per sub-piece (the cost of a sample is a few Clenshaw sums of
+            # it); a sub-piece that needs more is halved in y
+            for deg in (12, 20):
+                z = np.cos(math.pi * (np.arange(deg + 1) + 0.5) / (deg + 1))
+                y = ya + (yb - ya) * (z + 1.0) / 2.0
+                v = _piece_points(y, a, L, x1, D, st_, inertia, geom, kk, GAUSS_X, GAUSS_W)
+                if not np.all(np.isfinite(v)):
+                    raise ValueError("y0: the motion is not a bounded nutation (f <= 0 inside "
+                                     "the turning points)")
+                cs = [Ch.chebfit(z, v[:, i], deg) for i in range(4)]
+                tail = max(np.abs(c[-deg // 4:]).max() / max(np.abs(c).max(), 1e-300)
+                           for c in cs)
+                if tail < 2e-14:
+                    return [(ya, yb, cs)]
+            if depth >= 12:
+                raise ValueError("y0: the exact representation did not converge (a Chebyshev "
+                                 "piece of the nutation needs more than 2^12 sub-pieces)")
+            ym = 0.5 * (ya + yb)
+            return fit(a, L, ya, ym, depth + 1) + fit(a, L, ym, yb, depth + 1)
+
+        for j in range(len(cuts) - 1):
+            a, L = float(cuts[j]), float(cuts[j + 1] - cuts[j])
+            for ya, yb, (hs, fs, gs, ts) in fit(a, L, -1.0, 1.0, 0):
+                half = (yb - ya) / 2.0                 # dy/dz
+                tser = Ch.chebadd(Ch.chebint(ts, lbnd=-1, scl=half), [start[0]])
+                fser = Ch.chebadd(Ch.chebint(fs, lbnd=-1, scl=half), [start[1]])
+                gser = Ch.chebadd(Ch.chebint(gs, lbnd=-1, scl=half), [start[2]])
+                pieces.append((hs, tser, fser, gser))
+                meta.append((a, L, ya, yb))
+                start = np.array([float(Ch.chebval(1.0, c)) for c in (tser, fser, gser)])
+                starts.append(start.copy())
+        width = max(len(c) for pc_ in pieces for c in pc_)
+        ser = np.zeros((len(pieces), 4, width))
+        for j, pc_ in enumerate(pieces):
+            for i, c in enumerate(pc_):
+                ser[j, i, :len(c)] = c
+        meta = np.array(meta)
+        starts = np.array(starts)
+        half_T, fpi, gpi = starts[-1]
+        T = 2.0 * half_T
+        pc = np.zeros(N_PC)
+        pc[K_T], pc[K_X1], pc[K_D], pc[K_C0], pc[K_S0SQ] = T, x1, D, c0, s0 * s0
+        pc[K_PHI0], pc[K_PSI0] = self._map[4], self._map[6]
+        pc[K_FPI], pc[K_GPI] = fpi, gpi
+        pc[K_LAM], pc[K_MU], pc[K_W3] = dph0 * s0 * s0, sc.I_z * w3 / sc.I_xy, w3
+        # the initial phase: chi0 on [0, pi], its piece and y there, the time since x1
+        chi0 = 2.0 * math.atan2(math.sqrt(max(-x1, 0.0)), math.sqrt(max(x2, 0.0)))
+        jc = int(min(np.searchsorted(cuts, chi0, side="right") - 1, len(cuts) - 2))
+        L = cuts[jc + 1] - cuts[jc]
+        y0 = 2.0 * math.acos(min(max(1.0 - 2.0 * (chi0 - cuts[jc]) / L, -1.0), 1.0)) / math.pi - 1.0
+        j = next(i for i, mt in enumerate(meta) if mt[0] == cuts[jc] and mt[2] <= y0 <= mt[3])
+        t0, f0, g0 = (float(cheb_eval(ser[j, i], meta[j, 2], meta[j, 3], y0)) for i in (1, 2, 3))
+        if -s0 * dth0 < 0:                              # on the way back: chi = 2 pi - chi0
+            t0, f0, g0 = T - t0, 2 * fpi - f0, 2 * gpi - g0
+        pc[K_TOFF], pc[K_F0], pc[K_G0] = t0, f0, g0
+        self._fill_mapping(pc, (K_GEN, K_SPHI, K_OPHI, K_STH, K_OTH, K_OPSI, K_M0, K_REF0))
+        self._pc = pc
+        self._piece_series = (np.ascontiguousarray(meta), np.ascontiguousarray(starts[:, 0]),
+                              np.ascontiguousarray(ser))
+        self.n_fourier = width
+        self.n_pieces = len(pieces)
+        self.regime = "across breakpoints"
+        self.case = "shape across breakpoints (piecewise Chebyshev)"
+        self.nutation_period = T
+        self.elliptic_parameter = math.nan
+        self._finish(c1, c2, 2 * fpi / T, 2 * gpi / T, pc[K_STH], pc[K_OTH])
+        self.validity = (f"the nutation crosses {len(inside)} breakpoint(s) of k(u) inside the "
+                         "shape's range (Sun angle between "
+                         f"{math.degrees(math.acos(min(1.0, -c1))):.6f} and "
+                         f"{math.degrees(math.acos(min(1.0, -c2))):.6f} deg): piecewise "
+                         "Chebyshev representation, valid for all t")
+
     def _check_lit_c(self, c, name, turning=False):
         """At u = c (pole frame): ValueError if the flat top is unlit (the model assumes the
         body shielded); True if the shield is fully lit (memo eq. 33), False if partly lit.
@@ -1399,6 +1605,8 @@ class ExactMotion:
             chi_kernel(ta, self._pq, ah, bt, bf, bg, out)
         elif self.regime == "crossing":
             cross_kernel(ta, self._pc, *self._cross_series, out)
+        elif self.regime == "across breakpoints":
+            pieces_kernel(ta, self._pc, *self._piece_series, out)
         else:
             exact_kernel(ta, self._pr, self._bphi, self._bpsi, out)
         return out
@@ -1450,10 +1658,12 @@ class ShapeExactMotion(ExactMotion):
     V(u) = -P int k du, so the motion reduces to quadratures as for the partly lit shield
     (ExactMotion's chi representation), with k the shape's closed forms and V by Gauss
     quadrature between its breakpoints.  Attributes and state(t) as ExactMotion's; regime
-    "partly lit" (the quadrature representation).
+    "partly lit" (the quadrature representation) or "across breakpoints" (Chebyshev pieces).
 
-    Supported: the whole nutation inside the shape's range and between two breakpoints of k
-    (where k is analytic), a bounded nutation with theta' or phi' off the steady value, theta
+    Supported: the whole nutation inside the shape's range -- between two breakpoints of k
+    (where k is analytic: the chi series) or across breakpoints (regime "across
+    breakpoints": Chebyshev pieces between the breakpoints' chi, see pieces_kernel) --, a
+    bounded nutation with theta' or phi' off the steady value, theta
     away from 0 and pi about p_hat, P > 0.  Otherwise ValueError naming y0."""
 
     def __init__(self, sc, y0, p_hat, P):
