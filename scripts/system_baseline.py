@@ -133,13 +133,19 @@ def main(path):
 
 
 def cpu_model():
+    """The CPU as numba compiles for it: the model name and LLVM's host CPU (a virtual
+    machine's model name can be as coarse as "AMD EPYC", which spans generations that LLVM
+    compiles to different instructions)."""
+    import llvmlite.binding as ll
+    name = platform.processor()
     try:
         for line in Path("/proc/cpuinfo").read_text().splitlines():
             if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
+                name = line.split(":", 1)[1].strip()
+                break
     except OSError:
         pass
-    return platform.processor()
+    return f"{name} / {ll.get_host_cpu_name()}"
 
 
 if __name__ == "__main__":

@@ -19,7 +19,10 @@ sys.path.insert(0, str(ROOT / "scripts"))
 import system_baseline as B  # noqa: E402
 
 BASELINE = np.load(ROOT / "tests" / "data" / "system_baseline.npz")
-#: the same machine code is expected only from the same numba on the same CPU model
+#: the same machine code is expected only from the same numba on the same CPU model, as LLVM
+#: names it (the file's own record, "AMD EPYC", predates that name and spans CPU generations
+#: that compile differently -- a znver5 machine differs from it in the last bit -- so with this
+#: file the comparison is always the tolerant one)
 SAME_BUILD = (str(BASELINE["_meta/cpu"]) == B.cpu_model()
               and str(BASELINE["_meta/numba"]) == numba.__version__)
 #: keys a case reports now that the former drivers did not
