@@ -280,6 +280,9 @@ _r("shape-exact-piece-map-rate", RX, "L * math.pi * math.sin(math.pi * s) / 4.0"
    "L * math.pi * math.sin(math.pi * s) / 3.9",
    "factor: dchi/dy of the cosine map of a piece of the nutation across breakpoints",
    ["tests/test_shape_exact.py"], "_piece_chi")
+_r("shape-taylor-coefficients-swap", "symtop_gen/models/shape_taylor.py", "[P, a1, a0], w, [lo, hi]",
+   "[P, a0, a1], w, [lo, hi]", "swap: the piece's (a1, a0) into the Taylor kernel's (k1, k0)",
+   ["tests/test_shape_taylor.py"], "fixed_sun_taylor_form")
 _r("exact-theta-rate-sign", RX, "dth = -dxdu * nu / s", "dth = dxdu * nu / s",
    "sign: theta' of the exact solution", [T_EXACT])
 _r("exact-one-root-factor", RX, "den = (1.0 - cn) + rho * (1.0 + cn)", "den = (1.0 - cn) + 1.01 * rho * (1.0 + cn)",
@@ -449,6 +452,7 @@ N_TAYLOR = "tests/test_taylor.py::test_agrees_with_simulate_scaled"
 N_SCALED = "tests/test_scaled.py::test_generated_rhs_is_the_plain_rhs_in_scaled_variables"
 N_JAC = "tests/test_linear_response.py::test_emitted_jacobian_against_finite_differences"
 FIRST = {
+    "shape-taylor-coefficients-swap": ["tests/test_shape_taylor.py::test_a_sunshield_disk_in_taylor_against_its_exact_motion"],
     "shape-exact-piece-map-rate": ["tests/test_shape_exact.py::test_a_nutation_across_a_breakpoint_is_fames_crossing_solution"],
     "shape-parameter-sense": ["tests/test_shape_design.py::test_band_parameter_for_a_period_inverts_the_memo_geometry"],
     "sunline-pressure-exponent": [N_SUNP], "orbit-pressure-scale-exponent": [N_ORBIT],

@@ -87,7 +87,7 @@ class FixedSun(Environment):
         if formulation == "euler" and isinstance(spacecraft, Spacecraft):
             return frozenset(("taylor", "exact", "mean_rates"))
         if formulation == "euler" and _is_shape(spacecraft):
-            return frozenset(("exact",))
+            return frozenset(("taylor", "exact", "mean_rates"))
         return frozenset()
 
 

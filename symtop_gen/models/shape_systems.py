@@ -198,8 +198,14 @@ def _piecewise_euler_system(sc, env, ye0, yq0, head, drift):
     def exact():
         from symtop_gen.models.exact import exact_motion
         return exact_motion(sc, ye0, env.p_hat, env.P)
+    from symtop_gen.models import shape_taylor as ST
+    extras = {"exact": exact,
+              "mean_rates": lambda: ST.fixed_sun_mean_rates(sc, ye0, env.p_hat, env.P)}
+    if blocks[start][2]:              # k linear in u on the start piece: the memo's Taylor kernel
+        extras["taylor"] = lambda order, w: ST.fixed_sun_taylor_form(
+            sc, ye0, env.p_hat, env.P, blocks[start][3], ST.event_names(blocks, start), order, w)
     return System(f"{sc!r} in {env!r}", forms, f"piece_{start}", ye0,
-                  drift=system_drift, extras={"exact": exact},
+                  drift=system_drift, extras=extras,
                   record_segments=True, initial_carry={"last": (ye0[0], ye0[2]),
                                                        "norm_dev": norm_dev},
                   start_report=(ye0, yq0),
