@@ -65,3 +65,20 @@ def test_taylor_refuses_a_shape_off_a_linear_piece():
     y0 = [0.0, math.radians(85.0), 0.0, 0.0, 0.0, SPIN]      # the shield partly lit
     with pytest.raises(ValueError, match="Taylor-coefficient kernels"):
         st.simulate(BANDS, y0, 3600.0, Z, P, propagator=st.Taylor())
+
+
+@pytest.mark.parametrize("orbit", ["circular", "kepler"])
+def test_fame_from_bands_in_the_sun_line_frame_is_fames_taylor_run(orbit):
+    y0 = [0.1, st.FAME_SUN_ANGLE, 0.2, 1e-6, 2e-6, SPIN]
+    te = np.linspace(0.0, 30 * DAY, 31)
+    env = st.SunLine(Z, P, orbit=orbit)
+    a = st.simulate(st.FAME, y0, 30 * DAY, env, t_eval=te, propagator=st.Taylor(tol=1e-15))
+    b = st.simulate(BANDS, y0, 30 * DAY, env, t_eval=te, propagator=st.Taylor(tol=1e-15))
+    c = st.simulate(BANDS, y0, 30 * DAY, env, t_eval=te, propagator=st.DOP853(1e-13, 1e-15))
+    assert a.status == b.status == c.status == 0
+    # the same kernel with the bands' (a1, a0); the mean rates differ (st.FAME's second-order
+    # Sun-line rate, the shape's initial rates), which changes only the round-off: measured
+    # 1.8e-12 (circular) and 1.1e-13 rad (Kepler); against DOP853 7e-10 rad
+    assert np.max(np.abs(a.y - b.y)) < 1e-10
+    assert np.max(np.abs(c.y - b.y)) < 5e-9
+    assert b.drift["axial_rate"] < 1e-13

@@ -132,6 +132,8 @@ class SunLine(Environment):
     def extras(self, spacecraft, formulation):
         if formulation == "euler" and isinstance(spacecraft, Spacecraft):
             return frozenset(("mean_rates", "taylor"))
+        if formulation == "euler" and _is_shape(spacecraft):
+            return frozenset(("taylor",))
         return frozenset()
 
 

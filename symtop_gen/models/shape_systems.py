@@ -350,9 +350,16 @@ def sunline_system(sc, env, y0, formulation, options):
         p = np.concatenate([sc.inertia, env.p_hat, [env.P, THETA_MIN, 2.0], orb, sc.k_params()])
         form = Form("shape", rhs_shape_sunline, p, events=events_shape_sunline,
                     event_names=EVENT_NAMES)
+        from symtop_gen.models import shape_taylor as ST
+        blocks = sc.piece_blocks()
+        j = ST.start_piece(blocks, float(pb[2]))
+        extras = {}
+        if blocks[j][2]:          # k linear in u on the start piece: the memo's Taylor kernel
+            extras["taylor"] = lambda order, w: ST.sunline_taylor_form(
+                sc, y0, env.p_hat, env.P, orb, blocks[j][3], ST.event_names(blocks, j), w)
         return System(f"{sc!r} in {env!r}", {"shape": form}, "shape", y0,
                       time=TimeDependence("analytic"), drift=axial_rate_drift(orb, sc.inertia),
-                      label=f"-sunline-{env.orbit}")
+                      extras=extras, label=f"-sunline-{env.orbit}")
     frame = SunLineFrame(orb)
     ye0, yq0 = GBM.start_state(y0, formulation, frame)
     s_lo, s_hi = GBM.pole_limits(formulation, options.switch_angle)

@@ -98,3 +98,31 @@ def fixed_sun_taylor_form(sc, y0, p_hat, P, block, names, order, w):
               else getattr(GT, name))
     return TaylorForm(kernel, GT.N_ROWS, piece_events_z if z else piece_events, names, p, ys0,
                       w, _to_plain_columns(w))
+
+
+def sunline_taylor_form(sc, y0, p_hat, P, orb, block, names, w):
+    """The Taylor form of the shape's piece ``block`` (piece_blocks, polynomial) in the
+    Sun-line frame: generated taylor_sunline (circular or Kepler orbit, _z for p_hat along Z)
+    with k1 = a1, k0 = a0, on the state of models.sunline.taylor_form (psi' from the constant
+    axial body rate, the true anomaly a state on the Kepler orbit)."""
+    from symtop_gen.generated import sunline as GL
+    from symtop_gen.generated import taylor_sunline as GTS
+    from symtop_gen.models.sunline import N_TP, _plain_columns
+    w = np.asarray(w, dtype=np.float64)
+    y0 = np.asarray(y0, dtype=np.float64)
+    lo, hi, a0, a1 = (float(v) for v in block[:4])
+    s0, inv = np.empty(5), np.empty(6)
+    GL.orbit_state(0.0, orb, s0)
+    GL.invariants_sunline(y0, sc.inertia, s0[2], inv)
+    p = np.concatenate([sc.inertia, p_hat, [P, a1, a0], w, orb[:2], [inv[0]], [lo, hi]])
+    ys0 = np.empty(6)
+    GX.from_plain(0.0, y0, w, ys0)
+    ys0 = ys0[:5]
+    kepler = orb[1] != 0.0
+    if kepler:
+        ys0 = np.append(ys0, GTS.true_anomaly_start(float(orb[2]), float(orb[1])))
+    z = p_hat[0] == p_hat[1] == 0.0
+    name = "taylor_sunline_" + ("kepler" if kepler else "circular") + ("_z" if z else "")
+    to_plain = _plain_columns(GTS.to_plain_kepler if kepler else GTS.to_plain_circular, p[:N_TP])
+    return TaylorForm(getattr(GTS, name), GTS.N_ROWS, piece_events_z if z else piece_events,
+                      names, p, ys0, w, to_plain, rate_rows=(3, 4))
