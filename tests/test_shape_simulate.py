@@ -152,10 +152,10 @@ def test_a_run_leaving_the_range_stops_at_its_end(where, formulation):
 
 
 def test_what_a_shape_does_not_run_is_refused_by_name():
-    # Taylor: only under a fixed Sun in Euler angles (on a piece where k is linear in u)
+    # Taylor: only in Euler angles (on a piece where k is linear in u)
     with pytest.raises(ValueError, match="Taylor cannot run"):
         st.simulate(BANDS, Y0, DAY, Z, P, propagator=st.Taylor(), formulation="quaternion")
     with pytest.raises(ValueError, match="Taylor cannot run"):
-        st.simulate(BANDS, Y0, DAY, st.SunLine(Z, P), propagator=st.Taylor())
+        st.simulate(BANDS, Y0, DAY, st.SunLine(Z, P), propagator=st.Taylor(), formulation="auto")
     with pytest.raises(ValueError, match="Exact cannot run"):
         st.simulate(BANDS, Y0, DAY, Z, P, propagator=st.Exact(), formulation="quaternion")
