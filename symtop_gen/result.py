@@ -19,6 +19,13 @@ crossings      [(t, "partly_lit" | "fully_lit")]: lit / partly-lit boundary cros
 model          the :class:`symtop_gen.Model` that ran (spacecraft and environment)
 propagator     the propagator that ran it (``DOP853(...)``, ``Taylor(...)``, ...)
 formulation    "euler", "quaternion" or "auto"
+choice         why that propagator ran: "given" (``propagator=``), "memo-style options"
+               (rtol, atol, method, ...) or "default: ..." (st.simulate's default rule,
+               :func:`symtop_gen.simulation.default_propagator`)
+accuracy       a default run's accuracy in words (None when a propagator or options were
+               given); a default DOP853 run also ends its message with it.
+               :meth:`SimulationResult.global_error` measures a default run's error where an
+               independent solution is cheap
 =============  ==============================================================================
 
 Some runs add fields of their own (documented where they are made): ``y_quat`` and
@@ -62,6 +69,9 @@ class SimulationResult:
     segments: list = field(default_factory=list)
     n_filled: Optional[np.ndarray] = None
     members: Optional[list] = None
+    choice: Optional[str] = None
+    accuracy: Optional[str] = None
+    _global_error: Any = field(default=None, repr=False, compare=False)
 
     # ------------------------------------------------------------------ ensembles
     @property
@@ -80,6 +90,15 @@ class SimulationResult:
                 raise IndexError(f"i must be 0 for a single run, got {i}")
             return self
         return self.members[int(i)]
+
+    def global_error(self):
+        """(axis, spin phase) error at t_final, rad, of a default run (st.simulate without
+        ``propagator=`` or memo-style options) against an independent solution, where one is
+        cheap: the closed form (st.Exact) of a fixed-Sun symmetric top in Euler angles that
+        started fully lit and crossed no lit / partly-lit boundary.  Axis: the angle between
+        the spin axes; spin phase: |d psi|.  None elsewhere (and for an ensemble: ask its
+        members).  The first call in a process loads the closed form (~1 s); then ~1 ms."""
+        return None if self._global_error is None else self._global_error()
 
     @property
     def success(self):

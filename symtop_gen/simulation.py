@@ -6,7 +6,7 @@ A run is a **model** (a spacecraft in an environment: :class:`~symtop_gen.FixedS
 :class:`~symtop_gen.Exact`) and a **formulation** ("euler", "quaternion", "auto")::
 
     st.simulate(st.FAME, y0, t_end, p_hat, P)                        # the memo's model, DOP853
-    st.simulate(st.FAME, y0, t_end, st.SunLine(p_hat, P, orbit="kepler"))
+    st.simulate(st.FAME, y0, t_end, st.SunLine(p_hat, P, orbit="kepler"))   # Taylor (default)
     st.simulate(st.FAME, y0, t_end, p_hat, P, propagator=st.Taylor(tol=1e-15))
     st.simulate(st.FAME, y0s, t_end, p_hat, Ps)                      # an ensemble: y0s (N, 6)
 
@@ -14,6 +14,8 @@ Every run returns a :class:`~symtop_gen.SimulationResult`.  The older entry poin
 (``simulate_many``, ``simulate_scaled``, ``simulate_taylor``, ``simulate_sunline``,
 ``simulate_general``, ``simulate_fields``) are kept below as documented aliases of this call.
 """
+import math
+
 import numpy as np
 
 from symtop_gen.models.model import Environment, FixedSun, Model, PressureFields, SunLine, as_model
@@ -21,6 +23,81 @@ from symtop_gen.models.spacecraft import Spacecraft, check_pressure, check_unit_
 from symtop_gen.propagation import DOP853, FORMULATIONS, Propagator, SciPy, Taylor
 
 METHODS = ("compiled", "scipy")
+
+#: tolerance of the default Taylor propagator on the Sun line: Taylor()'s own, machine epsilon
+#: (order 20).  Measured over a sidereal year for FAME against Taylor(tol=1e-18)
+#: (docs/background/integrators.md, "The default propagator"): axis 1.3e-11 rad, spin phase
+#: 8.7e-11 rad on the circular orbit, 1.2e-11 / 8.7e-11 rad on the Kepler orbit.
+DEFAULT_TAYLOR_TOL = 2.0 ** -52
+#: the default DOP853's tolerances (those of the memo-style call)
+DEFAULT_RTOL, DEFAULT_ATOL = 1e-10, 1e-12
+#: where the default rule and the accuracy of the defaults are documented
+DEFAULTS_DOC = "docs/background/integrators.md, 'The default propagator'"
+
+
+def default_propagator(models, formulation):
+    """The propagator st.simulate runs when given neither ``propagator`` nor a memo-style
+    option, and why: ``(propagator, reason)``.
+
+    The rule: Taylor(tol=DEFAULT_TAYLOR_TOL) for a model in the Sun-line frame whose System
+    brings Taylor kernels (a Spacecraft, formulation "euler"; for an ensemble: every member),
+    where the DOP853 default would stop at the same partly-lit boundary; else DOP853(rtol=1e-10,
+    atol=1e-12, partly_lit="continue"), the memo-style default: the fixed Sun (whose default
+    runs on through the partly lit shield, where Taylor stops), pressure fields, general bodies,
+    shapes of bands and the quaternion formulations."""
+    models = list(models) if isinstance(models, (list, tuple)) else [models]
+    if models and all(isinstance(m.environment, SunLine) and "taylor" in m.extras(formulation)
+                      for m in models):
+        return (Taylor(tol=DEFAULT_TAYLOR_TOL),
+                "default: Taylor on the Sun line (its System brings Taylor kernels; see "
+                f"{DEFAULTS_DOC})")
+    return (_legacy_propagator(None, None, None, None, None, None),
+            "default: DOP853 (no Taylor form for this model that runs the whole request; see "
+            f"{DEFAULTS_DOC})")
+
+
+def _spin_axis(y):
+    """The body z axis in reference components (memo eq. (10), third row)."""
+    f, t = float(y[0]), float(y[1])
+    return np.array([math.sin(t) * math.sin(f), -math.sin(t) * math.cos(f), math.cos(t)])
+
+
+def closed_form_error(model, y0, res):
+    """(axis, spin phase) error of ``res`` at its t_final against the closed form (st.Exact),
+    rad: the angle between the spin axes and |d psi|; None where the closed form is not the
+    model that ran (not the fixed-Sun symmetric top in Euler angles, a partly lit start or a
+    lit / partly-lit crossing) or does not cover the state."""
+    from symtop_gen.models.system import Options
+    if res.crossings or res.formulation != "euler" or not isinstance(model.environment, FixedSun):
+        return None
+    if "exact" not in model.extras("euler") or not np.all(np.isfinite(res.y_final)):
+        return None
+    try:
+        system = model.system(y0, "euler", Options())
+        if system.first.name != "fully_lit" or "exact" not in system.extras:
+            return None
+        y_ex = system.extras["exact"]().state(np.array([float(res.t_final)]))[:, 0]
+    except (ValueError, ArithmeticError, RuntimeError):
+        return None
+    if not np.all(np.isfinite(y_ex)):
+        return None
+    axis = float(np.linalg.norm(np.cross(_spin_axis(res.y_final), _spin_axis(y_ex))))
+    return axis, abs(float(res.y_final[2] - y_ex[2]))
+
+
+def dop853_default_accuracy():
+    """(long, short) statements of what a default DOP853 result holds: that DOP853 controls the
+    local error only, with the figures measured for FAME (docs).  The result's global_error()
+    measures its error against the closed form where that is the model that ran."""
+    head = f"default DOP853(rtol={DEFAULT_RTOL:g}, atol={DEFAULT_ATOL:g})"
+    long = (f"{head} controls each step's local error only and does not estimate the global "
+            "error, which grows with the span (measured for FAME over 365 days: fixed Sun, "
+            "phi 3.5e-6, theta 5.2e-7, psi 2.1e-5 rad; Sun line, axis 2.0e-6 rad, spin phase "
+            f"1.6e-5 rad; {DEFAULTS_DOC}); res.global_error() measures it against the closed "
+            "form on the fixed Sun while fully lit; pass propagator= for a stated accuracy")
+    short = (f"{head}: local error control only, global error not estimated (FAME, 365 days: "
+             "axis ~2e-6 rad, spin phase ~2e-5 rad; see .accuracy)")
+    return long, short
 
 
 def _legacy_propagator(rtol, atol, method, max_steps, partly_lit, switch_angle):
@@ -118,8 +195,13 @@ def simulate(model, y0, t_end, p_hat=None, P=None, rtol=None, atol=None, t_eval=
                 p_hat (N, 3) and P (N,)
     t_end       end time, s, > t0
     t_eval      strictly increasing output times in [t0, t_end], or None (start and end)
-    propagator  DOP853() (default), Taylor(), SciPy() or Exact(); a propagator that cannot run
-                the model says which can
+    propagator  DOP853(), Taylor(), SciPy() or Exact(); a propagator that cannot run the model
+                says which can.  Default (neither propagator nor a memo-style option):
+                Taylor() (tol machine epsilon) in the Sun-line frame (a Spacecraft, Euler
+                angles), else DOP853(rtol=1e-10, atol=1e-12) (:func:`default_propagator`); the
+                result says which ran and why (``choice``) and what accuracy it holds
+                (``accuracy``; a default DOP853 run also at the end of its message;
+                ``global_error()`` where the closed form is the model that ran)
     formulation "euler" (default), "quaternion" or "auto" (Euler angles, quaternions near the
                 poles)
     progress    a progress bar over the members of an ensemble
@@ -135,8 +217,12 @@ def simulate(model, y0, t_end, p_hat=None, P=None, rtol=None, atol=None, t_eval=
                    (model[0] if model else None))
     legacy = dict(rtol=rtol, atol=atol, method=method, max_steps=max_steps,
                   partly_lit=partly_lit)
+    choice = None
     if propagator is None:
-        propagator = _legacy_propagator(rtol, atol, method, max_steps, partly_lit, switch_angle)
+        if any(v is not None for v in legacy.values()) or switch_angle is not None:
+            propagator = _legacy_propagator(rtol, atol, method, max_steps, partly_lit,
+                                            switch_angle)
+            choice = "memo-style options"
     else:
         if not isinstance(propagator, Propagator):
             raise TypeError("propagator must be DOP853(...), Taylor(...), SciPy(...) or "
@@ -147,6 +233,7 @@ def simulate(model, y0, t_end, p_hat=None, P=None, rtol=None, atol=None, t_eval=
         if given:
             raise ValueError(f"{given[0]}: set it on the propagator (e.g. DOP853({given[0]}=...)),"
                              " not beside it")
+        choice = "given"
     if formulation not in FORMULATIONS:
         raise ValueError(f"formulation must be one of {FORMULATIONS}, got {formulation!r}")
     if not isinstance(progress, (bool, np.bool_)):
@@ -160,23 +247,45 @@ def simulate(model, y0, t_end, p_hat=None, P=None, rtol=None, atol=None, t_eval=
             raise ValueError(f"y0s must have shape (N, 6) (or (N, 7) for quaternion states) "
                              f"with N >= 1, got {y.shape}")
         models = _members(model, p_hat, P, y.shape[0])
+        if propagator is None:
+            propagator, choice = default_propagator(models, formulation)
         res = propagator.propagate_many(models, y, t_end, t_eval, formulation, bool(progress))
-        for m, r in zip(models, res.members):
-            _label(r, m, propagator, formulation)
+        for m, r, yi in zip(models, res.members, y):
+            _label(r, m, propagator, formulation, choice, yi)
+        res.message = [r.message for r in res.members]
+        if choice is not None and choice.startswith("default"):
+            res.accuracy = [r.accuracy for r in res.members]
         return _label(res, models[0] if len({id(m) for m in models}) == 1 else models,
-                      propagator, formulation)
+                      propagator, formulation, choice, None)
     if isinstance(model, (list, tuple)):
         raise ValueError("model: a list of models needs y0 of shape (N, 6), one row per member")
     if y.shape == (7,) and formulation == "euler":
         raise ValueError("y0: a quaternion state (shape (7,)) needs formulation 'quaternion' or "
                          "'auto'")
     m = as_model(model, p_hat, P)
+    if propagator is None:
+        propagator, choice = default_propagator(m, formulation)
     return _label(propagator.propagate(m, y0, t_end, t_eval, formulation), m, propagator,
-                  formulation)
+                  formulation, choice, y)
 
 
-def _label(res, model, propagator, formulation):
+def _label(res, model, propagator, formulation, choice, y0):
+    """Record what ran and why (res.choice).  A default run says what accuracy it holds
+    (res.accuracy); a default DOP853 run also at the end of its message.  y0: None for the
+    ensemble's own result (its members carry the statements)."""
     res.model, res.propagator, res.formulation = model, propagator, formulation
+    res.choice = choice
+    if choice is None or not choice.startswith("default") or y0 is None:
+        return res
+    if isinstance(propagator, Taylor):
+        res.accuracy = (f"default Taylor(tol={DEFAULT_TAYLOR_TOL:.3g}): local error per step at "
+                        "machine precision (measured for FAME over a sidereal year on the Sun "
+                        f"line: axis 1.3e-11 rad, spin phase 8.7e-11 rad; {DEFAULTS_DOC})")
+    else:
+        res.accuracy, short = dop853_default_accuracy()
+        res.message = f"{res.message}; {short}"
+    y0 = np.array(y0, dtype=np.float64)
+    res._global_error = lambda: closed_form_error(model, y0, res)
     return res
 
 
@@ -249,6 +358,6 @@ def simulate_fields(sc, y0, t_end, fields, t0=0.0, rtol=1e-10, atol=1e-12, t_eva
                     propagator=DOP853(rtol, atol, max_steps))
 
 
-__all__ = ["simulate", "simulate_many", "simulate_scaled", "simulate_taylor",
+__all__ = ["simulate", "default_propagator", "simulate_many", "simulate_scaled", "simulate_taylor",
            "simulate_sunline", "simulate_general", "simulate_fields", "Model", "FixedSun",
            "SunLine", "PressureFields"]

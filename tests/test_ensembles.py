@@ -12,7 +12,9 @@ import symtop_gen as st
 
 
 def _same(a, b):
-    assert a.status == b.status and a.stop_reason == b.stop_reason and a.message == b.message
+    """b may be a default run: its message adds the accuracy it holds at the end."""
+    assert a.status == b.status and a.stop_reason == b.stop_reason
+    assert b.message.split("; default DOP853")[0] == a.message
     assert a.n_steps == b.n_steps and a.n_rhs == b.n_rhs
     assert a.t_final == b.t_final
     np.testing.assert_array_equal(a.y_final, b.y_final)

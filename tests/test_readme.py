@@ -70,7 +70,8 @@ def _design_inversion(ns, out):               # a 20-day period needs alpha ~74.
 
 def _partly_lit(ns, out):                     # gd = 34.46 deg, 80.9 % lit; 8 crossings at ...
     assert round(math.degrees(ns["gd"]), 2) == 34.46 and round(100 * ns["lit"], 1) == 80.9
-    assert ns["r"].message == "reached t_end=3600.0; crossed the lit / partly-lit boundary 8 times"
+    assert ns["r"].message.startswith("reached t_end=3600.0; crossed the lit / partly-lit "
+                                      "boundary 8 times; default DOP853(rtol=1e-10, atol=1e-12)")
     (t0, k0), (t1, k1) = ns["r"].crossings[:2]
     trunc = lambda x, d: math.floor(x * 10 ** d) / 10 ** d   # noqa: E731  (the page's "8.8434...")
     assert (trunc(t0, 4), k0, trunc(t1, 2), k1) == (8.8434, "partly_lit", 839.07, "fully_lit")

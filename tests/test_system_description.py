@@ -166,9 +166,12 @@ def test_ensembles_of_every_model_are_their_single_runs(fields, which, monkeypat
     monkeypatch.setattr(ensemble, "integrate_many",
                         lambda *a, **k: calls.append(1) or real(*a, **k))
     te = np.linspace(0.0, 0.3 * DAY, 7)
-    ens = st.simulate(st.FAME, y0s, 0.3 * DAY, env, t_eval=te, formulation=form)
+    # DOP853 named: the Sun line's default is Taylor, which runs members one by one
+    ens = st.simulate(st.FAME, y0s, 0.3 * DAY, env, t_eval=te, formulation=form,
+                      propagator=st.DOP853())
     for i in range(3):
-        one = st.simulate(st.FAME, y0s[i], 0.3 * DAY, env, t_eval=te, formulation=form)
+        one = st.simulate(st.FAME, y0s[i], 0.3 * DAY, env, t_eval=te, formulation=form,
+                          propagator=st.DOP853())
         np.testing.assert_array_equal(ens.y[i], one.y)
         assert ens.member(i).drift == one.drift
     # Euler forms run in one parallel call; the quaternion form tracks angle branches through
