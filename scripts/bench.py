@@ -47,6 +47,11 @@ physics (written there, not from derive/), each side's fastest setting meeting t
 grade (365 d, axis <= 1e-9 rad, phase <= 1e-8 rad) and the engineering grade (30 d, 1e-10),
 against heyoka in long double; heyoka's JIT in its own column.  Skipped without heyoka.
 
+Partly lit shield (scripts/bench_partly_lit.py; alone: --partly-lit): DOP853 on the fixed-Sun
+top with the shield partly lit all along (FAME with alpha = 30 deg at the 35 deg Sun angle)
+against heyoka.py on its own model (the surface integral over the lit arc, written there), the
+same two grades against heyoka in long double.  Skipped without heyoka.
+
 Cold start: what a new process costs before its first result, each in fresh subprocesses
 (median of 5 wall times, the specialised cores already in the disk cache, plus one run with an
 empty SYMTOP_GEN_CACHE_DIR and NUMBA_CACHE_DIR): `import symtop_gen` + a first 30-day
@@ -54,7 +59,7 @@ st.simulate, the same with st.simulate_taylor, and `symtop simulate --config run
 --out x.npz`.
 
 Usage: scripts/bench.py [--quick] [--out build/bench.md] [--no-heyoka] [--ensemble N] [--astrometry]
-                        [--exact] [--cold-start] [--sunline]
+                        [--exact] [--cold-start] [--sunline] [--partly-lit]
 --quick: tiny spans, one run each, a small ensemble, no heyoka (a smoke run).
 --astrometry: only the astrometry comparison (and its reference), about a minute.
 --exact: only the exact-solution section, about a minute.
@@ -729,6 +734,13 @@ def sunline_section(hy, quick=False):
     return bench_sunline.section(hy, quick)
 
 
+def partly_lit_section(hy, quick=False):
+    """Report lines of scripts/bench_partly_lit.py (DOP853 vs heyoka.py, partly lit shield)."""
+    sys.path.insert(0, str(ROOT / "scripts"))
+    import bench_partly_lit
+    return bench_partly_lit.section(hy, quick)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true", help="tiny spans, one run each (smoke run)")
@@ -748,22 +760,28 @@ def main(argv=None):
     ap.add_argument("--sunline", action="store_true",
                     help="only the Sun-line comparison (st.Taylor vs heyoka.py, circular and "
                     "Kepler orbits, two grades), ~10 min")
+    ap.add_argument("--partly-lit", action="store_true",
+                    help="only the partly-lit comparison (DOP853 vs heyoka.py, fixed Sun, "
+                    "the shield partly lit, two grades), ~10 min")
     a = ap.parse_args(argv)
-    if a.sunline:
+    for flag, name, section in ((a.sunline, "sunline", sunline_section),
+                                (a.partly_lit, "partly-lit", partly_lit_section)):
+        if not flag:
+            continue
         hy = None
         if not (a.quick or a.no_heyoka):
             try:
                 import heyoka as hy
             except ImportError:
-                log("heyoka not importable: the Sun-line comparison is skipped "
+                log(f"heyoka not importable: the --{name} comparison is skipped "
                     "(pip install -e \".[bench]\")")
-        text = "\n".join(["# `scripts/bench.py --sunline`", "", f"Machine: {machine()}.  Date: "
+        text = "\n".join([f"# `scripts/bench.py --{name}`", "", f"Machine: {machine()}.  Date: "
                           f"{time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}.", ""]
-                         + sunline_section(hy, a.quick)
+                         + section(hy, a.quick)
                          + [f"Load average at the end: {os.getloadavg()[0]:.2f}."])
         print(text)
         out = Path(a.out if a.out != str(ROOT / "build" / "bench.md")
-                   else ROOT / "build" / "bench_sunline.md")
+                   else ROOT / "build" / f"bench_{name.replace('-', '_')}.md")
         out.parent.mkdir(parents=True, exist_ok=True)
         out.write_text(text)
         return 0
@@ -1059,6 +1077,7 @@ def main(argv=None):
     L += linear_response_section(quick)
     L += shapes_section(quick)
     L += sunline_section(hy, quick)
+    L += partly_lit_section(hy, quick)
     if not quick:
         L += cold_start()
     L.append("One-off costs: building the derivation's expressions in SymPy "
