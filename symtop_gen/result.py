@@ -98,7 +98,11 @@ class SimulationResult:
         started fully lit and crossed no lit / partly-lit boundary.  Axis: the angle between
         the spin axes; spin phase: |d psi|.  None elsewhere (and for an ensemble: ask its
         members).  The first call in a process loads the closed form (~1 s); then ~1 ms."""
-        return None if self._global_error is None else self._global_error()
+        if self._global_error is None:
+            return None
+        from symtop_gen.simulation import closed_form_error
+        model, y0 = self._global_error
+        return closed_form_error(model, y0, self)
 
     @property
     def success(self):

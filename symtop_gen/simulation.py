@@ -284,8 +284,7 @@ def _label(res, model, propagator, formulation, choice, y0):
     else:
         res.accuracy, short = dop853_default_accuracy()
         res.message = f"{res.message}; {short}"
-    y0 = np.array(y0, dtype=np.float64)
-    res._global_error = lambda: closed_form_error(model, y0, res)
+    res._global_error = (model, np.array(y0, dtype=np.float64))    # for res.global_error()
     return res
 
 

@@ -3,6 +3,7 @@ what the result records about the choice (choice, accuracy, message), and the ac
 default holds, against references not run by the default itself (DOP853 on the detrended state
 at rtol 1e-14, the closed form).  Correctness only, no timings."""
 import math
+import pickle
 
 import numpy as np
 import pytest
@@ -97,6 +98,7 @@ def test_fixed_sun_default_is_dop853_bit_for_bit_with_a_closed_form_error(fame):
     assert ax == pytest.approx(axis_error(r.y_final, x.y_final), rel=1e-6, abs=1e-15)
     assert ph == pytest.approx(abs(r.y_final[2] - x.y_final[2]), rel=1e-6, abs=1e-15)
     assert 1e-12 < ax < 1e-7 and 1e-12 < ph < 1e-7
+    assert pickle.loads(pickle.dumps(r)).global_error() == (ax, ph)     # the result pickles
 
 
 def test_default_dop853_through_the_partly_lit_shield_says_local_error_only(fame):
