@@ -172,9 +172,9 @@ def heyoka_angles(ta, T, w=None):
 
 
 def mean_rates():
-    """(W_phi, W_psi), rad/s: phi and psi after one day of DOP853 at rtol 1e-12, over the day.
-    (DOP853(state="scaled") has no default mean rates for a partly lit start: its default is
-    the fully lit eq. 57.)  Both sides detrend with these."""
+    """(W_phi, W_psi), rad/s: phi and psi after one day of DOP853 at rtol 1e-12, over the day
+    (closer to the mean than DOP853(state="scaled")'s default for a partly lit start, y0's
+    phi').  Both sides detrend with these."""
     r = st.simulate(SC, Y0, DAY, P_HAT, P, propagator=st.DOP853(1e-12, 1e-14))
     return (float((r.y_final[0] - Y0[0]) / DAY), float((r.y_final[2] - Y0[2]) / DAY))
 

@@ -324,7 +324,8 @@ class DOP853(_RungeKutta):
                angles (phi and psi) taken out, for long accurate runs, in any model with Euler
                angles (the fixed-Sun top's emitted form derive/scaled_state.py, else the generic
                one of symtop_gen.propagators.detrend); mean_rates = (W_phi, W_psi) rad/s,
-               default the model's (fixed Sun: memo eq. (57) and the axial integral)
+               default the model's (fixed Sun: memo eq. (57) and the axial integral; y0's phi'
+               where eq. (57) does not hold: a diffuse shield, a partly lit start)
     switch_angle  formulation "auto": distance from the poles (rad, [1e-3, pi/4]) at which
                the Euler angles hand over to quaternions
 

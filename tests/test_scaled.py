@@ -66,6 +66,20 @@ def test_event_stops_partly_lit(fame):
     assert abs(b.t_final - a.t_final) < 1e-6
 
 
+def test_partly_lit_start_detrends_with_the_initial_rates(fame):
+    """A start with the shield partly lit (alpha = 30 deg at the 35 deg Sun angle): eq. (57)
+    does not hold there, so the default mean rates take y0's phi' (it used to raise); the
+    scaled run agrees with the plain one at rtol 1e-13 (measured over 6 h: 5e-12 rad)."""
+    sc, y0, p, P, w = fame
+    sc2 = sc.replace(alpha=math.radians(30.0))
+    a = st.simulate(sc2, y0, 6 * 3600.0, p, P, propagator=st.DOP853(1e-13, 1e-15))
+    b = st.simulate(sc2, y0, 6 * 3600.0, p, P, propagator=st.DOP853(1e-12, 1e-14,
+                                                                    state="scaled"))
+    assert a.status == b.status == 0 and a.crossings == b.crossings == []
+    assert b.mean_rates == (0.0, pytest.approx(w, rel=1e-3))
+    np.testing.assert_allclose(b.y_final[:3], a.y_final[:3], rtol=0, atol=1e-8)
+
+
 @pytest.mark.parametrize("kw,match", [
     (dict(mean_rates=(1.0,)), "mean_rates must be"),
     (dict(mean_rates=(float("nan"), 1.0)), "W_phi"),

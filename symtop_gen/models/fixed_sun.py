@@ -65,7 +65,8 @@ def system(sc, env, y0, options):
         return _drift(sc, start_state.y, end_state.y, P, p_hat)
 
     extras = {"exact": lambda: _exact_motion(sc, y0, p_hat, P),
-              "mean_rates": lambda: _default_mean_rates(sc, y0, p_hat, P)}
+              "mean_rates": lambda: _default_mean_rates(sc, y0, p_hat, P,
+                                                        start == "fully_lit")}
     if start == "fully_lit":
         extras["taylor"] = lambda order, w: _taylor_form(sc, y0, p_hat, P, order, w)
     return System(f"symmetric top in {env!r}", forms, start, y0, drift=drift, extras=extras,
@@ -79,9 +80,9 @@ def _detrended(sc, p_hat, P):
     return build
 
 
-def _default_mean_rates(sc, y0, p_hat, P):
+def _default_mean_rates(sc, y0, p_hat, P, fully_lit):
     from symtop_gen.models.scaled import default_mean_rates
-    return default_mean_rates(sc, y0, p_hat, P)
+    return default_mean_rates(sc, y0, p_hat, P, fully_lit)
 
 
 def _taylor_form(sc, y0, p_hat, P, order, w):

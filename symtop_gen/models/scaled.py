@@ -36,11 +36,11 @@ def scaled_events(t, y, p, out):
     out[2] -= THETA_MIN
 
 
-def default_mean_rates(sc, y0, p_hat, P):
-    """(W_phi, W_psi), rad/s: eq. (57) at y0 (specular, P > 0, else y0's phi') and the axial
-    integral's spin rate."""
+def default_mean_rates(sc, y0, p_hat, P, fully_lit=True):
+    """(W_phi, W_psi), rad/s: eq. (57) at y0 (specular, P > 0, the shield fully lit at y0;
+    else y0's phi') and the axial integral's spin rate."""
     w_phi = float(y0[3])
-    if P > 0 and not (sc.diffuse_cone or sc.diffuse_top) and y0[5] != 0.0:
+    if fully_lit and P > 0 and not (sc.diffuse_cone or sc.diffuse_top) and y0[5] != 0.0:
         w_phi = precession_rate(sc, y0[1], y0[5], p_hat, P, phi=y0[0])
     w_psi = float(GX.spin_mean_rate(float(y0[1]), float(invariants(sc, y0)[0]), w_phi))
     return w_phi, w_psi
