@@ -98,8 +98,9 @@ def _catalogue():
         ("FAME, fixed Sun, Taylor", _fixed(propagator=st.Taylor())),
         ("FAME, fixed Sun, exact solution", _fixed(propagator=st.Exact())),
         ("FAME, fixed Sun, parallel ensemble", _ensemble),
-        ("FAME, Sun line, circular orbit", _sunline("circular")),
-        ("FAME, Sun line, Kepler orbit", _sunline("kepler")),
+        # DOP853 named: st.simulate's default on the Sun line is Taylor (the rows below)
+        ("FAME, Sun line, circular orbit", _sunline("circular", propagator=st.DOP853())),
+        ("FAME, Sun line, Kepler orbit", _sunline("kepler", propagator=st.DOP853())),
         ("FAME, Sun line, quaternions", _sunline("circular", formulation="quaternion")),
         ("FAME, Sun line, circular orbit, Taylor", _sunline("circular", propagator=st.Taylor())),
         ("FAME, Sun line, Kepler orbit, Taylor", _sunline("kepler", propagator=st.Taylor())),

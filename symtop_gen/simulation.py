@@ -51,9 +51,14 @@ def default_propagator(models, formulation):
         return (Taylor(tol=DEFAULT_TAYLOR_TOL),
                 "default: Taylor on the Sun line (its System brings Taylor kernels; see "
                 f"{DEFAULTS_DOC})")
+    if models and all(isinstance(m.environment, FixedSun) and "taylor" in m.extras(formulation)
+                      for m in models):
+        why = ("the fixed Sun: DOP853 runs on through a partly lit shield, where Taylor "
+               "stops")
+    else:
+        why = "no Taylor form for this model and formulation"
     return (_legacy_propagator(None, None, None, None, None, None),
-            "default: DOP853 (no Taylor form for this model that runs the whole request; see "
-            f"{DEFAULTS_DOC})")
+            f"default: DOP853 ({why}; see {DEFAULTS_DOC})")
 
 
 def _spin_axis(y):
