@@ -145,3 +145,16 @@ def test_sunline_default_ensemble_is_member_by_member_taylor(fame):
         one = st.simulate(sc, y0s[i], 0.2 * DAY, env, t_eval=te)
         np.testing.assert_array_equal(ens.member(i).y, one.y)
         assert ens.member(i).accuracy == one.accuracy == ens.accuracy[i]
+
+
+def test_a_shape_defaults_to_dop853_which_runs_through_its_breakpoints():
+    # a shape's Taylor form holds on one piece of k(u) and stops at a breakpoint: the default
+    # stays DOP853, which restarts there and runs on
+    from symtop_gen.models.shape import from_spacecraft
+    bands = from_spacecraft(st.FAME)
+    spin = 2 * math.pi / st.FAME_SPIN_PERIOD
+    y0 = [0.0, st.FAME.alpha - 0.002, 0.0, 0.0, 2e-5, spin]     # nutating across a breakpoint
+    for env in (st.FixedSun(Z, P), st.SunLine(Z, P)):
+        r = st.simulate(bands, y0, 3600.0, env)
+        assert isinstance(r.propagator, st.DOP853) and r.choice.startswith("default: DOP853")
+        assert r.status == 0 and r.t_final == 3600.0
