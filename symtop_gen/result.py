@@ -100,9 +100,8 @@ class SimulationResult:
         members).  The first call in a process loads the closed form (~1 s); then ~1 ms."""
         if self._global_error is None:
             return None
-        from symtop_gen.simulation import closed_form_error
-        model, y0 = self._global_error
-        return closed_form_error(model, y0, self)
+        error_of, model, y0 = self._global_error      # simulation.closed_form_error
+        return error_of(model, y0, self)
 
     @property
     def success(self):

@@ -291,7 +291,9 @@ def _label(res, model, propagator, formulation, choice, y0):
     else:
         res.accuracy, short = dop853_default_accuracy()
         res.message = f"{res.message}; {short}"
-    res._global_error = (model, np.array(y0, dtype=np.float64))    # for res.global_error()
+    # for res.global_error(): the function travels with the result (the result layer imports
+    # no model or simulation code); module-level, so the result still pickles
+    res._global_error = (closed_form_error, model, np.array(y0, dtype=np.float64))
     return res
 
 
