@@ -30,9 +30,15 @@ the fused, psi-free accelerations of derive.codegen.fused_accelerations in the s
    div      a / b                               (a^[k] - sum_{j=1..k} b^[j] q^[k-j]) / b^[0]
    sincos   (sin a, cos a)                      s^[k] = sum_{j=1..k} j a^[j] c^[k-j] / k,
                                                 c^[k] = -sum_{j=1..k} j a^[j] s^[k-j] / k
+   sqrt     sqrt(a)                             (a^[k] - sum_{j=1..k-1} s^[j] s^[k-j]) / (2 s^[0])
+   asin     asin(a), b = sqrt(1 - a^2)          from w' b = a':
+                                                (a^[k] - sum_{j=1..k-1} j w^[j] b^[k-j] / k) / b^[0]
+   atan     atan(a), b = 1 + a^2                the same recurrence
    ======== =================================== =========================================
 
-   (integer powers are products and squares; a quotient by a monomial is one ``div``).
+   (integer powers are products and squares, half-integer ones powers of a ``sqrt``; a quotient
+   by a monomial is one ``div``; acos(a) = pi/2 - asin(a) is a ``lin`` of an ``asin``.  sqrt and
+   the inverse functions serve the partly lit torque, derive/taylor_partly_lit.py.)
 
 ``module_taylor_scaled`` emits the recurrences as one numba kernel (generated/taylor_scaled.py):
 an outer loop over the order, straight-line code per operation, inner loops only for the
@@ -251,12 +257,21 @@ class Decomposition:
             return self._mul(e)
         if e.is_Pow:
             b, n = e.as_base_exp()
-            if n.is_Integer:
+            if n.is_Integer or (n.is_Rational and n.q == 2):
                 return self._mul(e)
             raise NotImplementedError(f"power {e}")
         if isinstance(e, (sp.sin, sp.cos)):
             s, c = self._new("sincos", (self.handle(e.args[0]),), 2)
             return s if isinstance(e, sp.sin) else c
+        if isinstance(e, (sp.asin, sp.acos)):
+            a = self.handle(e.args[0])
+            # w = asin(a): w' sqrt(1 - a^2) = a'; acos(a) = pi/2 - asin(a)
+            w = self._new("asin", (a, self.sqrt(self.lin(self.const(1), [(-1, self.product(a, a))]))))
+            return w if isinstance(e, sp.asin) else self.lin(self.const(sp.pi / 2), [(-1, w)])
+        if isinstance(e, sp.atan):
+            a = self.handle(e.args[0])
+            # w = atan(a): w' (1 + a^2) = a'
+            return self._new("atan", (a, self.lin(self.const(1), [(1, self.product(a, a))])))
         raise NotImplementedError(f"no recurrence for {e.func}: {e}")
 
     def _split(self, e):
@@ -301,6 +316,14 @@ class Decomposition:
         a, b = sorted((a, b), key=repr)
         return self._new("mul", (a, b))
 
+    def sqrt(self, h):
+        """sqrt(h) of a series handle h."""
+        if h[0] == "const":
+            return self.const(sp.sqrt(self.consts[h[1]]))
+        if h == ("zero",):
+            return h
+        return self._new("sqrt", (h,))
+
     def power(self, h, n):
         """h^n, n >= 1, by squaring."""
         if n == 1:
@@ -314,9 +337,12 @@ class Decomposition:
         num, den = [], []
         for f in sp.Mul.make_args(rest):
             b, n = f.as_base_exp()
-            if not n.is_Integer:
+            if n.is_Integer:
+                (num if n > 0 else den).append((self.handle(b), abs(int(n))))
+            elif n.is_Rational and n.q == 2:      # b^(m/2) = sqrt(b)^m
+                (num if n > 0 else den).append((self.sqrt(self.handle(b)), abs(int(n.p))))
+            else:
                 raise NotImplementedError(f"power {f}")
-            (num if n > 0 else den).append((self.handle(b), abs(int(n))))
 
         def prod(fs):
             hs = [self.power(h, n) for h, n in sorted(fs, key=repr)]
@@ -468,6 +494,13 @@ class TaylorKernel:
                 s_, c_ = rows
                 return [f"    R{s_}[0] = math.sin({val(args[0], 0)})",
                         f"    R{c_}[0] = math.cos({val(args[0], 0)})"]
+            if kind == "sqrt":
+                return [f"    R{r}[0] = math.sqrt({val(args[0], 0)})",
+                        f"    _i{r} = 0.5/R{r}[0]"]
+            if kind in ("asin", "atan"):
+                a, b = args
+                return [f"    R{r}[0] = math.{kind}({val(a, 0)})",
+                        f"    _i{r} = 1.0/R{b[1]}[0]"]
             raise AssertionError(kind)
 
         # order k >= 1: operations scheduled by level (an operation's level is one more than
@@ -530,6 +563,22 @@ class TaylorKernel:
                         else:
                             L += [ind + f"R{rows[0]}[k] = a{rows[0]}*rk",
                                   ind + f"R{rows[1]}[k] = a{rows[1]}*rk"]
+                # sqrt and the inverse functions: sums over j = 1..k-1 of their own series
+                for kind, args, rows in group:
+                    r = rows[0]
+                    if kind == "sqrt":
+                        # s = sqrt(a): s^[k] = (a^[k] - sum_{j=1..k-1} s^[j] s^[k-j]) / (2 s^[0])
+                        L += [ind + f"a{r} = R{args[0][1]}[k]",
+                              ind + "for j in range(1, k):",
+                              ind + f"    a{r} -= R{r}[j]*R{r}[k - j]",
+                              ind + f"R{r}[k] = a{r}*_i{r}"]
+                    elif kind in ("asin", "atan"):
+                        # w' b = a': w^[k] = (a^[k] - sum_{j=1..k-1} j w^[j] b^[k-j] / k) / b^[0]
+                        a, b = args
+                        L += [ind + f"a{r} = 0.0",
+                              ind + "for j in range(1, k):",
+                              ind + f"    a{r} += j*R{r}[j]*R{b[1]}[k - j]",
+                              ind + f"R{r}[k] = (R{a[1]}[k] - a{r}*rk)*_i{r}"]
                 for kind, args, rows in group:
                     if kind == "lin":
                         L.append(ind + lin_code(args, rows[0], "k"))

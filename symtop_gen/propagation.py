@@ -412,17 +412,27 @@ class Taylor(Propagator):
     tol        local tolerance, in TOL_RANGE (sets the order ceil(-ln(tol)/2 + 1))
     mean_rates (W_phi, W_psi), rad/s, as DOP853(state="scaled")
     time_unit  s, > 0: the time unit of the step-size norm
-    max_steps  integer >= 1
+    max_steps  integer >= 1 (all segments together)
+    partly_lit "continue" (default) or "stop", as DOP853's
 
-    Runs any System that brings Taylor-coefficient kernels (the extra "taylor"): the symmetric
-    top in Euler angles with the shield fully lit (the run stops where it is not) under a fixed
-    Sun, and in the Sun-line frame on the circular and the Kepler orbit.
+    Runs any System that brings Taylor-coefficient kernels (the extra "taylor", or "taylor_forms"
+    for several forms): the symmetric top in Euler angles under a fixed Sun, and in the Sun-line
+    frame on the circular and the Kepler orbit (fully lit: the run stops where it is not).
+    Under a fixed Sun along the reference Z axis (p_X = p_Y = 0, P > 0) with partly_lit
+    "continue", the run goes through the lit / partly-lit boundary (Sun angle = alpha) as
+    DOP853's does: the crossing is located on the step polynomial to 1e-12 max(1, |t|) s and
+    reported in ``crossings`` as (t, "partly_lit" | "fully_lit"), the partly lit recurrences
+    (generated/taylor_partly_lit.py) run inside the partly lit range, and a thin band just
+    inside it (lit margin above -BRIDGE_MARGIN, symtop_gen.models.scaled) is bridged with the
+    fully lit ones: the partly lit torque has a square-root branch point on the boundary, where
+    its series cannot start.  Another fixed p_hat: fully lit only.
 
-    Raises ValueError naming the option (tol, time_unit, max_steps) and its valid range;
-    propagate raises ValueError for a model whose System has no Taylor form."""
+    Raises ValueError naming the option (tol, time_unit, max_steps, partly_lit) and its valid
+    range; propagate raises ValueError for a model whose System has no Taylor form."""
     method = "taylor-scaled"
 
-    def __init__(self, tol=2.0 ** -52, mean_rates=None, time_unit=1.0, max_steps=10 ** 8):
+    def __init__(self, tol=2.0 ** -52, mean_rates=None, time_unit=1.0, max_steps=10 ** 8,
+                 partly_lit="continue"):
         from symtop_gen.propagators.taylor import _check_tol as check
         self.tol = check(tol)
         self.mean_rates = None if mean_rates is None else _check_mean_rates(mean_rates)
@@ -430,62 +440,103 @@ class Taylor(Propagator):
         if not self.time_unit > 0:
             raise ValueError(f"time_unit must be > 0 s (valid range (0, inf)), got {time_unit!r}")
         self.max_steps = _check_int("max_steps", max_steps)
+        if partly_lit not in PARTLY_LIT_MODES:
+            raise ValueError(f"partly_lit must be 'continue' or 'stop', got {partly_lit!r}")
+        self.partly_lit = partly_lit
 
     def _options(self):
-        return dict(tol=self.tol)
+        d = dict(tol=self.tol)
+        if self.partly_lit != "continue":
+            d["partly_lit"] = self.partly_lit
+        return d
 
     def check(self, model, formulation):
         _needs_extra(self, model, formulation, "taylor", "DOP853() or SciPy()")
 
     def propagate(self, model, y0, t_end, t_eval=None, formulation="euler"):
         self.check(model, formulation)
-        system = model.system(y0, formulation, Options("stop"))
-        if not system.needs("taylor"):
+        system = model.system(y0, formulation, Options(self.partly_lit))
+        if not (system.needs("taylor") or self._through(system)):
             _refuse(self, model, formulation, "its System brings no Taylor-coefficient kernels "
-                    "from this state (the shield is not fully lit)", "DOP853() or SciPy()")
+                    "from this state (the shield is not fully lit, and the partly lit "
+                    "recurrences need p_hat along the reference Z axis)", "DOP853() or SciPy()")
         return self.run(system, t_end, t_eval)
 
+    def _through(self, system):
+        return self.partly_lit == "continue" and system.needs("taylor_forms")
+
     def run(self, system, t_end, t_eval=None):
-        """Run a System's Taylor form from its start to t_end (s); it stops at the first event
-        (the form's validity)."""
+        """Run a System's Taylor form(s) from its start to t_end (s).  One form: it stops at the
+        first event (the form's validity).  Several (the extra "taylor_forms", with partly_lit
+        "continue"): an event a form maps to another (TaylorForm.on_event) restarts there from
+        the event's state; any other event, or t_end, ends the run."""
         from symtop_gen.propagators.taylor import (EVENT, make_taylor_solver, status_message,
                                                    taylor_order)
         t_end, t_eval = _check_times(system, t_end, t_eval)
         order = taylor_order(self.tol)
         w = _mean_rates(system, self.mean_rates)
-        tf = system.extras["taylor"](order, w)
-        n = tf.y0.size
-        weights = np.ones(n)
-        weights[list(tf.rate_rows)] = self.time_unit
-        te = np.empty(0) if t_eval is None else np.ascontiguousarray(t_eval, dtype=np.float64)
-        core = make_taylor_solver(tf.kernel, tf.n_rows, tf.events, len(tf.event_names))
-        y_eval = np.full((n, te.size), np.nan)
-        y_fin = np.empty(n)
-        t0 = float(system.t0)
-        status, t_final, n_filled, n_steps, ev, h_min, h_max = core(
-            tf.y0, t0, t_end, tf.params, np.int64(order), weights, te,
-            np.int64(self.max_steps), y_eval, y_fin)
-        status, t_final = int(status), float(t_final)
-        reason = tf.event_names[ev] if status == EVENT else None
-        msg = status_message(status, t_final, reason, self.max_steps, t_end)
-        y_final = tf.to_plain(t_final, y_fin)
-        if t_eval is None:
-            t_out = np.array([t0, t_final])
-            ys = np.stack([tf.y0, y_fin], axis=1)
+        if self._through(system):
+            forms, name = system.extras["taylor_forms"](order, w)
         else:
-            t_out = te[:n_filled].copy()
-            ys = y_eval[:, :n_filled]
-        y = tf.to_plain(t_out, ys)
+            forms, name = {"taylor": system.extras["taylor"](order, w)}, "taylor"
+        tf = forms[name]
+        n = tf.y0.size
+        te = np.empty(0) if t_eval is None else np.ascontiguousarray(t_eval, dtype=np.float64)
+        t0 = float(system.t0)
+        x = tf.y0.copy()
+        t_seg = t0
+        ys, ts, crossings = [], [], []
+        n_steps_all, h_lo, h_hi, stalled = 0, math.inf, 0.0, 0
+        first = True
+        while True:
+            weights = np.ones(n)
+            weights[list(tf.rate_rows)] = self.time_unit
+            core = make_taylor_solver(tf.kernel, tf.n_rows, tf.events, len(tf.event_names))
+            seg_te = te[te >= t_seg] if first else te[te > t_seg]
+            y_eval = np.full((n, seg_te.size), np.nan)
+            y_fin = np.empty(n)
+            status, t_final, n_filled, n_steps, ev, h_min, h_max = core(
+                x, t_seg, t_end, tf.params, np.int64(order), weights, seg_te,
+                np.int64(max(self.max_steps - n_steps_all, 1)), y_eval, y_fin)
+            status, t_final = int(status), float(t_final)
+            n_steps_all += int(n_steps)
+            if n_steps:
+                h_lo, h_hi = min(h_lo, float(h_min)), max(h_hi, float(h_max))
+            ts.append(seg_te[:n_filled])
+            ys.append(y_eval[:, :n_filled])
+            reason = tf.event_names[ev] if status == EVENT else None
+            nxt = tf.on_event.get(reason) if reason is not None else None
+            if nxt is not None and t_final < t_end:
+                stalled = stalled + 1 if t_final <= t_seg else 0
+                to, crossing = nxt
+                if crossing is not None:
+                    crossings.append((t_final, crossing))
+                x, t_seg, tf, first = y_fin.copy(), t_final, forms[to], False
+                if stalled < 100:
+                    continue
+                status, reason = 1, "shield_boundary_grazing"
+                msg = (f"stopped at t={t_seg}: {stalled} boundary crossings without progress "
+                       "in t (the state grazes the boundary of the form)")
+                break
+            msg = status_message(status, t_final, reason, self.max_steps, t_end)
+            break
+        if crossings:
+            msg += "; " + system.crossing_message.format(n=len(crossings))
+        y_final = tf.to_plain(t_final, y_fin)
         y0 = np.asarray(system.y0, dtype=np.float64)
         if t_eval is None:
-            y[:, 0] = y0
-            y[:, 1] = y_final
-        res = SimulationResult(t_out, y, t_final, y_final, status, msg, reason, int(n_steps),
-                               int(n_steps), self.method + system.label)
+            t_out = np.array([t0, t_final])
+            y = np.stack([y0, y_final], axis=1)
+        else:
+            t_out = np.concatenate(ts)
+            y = tf.to_plain(t_out, np.concatenate(ys, axis=1)) if t_out.size else \
+                np.empty((6, 0))
+        res = SimulationResult(t_out, y, t_final, y_final, status, msg, reason, n_steps_all,
+                               n_steps_all, self.method + system.label, crossings=crossings)
         res.drift = system.drift(ReportedState(t0, y0), ReportedState(t_final, y_final), {})
         res.mean_rates = (float(tf.w[0]), float(tf.w[1]))
         res.order = order
-        res.h_range = (float(h_min), float(h_max))
+        res.h_range = (float(h_lo), float(h_hi))
         return res
 
 

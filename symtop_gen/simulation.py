@@ -206,13 +206,14 @@ def simulate_scaled(sc, y0, t_end, p_hat, P, rtol=1e-13, atol=1e-15, t_eval=None
 
 
 def simulate_taylor(sc, y0, t_end, p_hat, P, tol=2.0 ** -52, t_eval=None, mean_rates=None,
-                    max_steps=10 ** 8, time_unit=1.0):
+                    max_steps=10 ** 8, time_unit=1.0, partly_lit="stop"):
     """Alias of ``simulate(sc, y0, t_end, p_hat, P, t_eval=t_eval, propagator=Taylor(tol,
-    mean_rates, time_unit, max_steps))``.
+    mean_rates, time_unit, max_steps, partly_lit))``: as simulate_scaled, the memo's fully lit
+    model by default (stopping at the lit / partly-lit boundary).
 
     Raises ValueError / TypeError as st.simulate."""
     return simulate(sc, y0, t_end, p_hat, P, t_eval=t_eval,
-                    propagator=Taylor(tol, mean_rates, time_unit, max_steps))
+                    propagator=Taylor(tol, mean_rates, time_unit, max_steps, partly_lit))
 
 
 def simulate_sunline(sc, y0, t_end, p_hat, P, orbit="circular", eccentricity=None,

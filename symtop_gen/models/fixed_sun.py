@@ -17,7 +17,9 @@ run restarts there on the other form: no step straddles the kink.  Each crossing
 (t, "partly_lit" | "fully_lit"), the state entered.  The top going dark (Sun angle >= 90 deg)
 stops the run (``top_unlit``): the model assumes the body is shielded, which is false there.
 Extras: ``taylor`` (the generated Taylor recurrences of the fully lit form, on the detrended
-state), ``exact`` (the closed-form solution), ``mean_rates`` (memo eq. 57 and the axial
+state), ``taylor_forms`` (with partly_lit "continue", p_hat along Z and P > 0: the fully lit and
+partly lit recurrences and the bridge between them, symtop_gen.models.scaled
+``partly_lit_taylor_forms``), ``exact`` (the closed-form solution), ``mean_rates`` (memo eq. 57 and the axial
 integral).
 """
 import numpy as np
@@ -68,6 +70,8 @@ def system(sc, env, y0, options):
               "mean_rates": lambda: _default_mean_rates(sc, y0, p_hat, P)}
     if start == "fully_lit":
         extras["taylor"] = lambda order, w: _taylor_form(sc, y0, p_hat, P, order, w)
+    if cont and P > 0 and p_hat[0] == p_hat[1] == 0.0:
+        extras["taylor_forms"] = lambda order, w: _taylor_forms(sc, y0, p_hat, P, order, w)
     return System(f"symmetric top in {env!r}", forms, start, y0, drift=drift, extras=extras,
                   crossing_message="crossed the lit / partly-lit boundary {n} times")
 
@@ -87,6 +91,11 @@ def _default_mean_rates(sc, y0, p_hat, P):
 def _taylor_form(sc, y0, p_hat, P, order, w):
     from symtop_gen.models.scaled import taylor_form
     return taylor_form(sc, y0, p_hat, P, order, w)
+
+
+def _taylor_forms(sc, y0, p_hat, P, order, w):
+    from symtop_gen.models.scaled import partly_lit_taylor_forms
+    return partly_lit_taylor_forms(sc, y0, p_hat, P, order, w)
 
 
 def _exact_motion(sc, y0, p_hat, P):

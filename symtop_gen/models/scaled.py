@@ -9,7 +9,8 @@ detrended form (:func:`detrended_form`) and as its Taylor form (:func:`taylor_fo
 propagators (DOP853(state="scaled"), Taylor) run them and report the plain state.
 
 Default mean rates: W_phi = memo eq. (57) (``precession_rate``) at the initial state for the
-specular model with P > 0, else the initial phi'; W_psi from the axial integral (memo eq. 20).
+specular model with P > 0 and the shield fully lit there, else the initial phi'; W_psi from the
+axial integral (memo eq. 20).
 Any constant rates are exact (the substitution is an identity); good ones keep v, u small.
 """
 
@@ -37,10 +38,13 @@ def scaled_events(t, y, p, out):
 
 
 def default_mean_rates(sc, y0, p_hat, P):
-    """(W_phi, W_psi), rad/s: eq. (57) at y0 (specular, P > 0, else y0's phi') and the axial
-    integral's spin rate."""
+    """(W_phi, W_psi), rad/s: eq. (57) at y0 (specular, P > 0, the shield fully lit at y0; else
+    y0's phi') and the axial integral's spin rate."""
+    from symtop_gen.models.partly_lit import lit_state
+    from symtop_gen.models.shield import body_direction
     w_phi = float(y0[3])
-    if P > 0 and not (sc.diffuse_cone or sc.diffuse_top) and y0[5] != 0.0:
+    if P > 0 and not (sc.diffuse_cone or sc.diffuse_top) and y0[5] != 0.0 and lit_state(
+            sc, body_direction(y0[0], y0[1], y0[2], p_hat)) == "fully_lit":
         w_phi = precession_rate(sc, y0[1], y0[5], p_hat, P, phi=y0[0])
     w_psi = float(GX.spin_mean_rate(float(y0[1]), float(invariants(sc, y0)[0]), w_phi))
     return w_phi, w_psi
@@ -116,3 +120,77 @@ def taylor_form(sc, y0, p_hat, P, order, w):
     else:
         events = scaled_events
     return TaylorForm(kernel, GT.N_ROWS, events, EVENT_NAMES, p, ys0, w, _to_plain_columns(w))
+
+
+# ---------------------------------------------------------------------------------------------
+# the partly lit shield (p_hat along Z): three Taylor forms and the bridge between them
+# ---------------------------------------------------------------------------------------------
+#: width of the bridge, in the cone's lit margin (min over the cone of cos chi, memo eq. 33):
+#: where -BRIDGE_MARGIN < margin <= 0 (just inside the partly lit range) the fully lit
+#: recurrences are used.  The partly lit torque has a square-root branch point on the boundary
+#: (derive/taylor_partly_lit.py): its Taylor series cannot start there and converges only up to
+#: it, while the fully lit one is analytic across it.  In the band the two torques differ by
+#: O(margin^(3/2)) relative (the dark-arc correction, derive/partly_lit.py), ~3e-11 of the
+#: torque at the band's far side: below the round-off of a step for FAME-like spacecraft.
+BRIDGE_MARGIN = 1e-7
+BRIDGE_EVENT_NAMES = ("bridge_end", "shield_fully_lit", "top_unlit", "theta_singular")
+PARTLY_LIT_TAYLOR_EVENT_NAMES = ("bridge_start", "top_unlit", "theta_singular")
+
+
+@numba.njit(cache=True)
+def bridge_events_z(t, y, p, out):
+    """Events of the bridge (fully lit recurrences just inside the partly lit range), p as
+    events_z: out[0] = margin + BRIDGE_MARGIN (<= 0: deep enough for the partly lit
+    recurrences), out[1] = -margin (<= 0: fully lit again), out[2], out[3] = top lit margin and
+    |sin theta| - THETA_MIN."""
+    g = np.empty(3)
+    GT.validity_margins_z(y, p[2:5], p[N_P + 2:N_P + 4], g)
+    out[0] = g[0] + BRIDGE_MARGIN
+    out[1] = -g[0]
+    out[2] = g[1]
+    out[3] = g[2] - THETA_MIN
+
+
+@numba.njit(cache=True)
+def partly_lit_events_z(t, y, p, out):
+    """Events of the partly lit recurrences, p = PARAMS + (W_phi, W_psi) + geom: out[0] =
+    -margin - BRIDGE_MARGIN (<= 0: the bridge begins), out[1], out[2] as bridge_events_z."""
+    g = np.empty(3)
+    GX.validity_margins_scaled(t, y, p[N_P:N_P + 2], p[2:5], p[N_P + 2:], g)
+    out[0] = -g[0] - BRIDGE_MARGIN
+    out[1] = g[1]
+    out[2] = g[2] - THETA_MIN
+
+
+def partly_lit_taylor_forms(sc, y0, p_hat, P, order, w):
+    """The Taylor forms of the fixed-Sun top through the lit / partly-lit boundary, p_hat along
+    Z (beyond the memo): {name: TaylorForm} and the start form's name.
+
+    * "fully_lit": :func:`taylor_form` (memo eqs. 18, 51-54); its event shield_partly_lit
+      (margin 0) starts the bridge and is the crossing "partly_lit";
+    * "bridge": the same recurrences while -BRIDGE_MARGIN < margin <= 0; bridge_end starts
+      "partly_lit", shield_fully_lit returns to "fully_lit" (the crossing "fully_lit");
+    * "partly_lit": generated/taylor_partly_lit.py (the torque of derive/partly_lit.py);
+      bridge_start (margin -BRIDGE_MARGIN) returns to the bridge.
+
+    ``on_event`` of each form maps an event name to (next form, crossing or None)."""
+    from symtop_gen.generated import taylor_partly_lit as GPT
+    full = taylor_form(sc, y0, p_hat, P, order, w)
+    pv = params_vector(sc, p_hat, P)
+    w = np.asarray(w, dtype=np.float64)
+    pp = np.concatenate([pv[:N_P], w, pv[N_P:]])
+    forms = {
+        "fully_lit": full._replace_on_event({"shield_partly_lit": ("bridge", "partly_lit")}),
+        "bridge": TaylorForm(full.kernel, full.n_rows, bridge_events_z, BRIDGE_EVENT_NAMES,
+                             full.params, full.y0, w, full.to_plain,
+                             on_event={"bridge_end": ("partly_lit", None),
+                                       "shield_fully_lit": ("fully_lit", "fully_lit")}),
+        "partly_lit": TaylorForm(GPT.taylor_partly_lit_z, GPT.N_ROWS, partly_lit_events_z,
+                                 PARTLY_LIT_TAYLOR_EVENT_NAMES, pp, full.y0, w, full.to_plain,
+                                 on_event={"bridge_start": ("bridge", None)}),
+    }
+    g = np.empty(3)
+    GX.validity_margins_scaled(0.0, full.y0, w, pv[2:5], pv[N_P:], g)
+    start = ("fully_lit" if g[0] > 0.0 else "bridge" if g[0] > -BRIDGE_MARGIN
+             else "partly_lit")
+    return forms, start

@@ -222,7 +222,9 @@ class TaylorForm:
     state on the detrended state (mean rates w) and to_plain as Detrended's.  The state may
     carry auxiliary components after the Euler ones (e.g. an orbit's true anomaly), which
     to_plain drops; ``rate_rows``: the rows weighted by the time unit in the step-size norm
-    (the rates)."""
+    (the rates); ``on_event``: {event name: (form name, crossing or None)}, the events after
+    which the run goes on from the event's state on another Taylor form of the same System
+    (the extra "taylor_forms"), recording (t, crossing) when it is not None."""
     kernel: Any
     n_rows: int
     events: Any
@@ -232,6 +234,11 @@ class TaylorForm:
     w: np.ndarray
     to_plain: Callable
     rate_rows: tuple = (3, 4, 5)
+    on_event: dict = field(default_factory=dict)
+
+    def _replace_on_event(self, on_event):
+        import dataclasses
+        return dataclasses.replace(self, on_event=dict(on_event))
 
 
 PARTLY_LIT_MODES = ("continue", "stop")

@@ -1,0 +1,174 @@
+"""The Taylor propagator through the lit / partly-lit boundary, and the elementary operations it
+needs (sqrt, asin, acos, atan, half-integer powers: derive/taylor.py), each checked against
+mpmath's Taylor series of a known function; the partly lit kernel (generated/taylor_partly_lit.py)
+against generated rhs_symtop_any; runs against DOP853 and the exact solution."""
+import math
+
+import mpmath
+import numpy as np
+import pytest
+import sympy as sp
+
+import symtop_gen as st
+from symtop_gen.generated import partly_lit as GPL
+from symtop_gen.generated import scaled_state as GX
+from symtop_gen.generated import taylor_partly_lit as GPT
+from symtop_gen.models.scaled import BRIDGE_MARGIN
+from symtop_gen.models.shield import N_P, params_vector
+
+from symtop_gen.derive.symbols import t as T_S  # noqa: E402
+
+
+# --------------------------------------------------------------------------------------------
+# the new recurrences against mpmath's Taylor series
+# --------------------------------------------------------------------------------------------
+FUNCS = [
+    (sp.sqrt(2 + sp.sin(T_S)), lambda s: mpmath.sqrt(2 + mpmath.sin(s))),
+    (sp.asin(sp.sin(T_S) / 2 + T_S / 5), lambda s: mpmath.asin(mpmath.sin(s) / 2 + s / 5)),
+    (sp.acos(sp.cos(T_S) * 2 / 5), lambda s: mpmath.acos(mpmath.cos(s) * 2 / 5)),
+    (sp.atan(2 * sp.sin(T_S) + T_S), lambda s: mpmath.atan(2 * mpmath.sin(s) + s)),
+    ((3 + sp.cos(T_S)) ** sp.Rational(3, 2), lambda s: (3 + mpmath.cos(s)) ** 1.5),
+    (1 / sp.sqrt(3 + sp.sin(2 * T_S)), lambda s: 1 / mpmath.sqrt(3 + mpmath.sin(2 * s))),
+]
+
+
+@pytest.fixture(scope="module")
+def test_kernel():
+    """A kernel emitted by derive/taylor.py for x_i' = f_i(t) (the functions above)."""
+    from symtop_gen.derive.taylor import Decomposition, TaylorKernel
+    xs = sp.symbols(f"x0:{len(FUNCS)}", real=True)
+
+    def decomposed():
+        d = Decomposition(xs, T_S, ())
+        return d, [d.handle(f) for f, _ in FUNCS]
+
+    k = TaylorKernel("k_test", decomposed=decomposed, state=xs, params=(), doc="test")
+    src = k.render()
+    assert {"sqrt", "asin", "atan"} <= set(k.counts)
+    import types
+    # run as plain Python (the emitted decorator made an identity): the recurrences are the test
+    fake = types.SimpleNamespace(njit=lambda *a, **k: (lambda f: f))
+    ns = {"math": math, "numba": fake}
+    exec(src, ns)
+    return ns["k_test"], k.n_rows
+
+
+@pytest.mark.parametrize("t0", [0.3, -1.1])
+def test_new_recurrences_match_mpmath(test_kernel, t0):
+    kern, n_rows = test_kernel
+    order = 20
+    C = np.zeros((n_rows, order + 1))
+    kern(t0, np.zeros(len(FUNCS)), np.zeros(1), order, C)
+    mpmath.mp.dps = 40
+    for i, (_, f) in enumerate(FUNCS):
+        ser = mpmath.taylor(f, t0, order - 1)       # f^[k], k = 0..order-1
+        for k in range(order):
+            want = float(ser[k]) / (k + 1)          # x^[k+1] = f^[k] / (k + 1)
+            assert C[i, k + 1] == pytest.approx(want, rel=1e-12, abs=1e-14 * max(1.0, abs(float(ser[0])))), (i, k)
+
+
+# --------------------------------------------------------------------------------------------
+# the partly lit kernel
+# --------------------------------------------------------------------------------------------
+def _plit_case():
+    """FAME with the cone angle just above the Sun angle and enough nutation: the Sun angle
+    swings across alpha (fully lit -> partly lit -> fully lit ...)."""
+    w = 2 * math.pi / st.FAME_SPIN_PERIOD
+    y0 = np.array([0.0, st.FAME_SUN_ANGLE, 0.0, 0.0, 3e-5, w])
+    sc = st.FAME.replace(alpha=st.FAME_SUN_ANGLE + 2e-3, h=3.0)
+    from symtop_gen.generated.constants import RADIATION_PRESSURE_1AU
+    return sc, y0, np.array([0.0, 0.0, -1.0]), RADIATION_PRESSURE_1AU
+
+
+def test_partly_lit_kernel_first_order_is_rhs_symtop_any():
+    sc, y0, p_hat, P = _plit_case()
+    w = np.array([-1e-6, 2 * math.pi / st.FAME_SPIN_PERIOD])
+    pv = params_vector(sc, p_hat, P)
+    pp = np.concatenate([pv[:N_P], w, pv[N_P:]])
+    C = np.zeros((GPT.N_ROWS, 6))
+    for theta in (sc.alpha + 1e-5, sc.alpha + 0.05, sc.alpha + 0.4):
+        t = 123.4
+        yp = np.array([0.7, theta, 2.1, 1e-4, -2e-5, w[1] * 1.01])
+        ys = np.empty(6)
+        GX.from_plain(t, yp, w, ys)
+        GPT.taylor_partly_lit_z(t, ys, pp, 5, C)
+        f = np.empty(6)
+        GPL.rhs_symtop_any(t, yp, pv, f)
+        want = np.array([f[0] - w[0], f[1], f[2] - w[1], f[3], f[4], f[5]])
+        np.testing.assert_allclose(C[:6, 1], want, rtol=1e-12, atol=1e-22)
+        # second order: d/dt of the RHS along the flow, by a central difference
+        h = 1e-3
+        fs = []
+        for s in (-1, 1):
+            ysh = ys + s * h * C[:6, 1] + h * h * C[:6, 2]
+            Ch = np.zeros_like(C)
+            GPT.taylor_partly_lit_z(t + s * h, ysh, pp, 2, Ch)
+            fs.append(Ch[:6, 1])
+        np.testing.assert_allclose(2 * C[:6, 2], (fs[1] - fs[0]) / (2 * h), rtol=1e-5, atol=1e-16)
+
+
+# --------------------------------------------------------------------------------------------
+# runs through the boundary
+# --------------------------------------------------------------------------------------------
+T_RUN = 1000.0
+
+
+@pytest.fixture(scope="module")
+def runs():
+    sc, y0, p_hat, P = _plit_case()
+    te = np.linspace(0.0, T_RUN, 21)
+    a = st.simulate(sc, y0, T_RUN, p_hat, P, t_eval=te,
+                    propagator=st.DOP853(rtol=1e-13, atol=1e-15, state="scaled"))
+    b = st.simulate(sc, y0, T_RUN, p_hat, P, t_eval=te, propagator=st.Taylor())
+    return sc, y0, p_hat, P, te, a, b
+
+
+def test_crosses_and_agrees_with_dop853(runs):
+    sc, y0, p_hat, P, te, a, b = runs
+    assert b.status == 0 and "crossed the lit / partly-lit boundary 3 times" in b.message
+    assert [c[1] for c in b.crossings] == ["partly_lit", "fully_lit", "partly_lit"]
+    assert [c[1] for c in a.crossings] == [c[1] for c in b.crossings]
+    # DOP853 at rtol 1e-13 is the less accurate of the two (~3e-11 rad here: see below), and a
+    # state error of dtheta moves a crossing by dtheta / theta'
+    for (ta, _), (tb, _) in zip(a.crossings, b.crossings):
+        assert abs(ta - tb) < 1e-6
+    np.testing.assert_allclose(b.t, te)
+    assert np.max(np.abs(a.y - b.y)) < 1e-10
+    assert b.drift["axial_rate"] < 1e-14
+    assert b.drift["energy"] < 1e-12 and b.drift["L_p"] < 1e-13
+
+
+def test_agrees_with_exact_solution(runs):
+    sc, y0, p_hat, P, te, a, b = runs
+    m = st.exact_motion(sc, y0, p_hat, P)
+    assert m.regime == "crossing"
+    ye = m.state(te)
+    err = np.abs(b.y - ye).max(axis=1)
+    assert err[:3].max() < 1e-12 and err[3:].max() < 1e-15, err
+    # the crossings: Sun angle (= theta for p_hat = -Z) = alpha on the exact solution
+    from scipy.optimize import brentq
+    for tc, _ in b.crossings:
+        g = lambda t: m.state(t)[1, 0] - sc.alpha  # noqa: E731
+        t_exact = brentq(g, tc - 1e-3, tc + 1e-3, xtol=1e-13, rtol=1e-15)
+        assert abs(t_exact - tc) < 1e-9 * max(1.0, tc)
+
+
+def test_starts_partly_lit():
+    sc, y0, p_hat, P = _plit_case()
+    y = y0.copy()
+    y[1] = sc.alpha + 1e-3
+    a = st.simulate(sc, y, 300.0, p_hat, P, propagator=st.DOP853(rtol=1e-13, atol=1e-15,
+                                                                   state="scaled"))
+    b = st.simulate(sc, y, 300.0, p_hat, P, propagator=st.Taylor())
+    assert b.status == 0 and a.status == 0
+    assert [c[1] for c in a.crossings] == [c[1] for c in b.crossings]
+    np.testing.assert_allclose(b.y_final, a.y_final, rtol=0, atol=1e-10)
+
+
+def test_stop_mode_and_bad_option():
+    sc, y0, p_hat, P = _plit_case()
+    r = st.simulate(sc, y0, 300.0, p_hat, P, propagator=st.Taylor(partly_lit="stop"))
+    assert r.stop_reason == "shield_partly_lit" and not r.crossings
+    with pytest.raises(ValueError, match="partly_lit"):
+        st.Taylor(partly_lit="sometimes")
+    assert BRIDGE_MARGIN > 0
