@@ -54,11 +54,13 @@ st.simulate, the same with st.simulate_taylor, and `symtop simulate --config run
 --out x.npz`.
 
 Usage: scripts/bench.py [--quick] [--out build/bench.md] [--no-heyoka] [--ensemble N] [--astrometry]
-                        [--exact] [--cold-start] [--sunline]
+                        [--exact] [--cold-start] [--sunline] [--partly-lit]
 --quick: tiny spans, one run each, a small ensemble, no heyoka (a smoke run).
 --astrometry: only the astrometry comparison (and its reference), about a minute.
 --exact: only the exact-solution section, about a minute.
 --cold-start: only the cold-start section, about a minute (more with a cold cache).
+--partly-lit: only a fixed-Sun run through the lit / partly-lit boundary, st.Taylor vs DOP853
+against the exact solution, about a minute.
 """
 import argparse
 import math
@@ -722,6 +724,57 @@ def shapes_section(quick=False):
     return L + [""]
 
 
+def partly_lit_section(quick=False):
+    """Markdown lines: a fixed-Sun FAME run through the lit / partly-lit boundary, st.Taylor
+    (tol = machine eps) against the compiled DOP853 on the scaled state (rtol 1e-13 and 1e-15),
+    errors against the exact solution (st.exact_motion, regime "crossing"), medians of the wall
+    times and their ratios.  heyoka.py is not run: it would need the partly lit torque and the
+    restarts written for it."""
+    from scipy.optimize import brentq
+    w = 2 * math.pi / st.FAME_SPIN_PERIOD
+    y0 = np.array([0.0, st.FAME_SUN_ANGLE, 0.0, 0.0, 3e-5, w])
+    sc = st.FAME.replace(alpha=st.FAME_SUN_ANGLE + 2e-3, h=3.0)
+    days = 0.02 if quick else 1.0
+    T = days * DAY
+    reps = 1 if quick else 7
+    te = np.linspace(0.0, T, 25)
+    m = st.exact_motion(sc, y0, P_HAT, RADIATION_PRESSURE_1AU)
+    ye = m.state(te)
+    props = [("st.Taylor() (tol 2^-52)", st.Taylor()),
+             ("st.DOP853(rtol=1e-13, atol=1e-15, state=\"scaled\")",
+              st.DOP853(rtol=1e-13, atol=1e-15, state="scaled")),
+             ("st.DOP853(rtol=1e-15, atol=1e-17, state=\"scaled\")",
+              st.DOP853(rtol=1e-15, atol=1e-17, state="scaled"))]
+    rows = []
+    for name, prop in props:
+        run = lambda: st.simulate(sc, y0, T, P_HAT, RADIATION_PRESSURE_1AU, t_eval=te,
+                                   propagator=prop)  # noqa: E731
+        r = run()
+        assert r.status == 0, r.message
+        times = []
+        for _ in range(reps):
+            t1 = time.perf_counter()
+            run()
+            times.append(time.perf_counter() - t1)
+        err = np.abs(r.y - ye).max(axis=1)
+        dc = max(abs(brentq(lambda t: m.state(t)[1, 0] - sc.alpha, tc - 1e-3, tc + 1e-3,
+                            xtol=1e-13, rtol=1e-15) - tc) for tc, _ in r.crossings)
+        rows.append((name, float(np.median(times)), r.n_steps, len(r.crossings), err, dc))
+    t_tay = rows[0][1]
+    L = [f"### Through the partly lit range: st.Taylor vs DOP853 ({days:g} d)", "",
+         f"FAME with alpha = Sun angle + 2e-3 rad (35.1146 deg), h = 3.0 m, theta' = 3e-5 rad/s at "
+         f"t = 0, p_hat = -Z: the Sun angle swings across alpha every nutation; {reps} runs each, "
+         f"median wall time; errors at {te.size} t_eval points against st.exact_motion (regime "
+         f"{m.regime!r}); crossing times against the exact ones (Sun angle = alpha, brentq).", "",
+         "| propagator | wall time (median) | / Taylor | steps | crossings | max error angles (rad) "
+         "| max error rates (rad/s) | max crossing-time error (s) |", "|---|---:|---:|---:|---:|---|---|---|"]
+    for name, tm, n, nc, err, dc in rows:
+        L.append(f"| {name} | {tm * 1e3:.2f} ms | {tm / t_tay:.2f}x | {n} | {nc} | "
+                 f"{err[:3].max():.1e} | {err[3:].max():.1e} | {dc:.1e} |")
+    L.append("")
+    return L
+
+
 def sunline_section(hy, quick=False):
     """Report lines of scripts/bench_sunline.py (st.Taylor vs heyoka.py on the Sun-line model)."""
     sys.path.insert(0, str(ROOT / "scripts"))
@@ -745,6 +798,9 @@ def main(argv=None):
                     help="only the linear-response prediction against its Monte Carlo, ~1 min")
     ap.add_argument("--shapes", action="store_true",
                     help="only the axisymmetric shapes: the torque kernel against the shield torque and FAME from bands against st.FAME in st.simulate, ~1 min")
+    ap.add_argument("--partly-lit", action="store_true",
+                    help="only the run through the partly lit range: st.Taylor vs DOP853 against "
+                    "the exact solution, ~1 min")
     ap.add_argument("--sunline", action="store_true",
                     help="only the Sun-line comparison (st.Taylor vs heyoka.py, circular and "
                     "Kepler orbits, two grades), ~10 min")
@@ -768,6 +824,8 @@ def main(argv=None):
         out.write_text(text)
         return 0
     for flag, title, section, default_name in (
+            (a.partly_lit, "--partly-lit", lambda: partly_lit_section(a.quick),
+             "bench_partly_lit.md"),
             (a.shapes, "--shapes", lambda: shapes_section(a.quick), "bench_shapes.md"),
             (a.linear_response, "--linear-response", lambda: linear_response_section(a.quick),
              "bench_linear_response.md"),

@@ -126,6 +126,10 @@ _d("taylor-unrolled-cos-sign", "derive/taylor.py",
    'L.append(f"    x{c_}_{k} = -(" + " + ".join(', 'L.append(f"    x{c_}_{k} = (" + " + ".join(',
    "sign: Taylor recurrence of cos (unrolled kernels; they hold no square, so the square's "
    "factor would change nothing)", [T_TAY])
+_d("taylor-sqrt-recurrence-sign", "derive/taylor.py",
+   'ind + f"    a{r} -= R{r}[j]*R{r}[k - j]",', 'ind + f"    a{r} += R{r}[j]*R{r}[k - j]",',
+   "sign: Taylor recurrence of sqrt (the partly lit kernel's)",
+   ["tests/test_taylor_partly_lit.py"])
 _d("dop853-error-norm-factor", "derive/dop853_kernels.py",
    '"    return abs(h) * e5sq / math.sqrt((e5sq + 0.01 * e3sq) * n)"',
    '"    return abs(h) * e5sq / math.sqrt((e5sq + 0.01 * e3sq) * n) / 3.0"',
@@ -265,6 +269,10 @@ _g("gen-sunline-precession-shift-factor", GL2, "precession_rate_sunline", "_x39 
 GT = "generated/taylor_scaled.py"
 _g("gen-taylor-alpha-trig-swap", GT, "alpha_trig", "out[0] = math.sin(geom[3])", "out[0] = math.cos(geom[3])",
    "swap: sin(alpha) -> cos(alpha) in the Taylor lit margin", [T_TAY])
+_g("gen-taylor-partly-lit-asin-factor", "generated/taylor_partly_lit.py", "taylor_partly_lit_z",
+   "a35 += j*R35[j]*R34[k - j]", "a35 += 2*j*R35[j]*R34[k - j]",
+   "factor: the sum of the asin recurrence (the dark half-width gamma_d) doubled",
+   ["tests/test_taylor_partly_lit.py"])
 _g("gen-taylor-z-constant-factor", GT, "taylor_scaled_z", "_c5 = 2.0*p[0]", "_c5 = 2.1*p[0]",
    "factor: a constant of the Taylor recurrences", [T_TAY])
 _g("gen-dop853-weight-factor", "generated/dop853_kernels.py", "step_stages_6",
@@ -449,6 +457,8 @@ FIRST = {
     "sunline-precession-shift-sign": [N_SHIFT], "partly-lit-emit-top": [N_ROMBERG],
     "scaled-state-rate-sign": [N_SCALED], "general-body-fused-sign": [N_EULER],
     "quaternion-euler-psi-swap": [N_QUAT], "taylor-cos-recurrence-sign": [N_TAYLOR],
+    "taylor-sqrt-recurrence-sign": ["tests/test_taylor_partly_lit.py::test_new_recurrences_match_mpmath"],
+    "gen-taylor-partly-lit-asin-factor": ["tests/test_taylor_partly_lit.py::test_agrees_with_exact_solution"],
     "taylor-unrolled-cos-sign": [N_TAYLOR, "tests/test_taylor.py::test_unrolled_kernels_are_the_looped_ones"],
     "dop853-error-norm-factor": ["tests/test_integrator.py::test_harmonic_oscillator_matches_scipy_and_exact"],
     "exact-quartic-energy-factor": [N_EXACT], "exact-potential-factor": [N_EXACT],
