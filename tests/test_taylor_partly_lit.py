@@ -172,3 +172,17 @@ def test_stop_mode_and_bad_option():
     with pytest.raises(ValueError, match="partly_lit"):
         st.Taylor(partly_lit="sometimes")
     assert BRIDGE_MARGIN > 0
+
+
+def test_p_hat_off_the_z_axis_still_stops_at_the_boundary():
+    """The partly lit recurrences are for p_hat along Z only: another p_hat keeps the fully lit
+    Taylor form, which stops at the boundary, and a partly lit start is refused by name."""
+    sc, y0, _, P = _plit_case()
+    e = 1e-4
+    p_hat = np.array([math.sin(e), 0.0, -math.cos(e)])
+    r = st.simulate(sc, y0, 300.0, p_hat, P, propagator=st.Taylor())
+    assert r.status == 1 and r.stop_reason == "shield_partly_lit" and not r.crossings
+    y = y0.copy()
+    y[1] = sc.alpha + 1e-2
+    with pytest.raises(ValueError, match="Taylor cannot run.*p_hat along the reference Z axis"):
+        st.simulate(sc, y, 300.0, p_hat, P, propagator=st.Taylor())
