@@ -15,8 +15,10 @@ SciPy          scipy.integrate.solve_ivp(method="DOP853") on the same     every 
                generated functions: the reference                         for checking)
 Taylor         compiled adaptive Taylor method on the scaled state, tol   fixed Sun or Sun line
                                                                           (circular, Kepler):
-                                                                          symmetric top, fully
-                                                                          lit, euler
+                                                                          symmetric top, euler;
+                                                                          fully lit, and partly
+                                                                          lit for a fixed Sun
+                                                                          along Z
 Exact          the closed-form solution of the memo's model (elliptic     fixed Sun, symmetric
                functions; no error growth)                                top, euler
 =============  ========================================================  ======================
