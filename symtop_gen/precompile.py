@@ -55,6 +55,12 @@ def _partly_lit():
     return st.simulate(st.FAME, y0, _SHORT, _Z, _P)
 
 
+def _partly_lit_taylor():
+    st = _api()
+    y0 = [0.0, st.FAME.alpha - 0.002, 0.0, 0.0, 2e-5, 2 * math.pi / st.FAME_SPIN_PERIOD]
+    return st.simulate(st.FAME, y0, _SHORT, _Z, _P, propagator=st.Taylor())
+
+
 def _ensemble():
     st = _api()
     return st.simulate(st.FAME, np.tile(_y0(), (2, 1)), _SHORT, _Z, _P * np.array([0.9, 1.1]))
@@ -96,6 +102,7 @@ def _catalogue():
         ("FAME, fixed Sun, auto", _fixed(formulation="auto")),
         ("FAME, fixed Sun, detrended state", _fixed(propagator=st.DOP853(state="scaled"))),
         ("FAME, fixed Sun, Taylor", _fixed(propagator=st.Taylor())),
+        ("FAME, fixed Sun, Taylor across the partly lit boundary", _partly_lit_taylor),
         ("FAME, fixed Sun, exact solution", _fixed(propagator=st.Exact())),
         ("FAME, fixed Sun, parallel ensemble", _ensemble),
         ("FAME, Sun line, circular orbit", _sunline("circular")),
@@ -114,6 +121,7 @@ def _catalogue():
 CATALOGUE = ("FAME, fixed Sun", "FAME, fixed Sun, across the partly lit boundary",
              "FAME, fixed Sun, quaternions", "FAME, fixed Sun, auto",
              "FAME, fixed Sun, detrended state", "FAME, fixed Sun, Taylor",
+             "FAME, fixed Sun, Taylor across the partly lit boundary",
              "FAME, fixed Sun, exact solution", "FAME, fixed Sun, parallel ensemble",
              "FAME, Sun line, circular orbit", "FAME, Sun line, Kepler orbit",
              "FAME, Sun line, quaternions", "FAME, Sun line, circular orbit, Taylor",
