@@ -25,7 +25,10 @@ derive/taylor.py.  Valid strictly inside the partly lit range (0 < gamma_d < pi,
 at the boundary Sun angle = alpha, sin(gamma_d) = 0 is a square-root branch point (the torque
 is C^1 there, not analytic), so the series' radius of convergence is the distance to it; the
 Taylor propagator therefore never starts this kernel on the boundary (see
-symtop_gen/models/scaled.py ``partly_lit_taylor_forms``).
+symtop_gen/models/scaled.py ``partly_lit_taylor_forms``), and limits its steps by the radius of
+convergence of each sqrt row (BRANCH_ROWS: both vanish on the boundary), not only by the
+state's: the dark-arc correction is so small a part of the state that the state's coefficients
+alone would let a step run past the branch point.
 
 Parameters: TAYLOR_PARTLY_LIT_PARAMS = SCALED_PARAMS + GEOM (p_X, p_Y, k1, k0 not read).
 """
@@ -120,9 +123,12 @@ def module_taylor_partly_lit():
     ok, res = check_rewrite()
     if not ok:
         raise AssertionError(f"{NAME}: Taylor rewrite differs from rhs_scaled: {res}")
+    d, _ = decomposition()
     consts = {"SCALED_STATE": ("v", "theta", "u", "dv", "dtheta", "du"),
               "TAYLOR_PARTLY_LIT_PARAMS": TAYLOR_PARTLY_LIT_PARAM_NAMES,
               "N_ROWS": k.n_rows,
+              "BRANCH_ROWS": {k.name: tuple(rows[0] for kind, _, rows in d.nodes
+                                            if kind == "sqrt")},
               "OPERATIONS": {k.name: tuple(sorted(k.counts.items()))}}
     return ("Taylor-method recurrences of the symmetric top under the partly lit shield, p_hat "
             "along Z, in the scaled state: memo eq. (18) with the torque of derive/partly_lit.py "

@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m symtop_gen.derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/emit_scaled_state.py, derive/flattop_torque.py, derive/kinematics.py, derive/partly_lit.py, derive/rigid_body.py, derive/rotations.py, derive/scaled_state.py, derive/surface_force.py, derive/taylor.py, derive/taylor_partly_lit.py, derive/verify.py, symtop_gen/codegen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 299
-# Derivation source hash: cd6e89b192bedefc
+# Derivation source hash: a733f6269cf55278
 """Taylor-method recurrences of the symmetric top under the partly lit shield, p_hat along Z, in the scaled state: memo eq. (18) with the torque of derive/partly_lit.py (beyond the memo); see derive/taylor_partly_lit.py."""
 import math
 
@@ -10,6 +10,7 @@ import numba
 SCALED_STATE = ('v', 'theta', 'u', 'dv', 'dtheta', 'du')
 TAYLOR_PARTLY_LIT_PARAMS = ('I_xy', 'I_z', 'p_X', 'p_Y', 'p_Z', 'P', 'k1', 'k0', 'W_phi', 'W_psi', 'a', 'b', 'h', 'alpha', 'A_C', 'A_T', 'D_C', 'D_T')
 N_ROWS = 67
+BRANCH_ROWS = {'taylor_partly_lit_z': (34, 40)}
 OPERATIONS = {'taylor_partly_lit_z': (('asin', 1), ('div', 2), ('lin', 37), ('mul', 14), ('sincos', 1), ('sq', 3), ('sqrt', 2))}
 
 

@@ -427,7 +427,9 @@ class Taylor(Propagator):
     (generated/taylor_partly_lit.py) run inside the partly lit range, and a thin band just
     inside it (lit margin above -BRIDGE_MARGIN, symtop_gen.models.scaled) is bridged with the
     fully lit ones: the partly lit torque has a square-root branch point on the boundary, where
-    its series cannot start.  Another fixed p_hat: fully lit only.
+    its series cannot start (its steps are also limited by the radius of its square-root series,
+    and each form evaluates its events at EVENT_SAMPLES points of every step).  Another fixed
+    p_hat: fully lit only.
 
     Raises ValueError naming the option (tol, time_unit, max_steps, partly_lit) and its valid
     range; propagate raises ValueError for a model whose System has no Taylor form."""
@@ -493,7 +495,8 @@ class Taylor(Propagator):
         while True:
             weights = np.ones(n)
             weights[list(tf.rate_rows)] = self.time_unit
-            core = make_taylor_solver(tf.kernel, tf.n_rows, tf.events, len(tf.event_names))
+            core = make_taylor_solver(tf.kernel, tf.n_rows, tf.events, len(tf.event_names),
+                                      tf.branch_rows, tf.event_samples)
             seg_te = te[te >= t_seg] if first else te[te > t_seg]
             y_eval = np.full((n, seg_te.size), np.nan)
             y_fin = np.empty(n)

@@ -153,10 +153,14 @@ def test_agrees_with_exact_solution(runs):
         assert abs(t_exact - tc) < 1e-9 * max(1.0, tc)
 
 
-def test_starts_partly_lit():
+@pytest.mark.parametrize("p_z", [-1.0, 1.0])
+def test_starts_partly_lit(p_z):
+    """From a partly lit state; p_hat = +Z with the mirrored state (theta -> pi - theta: the
+    same Sun angle) as well as -Z."""
     sc, y0, p_hat, P = _plit_case()
+    p_hat = np.array([0.0, 0.0, p_z])
     y = y0.copy()
-    y[1] = sc.alpha + 1e-3
+    y[1] = sc.alpha + 1e-3 if p_z < 0 else math.pi - sc.alpha - 1e-3
     a = st.simulate(sc, y, 300.0, p_hat, P, propagator=st.DOP853(rtol=1e-13, atol=1e-15,
                                                                    state="scaled"))
     b = st.simulate(sc, y, 300.0, p_hat, P, propagator=st.Taylor())

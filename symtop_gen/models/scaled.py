@@ -133,6 +133,10 @@ def taylor_form(sc, y0, p_hat, P, order, w):
 #: O(margin^(3/2)) relative (the dark-arc correction, derive/partly_lit.py), ~3e-11 of the
 #: torque at the band's far side: below the round-off of a step for FAME-like spacecraft.
 BRIDGE_MARGIN = 1e-7
+#: points of each step at which the three forms evaluate their events: the fully lit
+#: recurrences take steps (~100 s for FAME) longer than a short excursion into the partly lit
+#: range or out of it, which an end-of-step check alone would miss
+EVENT_SAMPLES = 8
 BRIDGE_EVENT_NAMES = ("bridge_end", "shield_fully_lit", "top_unlit", "theta_singular")
 PARTLY_LIT_TAYLOR_EVENT_NAMES = ("bridge_start", "top_unlit", "theta_singular")
 
@@ -173,21 +177,30 @@ def partly_lit_taylor_forms(sc, y0, p_hat, P, order, w):
     * "partly_lit": generated/taylor_partly_lit.py (the torque of derive/partly_lit.py);
       bridge_start (margin -BRIDGE_MARGIN) returns to the bridge.
 
-    ``on_event`` of each form maps an event name to (next form, crossing or None)."""
+    ``on_event`` of each form maps an event name to (next form, crossing or None).  Each form
+    evaluates its events at EVENT_SAMPLES points of every step; the partly lit one also limits
+    its steps by its sqrt rows' radii (generated BRANCH_ROWS: the branch point on the
+    boundary)."""
     from symtop_gen.generated import taylor_partly_lit as GPT
     full = taylor_form(sc, y0, p_hat, P, order, w)
     pv = params_vector(sc, p_hat, P)
     w = np.asarray(w, dtype=np.float64)
     pp = np.concatenate([pv[:N_P], w, pv[N_P:]])
+    import dataclasses
     forms = {
-        "fully_lit": full._replace_on_event({"shield_partly_lit": ("bridge", "partly_lit")}),
+        "fully_lit": dataclasses.replace(
+            full, on_event={"shield_partly_lit": ("bridge", "partly_lit")},
+            event_samples=EVENT_SAMPLES),
         "bridge": TaylorForm(full.kernel, full.n_rows, bridge_events_z, BRIDGE_EVENT_NAMES,
                              full.params, full.y0, w, full.to_plain,
                              on_event={"bridge_end": ("partly_lit", None),
-                                       "shield_fully_lit": ("fully_lit", "fully_lit")}),
+                                       "shield_fully_lit": ("fully_lit", "fully_lit")},
+                             event_samples=EVENT_SAMPLES),
         "partly_lit": TaylorForm(GPT.taylor_partly_lit_z, GPT.N_ROWS, partly_lit_events_z,
                                  PARTLY_LIT_TAYLOR_EVENT_NAMES, pp, full.y0, w, full.to_plain,
-                                 on_event={"bridge_start": ("bridge", None)}),
+                                 on_event={"bridge_start": ("bridge", None)},
+                                 branch_rows=GPT.BRANCH_ROWS["taylor_partly_lit_z"],
+                                 event_samples=EVENT_SAMPLES),
     }
     g = np.empty(3)
     GX.validity_margins_scaled(0.0, full.y0, w, pv[2:5], pv[N_P:], g)

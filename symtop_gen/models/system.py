@@ -224,7 +224,10 @@ class TaylorForm:
     to_plain drops; ``rate_rows``: the rows weighted by the time unit in the step-size norm
     (the rates); ``on_event``: {event name: (form name, crossing or None)}, the events after
     which the run goes on from the event's state on another Taylor form of the same System
-    (the extra "taylor_forms"), recording (t, crossing) when it is not None."""
+    (the extra "taylor_forms"), recording (t, crossing) when it is not None; ``branch_rows``:
+    rows of the kernel's work space (series of square roots) whose own radius of convergence
+    also limits the step; ``event_samples``: points of each step (its end included) at which
+    the events are evaluated on the step polynomial."""
     kernel: Any
     n_rows: int
     events: Any
@@ -235,10 +238,8 @@ class TaylorForm:
     to_plain: Callable
     rate_rows: tuple = (3, 4, 5)
     on_event: dict = field(default_factory=dict)
-
-    def _replace_on_event(self, on_event):
-        import dataclasses
-        return dataclasses.replace(self, on_event=dict(on_event))
+    branch_rows: tuple = ()
+    event_samples: int = 1
 
 
 PARTLY_LIT_MODES = ("continue", "stop")

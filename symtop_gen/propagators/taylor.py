@@ -13,7 +13,10 @@ Method (Jorba & Zou 2005, as heyoka documents and uses it):
 * order p = ceil(-ln(tol)/2 + 1) (20 at tol = machine eps);
 * step h = min(rho_{p-1}, rho_p) exp(-0.7/(p-1)) / e^2 with
   rho_k = (m / ||x^[k]||_inf)^(1/k), m = 1 while ||x||_inf <= 1 (absolute error), else
-  m = ||x||_inf (relative error);  no step is ever rejected;
+  m = ||x||_inf (relative error);  no step is ever rejected; a kernel with square-root rows
+  (``branch_rows``) also limits the step by each such row's own radius (``_branch_step``,
+  relative to the row's value): their branch points, where the torque is not analytic, are
+  then approached but never stepped over;
 * the norms are taken with rate components weighted by ``time_unit`` T (s): the same choice as
   integrating with time measured in units of T (angle coefficients scale as T^k, rate
   coefficients as T^(k+1)); T = 1 is plain SI;
@@ -22,7 +25,7 @@ Method (Jorba & Zou 2005, as heyoka documents and uses it):
   psi' ~ 5e-3 rad/s the round-off of plain t += h alone would cost ~1e-9 rad in psi per year);
 * dense output for free: a t_eval point inside a step is the step polynomial at that time;
 * events ``events(t, x, p, out)`` (``n_events`` values, > 0 while valid) are checked at each
-  step end and a crossing is located on the step polynomial with Brent's method (as
+  step end (and at ``event_samples`` - 1 interior points of the step polynomial) and a crossing is located on the step polynomial with Brent's method (as
   symtop_gen/integrator.py does on DOP853's interpolant) to |dt| <= 1e-12 max(1, |t|).
 
 References: A. Jorba, M. Zou, "A software package for the numerical integration of ODEs by means
@@ -94,25 +97,45 @@ def _step_size(C, x, n, order, w, rhofac):
     return math.exp(min(l1, l2)) * rhofac
 
 
-# The core is specialised per (coeffs, events, n_events, n_rows) by
+@njit(cache=True)
+def _branch_step(C, r, order, rhofac):
+    """The step allowed by row r of C taken relative to its own size: min over k = p-2, p-1 of
+    (|C[r, 0]| / |C[r, k]|)^(1/k) times the safety factor (about 0.17 times the distance to a
+    square-root branch point where that row, a sqrt, vanishes).  A work-space row holds the
+    coefficients 0..p-1 only (the state's p-th needs no more)."""
+    a0 = abs(C[r, 0])
+    if a0 == 0.0:
+        return 0.0
+    n1 = abs(C[r, order - 2])
+    n2 = abs(C[r, order - 1])
+    l1 = math.inf if n1 == 0.0 else math.log(a0 / n1) / (order - 2)
+    l2 = math.inf if n2 == 0.0 else math.log(a0 / n2) / (order - 1)
+    m = min(l1, l2)
+    return math.inf if m == math.inf else math.exp(m) * rhofac
+
+
+# The core is specialised per (coeffs, events, n_events, n_rows, branch rows) by
 # symtop_gen.propagators.specialise into a module that numba caches on disk; it reads its
 # configuration as module globals: coeffs, events, has_events (n_events > 0), n_events,
-# n_ev = max(n_events, 1) (the size of the event buffers) and n_rows (rows of C).
+# n_ev = max(n_events, 1) (the size of the event buffers), n_rows (rows of C), n_sub (points of
+# each step at which the events are evaluated, its end included), and n_branch,
+# branch_rows: rows of C (series of sqrt) whose own radius of convergence also limits the step
+# (``_branch_step``; branch_rows = (-1,) when n_branch = 0).
 _CORE_PROLOGUE = """\
 from symtop_gen.propagators.taylor import (
     EVENT, MAX_STEPS, NON_FINITE, STEP_TOO_SMALL, SUCCESS, _EVENT_MAXITER, _EVENT_XTOL,
-    _horner_delta, _state_at, _step_size, _two_sum)
+    _branch_step, _horner_delta, _state_at, _step_size, _two_sum)
 """
 
 _CORE_TEMPLATE = '''\
 @numba.njit(cache=True)
-def locate(k, fa, fb, h, t_hi, t_lo, C, n, order, x_hi, x_lo, p, ybuf, gbuf):
-    """Root in tau of event k on the step polynomial over [0, h] (Brent, as SciPy's
+def locate(k, fa, fb, lo, hi, t_hi, t_lo, C, n, order, x_hi, x_lo, p, ybuf, gbuf):
+    """Root in tau of event k on the step polynomial over [lo, hi] (Brent, as SciPy's
     brentq); requires fa > 0 >= fb."""
     if fb == 0.0:
-        return h
+        return hi
     xtol = _EVENT_XTOL * max(1.0, abs(t_hi)) / 2.0
-    xpre, xcur = 0.0, h
+    xpre, xcur = lo, hi
     fpre, fcur = fa, fb
     xblk = fblk = spre = scur = 0.0
     for _ in range(_EVENT_MAXITER):
@@ -164,6 +187,8 @@ def core(y0, t0, t_end, p, order, w, t_eval, max_steps, y_eval, y_final):
     ybuf = np.empty(n)
     g_old = np.empty(n_ev)
     g_new = np.empty(n_ev)
+    g_lo = np.empty(n_ev)
+    g_hi = np.empty(n_ev)
     gbuf = np.empty(n_ev)
     t_hi, t_lo = t0, 0.0
     n_eval = t_eval.shape[0]
@@ -187,6 +212,11 @@ def core(y0, t0, t_end, p, order, w, t_eval, max_steps, y_eval, y_final):
             break
         coeffs(t_hi, x_hi, p, order, C)
         h = _step_size(C, x_hi, n, order, w, rhofac)
+        if n_branch > 0:
+            for r in branch_rows:
+                hb = _branch_step(C, r, order, rhofac)
+                if hb < h:
+                    h = hb
         if math.isnan(h):
             status = NON_FINITE
             break
@@ -212,13 +242,30 @@ def core(y0, t0, t_end, p, order, w, t_eval, max_steps, y_eval, y_final):
         if has_events:
             t_new, _ = _two_sum(t_hi, h + t_lo)
             events(t_new, x_new, p, g_new)
-            for k in range(n_events):
-                if g_old[k] > 0.0 and g_new[k] <= 0.0:
-                    tr = locate(k, g_old[k], g_new[k], h, t_hi, t_lo, C, n, order,
-                                x_hi, x_lo, p, ybuf, gbuf)
-                    if fired < 0 or tr < tau_stop:
-                        fired = k
-                        tau_stop = tr
+            # the step polynomial sampled at n_sub - 1 interior points too: the first
+            # sub-interval where an event goes from > 0 to <= 0 holds the crossing
+            lo = 0.0
+            g_lo[:] = g_old
+            for m in range(1, n_sub + 1):
+                if m < n_sub:
+                    hi = h * m / n_sub
+                    _state_at(C, n, order, hi, x_hi, x_lo, ybuf)
+                    tt, _ = _two_sum(t_hi, hi + t_lo)
+                    events(tt, ybuf, p, g_hi)
+                else:
+                    hi = h
+                    g_hi[:] = g_new
+                for k in range(n_events):
+                    if g_lo[k] > 0.0 and g_hi[k] <= 0.0:
+                        tr = locate(k, g_lo[k], g_hi[k], lo, hi, t_hi, t_lo, C, n, order,
+                                    x_hi, x_lo, p, ybuf, gbuf)
+                        if fired < 0 or tr < tau_stop:
+                            fired = k
+                            tau_stop = tr
+                if fired >= 0:
+                    break
+                lo = hi
+                g_lo[:] = g_hi
         while j_eval < n_eval:
             tau = (t_eval[j_eval] - t_hi) - t_lo
             if tau > tau_stop:
@@ -254,10 +301,11 @@ def _no_events(t, y, p, out):  # pragma: no cover - placeholder, never called wi
     pass
 
 
-def _build_core(coeffs, events, n_events, n_rows):
+def _build_core(coeffs, events, n_events, n_rows, branch_rows=(), event_samples=1):
     from symtop_gen.propagators.specialise import specialise
     consts = {"has_events": n_events > 0, "n_events": n_events, "n_ev": max(n_events, 1),
-              "n_rows": n_rows}
+              "n_rows": n_rows, "n_sub": int(event_samples), "n_branch": len(branch_rows),
+              "branch_rows": tuple(int(r) for r in branch_rows) or (-1,)}
     ns = specialise("taylor", _CORE_PROLOGUE, {"coeffs": coeffs, "events": events}, consts,
                     _CORE_TEMPLATE)
     if hasattr(ns, "__file__"):
@@ -273,14 +321,19 @@ def _build_core(coeffs, events, n_events, n_rows):
 _CACHE = {}
 
 
-def make_taylor_solver(coeffs, n_rows, events=None, n_events=0):
+def make_taylor_solver(coeffs, n_rows, events=None, n_events=0, branch_rows=(),
+                       event_samples=1):
     """The compiled core for a coefficient kernel (cached per (kernel, events, n_events,
-    n_rows) in the process, and on disk when the kernel and events can be imported by module
-    and name: symtop_gen.propagators.specialise)."""
-    key = (coeffs, events, n_events, n_rows)
+    n_rows, branch_rows) in the process, and on disk when the kernel and events can be imported
+    by module and name: symtop_gen.propagators.specialise).  branch_rows: rows of C whose own
+    radius of convergence also limits the step (``_branch_step``); event_samples: the events
+    are evaluated at that many equally spaced points of each step (its end included), so that
+    an excursion across a boundary and back shorter than a step is still seen if it lasts
+    longer than step / event_samples."""
+    key = (coeffs, events, n_events, n_rows, tuple(branch_rows), int(event_samples))
     if key not in _CACHE:
         _CACHE[key] = _build_core(coeffs, _no_events if events is None else events, n_events,
-                                  n_rows)
+                                  n_rows, tuple(branch_rows), int(event_samples))
     return _CACHE[key]
 
 
