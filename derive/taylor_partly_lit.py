@@ -85,7 +85,9 @@ def kappa_z():
 
 @lru_cache(maxsize=None)
 def taylor_form():
-    """(phi_dd, [6 expressions]) with KAPPA a symbol: the rewrite of derive/taylor.py."""
+    """(phi_dd, [6 expressions]) with KAPPA a symbol: the exact rewrite of derive/taylor.py of
+    accelerations_with_kappa (memo eqs. 18, 51-54 with kappa for the torque coefficient; psi''
+    via the axial integral, memo eq. 20; beyond the memo)."""
     from symtop_gen.derive.taylor import rewrite
     return rewrite(accelerations_with_kappa(), params=SCALED_PARAMS + (KAPPA,))
 
@@ -100,6 +102,8 @@ def check_rewrite():
 
 @lru_cache(maxsize=None)
 def decomposition():
+    """(Decomposition, output handles) of the partly lit RHS (beyond the memo): KAPPA = kappa_z()
+    decomposed first (sqrt, asin, products, quotients), then the rewritten accelerations."""
     from symtop_gen.derive.taylor import decompose
     phi_dd, outs = taylor_form()
     return decompose(phi_dd, outs, SCALED_STATE, TAYLOR_PARTLY_LIT_PARAMS,
