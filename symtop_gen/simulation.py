@@ -43,7 +43,7 @@ def default_propagator(models, formulation):
     brings Taylor kernels (a Spacecraft, formulation "euler"; for an ensemble: every member),
     where the DOP853 default would stop at the same partly-lit boundary; else DOP853(rtol=1e-10,
     atol=1e-12, partly_lit="continue"), the memo-style default: the fixed Sun (whose default
-    runs on through the partly lit shield, where Taylor stops), pressure fields, general bodies,
+    runs on through the partly lit shield for any p_hat, Taylor only for p_hat along Z), pressure fields, general bodies,
     shapes of bands and the quaternion formulations."""
     models = list(models) if isinstance(models, (list, tuple)) else [models]
     # the memo's Spacecraft only: a shape's Taylor form holds on one piece of k(u) and stops at
@@ -55,8 +55,8 @@ def default_propagator(models, formulation):
                 f"{DEFAULTS_DOC})")
     if models and all(isinstance(m.environment, FixedSun) and isinstance(m.spacecraft, Spacecraft)
                       and "taylor" in m.extras(formulation) for m in models):
-        why = ("the fixed Sun: DOP853 runs on through a partly lit shield, where Taylor "
-               "stops")
+        why = ("the fixed Sun: DOP853 runs on through a partly lit shield for any p_hat, "
+               "Taylor only for p_hat along Z")
     else:
         why = "no Taylor form for this model and formulation"
     return (_legacy_propagator(None, None, None, None, None, None),
@@ -323,13 +323,14 @@ def simulate_scaled(sc, y0, t_end, p_hat, P, rtol=1e-13, atol=1e-15, t_eval=None
 
 
 def simulate_taylor(sc, y0, t_end, p_hat, P, tol=2.0 ** -52, t_eval=None, mean_rates=None,
-                    max_steps=10 ** 8, time_unit=1.0):
+                    max_steps=10 ** 8, time_unit=1.0, partly_lit="stop"):
     """Alias of ``simulate(sc, y0, t_end, p_hat, P, t_eval=t_eval, propagator=Taylor(tol,
-    mean_rates, time_unit, max_steps))``.
+    mean_rates, time_unit, max_steps, partly_lit))``: as simulate_scaled, the memo's fully lit
+    model by default (stopping at the lit / partly-lit boundary).
 
     Raises ValueError / TypeError as st.simulate."""
     return simulate(sc, y0, t_end, p_hat, P, t_eval=t_eval,
-                    propagator=Taylor(tol, mean_rates, time_unit, max_steps))
+                    propagator=Taylor(tol, mean_rates, time_unit, max_steps, partly_lit))
 
 
 def simulate_sunline(sc, y0, t_end, p_hat, P, orbit="circular", eccentricity=None,
