@@ -291,6 +291,9 @@ _r("shape-exact-piece-map-rate", RX, "L * math.pi * math.sin(math.pi * s) / 4.0"
 _r("shape-taylor-coefficients-swap", "symtop_gen/models/shape_taylor.py", "[P, a1, a0], w, [lo, hi]",
    "[P, a0, a1], w, [lo, hi]", "swap: the piece's (a1, a0) into the Taylor kernel's (k1, k0)",
    ["tests/test_shape_taylor.py"], "fixed_sun_taylor_form")
+_r("shadow-direct-torque-to-k", "symtop_gen/models/shadow.py", "    return K / q\n",
+   "    return K / (q * (1.0 + 1e-6))\n", "factor: k = K_y / q of the ray-tested direct integral",
+   ["tests/test_shadowing.py"], "k_direct_arrays")
 _r("exact-theta-rate-sign", RX, "dth = -dxdu * nu / s", "dth = dxdu * nu / s",
    "sign: theta' of the exact solution", [T_EXACT])
 _r("exact-one-root-factor", RX, "den = (1.0 - cn) + rho * (1.0 + cn)", "den = (1.0 - cn) + 1.01 * rho * (1.0 + cn)",
@@ -460,6 +463,7 @@ N_TAYLOR = "tests/test_taylor.py::test_agrees_with_simulate_scaled"
 N_SCALED = "tests/test_scaled.py::test_generated_rhs_is_the_plain_rhs_in_scaled_variables"
 N_JAC = "tests/test_linear_response.py::test_emitted_jacobian_against_finite_differences"
 FIRST = {
+    "shadow-direct-torque-to-k": ["tests/test_shadowing.py::test_direct_integral_equals_the_closed_forms_where_no_light_enters_the_hull"],
     "shape-taylor-coefficients-swap": ["tests/test_shape_taylor.py::test_a_sunshield_disk_in_taylor_against_its_exact_motion"],
     "shape-exact-piece-map-rate": ["tests/test_shape_exact.py::test_a_nutation_across_a_breakpoint_is_fames_crossing_solution"],
     "shape-parameter-sense": ["tests/test_shape_design.py::test_band_parameter_for_a_period_inverts_the_memo_geometry"],

@@ -1,0 +1,285 @@
+"""Exact self-shadowing of a shape of bands: the direct integral of k(u) at any Sun direction.
+
+The direct integral (:func:`k_direct`).  Rotate p_hat_body about z to p = (q, 0, u),
+q = sqrt(1 - u^2).  A point of band i, X(s, g) = (r cos g, r sin g, z) with r = r0 + s dr,
+z = z0 + s dz, on face sigma (unit normal N = sigma (-dz cos g, -dz sin g, dr)/L), is lit if
+cos chi = -p . N > 0 and *unshadowed* if its ray toward the Sun, X - t p for t > 0, meets no band
+(another one, or band i itself elsewhere: the inside of a cylinder, a concave profile).  The
+ray against band j:
+
+* a cone or cylinder r = a + b z (b = dr_j/dz_j) on z in [z_lo, z_hi]: (r cos g - t q)^2 +
+  r^2 sin^2 g = (c0 - b u t)^2, c0 = a + b z, the quadratic A t^2 - 2 B t + C = 0 with
+  A = q^2 - b^2 u^2, B = q r cos g - c0 b u, C = r^2 - c0^2; a hit is a root t > 0 whose point
+  z - t u lies in [z_lo, z_hi];
+* an annulus z = z_j: t = (z - z_j)/u > 0 and rho^2 = r^2 - 2 t q r cos g + t^2 q^2 in
+  [r_min^2, r_max^2].
+
+Along a ring (s fixed) whether a ray hits band j changes only where a hit point reaches an end
+circle (z_E, R_E) of band j (t = (z - z_E)/u, rho^2 = R_E^2: cos g = (r^2 + t^2 q^2 - R_E^2) /
+(2 t q r)), where the ray is tangent to band j (B^2 = A C: q r cos g = c0 b u +- sqrt(A C)) or
+where a root passes t = 0 (B = 0, the band's own cone), and the lit arc ends at the terminator
+cos chi = 0.  All are closed forms in cos g: they are sorted on [0, pi] (the mirror g -> -g gives
+the same K_y), each sub-arc's midpoint is ray-tested, and the torque's y component is integrated
+over the lit unshadowed sub-arcs exactly: along a ring it is a cosine polynomial of degree 4 in g
+(cos chi, N and X are of degree 1), whose coefficients come from 16 samples, and
+int cos(k g) dg = sin(k g)/k.  The ring integral, a function of s that is smooth except where
+the arc structure changes, is integrated over s in [0, 1] by adaptive Gauss-Kronrod (7/15
+points), globally adaptive, to an absolute tolerance of QUAD_TOL scale^3 per face (scale: the
+shape's size).  k = K_y / q (unit
+pressure; K = P k (z_hat x p_hat_body)).  The surface force is the bands' (derive/band_torque.py):
+specular A, Lambertian diffuse D, thermal re-emission E, f = cos chi [(1 - A) p -
+(2 A cos chi + (2/3)(D + E)) N] per unit area.
+
+What it is for.  The direct integral costs milliseconds per u (3-30 ms for the spinner
+preset), so it is the reference for checks and design studies at shadowed Sun angles, not a
+right-hand side: the runtime's k(u) (AxisymmetricSpacecraft) stays on the shape's closed-form
+range u_range, where no light enters the hull and the direct integral equals the closed forms to
+round-off (tests/test_shadowing.py).
+"""
+import math
+
+import numba
+import numpy as np
+
+
+#: absolute tolerance of each face's s-quadrature, in units of scale^3
+QUAD_TOL = 2e-15
+#: most intervals of one face's s-quadrature
+MAX_INTERVALS = 600
+
+_M = 16
+_GM = 2.0 * np.pi * np.arange(_M) / _M
+
+# Gauss-Kronrod 7/15 nodes and weights on [-1, 1]
+_XK = np.array([0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
+                0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
+                0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
+                0.207784955007898467600689403773245, 0.0])
+_WK = np.array([0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
+                0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
+                0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
+                0.204432940075298892414161999234649, 0.209482141084727828012999174891714])
+_WG = np.array([0.129484966168869693270611432679082, 0.279705391489276667901467771423780,
+                0.381830050505118944950369775488975, 0.417959183673469387755102040816327])
+
+
+@numba.njit(cache=True, error_model='numpy')
+def _hits(x, y, z, u, q, bands, scale):
+    """Does the ray (x, y, z) - t (q, 0, u), t > 0, meet a band?"""
+    eps = 1e-11 * scale
+    for j in range(bands.shape[0]):
+        r0, z0, r1, z1 = bands[j, 0], bands[j, 1], bands[j, 2], bands[j, 3]
+        dzj = z1 - z0
+        if dzj == 0.0:
+            if u == 0.0:
+                continue
+            t = (z - z0) / u
+            if t <= eps:
+                continue
+            xx = x - t * q
+            rho2 = xx * xx + y * y
+            lo, hi = min(r0, r1), max(r0, r1)
+            if lo * lo <= rho2 <= hi * hi:
+                return True
+            continue
+        b = (r1 - r0) / dzj
+        a = r0 - b * z0
+        c0 = a + b * z
+        A = q * q - b * b * u * u
+        B = q * x - c0 * b * u
+        C = x * x + y * y - c0 * c0
+        zlo, zhi = min(z0, z1), max(z0, z1)
+        if abs(A) < 1e-15:
+            if B == 0.0:
+                continue
+            ts = (C / (2.0 * B), -1.0)
+        else:
+            disc = B * B - A * C
+            if disc < 0.0:
+                continue
+            sq = math.sqrt(disc)
+            # the stable pair of roots of A t^2 - 2 B t + C = 0
+            if B >= 0.0:
+                t1 = (B + sq) / A
+            else:
+                t1 = (B - sq) / A
+            t2 = C / (A * t1) if t1 != 0.0 else 0.0
+            ts = (t1, t2)
+        for t in ts:
+            if t > eps:
+                zt = z - t * u
+                if zlo - 1e-14 * scale <= zt <= zhi + 1e-14 * scale:
+                    return True
+    return False
+
+
+@numba.njit(cache=True, error_model='numpy')
+def _ring(s, i, sigma, optics, u, q, bands, scale, cand):
+    """int over the lit unshadowed arcs of ring s of face sigma of band i of dK_y/ds (the
+    mirror half g in [-pi, 0] included)."""
+    r0, z0, r1, z1 = bands[i, 0], bands[i, 1], bands[i, 2], bands[i, 3]
+    dr, dz = r1 - r0, z1 - z0
+    L = math.sqrt(dr * dr + dz * dz)
+    r = r0 + s * dr
+    z = z0 + s * dz
+    if r <= 0.0:
+        return 0.0
+    A_s, D, E = optics[0], optics[1], optics[2]
+    w = (2.0 / 3.0) * (D + E)
+    al = sigma * dz * q / L          # cos chi = al cos g + be
+    be = -sigma * dr * u / L
+    nu = -sigma * dz / L             # N_x = nu cos g, N_z = mu
+    mu = sigma * dr / L
+    # candidates in cos g
+    nc = 0
+    if al != 0.0:
+        cand[nc] = -be / al
+        nc += 1
+    for j in range(bands.shape[0]):
+        rj0, zj0, rj1, zj1 = bands[j, 0], bands[j, 1], bands[j, 2], bands[j, 3]
+        if u != 0.0 and q * r != 0.0:
+            for e in range(2):
+                zE = zj0 if e == 0 else zj1
+                RE = rj0 if e == 0 else rj1
+                t = (z - zE) / u
+                if t > 0.0:
+                    cand[nc] = (r * r + t * t * q * q - RE * RE) / (2.0 * t * q * r)
+                    nc += 1
+        dzj = zj1 - zj0
+        if dzj != 0.0 and q * r != 0.0:
+            b = (rj1 - rj0) / dzj
+            a = rj0 - b * zj0
+            c0 = a + b * z
+            A = q * q - b * b * u * u
+            C = r * r - c0 * c0
+            cand[nc] = c0 * b * u / (q * r)
+            nc += 1
+            if A * C >= 0.0:
+                sq = math.sqrt(A * C)
+                cand[nc] = (c0 * b * u + sq) / (q * r)
+                cand[nc + 1] = (c0 * b * u - sq) / (q * r)
+                nc += 2
+    # to angles in [0, pi], sorted, with the ends
+    gs = np.empty(nc + 2)
+    m = 0
+    gs[m] = 0.0
+    m += 1
+    for k in range(nc):
+        c = cand[k]
+        if -1.0 < c < 1.0:
+            gs[m] = math.acos(c)
+            m += 1
+    gs[m] = math.pi
+    m += 1
+    g = np.sort(gs[:m])
+    # cosine coefficients of the ring integrand f(g) = r L (z F_x - r cos g F_z)
+    coef = np.zeros(5)
+    for k in range(_M):
+        cg = math.cos(2.0 * math.pi * k / _M)
+        cc = al * cg + be
+        fx = cc * ((1.0 - A_s) * q - (2.0 * A_s * cc + w) * nu * cg)
+        fz = cc * ((1.0 - A_s) * u - (2.0 * A_s * cc + w) * mu)
+        f = r * L * (z * fx - r * cg * fz)
+        for n in range(5):
+            coef[n] += f * math.cos(2.0 * math.pi * k * n / _M)
+    coef[0] /= _M
+    for n in range(1, 5):
+        coef[n] *= 2.0 / _M
+    tot = 0.0
+    for k in range(m - 1):
+        ga, gb = g[k], g[k + 1]
+        if gb - ga <= 1e-15:
+            continue
+        gm = 0.5 * (ga + gb)
+        cg = math.cos(gm)
+        if al * cg + be <= 0.0:
+            continue
+        sg = math.sin(gm)
+        if _hits(r * cg, r * sg, z, u, q, bands, scale):
+            continue
+        part = coef[0] * (gb - ga)
+        for n in range(1, 5):
+            part += coef[n] * (math.sin(n * gb) - math.sin(n * ga)) / n
+        tot += part
+    return 2.0 * tot
+
+
+@numba.njit(cache=True, error_model='numpy')
+def _gk(a, b, i, sigma, optics, u, q, bands, scale, cand):
+    c, h = 0.5 * (a + b), 0.5 * (b - a)
+    fc = _ring(c, i, sigma, optics, u, q, bands, scale, cand)
+    rk = _WK[7] * fc
+    rg = _WG[3] * fc
+    for j in range(7):
+        f1 = _ring(c - h * _XK[j], i, sigma, optics, u, q, bands, scale, cand)
+        f2 = _ring(c + h * _XK[j], i, sigma, optics, u, q, bands, scale, cand)
+        rk += _WK[j] * (f1 + f2)
+        if j % 2 == 1:
+            rg += _WG[j // 2] * (f1 + f2)
+    return rk * h, abs(rk - rg) * h
+
+
+@numba.njit(cache=True, error_model='numpy')
+def _face_integral(i, sigma, optics, u, q, bands, scale, tol):
+    """Globally adaptive Gauss-Kronrod over s in [0, 1]: the interval of largest error estimate
+    is bisected until the estimates sum to <= tol (absolute) or MAX_INTERVALS are used."""
+    cand = np.empty(1 + 5 * bands.shape[0] + 4)
+    ia = np.empty(MAX_INTERVALS)
+    ib = np.empty(MAX_INTERVALS)
+    iv = np.empty(MAX_INTERVALS)
+    ie = np.empty(MAX_INTERVALS)
+    ia[0], ib[0] = 0.0, 1.0
+    iv[0], ie[0] = _gk(0.0, 1.0, i, sigma, optics, u, q, bands, scale, cand)
+    n = 1
+    while n < MAX_INTERVALS - 1:
+        err = 0.0
+        worst = 0
+        for k in range(n):
+            err += ie[k]
+            if ie[k] > ie[worst]:
+                worst = k
+        if err <= tol:
+            break
+        a, b = ia[worst], ib[worst]
+        m = 0.5 * (a + b)
+        if not (a < m < b):
+            break
+        ib[worst] = m
+        iv[worst], ie[worst] = _gk(a, m, i, sigma, optics, u, q, bands, scale, cand)
+        ia[n], ib[n] = m, b
+        iv[n], ie[n] = _gk(m, b, i, sigma, optics, u, q, bands, scale, cand)
+        n += 1
+    tot = 0.0
+    for k in range(n):
+        tot += iv[k]
+    return tot
+
+
+@numba.njit(cache=True, error_model='numpy')
+def k_direct_arrays(u, bands, optics, scale):
+    """k(u) (m^3 per unit pressure) with self-shadowing, the direct integral (module
+    docstring).  bands (n, 4): segments (r0, z0, r1, z1); optics (n, 2, 3): (A, D, E) of the
+    front (index 0) and back face; scale: the shape's size (m).  u in (-1, 1)."""
+    q = math.sqrt(max(0.0, 1.0 - u * u))
+    tol = QUAD_TOL * scale ** 3
+    K = 0.0
+    for i in range(bands.shape[0]):
+        for f in range(2):
+            sigma = 1.0 if f == 0 else -1.0
+            K += _face_integral(i, sigma, optics[i, f], u, q, bands, scale, tol)
+    return K / q
+
+
+def shape_arrays(shape):
+    """(bands (n, 4), optics (n, 2, 3), scale) of a Shape for :func:`k_direct_arrays`."""
+    bands = np.array([b.segment for b in shape.bands], dtype=np.float64)
+    optics = np.array([[b.face(1)[1:4], b.face(-1)[1:4]] for b in shape.bands], dtype=np.float64)
+    return bands, optics, float(max(shape.scale, 1e-300))
+
+
+def k_direct(shape, u):
+    """k(u) of ``shape`` with self-shadowing by the direct integral (array in, array out)."""
+    bands, optics, scale = shape_arrays(shape)
+    uu = np.atleast_1d(np.asarray(u, dtype=np.float64))
+    out = np.array([k_direct_arrays(float(v), bands, optics, scale) for v in uu.ravel()])
+    return out.reshape(np.shape(u)) if np.ndim(u) else float(out[0])

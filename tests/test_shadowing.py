@@ -1,0 +1,75 @@
+"""Self-shadowing of a shape of bands (symtop_gen.models.shadow, the direct integral of k(u)
+with ray tests): against the unshadowed closed forms where no light enters the hull, an open
+cylinder shading its own inside, and the triangle-mesh reference (tests/mesh_reference.py, its
+own Moller-Trumbore ray tests, no derived code) converging to it at shadowed Sun angles."""
+import math
+import os
+import sys
+
+import numpy as np
+import pytest
+
+from symtop_gen.models import shadow as SH
+from symtop_gen.models.shape import Band, Shape
+from symtop_gen.models.shape_presets import PRESETS, spinner_with_flared_shield
+
+sys.path.insert(0, os.path.dirname(__file__))
+from mesh_reference import mesh_torque  # noqa: E402
+
+NAN = float("nan")
+SPINNER = spinner_with_flared_shield()
+
+
+def _mesh_bands(shape):
+    out = []
+    for b in shape.bands:
+        f, k = b.front, b.back
+        ef = NAN if f.emissivity is None else f.emissivity
+        eb = NAN if k.emissivity is None else k.emissivity
+        out.append((b.p0, b.p1, (f.specular, f.diffuse, ef), (k.specular, k.diffuse, eb)))
+    return out
+
+
+@pytest.mark.parametrize("name", sorted(PRESETS))
+def test_direct_integral_equals_the_closed_forms_where_no_light_enters_the_hull(name):
+    """On u_range the ray-tested integral over every face of every band (inner faces and bands
+    inside the hull included) is the sum of the outward hull faces' closed forms: measured
+    <= 3e-15 of max |k|."""
+    sc = PRESETS[name]()
+    lo, hi = sc.u_range
+    us = np.linspace(lo, hi, 7)[1:-1]
+    kd = SH.k_direct(sc.shape, us)
+    kc = sc.k(us, 1.0)
+    assert np.max(np.abs(kd - kc)) <= 1e-13 * np.max(np.abs(kc))
+
+
+def test_an_open_cylinder_shades_its_own_inside():
+    """An open cylinder: its inside is lit through the far end and shaded by its own wall
+    elsewhere, so at 60 deg the direct integral is neither the unshadowed sum of both faces nor
+    the outside alone."""
+    from symtop_gen.generated.band_torque import band_face_k
+    b = Band((1.0, 0.5), (1.0, -0.5), specular=0.4, diffuse=0.2)
+    u = -0.5
+    unshadowed = sum(band_face_k(u, b.segment, b.face(s)) for s in (1, -1))
+    k = SH.k_direct(Shape([b]), u)
+    outside = band_face_k(u, b.segment, b.face(1))
+    assert abs(k - unshadowed) > 1e-3 * abs(unshadowed)
+    assert abs(k - outside) > 1e-6 * abs(outside)     # part of the inside is lit
+
+
+@pytest.mark.parametrize("xi_deg", [50.0, 120.0])
+def test_the_mesh_converges_to_the_direct_integral_at_shadowed_sun_angles(xi_deg):
+    """The spinner at Sun angles where its shield shades its body (50 deg) and where light
+    enters under the shield (120 deg).  Facets cut by a shadow edge are lit or not as a whole,
+    so the mesh converges as 1/N there, not 1/N^2: its error against the direct integral must
+    halve from N = 24 to 48 (measured ratios 1.9 and 2.0; errors 5.9e-4, 3.1e-4 at 50 deg and
+    6.3e-3, 3.2e-3 at 120 deg).  An error in the direct integral would stop that halving."""
+    u = -math.cos(math.radians(xi_deg))
+    qq = math.sqrt(1.0 - u * u)
+    k = SH.k_direct(SPINNER.shape, u)
+    err = []
+    for n in (24, 48):
+        K = mesh_torque(_mesh_bands(SPINNER.shape), np.array([qq, 0.0, u]), 1.0, n, n * 0.5)
+        err.append(abs(K[1] / qq - k) / abs(k))
+    assert err[1] < 1e-2
+    assert 1.6 < err[0] / err[1] < 2.5, err
