@@ -71,10 +71,14 @@ def cases():
         "gen_euler": ((general(), Y0, 2 * DAY, TILT, P), dict(t_eval=te2)),
         "gen_quat": ((general(), Y0, 2 * DAY, TILT, P), dict(t_eval=te2, formulation="quaternion")),
         "gen_auto": ((general(), pole, 2 * DAY, Z, 0.0), dict(t_eval=te2, formulation="auto")),
-        "sunline_circ": ((st.FAME, Y0, 5 * DAY, st.SunLine(Z, P)), dict(t_eval=te)),
+        # the Sun-line runs were DOP853 runs (the default there is now Taylor)
+        "sunline_circ": ((st.FAME, Y0, 5 * DAY, st.SunLine(Z, P)),
+                         dict(t_eval=te, propagator=st.DOP853())),
         "sunline_kep": ((st.FAME, Y0, 5 * DAY, st.SunLine(Z, P, orbit="kepler",
-                                                         mean_anomaly0=1.0)), dict(t_eval=te)),
-        "sunline_noeval": ((st.FAME, Y0, 2 * DAY, st.SunLine(Z, P)), {}),
+                                                         mean_anomaly0=1.0)),
+                        dict(t_eval=te, propagator=st.DOP853())),
+        "sunline_noeval": ((st.FAME, Y0, 2 * DAY, st.SunLine(Z, P)),
+                           dict(propagator=st.DOP853())),
         "fields": ((st.FAME, Y0, 2.5 * DAY, fields()), dict(t_eval=te2)),
         "fields_noeval": ((st.FAME, Y0, 1 * DAY, fields()), {}),
     }
@@ -84,7 +88,8 @@ def cases():
     y0p = np.tile(partly_lit_y0(), (3, 1))
     y0p[0, 1] = TH
     c["ens_partly"] = ((st.FAME, y0p, 1 * DAY, Z, P), dict(t_eval=te2 / 2))
-    c["ens_sunline"] = ((st.FAME, y0s[:2], 1 * DAY, st.SunLine(Z, P)), dict(t_eval=te2 / 2))
+    c["ens_sunline"] = ((st.FAME, y0s[:2], 1 * DAY, st.SunLine(Z, P)),
+                        dict(t_eval=te2 / 2, propagator=st.DOP853()))
     return c
 
 

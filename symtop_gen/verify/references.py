@@ -152,6 +152,15 @@ REFERENCES = {
          "two Taylor coefficients)",
          "tests/test_taylor_sunline.py::test_first_coefficients_are_the_sunline_rhs"),
     ],
+    "taylor_partly_lit": [
+        ("mpmath's Taylor series of sqrt, asin, acos, atan and half-integer powers (the new "
+         "recurrences), to order 20",
+         "tests/test_taylor_partly_lit.py::test_new_recurrences_match_mpmath"),
+        ("generated rhs_symtop_any (the partly lit torque's right-hand side): the kernel's first "
+         "coefficients", "tests/test_taylor_partly_lit.py::test_partly_lit_kernel_first_order_is_rhs_symtop_any"),
+        ("the exact solution (st.exact_motion, regime crossing) through three boundary crossings",
+         "tests/test_taylor_partly_lit.py::test_agrees_with_exact_solution"),
+    ],
     "exact": [
         ("the compiled DOP853 on the equations of motion, theta' where it is large",
          "tests/test_exact.py::test_state_and_rates_between_turning_points"),
