@@ -294,6 +294,11 @@ _r("shape-taylor-coefficients-swap", "symtop_gen/models/shape_taylor.py", "[P, a
 _r("shadow-direct-torque-to-k", "symtop_gen/models/shadow.py", "    return K / q\n",
    "    return K / (q * (1.0 + 1e-6))\n", "factor: k = K_y / q of the ray-tested direct integral",
    ["tests/test_shadowing.py"], "k_direct_arrays")
+_r("shadow-s-breakpoints-skipped", "symtop_gen/models/shadow.py",
+   "    bp = face_breakpoints(i, sigma, u, q, bands, verts)\n    tot = 0.0\n",
+   "    bp = np.array([0.0, 1.0])\n    tot = 0.0\n",
+   "dropped: the s-breakpoints of the direct integral (one adaptive quadrature over each band)",
+   ["tests/test_shadowing.py"], "_face_integral")
 _r("exact-theta-rate-sign", RX, "dth = -dxdu * nu / s", "dth = dxdu * nu / s",
    "sign: theta' of the exact solution", [T_EXACT])
 _r("exact-one-root-factor", RX, "den = (1.0 - cn) + rho * (1.0 + cn)", "den = (1.0 - cn) + 1.01 * rho * (1.0 + cn)",
@@ -463,6 +468,7 @@ N_TAYLOR = "tests/test_taylor.py::test_agrees_with_simulate_scaled"
 N_SCALED = "tests/test_scaled.py::test_generated_rhs_is_the_plain_rhs_in_scaled_variables"
 N_JAC = "tests/test_linear_response.py::test_emitted_jacobian_against_finite_differences"
 FIRST = {
+    "shadow-s-breakpoints-skipped": ["tests/test_shadowing.py::test_the_direct_integral_is_continuous_where_light_first_enters_under_the_shield"],
     "shadow-direct-torque-to-k": ["tests/test_shadowing.py::test_direct_integral_equals_the_closed_forms_where_no_light_enters_the_hull"],
     "shape-taylor-coefficients-swap": ["tests/test_shape_taylor.py::test_a_sunshield_disk_in_taylor_against_its_exact_motion"],
     "shape-exact-piece-map-rate": ["tests/test_shape_exact.py::test_a_nutation_across_a_breakpoint_is_fames_crossing_solution"],

@@ -73,3 +73,45 @@ def test_the_mesh_converges_to_the_direct_integral_at_shadowed_sun_angles(xi_deg
         err.append(abs(K[1] / qq - k) / abs(k))
     assert err[1] < 1e-2
     assert 1.6 < err[0] / err[1] < 2.5, err
+
+
+def test_the_direct_integral_is_continuous_where_light_first_enters_under_the_shield():
+    """Just past the spinner's hull opening (Sun angle 33.7 deg, u = -0.83205) light reaches a
+    thin patch of the body near its lower edge.  The patch grows from nothing, so k(u) is
+    continuous there; an s-quadrature that does not split at the patch's edge misses it until it
+    reaches a node, and k jumps (it did: by 3e-3 at u = -0.83064).  On 201 points past the
+    opening no step of k may exceed 3 times the median step (measured: 1.2)."""
+    lo = SPINNER.u_range[1]
+    us = np.linspace(lo + 1e-6, lo + 4e-3, 201)
+    k = SH.k_direct(SPINNER.shape, us)
+    steps = np.abs(np.diff(k))
+    assert np.max(steps) <= 3.0 * np.median(steps), np.max(steps) / np.median(steps)
+
+
+@pytest.mark.parametrize("u", [-0.8306, -0.5, 0.0123, 0.3846, 0.7, 0.9999])
+def test_each_face_s_breakpoints_bound_pieces_of_one_arc_structure(u):
+    """face_breakpoints at u: on every piece between two consecutive breakpoints of every face
+    of the spinner, the rings' lit, unshadowed arcs keep one structure (the same events bound
+    them: ring_signature equal at 7 points of the piece), so the ring integral is smooth there
+    and Gauss-Kronrod converges on it.  Pieces narrower than 1e-5 are left out: they lie where
+    the geometry is degenerate to round-off (a ring through another band's vertex, where the
+    shield meets the body; the shield's own rays at grazing, u near its |dz|/L = 5/13), and
+    there the ray test decides by its tolerance t > 1e-11 scale (k depends on that tolerance
+    by about 4e-11 of |k| per 1e-11: measured with 1e-9)."""
+    bands, _, scale = SH.shape_arrays(SPINNER.shape)
+    vids = SH.vertex_ids(bands)
+    verts = SH._vertices(bands)
+    q = math.sqrt(1.0 - u * u)
+    pieces = 0
+    for i in range(bands.shape[0]):
+        for sigma in (1.0, -1.0):
+            bp = SH.face_breakpoints(i, sigma, u, q, bands, verts)
+            assert bp[0] == 0.0 and bp[-1] == 1.0 and np.all(np.diff(bp) > 0)
+            for a, b in zip(bp[:-1], bp[1:]):
+                if b - a < 1e-5:
+                    continue
+                sigs = {SH.ring_signature(a + (b - a) * f, i, sigma, u, bands, vids, scale)
+                        for f in np.linspace(0.02, 0.98, 7)}
+                assert len(sigs) == 1, (i, sigma, a, b)
+                pieces += 1
+    assert pieces > 2 * bands.shape[0]

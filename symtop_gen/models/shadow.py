@@ -22,19 +22,30 @@ cos chi = 0.  All are closed forms in cos g: they are sorted on [0, pi] (the mir
 the same K_y), each sub-arc's midpoint is ray-tested, and the torque's y component is integrated
 over the lit unshadowed sub-arcs exactly: along a ring it is a cosine polynomial of degree 4 in g
 (cos chi, N and X are of degree 1), whose coefficients come from 16 samples, and
-int cos(k g) dg = sin(k g)/k.  The ring integral, a function of s that is smooth except where
-the arc structure changes, is integrated over s in [0, 1] by adaptive Gauss-Kronrod (7/15
-points), globally adaptive, to an absolute tolerance of QUAD_TOL scale^3 per face (scale: the
-shape's size).  k = K_y / q (unit
-pressure; K = P k (z_hat x p_hat_body)).  The surface force is the bands' (derive/band_torque.py):
-specular A, Lambertian diffuse D, thermal re-emission E, f = cos chi [(1 - A) p -
-(2 A cos chi + (2/3)(D + E)) N] per unit area.
+int cos(k g) dg = sin(k g)/k.
 
-What it is for.  The direct integral costs milliseconds per u (3-30 ms for the spinner
-preset), so it is the reference for checks and design studies at shadowed Sun angles, not a
-right-hand side: the runtime's k(u) (AxisymmetricSpacecraft) stays on the shape's closed-form
-range u_range, where no light enters the hull and the direct integral equals the closed forms to
-round-off (tests/test_shadowing.py).
+Across the rings.  The ring integral G(s) is smooth in s except where the arc structure
+changes: where two events coincide in cos g, an event reaches g = 0 or pi, or an event begins
+or ends (a hit point's height passes a vertex; a band's tangent rays are born, A C = 0).  Those
+s are found first (:func:`face_breakpoints`): every event is a closed form in s, so each pair's
+difference is sampled on each stretch of s between the begin / end points and its roots are
+bracketed -- by a sign change, or, where two roots lie close together (a patch of light or
+shade born inside a band), by a local extremum of the difference that a golden-section search
+takes across zero -- and bisected to round-off.  G is then integrated over each piece between
+them by globally adaptive Gauss-Kronrod (7/15 points) to an absolute tolerance of QUAD_TOL
+scale^3 q per face on K_y, shared between the pieces by length (scale: the shape's size).
+Without the split the quadrature missed a thin lit patch until it reached a node, and k(u)
+jumped (tests/test_shadowing.py).  :func:`ring_signature` names a ring's arc structure (which
+events bound its lit runs), for the checks of that split. k = K_y / q (unit pressure; K = P k
+(z_hat x p_hat_body)). The surface force is the bands' (derive/band_torque.py): specular A,
+Lambertian diffuse D, thermal re-emission E, f = cos chi [(1 - A) p - (2 A cos chi + (2/3)(D +
+E)) N] per unit area.
+
+What it is for. The direct integral costs milliseconds per u (5-10 ms for the spinner preset, up
+to 0.2 s within 1e-8 of the axis), so it is the reference for checks and design studies at
+shadowed Sun angles, not a right-hand side: the runtime's k(u) (AxisymmetricSpacecraft) stays on
+the shape's closed-form range u_range, where no light enters the hull and the direct integral
+equals the closed forms to round-off (tests/test_shadowing.py).
 """
 import math
 
@@ -219,17 +230,342 @@ def _gk(a, b, i, sigma, optics, u, q, bands, scale, cand):
     return rk * h, abs(rk - rg) * h
 
 
+def vertex_ids(bands):
+    """(n, 2) int64: the index of each band end among the shape's distinct vertices."""
+    verts = []
+    ids = np.empty((bands.shape[0], 2), dtype=np.int64)
+    for j in range(bands.shape[0]):
+        for e in range(2):
+            p = (float(bands[j, 2 * e]), float(bands[j, 2 * e + 1]))
+            for k, v in enumerate(verts):
+                if abs(v[0] - p[0]) + abs(v[1] - p[1]) <= 1e-12 * (1.0 + abs(p[0]) + abs(p[1])):
+                    ids[j, e] = k
+                    break
+            else:
+                verts.append(p)
+                ids[j, e] = len(verts) - 1
+    return ids
+
+
 @numba.njit(cache=True, error_model='numpy')
-def _face_integral(i, sigma, optics, u, q, bands, scale, tol):
-    """Globally adaptive Gauss-Kronrod over s in [0, 1]: the interval of largest error estimate
-    is bisected until the estimates sum to <= tol (absolute) or MAX_INTERVALS are used."""
-    cand = np.empty(1 + 5 * bands.shape[0] + 4)
-    ia = np.empty(MAX_INTERVALS)
-    ib = np.empty(MAX_INTERVALS)
-    iv = np.empty(MAX_INTERVALS)
-    ie = np.empty(MAX_INTERVALS)
-    ia[0], ib[0] = 0.0, 1.0
-    iv[0], ie[0] = _gk(0.0, 1.0, i, sigma, optics, u, q, bands, scale, cand)
+def ring_signature(s, i, sigma, u, bands, vids, scale):
+    """The signature of ring s of face sigma of band i at u: a 64-bit hash
+    of the identities of the events bounding its maximal lit, unshadowed runs in g in [0, pi].
+    Event identities: 1 g = 0, 2 g = pi, 3 the terminator, 10 + v an end circle at vertex v,
+    1000 + 4 j (+1) the rays tangent to band j (+ and - roots).  The band's own tangent and
+    t = 0 events coincide with its terminator and are left out.  0 for a ring of radius 0."""
+    q = math.sqrt(max(0.0, 1.0 - u * u))
+    r0, z0, r1, z1 = bands[i, 0], bands[i, 1], bands[i, 2], bands[i, 3]
+    dr, dz = r1 - r0, z1 - z0
+    L = math.sqrt(dr * dr + dz * dz)
+    r = r0 + s * dr
+    z = z0 + s * dz
+    if r <= 0.0:
+        return np.int64(0)
+    al = sigma * dz * q / L
+    be = -sigma * dr * u / L
+    n = bands.shape[0]
+    cval = np.empty(2 + 4 * n + 2)
+    cid = np.empty(2 + 4 * n + 2, dtype=np.int64)
+    nc = 0
+    cval[nc] = 0.0
+    cid[nc] = 1
+    nc += 1
+    cval[nc] = math.pi
+    cid[nc] = 2
+    nc += 1
+    if al != 0.0:
+        c = -be / al
+        if -1.0 < c < 1.0:
+            cval[nc] = math.acos(c)
+            cid[nc] = 3
+            nc += 1
+    for j in range(n):
+        rj0, zj0, rj1, zj1 = bands[j, 0], bands[j, 1], bands[j, 2], bands[j, 3]
+        if u != 0.0 and q * r != 0.0:
+            for e in range(2):
+                zE = zj0 if e == 0 else zj1
+                RE = rj0 if e == 0 else rj1
+                t = (z - zE) / u
+                if t > 0.0:
+                    c = (r * r + t * t * q * q - RE * RE) / (2.0 * t * q * r)
+                    if -1.0 < c < 1.0:
+                        vid = 10 + vids[j, e]
+                        dup = False
+                        for k in range(nc):
+                            if cid[k] == vid:
+                                dup = True
+                        if not dup:
+                            cval[nc] = math.acos(c)
+                            cid[nc] = vid
+                            nc += 1
+        dzj = zj1 - zj0
+        if j != i and dzj != 0.0 and q * r != 0.0:
+            b = (rj1 - rj0) / dzj
+            a = rj0 - b * zj0
+            c0 = a + b * z
+            A = q * q - b * b * u * u
+            C = r * r - c0 * c0
+            if A * C >= 0.0:
+                sq = math.sqrt(A * C)
+                for e in range(2):
+                    c = (c0 * b * u + (sq if e == 0 else -sq)) / (q * r)
+                    if -1.0 < c < 1.0:
+                        cval[nc] = math.acos(c)
+                        cid[nc] = 1000 + 4 * j + e
+                        nc += 1
+    order = np.argsort(cval[:nc])
+    h = np.int64(1469598103934665603)
+    prime = np.int64(1099511628211)
+    lit_prev = False
+    start = np.int64(0)
+    for k in range(nc - 1):
+        ga = cval[order[k]]
+        gb = cval[order[k + 1]]
+        if gb - ga <= 1e-15:
+            continue
+        gm = 0.5 * (ga + gb)
+        cg = math.cos(gm)
+        lit = al * cg + be > 0.0 and not _hits(r * cg, r * math.sin(gm), z, u, q, bands, scale)
+        if lit and not lit_prev:
+            start = cid[order[k]]
+        if lit_prev and not lit:
+            h = (h ^ start) * prime
+            h = (h ^ cid[order[k]]) * prime
+        lit_prev = lit
+    if lit_prev:
+        h = (h ^ start) * prime
+        h = (h ^ np.int64(2)) * prime
+    return h
+
+
+#: samples per sub-interval of s on which each pair of events is searched for coincidences
+PAIR_SAMPLES = 16
+
+
+@numba.njit(cache=True, error_model='numpy')
+def _vertices(bands):
+    """The distinct band ends (z, R), (m, 2)."""
+    out = np.empty((2 * bands.shape[0], 2))
+    m = 0
+    for j in range(bands.shape[0]):
+        for e in range(2):
+            R, z = bands[j, 2 * e], bands[j, 2 * e + 1]
+            new = True
+            for k in range(m):
+                if abs(out[k, 0] - z) + abs(out[k, 1] - R) <= 1e-12 * (1.0 + abs(z) + abs(R)):
+                    new = False
+            if new:
+                out[m, 0], out[m, 1] = z, R
+                m += 1
+    return out[:m]
+
+
+@numba.njit(cache=True, error_model='numpy')
+def _event(kind, j, s, i, sigma, u, q, bands, verts):
+    """cos g of one event of ring s of face sigma of band i (_ring's candidates), or NaN where
+    it does not exist: kind 0 the terminator, 1 the end circle at vertex j, 2 / 3 the + / - ray
+    tangent to band j, 4 the t = 0 crossing of band j's roots, 5 / 6 the ends g = 0 / pi."""
+    r0, z0, r1, z1 = bands[i, 0], bands[i, 1], bands[i, 2], bands[i, 3]
+    dr, dz = r1 - r0, z1 - z0
+    L = math.sqrt(dr * dr + dz * dz)
+    r = r0 + s * dr
+    z = z0 + s * dz
+    if kind == 5:
+        return 1.0
+    if kind == 6:
+        return -1.0
+    if kind == 0:
+        al = sigma * dz * q / L
+        if al == 0.0:
+            return math.nan
+        return (sigma * dr * u / L) / al
+    if r <= 0.0 or q == 0.0:
+        return math.nan
+    if kind == 1:
+        if u == 0.0:
+            return math.nan
+        t = (z - verts[j, 0]) / u
+        if not t > 0.0:
+            return math.nan
+        RE = verts[j, 1]
+        return (r * r + t * t * q * q - RE * RE) / (2.0 * t * q * r)
+    rj0, zj0, rj1, zj1 = bands[j, 0], bands[j, 1], bands[j, 2], bands[j, 3]
+    dzj = zj1 - zj0
+    if dzj == 0.0:
+        return math.nan
+    b = (rj1 - rj0) / dzj
+    c0 = rj0 - b * zj0 + b * z
+    if kind == 4:
+        return c0 * b * u / (q * r)
+    A = q * q - b * b * u * u
+    C = r * r - c0 * c0
+    if A * C < 0.0:
+        return math.nan
+    sq = math.sqrt(A * C)
+    return (c0 * b * u + (sq if kind == 2 else -sq)) / (q * r)
+
+
+@numba.njit(cache=True, error_model='numpy')
+def _pair_f(ka, ja, kb, jb, s, i, sigma, u, q, bands, verts):
+    return (_event(ka, ja, s, i, sigma, u, q, bands, verts)
+            - _event(kb, jb, s, i, sigma, u, q, bands, verts))
+
+
+@numba.njit(cache=True, error_model='numpy')
+def _root(ka, ja, kb, jb, a, b, fa, i, sigma, u, q, bands, verts):
+    for _ in range(100):
+        m = 0.5 * (a + b)
+        if not (a < m < b):
+            break
+        fm = _pair_f(ka, ja, kb, jb, m, i, sigma, u, q, bands, verts)
+        if (fm > 0.0) == (fa > 0.0):
+            a, fa = m, fm
+        else:
+            b = m
+    return 0.5 * (a + b)
+
+
+@numba.njit(cache=True, error_model='numpy')
+def face_breakpoints(i, sigma, u, q, bands, verts):
+    """Every s in (0, 1) where the arc structure of the rings of face sigma of band i may
+    change at u: where two of its events (_event) coincide, an event reaches g = 0 or pi, or an
+    event begins or ends (a hit point's height passes a vertex, t -> 0; a band's tangent rays
+    are born, A C = 0).  A superset (coincidences that change nothing are included; the
+    integral only splits there).  The events are closed forms in s; each pair's difference is
+    sampled at PAIR_SAMPLES + 1 points of every sub-interval between the begin / end points,
+    and a root is bracketed by a sign change or, for two roots close together, by a local
+    extremum of the difference that crosses zero (golden-section search); then bisected to
+    round-off.  Sorted, with 0 and 1."""
+    n = bands.shape[0]
+    r0, z0, r1, z1 = bands[i, 0], bands[i, 1], bands[i, 2], bands[i, 3]
+    dr, dz = r1 - r0, z1 - z0
+    # the events of this face (kind, index)
+    nv = verts.shape[0]
+    kinds = np.empty(3 + nv + 3 * n, dtype=np.int64)
+    idx = np.empty(3 + nv + 3 * n, dtype=np.int64)
+    ne = 0
+    for k in (0, 5, 6):
+        kinds[ne], idx[ne] = k, 0
+        ne += 1
+    for v in range(nv):
+        kinds[ne], idx[ne] = 1, v
+        ne += 1
+    for j in range(n):
+        if j == i or bands[j, 3] == bands[j, 1]:
+            continue                  # the band's own tangents and t = 0 are its terminator
+        for k in (2, 3, 4):
+            kinds[ne], idx[ne] = k, j
+            ne += 1
+    # where events begin or end: z(s) at a vertex height; r(s) = +-c0_j(s) (A C = 0)
+    st = [0.0, 1.0]
+    if dz != 0.0:
+        for v in range(nv):
+            sv = (verts[v, 0] - z0) / dz
+            if 0.0 < sv < 1.0:
+                st.append(sv)
+    for j in range(n):
+        rj0, zj0, rj1, zj1 = bands[j, 0], bands[j, 1], bands[j, 2], bands[j, 3]
+        if j == i or zj1 == zj0:
+            continue
+        b = (rj1 - rj0) / (zj1 - zj0)
+        a = rj0 - b * zj0
+        for sg in (1.0, -1.0):
+            den = dr - sg * b * dz
+            if den != 0.0:
+                sv = (sg * (a + b * z0) - r0) / den
+                if 0.0 < sv < 1.0:
+                    st.append(sv)
+    st.sort()
+    out = [0.0, 1.0]
+    M = PAIR_SAMPLES
+    fs = np.empty(M + 1)
+    ss = np.empty(M + 1)
+    gr = 0.5 * (math.sqrt(5.0) - 1.0)
+    for w in range(len(st) - 1):
+        sa, sb = st[w], st[w + 1]
+        if sb - sa <= 1e-14:
+            continue
+        out.append(sa)
+        for k in range(M + 1):
+            x = sa + (sb - sa) * k / M
+            if k == 0:
+                x = sa + 1e-13 * (sb - sa)
+            elif k == M:
+                x = sb - 1e-13 * (sb - sa)
+            ss[k] = x
+        for pa in range(ne):
+            for pb in range(pa + 1, ne):
+                ka, ja, kb, jb = kinds[pa], idx[pa], kinds[pb], idx[pb]
+                if (ka == 5 or ka == 6) and (kb == 5 or kb == 6):
+                    continue
+                ok = True
+                for k in range(M + 1):
+                    fs[k] = _pair_f(ka, ja, kb, jb, ss[k], i, sigma, u, q, bands, verts)
+                    if not math.isfinite(fs[k]):
+                        ok = False
+                        break
+                if not ok:
+                    continue               # an event that does not exist here
+                for k in range(M):
+                    if fs[k] == 0.0:
+                        out.append(ss[k])
+                    elif (fs[k] > 0.0) != (fs[k + 1] > 0.0):
+                        out.append(_root(ka, ja, kb, jb, ss[k], ss[k + 1], fs[k], i, sigma,
+                                         u, q, bands, verts))
+                for k in range(M + 1):
+                    # a local extremum of |f| without a sign change next to it: two roots
+                    # close together, or none
+                    lo_k = max(k - 1, 0)
+                    hi_k = min(k + 1, M)
+                    if abs(fs[k]) > abs(fs[lo_k]) or abs(fs[k]) > abs(fs[hi_k]):
+                        continue
+                    if (fs[lo_k] > 0.0) != (fs[k] > 0.0) or (fs[hi_k] > 0.0) != (fs[k] > 0.0):
+                        continue
+                    sgn = 1.0 if fs[k] > 0.0 else -1.0
+                    xa, xb = ss[lo_k], ss[hi_k]
+                    x1 = xb - gr * (xb - xa)
+                    x2 = xa + gr * (xb - xa)
+                    f1 = sgn * _pair_f(ka, ja, kb, jb, x1, i, sigma, u, q, bands, verts)
+                    f2 = sgn * _pair_f(ka, ja, kb, jb, x2, i, sigma, u, q, bands, verts)
+                    crossed = False
+                    for _ in range(80):
+                        if f1 < f2:
+                            xb, x2, f2 = x2, x1, f1
+                            x1 = xb - gr * (xb - xa)
+                            f1 = sgn * _pair_f(ka, ja, kb, jb, x1, i, sigma, u, q, bands, verts)
+                        else:
+                            xa, x1, f1 = x1, x2, f2
+                            x2 = xa + gr * (xb - xa)
+                            f2 = sgn * _pair_f(ka, ja, kb, jb, x2, i, sigma, u, q, bands, verts)
+                        if f1 <= 0.0 or f2 <= 0.0:
+                            crossed = True
+                            break
+                        if xb - xa < 1e-15:
+                            break
+                    if crossed:
+                        xm = x1 if f1 <= 0.0 else x2
+                        out.append(_root(ka, ja, kb, jb, ss[lo_k], xm, sgn * abs(fs[lo_k]),
+                                         i, sigma, u, q, bands, verts))
+                        out.append(_root(ka, ja, kb, jb, xm, ss[hi_k], -sgn, i, sigma, u, q,
+                                         bands, verts))
+    res = np.array(out)
+    res.sort()
+    m = 0
+    for k in range(res.shape[0]):
+        if m == 0 or res[k] - res[m - 1] > 1e-13:
+            res[m] = res[k]
+            m += 1
+    return res[:m]
+
+
+@numba.njit(cache=True, error_model='numpy')
+def _segment_integral(a, b, i, sigma, optics, u, q, bands, scale, tol, cand, ia, ib, iv, ie):
+    """Globally adaptive Gauss-Kronrod over s in [a, b] (a piece with one arc structure): the
+    interval of largest error estimate is bisected until the estimates sum to <= tol
+    (absolute) or MAX_INTERVALS are used."""
+    ia[0], ib[0] = a, b
+    iv[0], ie[0] = _gk(a, b, i, sigma, optics, u, q, bands, scale, cand)
     n = 1
     while n < MAX_INTERVALS - 1:
         err = 0.0
@@ -256,17 +592,36 @@ def _face_integral(i, sigma, optics, u, q, bands, scale, tol):
 
 
 @numba.njit(cache=True, error_model='numpy')
+def _face_integral(i, sigma, optics, u, q, bands, scale, tol, verts):
+    """int_0^1 of face sigma of band i's ring integral: split at face_breakpoints, each piece
+    by adaptive Gauss-Kronrod to its share of tol."""
+    cand = np.empty(1 + 5 * bands.shape[0] + 4)
+    ia = np.empty(MAX_INTERVALS)
+    ib = np.empty(MAX_INTERVALS)
+    iv = np.empty(MAX_INTERVALS)
+    ie = np.empty(MAX_INTERVALS)
+    bp = face_breakpoints(i, sigma, u, q, bands, verts)
+    tot = 0.0
+    for k in range(bp.shape[0] - 1):
+        a, b = bp[k], bp[k + 1]
+        tot += _segment_integral(a, b, i, sigma, optics, u, q, bands, scale,
+                                 tol * (b - a), cand, ia, ib, iv, ie)
+    return tot
+
+
+@numba.njit(cache=True, error_model='numpy')
 def k_direct_arrays(u, bands, optics, scale):
     """k(u) (m^3 per unit pressure) with self-shadowing, the direct integral (module
     docstring).  bands (n, 4): segments (r0, z0, r1, z1); optics (n, 2, 3): (A, D, E) of the
     front (index 0) and back face; scale: the shape's size (m).  u in (-1, 1)."""
     q = math.sqrt(max(0.0, 1.0 - u * u))
-    tol = QUAD_TOL * scale ** 3
+    tol = QUAD_TOL * scale ** 3 * q      # on K = q k: k to QUAD_TOL scale^3 near the axis too
+    verts = _vertices(bands)
     K = 0.0
     for i in range(bands.shape[0]):
         for f in range(2):
             sigma = 1.0 if f == 0 else -1.0
-            K += _face_integral(i, sigma, optics[i, f], u, q, bands, scale, tol)
+            K += _face_integral(i, sigma, optics[i, f], u, q, bands, scale, tol, verts)
     return K / q
 
 
