@@ -115,3 +115,11 @@ def test_each_face_s_breakpoints_bound_pieces_of_one_arc_structure(u):
                 assert len(sigs) == 1, (i, sigma, a, b)
                 pieces += 1
     assert pieces > 2 * bands.shape[0]
+
+
+@pytest.mark.parametrize("u", [-1.0, 1.0, 1.5, float("nan")])
+def test_the_direct_integral_refuses_u_off_the_open_interval(u):
+    """k = K_y / q is only a limit on the axis (q = 0): u = +-1 is refused by name, as are
+    values past it and NaN, instead of returning inf or NaN."""
+    with pytest.raises(ValueError, match=r"u = z_hat \. p_hat_body must be in the open interval"):
+        SH.k_direct(SPINNER.shape, [0.3, u])

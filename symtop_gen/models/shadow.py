@@ -633,8 +633,15 @@ def shape_arrays(shape):
 
 
 def k_direct(shape, u):
-    """k(u) of ``shape`` with self-shadowing by the direct integral (array in, array out)."""
+    """k(u) of ``shape`` with self-shadowing by the direct integral (array in, array out).
+    Raises ValueError for u outside the open interval (-1, 1): on the axis the torque vanishes
+    and k = K_y / q is only its limit, which the quadrature does not take."""
     bands, optics, scale = shape_arrays(shape)
     uu = np.atleast_1d(np.asarray(u, dtype=np.float64))
+    bad = ~((uu > -1.0) & (uu < 1.0))
+    if np.any(bad):
+        raise ValueError("u = z_hat . p_hat_body must be in the open interval (-1, 1) for the "
+                         f"direct integral (k is K_y / q, q = sqrt(1 - u^2)); got "
+                         f"{float(uu[bad][0])!r}")
     out = np.array([k_direct_arrays(float(v), bands, optics, scale) for v in uu.ravel()])
     return out.reshape(np.shape(u)) if np.ndim(u) else float(out[0])
