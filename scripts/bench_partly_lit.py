@@ -1,7 +1,7 @@
-"""The partly-lit bench (scripts/bench.py --partly-lit): st.simulate with DOP853 on the fixed-Sun
-symmetric top whose shield is partly lit all along (FAME with the cone angle alpha = 30 deg at
-the 35 deg Sun angle: 80.9 % of the cone's azimuth lit, the torque of generated/partly_lit.py),
-against heyoka.py on the same physics.
+"""The partly-lit bench (scripts/bench.py --partly-lit): st.simulate with DOP853 and the exact
+solution on the fixed-Sun symmetric top whose shield is partly lit all along (FAME with the cone
+angle alpha = 30 deg at the 35 deg Sun angle: 80.9 % of the cone's azimuth lit, the torque of
+generated/partly_lit.py), against heyoka.py on the same physics.
 
 heyoka's model is written here from the memo-level physics, not from derive/ or generated/:
 the state is the Euler angles (phi, theta, psi), R = Rz(psi) Rx(theta) Rz(phi) (reference ->
@@ -29,8 +29,9 @@ the run here stays there (the nutation is ~1e-5 rad).  check_agreement() compare
 st.simulate at rtol 1e-13 over 6 hours (printed; ~1e-12).
 
 heyoka runs it on the plain state and with the mean rates of phi and psi taken out, over a
-sweep of tolerances; the project runs DOP853 (its best propagator here: Taylor and Exact hold
-for the fully lit shield only) on the plain and the scaled state over a sweep of rtol.
+sweep of tolerances; the project runs DOP853 on the plain and the scaled state over a sweep of
+rtol, and the exact solution (st.Exact: st.exact_motion's partly lit regime, the potential
+V(u) of the partly lit torque by quadrature; each timed run builds it anew).
 Reference: the same heyoka model in long double (tol its epsilon) on the plain state.
 
 Grades as the Sun-line bench (the final state after the span; each side's fastest setting
@@ -207,7 +208,7 @@ def check_agreement(hy, hours=6.0):
 def section(hy, quick=False):
     """Report lines of the partly-lit bench."""
     L = ["### Partly lit shield (fixed Sun, FAME with alpha = 30 deg at the 35 deg Sun angle): "
-         "DOP853 vs heyoka.py", ""]
+         "DOP853 and the exact solution vs heyoka.py", ""]
     if quick:
         L += ["--quick: not run (scripts/bench.py --partly-lit runs it).", ""]
         return L
@@ -259,6 +260,13 @@ def section(hy, quick=False):
             e = [abs(float(np.longdouble(r.y_final[i]) - ref[i])) for i in range(3)]
             rows.append((f"st.DOP853 ({kind})", rtol, "-", n, tm, r.n_steps, e, None))
             log("partly lit", grade, rows[-1])
+        # the exact solution (st.Exact: st.exact_motion's partly lit regime, V(u) by
+        # quadrature), built anew in every timed run
+        tm, r = timed(lambda: st.simulate(SC, Y0, T, P_HAT, P, propagator=st.Exact()), n)
+        assert r.status == 0 and not r.crossings, r.message
+        e = [abs(float(np.longdouble(r.y_final[i]) - ref[i])) for i in range(3)]
+        rows.append(("st.Exact (closed form)", None, "-", n, tm, 0, e, None))
+        log("partly lit", grade, rows[-1])
         for (kind, tol), ta in tas.items():
             x0 = heyoka_start()
             ww = None if kind == "plain" else w
@@ -288,7 +296,9 @@ def section(hy, quick=False):
             side = "project" if name.startswith("st.") else "heyoka"
             if ok and (side not in best or tm < best[side][0]):
                 best[side] = (tm, name, tol, steps)
-            L.append(f"| {name} | {tol:.1e} | {order} | {n_} | {tm:.4g} | {steps} | "
+            L.append(f"| {name} | " + ("-" if tol is None else f"{tol:.1e}")
+                     + f" | {order} | {n_} | {tm:.4g} | " + ("-" if not steps else f"{steps}")
+                     + " | "
                      + (f"{jit:.2f}" if jit is not None else "-")
                      + f" | {e[0]:.1e} | {e[1]:.1e} | {e[2]:.1e} | {'yes' if ok else 'no'} |")
         L.append("")
@@ -296,12 +306,12 @@ def section(hy, quick=False):
         for side in ("project", "heyoka"):
             if side in best:
                 tm, name, tol, steps = best[side]
-                line += (f"{side} fastest meeting it {tm:.4g} s ({name}, tol {tol:.1e}, "
-                         f"{steps} steps); ")
+                line += (f"{side} fastest meeting it {tm:.4g} s ({name}"
+                         + ("" if tol is None else f", tol {tol:.1e}, {steps} steps") + "); ")
             else:
                 line += f"{side}: no setting of the sweep meets it; "
         if len(best) == 2:
-            line += f"**project / heyoka = {best['project'][0] / best['heyoka'][0]:.2f}**"
+            line += f"**project / heyoka = {best['project'][0] / best['heyoka'][0]:.3g}**"
         L.append(line)
         L.append("")
         summary.append(line)
