@@ -76,11 +76,13 @@ def test_the_mesh_converges_to_the_direct_integral_at_shadowed_sun_angles(xi_deg
 
 
 def test_the_direct_integral_is_continuous_where_light_first_enters_under_the_shield():
-    """Just past the spinner's hull opening (Sun angle 33.7 deg, u = -0.83205) light reaches a
-    thin patch of the body near its lower edge.  The patch grows from nothing, so k(u) is
-    continuous there; an s-quadrature that does not split at the patch's edge misses it until it
-    reaches a node, and k jumps (it did: by 3e-3 at u = -0.83064).  On 201 points past the
-    opening no step of k may exceed 3 times the median step (measured: 1.2)."""
+    """Just past the spinner's hull opening (Sun angle 33.7 deg, u = -0.83205) light starts to
+    reach the body under the shield's rim.  The lit part grows from nothing, so k(u) is
+    continuous there; an s-quadrature that does not split the band where its rings' lit arcs
+    change misses a narrow lit part until it reaches a node, and k jumps (it did: by 3e-3 at
+    u = -0.83064).  On 201 points past the
+    opening no step of k may exceed 3 times the median step (measured: 2.0; the 3e-3 jump was
+    120 median steps)."""
     lo = SPINNER.u_range[1]
     us = np.linspace(lo + 1e-6, lo + 4e-3, 201)
     k = SH.k_direct(SPINNER.shape, us)

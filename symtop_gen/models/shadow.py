@@ -34,7 +34,7 @@ shade born inside a band), by a local extremum of the difference that a golden-s
 takes across zero -- and bisected to round-off.  G is then integrated over each piece between
 them by globally adaptive Gauss-Kronrod (7/15 points) to an absolute tolerance of QUAD_TOL
 scale^3 q per face on K_y, shared between the pieces by length (scale: the shape's size).
-Without the split the quadrature missed a thin lit patch until it reached a node, and k(u)
+Without the split the quadrature missed a narrow lit part until it reached a node, and k(u)
 jumped (tests/test_shadowing.py).  :func:`ring_signature` names a ring's arc structure (which
 events bound its lit runs), for the checks of that split. k = K_y / q (unit pressure; K = P k
 (z_hat x p_hat_body)). The surface force is the bands' (derive/band_torque.py): specular A,
