@@ -481,6 +481,7 @@ def face_breakpoints(i, sigma, u, q, bands, verts):
     M = PAIR_SAMPLES
     fs = np.empty(M + 1)
     ss = np.empty(M + 1)
+    ev = np.empty((ne, M + 1))
     gr = 0.5 * (math.sqrt(5.0) - 1.0)
     for w in range(len(st) - 1):
         sa, sb = st[w], st[w + 1]
@@ -494,19 +495,24 @@ def face_breakpoints(i, sigma, u, q, bands, verts):
             elif k == M:
                 x = sb - 1e-13 * (sb - sa)
             ss[k] = x
+        # every event at every sample once; a pair's difference is then a subtraction
+        exists = np.ones(ne, dtype=np.bool_)
+        for e in range(ne):
+            for k in range(M + 1):
+                ev[e, k] = _event(kinds[e], idx[e], ss[k], i, sigma, u, q, bands, verts)
+                if not math.isfinite(ev[e, k]):
+                    exists[e] = False       # an event that does not exist here
         for pa in range(ne):
+            if not exists[pa]:
+                continue
             for pb in range(pa + 1, ne):
                 ka, ja, kb, jb = kinds[pa], idx[pa], kinds[pb], idx[pb]
                 if (ka == 5 or ka == 6) and (kb == 5 or kb == 6):
                     continue
-                ok = True
+                if not exists[pb]:
+                    continue
                 for k in range(M + 1):
-                    fs[k] = _pair_f(ka, ja, kb, jb, ss[k], i, sigma, u, q, bands, verts)
-                    if not math.isfinite(fs[k]):
-                        ok = False
-                        break
-                if not ok:
-                    continue               # an event that does not exist here
+                    fs[k] = ev[pa, k] - ev[pb, k]
                 for k in range(M):
                     if fs[k] == 0.0:
                         out.append(ss[k])
