@@ -1539,9 +1539,10 @@ class ExactMotion:
         where = "the nutation's turning point" if turning else "the initial state"
         if mg[1] <= 0.0:
             raise ValueError(f"{name}: the flat top is unlit at {where} (Sun angle {xi:.4f} deg "
-                             ">= 90 deg); exact_motion supports the fully lit shield only: Sun "
-                             f"angle < alpha = {math.degrees(self.sc.alpha):.4f} deg over the "
-                             "whole nutation")
+                             ">= 90 deg); exact_motion needs it lit over the whole nutation "
+                             "(Sun angle in [0, 90) deg: fully lit below alpha = "
+                             f"{math.degrees(self.sc.alpha):.4f} deg, partly lit above), where "
+                             "the memo's model holds")
         return bool(mg[0] > 0.0)
 
     @staticmethod
