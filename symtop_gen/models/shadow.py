@@ -649,5 +649,14 @@ def k_direct(shape, u):
         raise ValueError("u = z_hat . p_hat_body must be in the open interval (-1, 1) for the "
                          f"direct integral (k is K_y / q, q = sqrt(1 - u^2)); got "
                          f"{float(uu[bad][0])!r}")
-    out = np.array([k_direct_arrays(float(v), bands, optics, scale) for v in uu.ravel()])
+    out = _k_direct_many(np.ascontiguousarray(uu.ravel()), bands, optics, scale)
     return out.reshape(np.shape(u)) if np.ndim(u) else float(out[0])
+
+
+@numba.njit(parallel=True, cache=True, error_model='numpy')
+def _k_direct_many(us, bands, optics, scale):
+    """k_direct_arrays at each u of us, the values of u shared out between numba's threads."""
+    out = np.empty(us.shape[0])
+    for k in numba.prange(us.shape[0]):
+        out[k] = k_direct_arrays(us[k], bands, optics, scale)
+    return out
