@@ -98,8 +98,8 @@ def test_each_face_s_breakpoints_bound_pieces_of_one_arc_structure(u):
     and Gauss-Kronrod converges on it.  Pieces narrower than 1e-5 are left out: they lie where
     the geometry is degenerate to round-off (a ring through another band's vertex, where the
     shield meets the body; the shield's own rays at grazing, u near its |dz|/L = 5/13), and
-    there the ray test decides by its tolerance t > 1e-11 scale (k depends on that tolerance
-    by about 4e-11 of |k| per 1e-11: measured with 1e-9)."""
+    there the ray test decides by its tolerance t > 1e-11 scale (k moves by 3.8e-9, 1.8e-9 of
+    |k|, when that tolerance is 1e-9: about 2e-11 of |k| at 1e-11)."""
     bands, _, scale = SH.shape_arrays(SPINNER.shape)
     vids = SH.vertex_ids(bands)
     verts = SH._vertices(bands)
