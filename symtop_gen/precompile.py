@@ -11,7 +11,8 @@ first run of any of these models loads its core instead of compiling it.
 The catalogue covers what the documentation runs: the memo's FAME under a fixed Sun (fully lit
 and across the partly lit boundary; Euler angles, quaternions, auto, the detrended state, the
 Taylor method, the exact solution, a parallel ensemble), in the Sun-line frame (circular and
-Kepler orbits; Euler angles, quaternions and the Taylor method), under pressure fields, a body
+Kepler orbits; Euler angles, quaternions and the Taylor method), under pressure fields (DOP853
+and the Taylor method), a body
 with three different moments, and FAME built from bands (fixed Sun and Sun line).  Anything
 else compiles at its first run, as before.
 """
@@ -71,12 +72,15 @@ def _sunline(orbit, **kw):
     return lambda: st.simulate(st.FAME, _y0(), _SHORT, st.SunLine(_Z, _P, orbit=orbit), **kw)
 
 
-def _fields():
+def _fields(**kw):
     st = _api()
     from symtop_gen.environment.pressure import RadiationField, SolarWindField
-    env = st.PressureFields([RadiationField().realize(0.0, 3600.0, 300.0, seed=1),
-                             SolarWindField().realize(0.0, 3600.0, 300.0, seed=2)])
-    return st.simulate(st.FAME, _y0(), _SHORT, env)
+
+    def run():
+        env = st.PressureFields([RadiationField().realize(0.0, 3600.0, 300.0, seed=1),
+                                 SolarWindField().realize(0.0, 3600.0, 300.0, seed=2)])
+        return st.simulate(st.FAME, _y0(), _SHORT, env, **kw)
+    return run
 
 
 def _general():
@@ -111,7 +115,8 @@ def _catalogue():
         ("FAME, Sun line, quaternions", _sunline("circular", formulation="quaternion")),
         ("FAME, Sun line, circular orbit, Taylor", _sunline("circular", propagator=st.Taylor())),
         ("FAME, Sun line, Kepler orbit, Taylor", _sunline("kepler", propagator=st.Taylor())),
-        ("FAME, pressure fields", _fields),
+        ("FAME, pressure fields", _fields()),
+        ("FAME, pressure fields, Taylor", _fields(propagator=st.Taylor())),
         ("a body with three moments, fixed Sun", _general),
         ("FAME from bands, fixed Sun", _bands("fixed")),
         ("FAME from bands, Sun line", _bands("sunline")),
@@ -127,6 +132,7 @@ CATALOGUE = ("FAME, fixed Sun", "FAME, fixed Sun, across the partly lit boundary
              "FAME, Sun line, circular orbit", "FAME, Sun line, Kepler orbit",
              "FAME, Sun line, quaternions", "FAME, Sun line, circular orbit, Taylor",
              "FAME, Sun line, Kepler orbit, Taylor", "FAME, pressure fields",
+             "FAME, pressure fields, Taylor",
              "a body with three moments, fixed Sun", "FAME from bands, fixed Sun",
              "FAME from bands, Sun line")
 

@@ -420,7 +420,10 @@ class Taylor(Propagator):
 
     Runs any System that brings Taylor-coefficient kernels (the extra "taylor", or "taylor_forms"
     for several forms): the symmetric top in Euler angles under a fixed Sun, and in the Sun-line
-    frame on the circular and the Kepler orbit (fully lit: the run stops where it is not).
+    frame on the circular and the Kepler orbit, and under one or two tabulated pressure fields
+    (PressureFields; each step starts on a grid node's cell and stops at the next node, so the
+    fields' interpolants are exact polynomials within it) (fully lit: the run stops where it is
+    not).
     Under a fixed Sun along the reference Z axis (p_X = p_Y = 0, P > 0) with partly_lit
     "continue", the run goes through the lit / partly-lit boundary (Sun angle = alpha) as
     DOP853's does: the crossing is located on the step polynomial to 1e-12 max(1, |t|) s and
@@ -497,7 +500,7 @@ class Taylor(Propagator):
             weights = np.ones(n)
             weights[list(tf.rate_rows)] = self.time_unit
             core = make_taylor_solver(tf.kernel, tf.n_rows, tf.events, len(tf.event_names),
-                                      tf.branch_rows, tf.event_samples)
+                                      tf.branch_rows, tf.event_samples, tf.stops)
             seg_te = te[te >= t_seg] if first else te[te > t_seg]
             y_eval = np.full((n, seg_te.size), np.nan)
             y_fin = np.empty(n)

@@ -181,8 +181,11 @@ def test_ensembles_of_every_model_are_their_single_runs(fields, which, monkeypat
 
 # ------------------------------------------------------------------ refusals by name
 def test_propagators_refuse_what_a_system_does_not_bring(fields):
+    # Taylor kernels are generated for one and two fields (generated/taylor_fields.py)
+    three = st.PressureFields(list(fields.series) + [SolarWindField().realize(0.0, 2 * DAY, 600.0,
+                                                                              seed=13)])
     with pytest.raises(ValueError, match="Taylor cannot run.*use DOP853"):
-        st.simulate(st.FAME, Y0, DAY, fields, propagator=st.Taylor())
+        st.simulate(st.FAME, Y0, DAY, three, propagator=st.Taylor())
     with pytest.raises(ValueError, match="Taylor cannot run.*'quaternion'.*use DOP853"):
         st.simulate(st.FAME, Y0, DAY, KEPLER, propagator=st.Taylor(), formulation="quaternion")
     with pytest.raises(ValueError, match="Exact cannot run.*Taylor"):

@@ -454,6 +454,36 @@ def _catmull_rom(values, i, s, n):
 
 
 @njit(cache=True, nogil=True)
+def cell_polynomial(values, i, dt, n, cubic, out):
+    """The interpolant on the grid cell ``[t_i, t_{i+1}]`` as a polynomial in
+    ``tau = t - t_i``: ``out[j]`` is the coefficient of ``tau^j``, j = 0..3 (numba, nopython).
+
+    The same polynomials :func:`interp_uniform` and :func:`interp_uniform_cubic` evaluate,
+    expanded in powers of ``s = tau / dt``: linear ``v_i + (v_{i+1} - v_i) s``; Catmull-Rom
+    (``_catmull_rom``'s Hermite form, the same tangents and end ghost points)
+    ``v_i + m_i s + (3 (v_{i+1} - v_i) - 2 m_i - m_{i+1}) s^2 + (2 (v_i - v_{i+1}) + m_i + m_{i+1}) s^3``.
+    A one-point grid is the constant ``v_0``.  Requires 0 <= i <= n - 2 (n >= 2)."""
+    out[0] = values[i] if n >= 1 else np.nan
+    out[1] = 0.0
+    out[2] = 0.0
+    out[3] = 0.0
+    if n < 2:
+        return
+    p1 = values[i]
+    p2 = values[i + 1]
+    if not cubic:
+        out[1] = (p2 - p1) / dt
+        return
+    p0 = values[i - 1] if i > 0 else 2.0 * p1 - p2
+    p3 = values[i + 2] if i + 2 < n else 2.0 * p2 - p1
+    m1 = 0.5 * (p2 - p0)
+    m2 = 0.5 * (p3 - p1)
+    out[1] = m1 / dt
+    out[2] = (3.0 * (p2 - p1) - 2.0 * m1 - m2) / (dt * dt)
+    out[3] = (2.0 * (p1 - p2) + m1 + m2) / (dt * dt * dt)
+
+
+@njit(cache=True, nogil=True)
 def interp_uniform_cubic(t, t0, dt, values):
     """Catmull-Rom (cubic Hermite, C1) interpolation on a uniform grid (numba, nopython).
 

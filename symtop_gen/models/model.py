@@ -166,8 +166,15 @@ class PressureFields(Environment):
         if _is_shape(spacecraft):
             from symtop_gen.models import shape_fields
             return shape_fields.system(spacecraft, self, y0, formulation, options)
-        from symtop_gen.models import fields
-        return fields.system(spacecraft, self, y0, formulation, options)
+        from symtop_gen.models import fields_taylor
+        return fields_taylor.system(spacecraft, self, y0, formulation, options)
+
+    def extras(self, spacecraft, formulation):
+        if formulation == "euler" and isinstance(spacecraft, Spacecraft):
+            from symtop_gen.models.fields_taylor import FIELD_COUNTS
+            if len(self.series) in FIELD_COUNTS:
+                return frozenset(("taylor", "mean_rates"))
+        return frozenset()
 
 
 @dataclass(frozen=True, eq=False)

@@ -227,7 +227,9 @@ class TaylorForm:
     (the extra "taylor_forms"), recording (t, crossing) when it is not None; ``branch_rows``:
     rows of the kernel's work space (series of square roots) whose own radius of convergence
     also limits the step; ``event_samples``: points of each step (its end included) at which
-    the events are evaluated on the step polynomial."""
+    the events are evaluated on the step polynomial; ``stops``: None, or a compiled
+    ``stops(t_hi, t_lo, params)`` giving the first time after t_hi + t_lo that no step may pass
+    (where the kernel's series stop being valid, e.g. a tabulated field's grid node)."""
     kernel: Any
     n_rows: int
     events: Any
@@ -240,6 +242,7 @@ class TaylorForm:
     on_event: dict = field(default_factory=dict)
     branch_rows: tuple = ()
     event_samples: int = 1
+    stops: Any = None
 
 
 PARTLY_LIT_MODES = ("continue", "stop")

@@ -120,7 +120,9 @@ def _branch_step(C, r, order, rhofac):
 # n_ev = max(n_events, 1) (the size of the event buffers), n_rows (rows of C), n_sub (points of
 # each step at which the events are evaluated, its end included), and n_branch,
 # branch_rows: rows of C (series of sqrt) whose own radius of convergence also limits the step
-# (``_branch_step``; branch_rows = (-1,) when n_branch = 0).
+# (``_branch_step``; branch_rows = (-1,) when n_branch = 0), and has_stops, stops: with
+# has_stops, no step goes past stops(t_hi, t_lo, p), the first time after t_hi + t_lo where the
+# kernel's series stop being valid (e.g. a tabulated field's next grid node).
 _CORE_PROLOGUE = """\
 from symtop_gen.propagators.taylor import (
     EVENT, MAX_STEPS, NON_FINITE, STEP_TOO_SMALL, SUCCESS, _EVENT_MAXITER, _EVENT_XTOL,
@@ -212,6 +214,10 @@ def core(y0, t0, t_end, p, order, w, t_eval, max_steps, y_eval, y_final):
             break
         coeffs(t_hi, x_hi, p, order, C)
         h = _step_size(C, x_hi, n, order, w, rhofac)
+        if has_stops:
+            hs = (stops(t_hi, t_lo, p) - t_hi) - t_lo
+            if hs < h:
+                h = hs
         if n_branch > 0:
             for r in branch_rows:
                 hb = _branch_step(C, r, order, rhofac)
@@ -301,13 +307,19 @@ def _no_events(t, y, p, out):  # pragma: no cover - placeholder, never called wi
     pass
 
 
-def _build_core(coeffs, events, n_events, n_rows, branch_rows=(), event_samples=1):
+@njit(cache=True)
+def _no_stops(t_hi, t_lo, p):  # pragma: no cover - placeholder, never called without stops
+    return math.inf
+
+
+def _build_core(coeffs, events, n_events, n_rows, branch_rows=(), event_samples=1, stops=None):
     from symtop_gen.propagators.specialise import specialise
     consts = {"has_events": n_events > 0, "n_events": n_events, "n_ev": max(n_events, 1),
               "n_rows": n_rows, "n_sub": int(event_samples), "n_branch": len(branch_rows),
-              "branch_rows": tuple(int(r) for r in branch_rows) or (-1,)}
-    ns = specialise("taylor", _CORE_PROLOGUE, {"coeffs": coeffs, "events": events}, consts,
-                    _CORE_TEMPLATE)
+              "branch_rows": tuple(int(r) for r in branch_rows) or (-1,),
+              "has_stops": stops is not None}
+    fns = {"coeffs": coeffs, "events": events, "stops": _no_stops if stops is None else stops}
+    ns = specialise("taylor", _CORE_PROLOGUE, fns, consts, _CORE_TEMPLATE)
     if hasattr(ns, "__file__"):
         # as symtop_gen.propagators.dop853._load_kernels: a core loaded from numba's cache then
         # calls the separately compiled kernel and events, as a freshly compiled core does
@@ -315,6 +327,8 @@ def _build_core(coeffs, events, n_events, n_rows, branch_rows=(), event_samples=
         a1, a2 = float64[::1], float64[:, ::1]
         coeffs.compile((float64, a1, a1, int64, a2))
         events.compile((float64, a1, a1, a1))
+        if stops is not None:
+            stops.compile((float64, float64, a1))
     return ns.core
 
 
@@ -322,18 +336,19 @@ _CACHE = {}
 
 
 def make_taylor_solver(coeffs, n_rows, events=None, n_events=0, branch_rows=(),
-                       event_samples=1):
+                       event_samples=1, stops=None):
     """The compiled core for a coefficient kernel (cached per (kernel, events, n_events,
     n_rows, branch_rows) in the process, and on disk when the kernel and events can be imported
     by module and name: symtop_gen.propagators.specialise).  branch_rows: rows of C whose own
     radius of convergence also limits the step (``_branch_step``); event_samples: the events
     are evaluated at that many equally spaced points of each step (its end included), so that
     an excursion across a boundary and back shorter than a step is still seen if it lasts
-    longer than step / event_samples."""
-    key = (coeffs, events, n_events, n_rows, tuple(branch_rows), int(event_samples))
+    longer than step / event_samples; stops: ``stops(t_hi, t_lo, p)``, the first time after
+    t_hi + t_lo that no step may pass (where the kernel's series stop being valid), or None."""
+    key = (coeffs, events, n_events, n_rows, tuple(branch_rows), int(event_samples), stops)
     if key not in _CACHE:
         _CACHE[key] = _build_core(coeffs, _no_events if events is None else events, n_events,
-                                  n_rows, tuple(branch_rows), int(event_samples))
+                                  n_rows, tuple(branch_rows), int(event_samples), stops)
     return _CACHE[key]
 
 

@@ -1,0 +1,188 @@
+"""st.Taylor under tabulated pressure fields (generated/taylor_fields.py, derive/taylor_fields.py;
+runtime symtop_gen.models.fields_taylor).
+
+The recurrences are checked against the Taylor series of the derivation's own SymPy expressions
+computed independently (tests/test_taylor.py's mpmath Picard iteration, with each field's
+pressure and normalized direction expanded here from the grid values), their first
+coefficients against models.fields' right-hand side, the cell polynomials against the
+interpolation the right-hand side evaluates, and whole runs against DOP853."""
+import math
+
+import mpmath
+import numpy as np
+import pytest
+import sympy as sp
+
+import symtop_gen as st
+from symtop_gen.environment.noise import cell_polynomial, interp_uniform, interp_uniform_cubic
+from symtop_gen.environment.pressure import RadiationField, SolarWindField
+from symtop_gen.generated import scaled_state as GX
+from symtop_gen.generated import taylor_fields as GTF
+from symtop_gen.models import fields as F
+from symtop_gen.models import fields_taylor as FT
+
+DAY = 86400.0
+SPIN = 2 * math.pi / st.FAME_SPIN_PERIOD
+Y0 = np.array([0.3, math.radians(40.0), 0.0, 0.0, 0.0, SPIN])
+
+
+@pytest.fixture(scope="module")
+def series():
+    rad = RadiationField().realize(0.0, 4 * DAY, 600.0, seed=11)
+    wind = SolarWindField().realize(0.0, 4 * DAY, 600.0, seed=12)
+    return rad, wind
+
+
+def _form(fields, cubic, y0=Y0):
+    env = st.PressureFields(list(fields), cubic=cubic)
+    system = st.Model(st.FAME, env).system(y0)
+    w = np.array(system.extras["mean_rates"]())
+    return system, system.extras["taylor"](20, w), w
+
+
+# ------------------------------------------------------------------ the cell polynomials
+@pytest.mark.parametrize("cubic", [True, False])
+@pytest.mark.parametrize("n", [2, 3, 7])
+def test_cell_polynomial_is_the_interpolant(cubic, n):
+    rng = np.random.default_rng(n)
+    t0, dt = 12.5, 37.0
+    v = rng.normal(size=n)
+    out = np.empty(4)
+    for i in range(n - 1):
+        cell_polynomial(v, i, dt, n, cubic, out)
+        for s in (0.0, 0.13, 0.5, 0.99, 1.0):
+            t = t0 + (i + s) * dt
+            tau = t - (t0 + i * dt)
+            got = out[0] + tau * (out[1] + tau * (out[2] + tau * out[3]))
+            want = (interp_uniform_cubic if cubic else interp_uniform)(t, t0, dt, v)
+            assert abs(got - want) <= 1e-14 * max(1.0, np.abs(v).max()), (i, s, got, want)
+
+
+def test_stops_are_the_next_grid_node(series):
+    _, tf, _ = _form(series, True)
+    nk = FT.N_KERNEL[2]
+    for t, want in ((0.0, 600.0), (599.0, 600.0), (600.0, 1200.0), (1200.0 - 1e-5, 1200.0),
+                    (1200.0 - 1e-8, 1800.0), (1234.5, 1800.0)):
+        assert FT.stops_fields_2(t, 0.0, tf.params) == want, t
+    assert FT.stops_fields_2(1199.0, 1.0 - 1e-10, tf.params) == 1800.0
+    assert tf.params.size > nk
+
+
+# ------------------------------------------------------------------ the recurrences
+def _series_of_field(a, tc, t, n):
+    """mpmath series in (t' - t) of the cell polynomials a (P, X, Y, Z rows of 4) at t: P and
+    the normalized direction."""
+    def poly(c):
+        # the polynomial in tau = t' - tc, re-expanded about t (binomial shift), truncated
+        tau0 = mpmath.mpf(t) - mpmath.mpf(tc)
+        out = [mpmath.mpf(0)] * n
+        for j in range(4):
+            for k in range(min(j, n - 1) + 1):
+                out[k] += mpmath.mpf(a[c][j]) * mpmath.binomial(j, k) * tau0 ** (j - k)
+        return out
+
+    from test_taylor import _compose, _mul
+    P = poly(0)
+    q = [poly(c) for c in (1, 2, 3)]
+    s = [mpmath.fsum(x) for x in zip(*(_mul(qc, qc) for qc in q))]
+    inv = _compose(s, [mpmath.binomial(-0.5, m) * s[0] ** (-0.5 - m) for m in range(n)])
+    return [P] + [_mul(qc, inv) for qc in q]
+
+
+@pytest.fixture(scope="module")
+def derived():
+    from symtop_gen.derive import taylor_fields as TF
+    return TF
+
+
+@pytest.mark.parametrize("m", [1, 2])
+def test_kernel_reproduces_the_sympy_series(series, derived, m):
+    import test_taylor as TT
+    from symtop_gen.derive import symbols as S
+    from symtop_gen.derive.scaled_state import SCALED_STATE
+    order = 6
+    _, tf, w = _form(series[:m], True)
+    rng = np.random.default_rng(m)
+    nk = FT.N_KERNEL[m]
+    exprs = derived.outputs(m)
+    for _ in range(2):
+        t = rng.uniform(0.0, 3 * DAY)
+        ys = np.array([rng.normal(), rng.uniform(0.4, 0.9), rng.normal(), 1e-4 * rng.normal(),
+                       1e-4 * rng.normal(), 1e-4 * rng.normal()])
+        p = tf.params.copy()
+        # large pressures, so that the torque terms count in every coefficient
+        for f in range(m):
+            base = 2 + FT.PER_KERNEL_FIELD * f
+            p[base:base + 2] *= 1e4
+        C = np.full((GTF.N_ROWS, order + 1), np.nan)
+        FT.set_cells(t, p, nk)
+        getattr(GTF, f"taylor_fields_{m}")(t, ys, p[:nk], order, C)
+        n = order + 1
+        with mpmath.workdps(40):
+            env = {s: TT._const(v, n) for s, v in zip(derived.params(m), p[:nk])}
+            for f in range(m):
+                base = 2 + FT.PER_KERNEL_FIELD * f
+                a = p[base + 3:base + 19].reshape(4, 4)
+                sers = _series_of_field(a, p[base + 2], t, n)
+                for sym, ser in zip(derived.field_symbols(f)[1], sers):
+                    env[sym] = ser
+            x = [TT._const(v, n) for v in ys]
+            for _ in range(order + 1):
+                e2 = dict(env)
+                e2.update(zip(SCALED_STATE, x))
+                e2[S.t] = [mpmath.mpf(t), mpmath.mpf(1)] + [mpmath.mpf(0)] * (n - 2)
+                memo = {}
+                fs = [TT._eval_series(sp.sympify(e), e2, n, memo) for e in exprs]
+                x = [[mpmath.mpf(v)] + [fs[i][k] / (k + 1) for k in range(order)]
+                     for i, v in enumerate(ys)]
+            ref = np.array([[float(c) for c in xi] for xi in x])
+        scale = np.max(np.abs(ref), axis=1, keepdims=True)
+        rel = np.abs(C[:6] - ref) / np.maximum(np.abs(ref), 1e-3 * scale)
+        assert np.all(np.isfinite(C[:6]))
+        assert rel.max() < 1e-11, (m, rel.max(), np.unravel_index(rel.argmax(), rel.shape))
+
+
+@pytest.mark.parametrize("cubic", [True, False])
+@pytest.mark.parametrize("m", [1, 2])
+def test_first_coefficients_are_the_fields_rhs(series, m, cubic):
+    system, tf, w = _form(series[:m], cubic)
+    q = system.first.params
+    rng = np.random.default_rng(7 * m + cubic)
+    coeffs = getattr(FT, f"coeffs_fields_{m}")
+    for _ in range(20):
+        t = rng.uniform(0.0, 3.9 * DAY)
+        y = np.array([rng.normal(), rng.uniform(0.4, 0.9), rng.normal(), 1e-5 * rng.normal(),
+                      1e-5 * rng.normal(), SPIN * rng.uniform(0.9, 1.1)])
+        ys = np.empty(6)
+        GX.from_plain(t, y, w, ys)
+        C = np.empty((GTF.N_ROWS, 3))
+        coeffs(t, ys, tf.params, 2, C)
+        f = np.empty(6)
+        F.rhs_fields(t, y, q, f)
+        f[0] -= w[0]
+        f[2] -= w[1]
+        np.testing.assert_array_equal(C[:6, 0], ys)
+        np.testing.assert_allclose(C[:6, 1], f, rtol=1e-12, atol=1e-15 * np.abs(f).max())
+
+
+# ------------------------------------------------------------------ whole runs
+@pytest.mark.parametrize("cubic,limit", [(True, 2e-10), (False, 3e-9)])
+def test_runs_agree_with_dop853(series, cubic, limit):
+    env = st.PressureFields(list(series), cubic=cubic)
+    te = np.linspace(0.0, 3 * DAY, 49)
+    a = st.simulate(st.FAME, Y0, 3 * DAY, env, t_eval=te, propagator=st.Taylor(tol=1e-15))
+    b = st.simulate(st.FAME, Y0, 3 * DAY, env, t_eval=te,
+                    propagator=st.DOP853(rtol=1e-14, atol=1e-16))
+    assert a.status == 0 and a.method == "taylor-scaled-fields", a.message
+    d = np.abs(a.y - b.y)
+    assert d[:3].max() < limit, d[:3].max(axis=1)
+    assert a.drift["axial_rate"] < 1e-13
+    # every grid cell starts a step: at least one step per 600 s
+    assert a.n_steps >= 3 * DAY / 600.0
+
+
+def test_three_fields_have_no_taylor_kernel(series):
+    extra = SolarWindField().realize(0.0, 4 * DAY, 600.0, seed=13)
+    env = st.PressureFields(list(series) + [extra])
+    with pytest.raises(ValueError, match="Taylor"):
+        st.simulate(st.FAME, Y0, DAY, env, propagator=st.Taylor())
