@@ -705,17 +705,22 @@ class UnrolledTaylorKernel:
     """taylor_scaled_z's recurrences for one fixed order N, unrolled: straight-line code (every
     sum written out), every coefficient a local variable, only the state's written to C."""
 
-    def __init__(self, variant, order):
+    def __init__(self, variant, order, decomposed=None, state=SCALED_STATE, params=SCALED_PARAMS,
+                 what=None):
         self.variant = variant
         self.order = order
         self.name = f"{variant}_{order}"
         self.op_count = 0
+        self.decomposed = decomposed or (lambda: decomposition(variant))
+        self.state, self.params = tuple(state), tuple(params)
+        self.what = what or ("memo eqs. (18), (51)-(54) in the scaled state; beyond the memo")
 
     def render(self):
         from symtop_gen.codegen.emitter import ArrayArgPrinter, _symbol_map
-        d, outs = decomposition(self.variant)
+        d, outs = self.decomposed()
         N = self.order
-        pr = ArrayArgPrinter(_symbol_map([("t", S.t), ("y", SCALED_STATE), ("p", SCALED_PARAMS)]))
+        N_STATE = len(self.state)
+        pr = ArrayArgPrinter(_symbol_map([("t", S.t), ("y", self.state), ("p", self.params)]))
         crepl, cred = sp.cse(d.consts, symbols=sp.numbered_symbols("_k"), order="canonical")
         self.op_count = int(sum(sp.count_ops(v) for _, v in crepl)
                             + sum(sp.count_ops(e) for e in cred)) + sum(
@@ -739,9 +744,8 @@ class UnrolledTaylorKernel:
         L = ["@numba.njit(cache=True, fastmath={'reassoc', 'contract', 'nsz', 'arcp'}, "
              "error_model='numpy')",
              f"def {self.name}(t, y, p, order, C):",
-             f'    """{self.variant} for order {N} unrolled (memo eqs. (18), (51)-(54) in the '
-             "scaled state; beyond the memo): the same recurrences as straight-line "
-             f"code; writes C[0:6, 0..{N}] only.  order must be {N}.\n\n"
+             f'    """{self.variant} for order {N} unrolled ({self.what}): the same recurrences '
+             f"as straight-line code; writes C[0:{N_STATE}, 0..{N}] only.  order must be {N}.\n\n"
              f"    Operation count (as {self.variant}): {self.op_count}.\n    \"\"\""]
         L += [f"    {s_} = {pr.doprint(e)}" for s_, e in crepl]
         L += [f"    _c{j} = {pr.doprint(e)}" for j, e in enumerate(cred)]
@@ -776,6 +780,14 @@ class UnrolledTaylorKernel:
                     else:
                         s_ = " + ".join(f"{v(b, j)}*x{r}_{k - j}" for j in range(1, k + 1))
                         L.append(f"    x{r}_{k} = ({v(a, k)} - ({s_}))*_i{r}")
+                elif kind == "sqrt":
+                    (a,) = args
+                    if k == 0:
+                        L += [f"    x{r}_0 = math.sqrt({v(a, 0)})", f"    _i{r} = 0.5/x{r}_0"]
+                    else:
+                        terms = [f"x{r}_{j}*x{r}_{k - j}" for j in range(1, k)]
+                        e = f" - ({' + '.join(terms)})" if terms else ""
+                        L.append(f"    x{r}_{k} = ({v(a, k)}{e})*_i{r}")
                 elif kind == "sincos":
                     (a,) = args
                     s_, c_ = rows

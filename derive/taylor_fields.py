@@ -27,11 +27,19 @@ polynomials, |q_f| a square root.  The coefficients are parameters, set for the 
 starts in by the runtime (symtop_gen.models.fields_taylor); the Taylor propagator never steps
 over a node (its ``stops``), so within a step the series are exact.
 
+The spin rate is no state.  Every field's torque has no body-z part, so the axial body rate
+Omega_z = psi' + phi' cos(theta) is a constant of the motion (memo eqs. 19-20;
+``axial_integral_residual`` proves d Omega_z/dt = 0 along these equations) and
+u' = psi' - W_psi follows from it (``spin_rate_axial``), as in derive/taylor_sunline.py: the
+phase psi = u + W_psi t then drifts only through phi' and theta.  Carrying u' as a state let its
+truncation error integrate into the phase: over 30 days at tol 1e-15 the phase error was
+3.5e-10 rad with u' carried (heyoka.py, on the body rate, 7e-14 rad in the same steps).
+
 Kernels (FIELD_COUNTS): one per number of fields m, 1 and 2 (sunlight, and sunlight plus the
 solar wind of the memo's section 6).
 
 Parameters (``params(m)``): I_xy, I_z, then per field f (k1_f, k0_f, t_f, a_P0..3, a_X0..3,
-a_Y0..3, a_Z0..3), then W_phi, W_psi.  State: SCALED_STATE.
+a_Y0..3, a_Z0..3), then W_phi, W_psi, Omega_z.  State: STATE = (v, theta, u, v', theta').
 """
 from functools import lru_cache
 
@@ -39,9 +47,15 @@ import sympy as sp
 
 from symtop_gen.derive import symbols as S
 from symtop_gen.derive.codegen import INERTIA, KC0, KC1, P_REF, _src
-from symtop_gen.derive.scaled_state import MEAN_RATES, SCALED_STATE
+from symtop_gen.derive.scaled_state import MEAN_RATES, SCALED_STATE, substitution
+
+STATE = SCALED_STATE[:5]
 
 FIELD_COUNTS = (1, 2)
+#: field count -> the orders its kernel is also emitted unrolled for (straight-line code, about
+#: 2x faster per step; each order compiles for 20-35 s at its first use): those of the
+#: tolerances 1e-12, 1e-13 and 1e-14, for sunlight and the solar wind together
+UNROLLED = {2: (15, 16, 18)}
 #: the per-field parameter names, in order (the cell's polynomial coefficients in tau = t - t_f)
 FIELD_PARAM_NAMES = (("k1", "k0", "t_c") + tuple(f"a_P{j}" for j in range(4))
                      + tuple(f"a_{c}{j}" for c in "XYZ" for j in range(4)))
@@ -61,13 +75,35 @@ def field_symbols(f):
 
 
 def params(m):
-    """The kernel's parameter symbols for m fields: INERTIA, the fields', MEAN_RATES."""
-    return INERTIA + sum((field_symbols(f)[0] for f in range(m)), ()) + MEAN_RATES
+    """The kernel's parameter symbols for m fields: INERTIA, the fields', MEAN_RATES, Omega_z."""
+    return INERTIA + sum((field_symbols(f)[0] for f in range(m)), ()) + MEAN_RATES + (S.Om_z,)
 
 
 def param_names(m):
     return (("I_xy", "I_z") + tuple(f"{n}[{f}]" for f in range(m) for n in FIELD_PARAM_NAMES)
-            + ("W_phi", "W_psi"))
+            + ("W_phi", "W_psi", "Omega_z"))
+
+
+@lru_cache(maxsize=None)
+def spin_rate_axial():
+    """u' = psi' - W_psi on the scaled state, psi' solved from the axial body rate
+    Omega_z = S.Om_z (derive/rigid_body.axial_rate, memo eqs. 19-20)."""
+    from symtop_gen.derive.rigid_body import axial_rate
+    sol = sp.solve(sp.Eq(axial_rate(), S.Om_z), S.dpsi)
+    if len(sol) != 1:
+        raise AssertionError(f"psi' from Omega_z: {sol}")
+    return sp.expand(sol[0].xreplace(substitution()) - MEAN_RATES[1])
+
+
+def axial_integral_residual(m):
+    """d Omega_z/dt along outputs(m) (six expressions, u' a state): must vanish identically
+    (every field's torque has no body-z part)."""
+    from symtop_gen.derive.rigid_body import axial_rate
+    from symtop_gen.derive.verify import trig_poly_zero
+    w = axial_rate().xreplace(substitution())
+    out = outputs(m)
+    d = sum(sp.diff(w, x) * e for x, e in zip(SCALED_STATE, out)) + sp.diff(w, S.t)
+    return trig_poly_zero(sp.together(sp.expand(d)))
 
 
 def _single():
@@ -123,68 +159,72 @@ def _series_symbols(m):
 
 
 def _pieces(m):
-    """[(name, six expressions)]: the torque-free part a(0) of rhs_scaled (P = 0) and, per field,
-    its torque's part a(K_f) - a(0) (d/dt of the angles 0 there): the summands of outputs(m)."""
+    """[(name, five expressions)]: d/dt STATE split into the summands of outputs(m): the
+    torque-free part (rhs_scaled at P = 0, with u' = spin_rate_axial()) and, per field, its
+    torque's part a(K_f) - a(0) of (v'', theta'') (0 for the angles)."""
     single = _single()
+    du = SCALED_STATE[5]
+    ax = {du: spin_rate_axial()}
     zero = [e.xreplace({S.P: 0}) for e in single]
-    out = [("torque_free", tuple(zero))]
+    out = [("torque_free", tuple(e.xreplace(ax) for e in zero[:5]))]
     for f in range(m):
         pars, (P, pX, pY, pZ) = field_symbols(f)
         rep = {S.p_X: pX, S.p_Y: pY, S.p_Z: pZ, S.P: P, KC1: pars[0], KC0: pars[1]}
-        out.append((f"field_{f}", (sp.S.Zero,) * 3 + tuple(single[i].xreplace(rep) - zero[i]
-                                                    for i in range(3, 6))))
+        out.append((f"field_{f}", (sp.S.Zero,) * 3 + tuple(
+            (single[i].xreplace(rep) - zero[i]).xreplace(ax) for i in (3, 4))))
     return out
 
 
 @lru_cache(maxsize=None)
 def _rewritten(m):
-    """Each piece of ``_pieces`` rewritten exactly for the recurrences (derive.taylor.rewrite):
-    [(phi_dd, expressions)].  Rewritten apart, the pieces keep each field's torque its own
-    factored form (rewritten as one sum they are brought over one denominator, which costs
-    products between the fields' series)."""
+    """Each piece of ``_pieces`` rewritten exactly for the recurrences (derive.taylor.rewrite,
+    two accelerations: u' is no state).  Rewritten apart, the pieces keep each field's torque
+    its own factored form (rewritten as one sum they are brought over one denominator, which
+    costs products between the fields' series)."""
     from symtop_gen.derive.taylor import rewrite
     pars = params(m) + _series_symbols(m)
-    return [rewrite(list(e), SCALED_STATE, pars) for _, e in _pieces(m)]
+    return [rewrite(list(e), STATE, pars, spin_rate=False)[1] for _, e in _pieces(m)]
 
 
 @lru_cache(maxsize=None)
 def taylor_form(m):
-    """(phi_dd, expressions): outputs(m) as the sum of its rewritten pieces (``_rewritten``),
-    the fields' series as symbols.  Each piece's psi'' is -cos(theta) phi''_piece + R_piece, so
-    the sum's is -cos(theta) phi'' + sum R: phi_dd stands for the summed expression 3."""
+    """(phi_dd, expressions): d/dt STATE as the sum of the rewritten pieces (``_rewritten``),
+    the fields' series as symbols (phi_dd is not used: no psi'')."""
     parts = _rewritten(m)
-    phi_dd = sp.Symbol("phi_dd", real=True)
-    ct = sp.cos(SCALED_STATE[1])
-    out = [SCALED_STATE[3], SCALED_STATE[4], SCALED_STATE[5]]
-    out += [sp.Add(*(e[i] for _, e in parts)) for i in (3, 4)]
-    rest = []
-    for pdd, e in parts:
-        r = e[5] + ct * pdd               # the piece's R: its psi'' is -cos(theta) phi''_piece + R
-        if pdd in r.free_symbols:
-            raise AssertionError(f"psi'' of a piece is not -cos(theta) phi'' + R: {e[5]}")
-        rest.append(r)
-    out.append(-ct * phi_dd + sp.Add(*rest))
-    return phi_dd, out
+    out = list(parts[0][:3]) + [sp.Add(*(e[i] for e in parts)) for i in (3, 4)]
+    return sp.Symbol("phi_dd", real=True), out
+
+
+def reference(m):
+    """d/dt STATE under m fields from outputs(m) (u' = spin_rate_axial())."""
+    ax = {SCALED_STATE[5]: spin_rate_axial()}
+    return [e.xreplace(ax) for e in outputs(m)[:5]]
 
 
 def check_rewrite(m):
-    """(ok, residuals): each rewritten piece equals its piece of outputs(m) exactly, and the
-    pieces sum to outputs(m)."""
-    from symtop_gen.derive.taylor import rewrite_residuals
+    """(ok, residuals): each rewritten piece equals its piece exactly, the pieces sum to
+    ``reference(m)``, and the assembled form equals it."""
     res = []
-    for (pdd, new), (_, old) in zip(_rewritten(m), _pieces(m)):
-        res += rewrite_residuals(pdd, new, list(old))
-    total = outputs(m)
-    res += [sp.expand(sum(p[1][i] for p in _pieces(m)) - total[i]) == 0 for i in range(6)]
-    # and the assembled form (phi_dd the summed phi'') equals them
-    res += rewrite_residuals(*taylor_form(m), list(total))
+    for new, (_, old) in zip(_rewritten(m), _pieces(m)):
+        res += _residuals(new, old)
+    ref = reference(m)
+    res += [sp.expand(sum(p[1][i] for p in _pieces(m)) - ref[i]) == 0 for i in range(5)]
+    res += _residuals(taylor_form(m)[1], ref)
     return all(r is True for r in res), res
+
+
+def _residuals(new, old):
+    """derive.taylor.rewrite_residuals for five expressions (no phi_dd)."""
+    from symtop_gen.derive.taylor import rewrite_residuals
+    pad = [sp.S.Zero]
+    return rewrite_residuals(sp.Symbol("phi_dd", real=True), list(new) + pad,
+                             list(old) + pad)[:5]
 
 
 @lru_cache(maxsize=None)
 def decomposition(m):
     from symtop_gen.derive.taylor import decompose
-    return decompose(*taylor_form(m), SCALED_STATE, params(m), aux=tuple(series_expressions(m)))
+    return decompose(*taylor_form(m), STATE, params(m), aux=tuple(series_expressions(m)))
 
 
 def kernel(m):
@@ -192,30 +232,49 @@ def kernel(m):
     doc = ("memo eq. (18) with the summed fully lit shield torques of m = "
            f"{m} tabulated fields (memo eqs. 47 + 49 for each) in the scaled state (beyond the "
            "memo; derive/taylor_fields.py): the normalized Taylor coefficients C[i, k] = "
-           "x_i^(k)(t)/k!, k = 0..order, of the state x = (v, theta, u, v', theta', u') at y, "
-           "time t, p = PARAMS[m]; each field's P and direction the polynomials in t - t_f of "
-           "its grid cell")
-    return TaylorKernel(name(m), lambda: decomposition(m), SCALED_STATE, params(m), doc)
+           "x_i^(k)(t)/k!, k = 0..order, of the state x = (v, theta, u, v', theta') at y, "
+           "time t, p = PARAMS[m] (psi' from the axial body rate Omega_z); each field's P and "
+           "direction the polynomials in t - t_f of its grid cell")
+    return TaylorKernel(name(m), lambda: decomposition(m), STATE, params(m), doc)
+
+
+def unrolled_kernels():
+    """The kernels of UNROLLED as straight-line code (derive.taylor.UnrolledTaylorKernel)."""
+    from symtop_gen.derive.taylor import UnrolledTaylorKernel
+    return [UnrolledTaylorKernel(name(m), n, lambda m=m: decomposition(m), STATE, params(m),
+                                 f"memo eq. (18) with the summed torques of {m} tabulated "
+                                 "fields; beyond the memo")
+            for m, orders in UNROLLED.items() for n in orders]
 
 
 def module_taylor_fields():
-    """generated/taylor_fields.py: the fields' Taylor recurrences, one kernel per field count."""
+    """generated/taylor_fields.py: the fields' Taylor recurrences, one kernel per field count
+    (and the unrolled ones of UNROLLED)."""
     ks = [kernel(m) for m in FIELD_COUNTS]
     for m, k in zip(FIELD_COUNTS, ks):
         k.render()
         ok, res = check_rewrite(m)
         if not ok:
             raise AssertionError(f"{k.name}: Taylor rewrite differs from the fields' RHS: {res}")
-    consts = {"SCALED_STATE": ("v", "theta", "u", "dv", "dtheta", "du"),
+    from symtop_gen.codegen.emitter import Function
+    from symtop_gen.derive.scaled_state import to_plain
+    consts = {"STATE": ("v", "theta", "u", "dv", "dtheta"),
               "FIELD_COUNTS": FIELD_COUNTS,
               "FIELD_PARAMS": FIELD_PARAM_NAMES,
               "PARAMS": {m: param_names(m) for m in FIELD_COUNTS},
+              "UNROLLED": UNROLLED,
               "N_ROWS": max(k.n_rows for k in ks),
               "OPERATIONS": {k.name: tuple(sorted(k.counts.items())) for k in ks}}
     return ("Taylor-method recurrences of the symmetric top under m tabulated pressure fields "
             "(memo eq. 18 with the summed torques of eqs. 47 + 49, beyond the memo) on the "
             "scaled state; see derive/taylor_fields.py.  N_ROWS rows of work space serve every "
-            "kernel.", ks,
+            "kernel.", ks + [
+                Function("to_plain_axial", "out = the plain state (phi, theta, psi, phi', "
+                         "theta', psi') of the kernels' state y at time t, w = (W_phi, W_psi, "
+                         "Omega_z): psi' from the axial body rate (memo eq. 20).",
+                         [("t", S.t), ("y", STATE), ("w", MEAN_RATES + (S.Om_z,))],
+                         to_plain()[:5] + [spin_rate_axial() + MEAN_RATES[1]])]
+            + unrolled_kernels(),
             _src("rotations", "kinematics", "rigid_body", "cone_geometry", "surface_force",
                  "cone_torque", "flattop_torque", "codegen", "verify", "scaled_state",
                  "emit_scaled_state", "taylor", "taylor_fields"),
@@ -232,6 +291,10 @@ def check_rows():
                 "pressure P (d^2/dP^2 = 0): the torques of several fields add (memo eq. 18 with "
                 "K = sum_f K_f)", "agrees" if ok else "erratum",
                 "identically" if ok else "does not vanish")]
+    ok = all(axial_integral_residual(m) for m in FIELD_COUNTS)
+    rows.append(Row("taylor-fields-axial", "d Omega_z/dt = 0 under the summed fields' torques "
+                    "(psi' from Omega_z; memo eqs. 19-20)", "agrees" if ok else "erratum",
+                    "identically (mod sin^2 + cos^2 = 1)" if ok else "does not vanish"))
     res = {m: check_rewrite(m) for m in FIELD_COUNTS}
     ok = all(r[0] for r in res.values())
     rows.append(Row("taylor-fields", "Taylor form of the fields' RHS on the scaled state (memo "

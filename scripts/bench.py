@@ -52,6 +52,11 @@ top with the shield partly lit all along (FAME with alpha = 30 deg at the 35 deg
 against heyoka.py on its own model (the surface integral over the lit arc, written there), the
 same two grades against heyoka in long double.  Skipped without heyoka.
 
+Pressure fields (scripts/bench_fields.py; alone: --fields): st.Taylor and DOP853 on the symmetric
+top under sunlight and the solar wind at once (two tabulated fields on a 600 s grid) against
+heyoka.py on its own model (the cells' Catmull-Rom polynomials as parameters, cell by cell),
+the same two grades against heyoka in long double.  Skipped without heyoka.
+
 Cold start: what a new process costs before its first result, each in fresh subprocesses
 (median of 5 wall times, the specialised cores already in the disk cache, plus one run with an
 empty SYMTOP_GEN_CACHE_DIR and NUMBA_CACHE_DIR): `import symtop_gen` + a first 30-day
@@ -59,7 +64,7 @@ st.simulate, the same with st.simulate_taylor, and `symtop simulate --config run
 --out x.npz`.
 
 Usage: scripts/bench.py [--quick] [--out build/bench.md] [--no-heyoka] [--ensemble N] [--astrometry]
-                        [--exact] [--cold-start] [--sunline] [--partly-lit]
+                        [--exact] [--cold-start] [--sunline] [--partly-lit] [--fields]
                         [--partly-lit-taylor]
 --quick: tiny spans, one run each, a small ensemble, no heyoka (a smoke run).
 --astrometry: only the astrometry comparison (and its reference), about a minute.
@@ -795,6 +800,13 @@ def partly_lit_section(hy, quick=False):
     return bench_partly_lit.section(hy, quick)
 
 
+def fields_section(hy, quick=False):
+    """Report lines of scripts/bench_fields.py (st.Taylor vs heyoka.py under pressure fields)."""
+    sys.path.insert(0, str(ROOT / "scripts"))
+    import bench_fields
+    return bench_fields.section(hy, quick)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true", help="tiny spans, one run each (smoke run)")
@@ -820,9 +832,13 @@ def main(argv=None):
     ap.add_argument("--partly-lit", action="store_true",
                     help="only the partly-lit comparison (DOP853 vs heyoka.py, fixed Sun, "
                     "the shield partly lit, two grades), ~10 min")
+    ap.add_argument("--fields", action="store_true",
+                    help="only the pressure-fields comparison (st.Taylor and DOP853 vs "
+                    "heyoka.py, sunlight and solar wind, two grades), ~10 min")
     a = ap.parse_args(argv)
     for flag, name, section in ((a.sunline, "sunline", sunline_section),
-                                (a.partly_lit, "partly-lit", partly_lit_section)):
+                                (a.partly_lit, "partly-lit", partly_lit_section),
+                                (a.fields, "fields", fields_section)):
         if not flag:
             continue
         hy = None
@@ -1137,6 +1153,7 @@ def main(argv=None):
     L += shapes_section(quick)
     L += sunline_section(hy, quick)
     L += partly_lit_section(hy, quick)
+    L += fields_section(hy, quick)
     L += partly_lit_taylor_section(quick)
     if not quick:
         L += cold_start()

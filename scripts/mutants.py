@@ -423,6 +423,18 @@ _g("gen-taylor-sunline-ddlam-factor", "generated/taylor_sunline.py", "orbit_rate
    "out[1] = 2.0*_x2*_x2*_x2", "out[1] = 3.0*_x2*_x2*_x2",
    "factor: lambda'' of the true anomaly (the Sun-line Taylor method's orbit)",
    ["tests/test_taylor_sunline.py"])
+T_FT = "tests/test_fields_taylor.py"
+_d("taylor-fields-direction-norm-exponent", "derive/taylor_fields.py",
+   "nrm = sp.sqrt(qX ** 2 + qY ** 2 + qZ ** 2)", "nrm = (qX ** 2 + qY ** 2 + qZ ** 2) ** sp.Rational(5, 8)",
+   "exponent: the norm of a field's interpolated direction in the fields' Taylor recurrences",
+   [T_FT], "series_expressions")
+_r("fields-taylor-next-node", "symtop_gen/models/fields_taylor.py", "tn = t0 + (i + 1) * dt",
+   "tn = t0 + (i + 2) * dt", "factor: the grid node no Taylor step under pressure fields passes",
+   [T_FT], "_next_node")
+_r("cell-polynomial-quadratic-sign", "symtop_gen/environment/noise.py",
+   "out[2] = (3.0 * (p2 - p1) - 2.0 * m1 - m2) / (dt * dt)",
+   "out[2] = (3.0 * (p2 - p1) - 2.0 * m1 + m2) / (dt * dt)",
+   "sign: the s^2 coefficient of a Catmull-Rom cell polynomial", [T_FT], "cell_polynomial")
 RSH = "symtop_gen/models/shape.py"
 _r("shape-piece-linear-sign", RSH, "k = p[b + 1] + p[b + 2] * u", "k = p[b + 1] - p[b + 2] * u",
    "sign: the linear term of a piece's summed polynomial (the searching kernel)", [T_SH, T_SHS],
@@ -468,6 +480,9 @@ N_TAYLOR = "tests/test_taylor.py::test_agrees_with_simulate_scaled"
 N_SCALED = "tests/test_scaled.py::test_generated_rhs_is_the_plain_rhs_in_scaled_variables"
 N_JAC = "tests/test_linear_response.py::test_emitted_jacobian_against_finite_differences"
 FIRST = {
+    "taylor-fields-direction-norm-exponent": [T_FT + "::test_first_coefficients_are_the_fields_rhs"],
+    "fields-taylor-next-node": [T_FT + "::test_stops_are_the_next_grid_node"],
+    "cell-polynomial-quadratic-sign": [T_FT + "::test_cell_polynomial_is_the_interpolant"],
     "shadow-s-breakpoints-skipped": ["tests/test_shadowing.py::test_the_direct_integral_is_continuous_where_light_first_enters_under_the_shield"],
     "shadow-direct-torque-to-k": ["tests/test_shadowing.py::test_direct_integral_equals_the_closed_forms_where_no_light_enters_the_hull"],
     "shape-taylor-coefficients-swap": ["tests/test_shape_taylor.py::test_a_sunshield_disk_in_taylor_against_its_exact_motion"],

@@ -99,16 +99,15 @@ def derived():
 def test_kernel_reproduces_the_sympy_series(series, derived, m):
     import test_taylor as TT
     from symtop_gen.derive import symbols as S
-    from symtop_gen.derive.scaled_state import SCALED_STATE
     order = 6
     _, tf, w = _form(series[:m], True)
     rng = np.random.default_rng(m)
     nk = FT.N_KERNEL[m]
-    exprs = derived.outputs(m)
+    exprs = derived.reference(m)
     for _ in range(2):
         t = rng.uniform(0.0, 3 * DAY)
         ys = np.array([rng.normal(), rng.uniform(0.4, 0.9), rng.normal(), 1e-4 * rng.normal(),
-                       1e-4 * rng.normal(), 1e-4 * rng.normal()])
+                       1e-4 * rng.normal()])
         p = tf.params.copy()
         # large pressures, so that the torque terms count in every coefficient
         for f in range(m):
@@ -129,7 +128,7 @@ def test_kernel_reproduces_the_sympy_series(series, derived, m):
             x = [TT._const(v, n) for v in ys]
             for _ in range(order + 1):
                 e2 = dict(env)
-                e2.update(zip(SCALED_STATE, x))
+                e2.update(zip(derived.STATE, x))
                 e2[S.t] = [mpmath.mpf(t), mpmath.mpf(1)] + [mpmath.mpf(0)] * (n - 2)
                 memo = {}
                 fs = [TT._eval_series(sp.sympify(e), e2, n, memo) for e in exprs]
@@ -137,9 +136,35 @@ def test_kernel_reproduces_the_sympy_series(series, derived, m):
                      for i, v in enumerate(ys)]
             ref = np.array([[float(c) for c in xi] for xi in x])
         scale = np.max(np.abs(ref), axis=1, keepdims=True)
-        rel = np.abs(C[:6] - ref) / np.maximum(np.abs(ref), 1e-3 * scale)
-        assert np.all(np.isfinite(C[:6]))
+        rel = np.abs(C[:5] - ref) / np.maximum(np.abs(ref), 1e-3 * scale)
+        assert np.all(np.isfinite(C[:5]))
         assert rel.max() < 1e-11, (m, rel.max(), np.unravel_index(rel.argmax(), rel.shape))
+
+
+# the lowest unrolled order only: every order is written by the same generator, and each
+# compiles for 20-35 s
+@pytest.mark.parametrize("order", [min(n for ns in GTF.UNROLLED.values() for n in ns)])
+def test_unrolled_kernels_are_the_looped_ones(series, order):
+    rng = np.random.default_rng(order)
+    for m, orders in GTF.UNROLLED.items():
+        if order not in orders:
+            continue
+        _, tf, _ = _form(series[:m], True)
+        nk = FT.N_KERNEL[m]
+        for _ in range(3):
+            t = rng.uniform(0.0, 3 * DAY)
+            ys = np.array([rng.normal(), rng.uniform(0.4, 0.9), rng.normal(), 1e-4 * rng.normal(),
+                           1e-4 * rng.normal()])
+            p = tf.params.copy()
+            FT.set_cells(t, p, nk)
+            a = np.full((GTF.N_ROWS, order + 1), np.nan)
+            b = np.full((GTF.N_ROWS, order + 1), np.nan)
+            getattr(GTF, f"taylor_fields_{m}")(t, ys, p[:nk], order, a)
+            getattr(GTF, f"taylor_fields_{m}_{order}")(t, ys, p[:nk], order, b)
+            np.testing.assert_allclose(b[:5], a[:5], rtol=1e-13, atol=1e-300)
+        # and the run picks it
+        assert FT.taylor_form(st.FAME, st.PressureFields(list(series[:m])), series[:m], Y0, 0.0,
+                              np.zeros(2), order).kernel is getattr(FT, f"coeffs_fields_{m}_{order}")
 
 
 @pytest.mark.parametrize("cubic", [True, False])
@@ -155,14 +180,22 @@ def test_first_coefficients_are_the_fields_rhs(series, m, cubic):
                       1e-5 * rng.normal(), SPIN * rng.uniform(0.9, 1.1)])
         ys = np.empty(6)
         GX.from_plain(t, y, w, ys)
+        p = tf.params.copy()
+        nk = FT.N_KERNEL[m]
+        p[nk - 1] = y[5] + y[3] * math.cos(y[1])        # this state's axial rate Omega_z
         C = np.empty((GTF.N_ROWS, 3))
-        coeffs(t, ys, tf.params, 2, C)
+        coeffs(t, ys[:5], p, 2, C)
         f = np.empty(6)
         F.rhs_fields(t, y, q, f)
         f[0] -= w[0]
         f[2] -= w[1]
-        np.testing.assert_array_equal(C[:6, 0], ys)
-        np.testing.assert_allclose(C[:6, 1], f, rtol=1e-12, atol=1e-15 * np.abs(f).max())
+        np.testing.assert_array_equal(C[:5, 0], ys[:5])
+        np.testing.assert_allclose(C[:5, 1], f[:5], rtol=1e-12, atol=1e-15 * np.abs(f).max())
+        # the plain state back, psi' from Omega_z
+        back = np.empty(6)
+        GTF.to_plain_axial(t, ys[:5], p[nk - 3:nk], back)
+        np.testing.assert_allclose(back[:3], y[:3], rtol=0, atol=1e-12)    # psi = u + W_psi t
+        np.testing.assert_allclose(back[3:], y[3:], rtol=1e-13, atol=1e-18)
 
 
 # ------------------------------------------------------------------ whole runs

@@ -16,8 +16,10 @@ fields).  This module only feeds them the fields' grid cells:
 A time within CELL_TOL grid steps below a node counts as that node: a step that ends on a node
 (up to the rounding of t) starts the next cell rather than a step of ~1e-16 s.
 
-Parameters: the kernel's own (``N_KERNEL[m]`` values, generated PARAMS[m]), then the packed
-fields of models.fields.pack_params.
+State: (v, theta, u, v', theta') (generated STATE): phi = v + W_phi t, psi = u + W_psi t, and
+psi' from the axial body rate Omega_z, a constant (memo eq. 20; every field's torque has no
+body-z part).  Parameters: the kernel's own (``N_KERNEL[m]`` values, generated PARAMS[m]: ...,
+W_phi, W_psi, Omega_z), then the packed fields of models.fields.pack_params.
 """
 import math
 
@@ -55,7 +57,7 @@ def _cell(t, t0, dt, n):
 def set_cells(t, p, nk):
     """Write each field's cell polynomials at t into the kernel parameters p[:nk] (layout of
     generated PARAMS: I_xy, I_z, per field (k1, k0, t_c, a_P0..3, a_X0..3, a_Y0..3, a_Z0..3),
-    W_phi, W_psi); the packed fields follow at p[nk:]."""
+    W_phi, W_psi, Omega_z); the packed fields follow at p[nk:]."""
     q = p[nk:]
     m = int(q[2])
     buf = np.empty(4)
@@ -99,9 +101,9 @@ def _next_node(t, q):
 @numba.njit(cache=True, nogil=True)
 def _scaled_events(t, y, p, nk, out):
     a = np.empty(6)
-    a[0] = y[0] + p[nk - 2] * t
+    a[0] = y[0] + p[nk - 3] * t
     a[1] = y[1]
-    a[2] = y[2] + p[nk - 1] * t
+    a[2] = y[2] + p[nk - 2] * t
     events_fields(t, a, p[nk:], out)
 
 
@@ -146,8 +148,32 @@ def events_fields_2(t, y, p, out):
     _scaled_events(t, y, p, _NK2, out)
 
 
-_FUNCS = {1: (coeffs_fields_1, stops_fields_1, events_fields_1),
-          2: (coeffs_fields_2, stops_fields_2, events_fields_2)}
+@numba.njit(cache=True)
+def coeffs_fields_2_15(t, y, p, order, C):
+    """generated taylor_fields_2_15 (order 15 unrolled) with the cell polynomials at t."""
+    set_cells(t, p, _NK2)
+    GTF.taylor_fields_2_15(t, y, p[:_NK2], order, C)
+
+
+@numba.njit(cache=True)
+def coeffs_fields_2_16(t, y, p, order, C):
+    """generated taylor_fields_2_16 (order 16 unrolled) with the cell polynomials at t."""
+    set_cells(t, p, _NK2)
+    GTF.taylor_fields_2_16(t, y, p[:_NK2], order, C)
+
+
+@numba.njit(cache=True)
+def coeffs_fields_2_18(t, y, p, order, C):
+    """generated taylor_fields_2_18 (order 18 unrolled) with the cell polynomials at t."""
+    set_cells(t, p, _NK2)
+    GTF.taylor_fields_2_18(t, y, p[:_NK2], order, C)
+
+
+#: (fields, order or None) -> the kernel wrapper; generated UNROLLED says which orders exist
+_COEFFS = {(1, None): coeffs_fields_1, (2, None): coeffs_fields_2, (2, 15): coeffs_fields_2_15,
+           (2, 16): coeffs_fields_2_16, (2, 18): coeffs_fields_2_18}
+assert {(m, n) for m, ns in GTF.UNROLLED.items() for n in ns} == {k for k in _COEFFS if k[1]}
+_FUNCS = {1: (stops_fields_1, events_fields_1), 2: (stops_fields_2, events_fields_2)}
 
 
 def system(sc, env, y0, formulation, options):
@@ -159,7 +185,8 @@ def system(sc, env, y0, formulation, options):
     if formulation == "euler" and isinstance(sc, Spacecraft) and len(env.series) in FIELD_COUNTS:
         y0 = np.asarray(s.y0, dtype=np.float64)
         s.extras["mean_rates"] = lambda: mean_rates(sc, y0)
-        s.extras["taylor"] = lambda order, w: taylor_form(sc, env, env.series, y0, s.t0, w)
+        s.extras["taylor"] = lambda order, w: taylor_form(sc, env, env.series, y0, s.t0, w,
+                                                          order)
     return s
 
 
@@ -172,11 +199,28 @@ def mean_rates(sc, y0):
     return w_phi, float(GX.spin_mean_rate(float(y0[1]), float(_invariants(sc, y0)[0]), w_phi))
 
 
-def taylor_form(sc, env, fields, y0, t0, w):
-    """The Taylor form of the fields' fully lit form on the detrended state with mean rates w."""
-    from symtop_gen.models.scaled import _to_plain_columns
+def _to_plain(wz):
+    def to_plain(t, ys):
+        if np.ndim(ys) == 1:
+            out = np.empty(6)
+            GTF.to_plain_axial(float(t), np.ascontiguousarray(ys, dtype=np.float64), wz, out)
+            return out
+        y = np.empty((6, ys.shape[1]))
+        col = np.empty(6)
+        for j in range(ys.shape[1]):
+            GTF.to_plain_axial(float(t[j]), np.ascontiguousarray(ys[:, j]), wz, col)
+            y[:, j] = col
+        return y
+    return to_plain
+
+
+def taylor_form(sc, env, fields, y0, t0, w, order=None):
+    """The Taylor form of the fields' fully lit form on the detrended state (v, theta, u, v',
+    theta') with mean rates w, psi' from the axial body rate Omega_z of y0 (memo eq. 20)."""
+    from symtop_gen.models.shield import _invariants
     m = len(fields)
-    coeffs, stops, events = _FUNCS[m]
+    stops, events = _FUNCS[m]
+    coeffs = _COEFFS.get((m, order), _COEFFS[(m, None)])
     w = np.asarray(w, dtype=np.float64)
     pk = np.zeros(N_KERNEL[m])
     pk[0:2] = (sc.I_xy, sc.I_z)
@@ -184,9 +228,10 @@ def taylor_form(sc, env, fields, y0, t0, w):
     for f, s in enumerate(fields):
         GS.torque_coefficients(field_geom(sc, s), k)
         pk[2 + PER_KERNEL_FIELD * f:4 + PER_KERNEL_FIELD * f] = k
-    pk[-2:] = w
+    wz = np.array([w[0], w[1], _invariants(sc, np.asarray(y0, dtype=np.float64))[0]])
+    pk[-3:] = wz
     p = np.concatenate([pk, pack_params(sc, fields, env.cubic)])
     ys0 = np.empty(6)
     GX.from_plain(float(t0), np.asarray(y0, dtype=np.float64), w, ys0)
-    return TaylorForm(coeffs, GTF.N_ROWS, events, EVENT_NAMES, p, ys0, w, _to_plain_columns(w),
-                      stops=stops)
+    return TaylorForm(coeffs, GTF.N_ROWS, events, EVENT_NAMES, p, ys0[:5].copy(), w,
+                      _to_plain(wz), rate_rows=(3, 4), stops=stops)
