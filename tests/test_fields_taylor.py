@@ -174,14 +174,15 @@ def test_first_coefficients_are_the_fields_rhs(series, m, cubic):
     q = system.first.params
     rng = np.random.default_rng(7 * m + cubic)
     coeffs = getattr(FT, f"coeffs_fields_{m}")
-    for _ in range(20):
-        t = rng.uniform(0.0, 3.9 * DAY)
+    p = tf.params.copy()            # one parameter vector: a cell set by an earlier call is kept
+    nk = FT.N_KERNEL[m]
+    ts = rng.uniform(0.0, 3.9 * DAY, 10)
+    ts = np.concatenate([ts, ts + 1.0, ts[::-1]])       # back to cells set before, and again
+    for t in ts:
         y = np.array([rng.normal(), rng.uniform(0.4, 0.9), rng.normal(), 1e-5 * rng.normal(),
                       1e-5 * rng.normal(), SPIN * rng.uniform(0.9, 1.1)])
         ys = np.empty(6)
         GX.from_plain(t, y, w, ys)
-        p = tf.params.copy()
-        nk = FT.N_KERNEL[m]
         p[nk - 1] = y[5] + y[3] * math.cos(y[1])        # this state's axial rate Omega_z
         C = np.empty((GTF.N_ROWS, 3))
         coeffs(t, ys[:5], p, 2, C)

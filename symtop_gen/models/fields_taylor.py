@@ -57,7 +57,9 @@ def _cell(t, t0, dt, n):
 def set_cells(t, p, nk):
     """Write each field's cell polynomials at t into the kernel parameters p[:nk] (layout of
     generated PARAMS: I_xy, I_z, per field (k1, k0, t_c, a_P0..3, a_X0..3, a_Y0..3, a_Z0..3),
-    W_phi, W_psi, Omega_z); the packed fields follow at p[nk:]."""
+    W_phi, W_psi, Omega_z); the packed fields follow at p[nk:].  A field whose t_c already is
+    its cell's start is left as it is (its cell's coefficients were written by an earlier call;
+    taylor_form starts every t_c at NaN)."""
     q = p[nk:]
     m = int(q[2])
     buf = np.empty(4)
@@ -69,7 +71,10 @@ def set_cells(t, p, nk):
         off = _data_offset(q, f)
         i = _cell(t, t0, dt, n)
         kb = 2 + PER_KERNEL_FIELD * f
-        p[kb + 2] = t0 + i * dt
+        tc = t0 + i * dt
+        if p[kb + 2] == tc:             # the cell of the last step: its coefficients are set
+            continue
+        p[kb + 2] = tc
         cell_polynomial(q[off:off + n], i, dt, n, q[3] != 0.0, buf)
         for j in range(4):
             p[kb + 3 + j] = buf[j]
@@ -228,6 +233,7 @@ def taylor_form(sc, env, fields, y0, t0, w, order=None):
     for f, s in enumerate(fields):
         GS.torque_coefficients(field_geom(sc, s), k)
         pk[2 + PER_KERNEL_FIELD * f:4 + PER_KERNEL_FIELD * f] = k
+        pk[4 + PER_KERNEL_FIELD * f] = np.nan           # t_c: no cell set yet (set_cells)
     wz = np.array([w[0], w[1], _invariants(sc, np.asarray(y0, dtype=np.float64))[0]])
     pk[-3:] = wz
     p = np.concatenate([pk, pack_params(sc, fields, env.cubic)])
