@@ -161,6 +161,19 @@ REFERENCES = {
         ("the exact solution (st.exact_motion, regime crossing) through three boundary crossings",
          "tests/test_taylor_partly_lit.py::test_agrees_with_exact_solution"),
     ],
+    "taylor_fields": [
+        ("mpmath's Picard iteration on the derivation's SymPy expressions, the fields' pressure "
+         "and normalized direction expanded in the test from the grid values",
+         "tests/test_fields_taylor.py::test_kernel_reproduces_the_sympy_series"),
+        ("models.fields' right-hand side (rhs_fields: the generated shield torque of each field "
+         "at its interpolated pressure and direction): the first coefficients",
+         "tests/test_fields_taylor.py::test_first_coefficients_are_the_fields_rhs"),
+        ("the compiled DOP853 on rhs_fields (another method, stepping over the grid nodes), "
+         "Catmull-Rom and linear interpolation",
+         "tests/test_fields_taylor.py::test_runs_agree_with_dop853"),
+        ("the looped recurrences (the unrolled kernels)",
+         "tests/test_fields_taylor.py::test_unrolled_kernels_are_the_looped_ones"),
+    ],
     "exact": [
         ("the compiled DOP853 on the equations of motion, theta' where it is large",
          "tests/test_exact.py::test_state_and_rates_between_turning_points"),
