@@ -141,8 +141,19 @@ def test_kernel_reproduces_the_sympy_series(series, derived, m):
         assert rel.max() < 1e-11, (m, rel.max(), np.unravel_index(rel.argmax(), rel.shape))
 
 
+def test_older_numba_runs_the_looped_kernels(series):
+    order = min(n for ns in GTF.UNROLLED.values() for n in ns)
+    m = next(iter(GTF.UNROLLED))
+    k = FT.taylor_form(st.FAME, st.PressureFields(list(series[:m])), series[:m], Y0, 0.0,
+                       np.zeros(2), order).kernel
+    assert k is (getattr(FT, f"coeffs_fields_{m}_{order}") if FT.USE_UNROLLED
+                 else getattr(FT, f"coeffs_fields_{m}"))
+
+
 # the lowest unrolled order only: every order is written by the same generator, and each
-# compiles for 20-35 s
+# compiles for 20-35 s (numba 0.68; minutes before it, where the runtime does not use them)
+@pytest.mark.skipif(not FT.USE_UNROLLED, reason="numba before 0.68: the unrolled kernels are "
+                    "not used (they compile about ten times slower)")
 @pytest.mark.parametrize("order", [min(n for ns in GTF.UNROLLED.values() for n in ns)])
 def test_unrolled_kernels_are_the_looped_ones(series, order):
     rng = np.random.default_rng(order)

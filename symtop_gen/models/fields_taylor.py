@@ -35,6 +35,11 @@ from symtop_gen.models.fields import field_geom, pack_params
 from symtop_gen.models.system import TaylorForm
 
 FIELD_COUNTS = GTF.FIELD_COUNTS
+#: numba before 0.68 compiles the unrolled kernels about ten times slower (order 15: 273 s with
+#: numba 0.60 against 25 s with 0.68.1 on the same 2-core machine), so there the looped kernels
+#: serve every order
+UNROLLED_FROM_NUMBA = (0, 68)
+USE_UNROLLED = tuple(int(x) for x in numba.__version__.split(".")[:2]) >= UNROLLED_FROM_NUMBA
 PER_KERNEL_FIELD = len(GTF.FIELD_PARAMS)
 N_KERNEL = {m: len(GTF.PARAMS[m]) for m in FIELD_COUNTS}
 CELL_TOL = 1e-9
@@ -225,7 +230,7 @@ def taylor_form(sc, env, fields, y0, t0, w, order=None):
     from symtop_gen.models.shield import _invariants
     m = len(fields)
     stops, events = _FUNCS[m]
-    coeffs = _COEFFS.get((m, order), _COEFFS[(m, None)])
+    coeffs = _COEFFS.get((m, order) if USE_UNROLLED else (m, None), _COEFFS[(m, None)])
     w = np.asarray(w, dtype=np.float64)
     pk = np.zeros(N_KERNEL[m])
     pk[0:2] = (sc.I_xy, sc.I_z)
