@@ -424,9 +424,9 @@ _g("gen-taylor-sunline-ddlam-factor", "generated/taylor_sunline.py", "orbit_rate
    "factor: lambda'' of the true anomaly (the Sun-line Taylor method's orbit)",
    ["tests/test_taylor_sunline.py"])
 T_FT = "tests/test_fields_taylor.py"
-_d("taylor-fields-direction-norm-exponent", "derive/taylor_fields.py",
-   "nrm = sp.sqrt(qX ** 2 + qY ** 2 + qZ ** 2)", "nrm = (qX ** 2 + qY ** 2 + qZ ** 2) ** sp.Rational(5, 8)",
-   "exponent: the norm of a field's interpolated direction in the fields' Taylor recurrences",
+_d("taylor-fields-direction-norm-factor", "derive/taylor_fields.py",
+   "nrm = sp.sqrt(qX ** 2 + qY ** 2 + qZ ** 2)", "nrm = sp.sqrt(qX ** 2 + qY ** 2 + 2 * qZ ** 2)",
+   "factor: the norm of a field's interpolated direction in the fields' Taylor recurrences",
    [T_FT], "series_expressions")
 _r("fields-taylor-next-node", "symtop_gen/models/fields_taylor.py", "tn = t0 + (i + 1) * dt",
    "tn = t0 + (i + 2) * dt", "factor: the grid node no Taylor step under pressure fields passes",
@@ -480,7 +480,7 @@ N_TAYLOR = "tests/test_taylor.py::test_agrees_with_simulate_scaled"
 N_SCALED = "tests/test_scaled.py::test_generated_rhs_is_the_plain_rhs_in_scaled_variables"
 N_JAC = "tests/test_linear_response.py::test_emitted_jacobian_against_finite_differences"
 FIRST = {
-    "taylor-fields-direction-norm-exponent": [T_FT + "::test_first_coefficients_are_the_fields_rhs"],
+    "taylor-fields-direction-norm-factor": [T_FT + "::test_first_coefficients_are_the_fields_rhs"],
     "fields-taylor-next-node": [T_FT + "::test_stops_are_the_next_grid_node"],
     "cell-polynomial-quadratic-sign": [T_FT + "::test_cell_polynomial_is_the_interpolant"],
     "shadow-s-breakpoints-skipped": ["tests/test_shadowing.py::test_the_direct_integral_is_continuous_where_light_first_enters_under_the_shield"],
