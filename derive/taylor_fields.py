@@ -27,19 +27,37 @@ polynomials, |q_f| a square root.  The coefficients are parameters, set for the 
 starts in by the runtime (symtop_gen.models.fields_taylor); the Taylor propagator never steps
 over a node (its ``stops``), so within a step the series are exact.
 
-The spin rate is no state.  Every field's torque has no body-z part, so the axial body rate
-Omega_z = psi' + phi' cos(theta) is a constant of the motion (memo eqs. 19-20;
-``axial_integral_residual`` proves d Omega_z/dt = 0 along these equations) and
-u' = psi' - W_psi follows from it (``spin_rate_axial``), as in derive/taylor_sunline.py: the
-phase psi = u + W_psi t then drifts only through phi' and theta.  Carrying u' as a state let its
-truncation error integrate into the phase: over 30 days at tol 1e-15 the phase error was
-3.5e-10 rad with u' carried (heyoka.py, on the body rate, 7e-14 rad in the same steps).
+The state is the body rate, not the Euler rates.  The kernels integrate
+(v, theta, u, Omega_x, Omega_y): the Euler angles on the scaled state and the body components
+of the angular velocity (``body_rate_form``), with
+
+* (phi', theta', psi') from the body rate by memo eq. (14) solved (``euler_rates``);
+* (Omega_x', Omega_y') from Euler's equations (memo eq. 4, I = diag(I_xy, I_xy, I_z)) with the
+  summed body-frame torque sum_f K_f, K_f = P_f (k1_f u_f + k0_f)(z_hat x p_body,f) and
+  p_body,f = R(phi, theta, psi) p_hat_f (memo eq. 37) applied as R_z(psi) R_x(theta) R_z(phi)
+  in turn (three plane rotations: 12 series products per field, against 27 for the matrix).
+
+Every field's torque has no body-z part, so Omega_z' = 0 (``check_rows`` proves it) and the
+axial body rate Omega_z is a parameter (memo eqs. 19-20), not a state.  The form is proved to be
+the fields' right-hand side above (``equivalence_residuals``): along the Euler-rate form built
+from generated rhs_scaled (``outputs``, with psi' from Omega_z, ``spin_rate_axial``), the body
+rate of memo eq. (14) changes exactly as Euler's equations say, and the angles exactly as the
+body rate says.
+
+Why the body rate.  Both forms are the same ODE, but the Taylor method's truncation error is
+not the same in them.  Measured on the fields bench's engineering run (30 days, sunlight and
+the solar wind, tol 1e-12, the same 17280 steps in every variant, errors against a long-double
+heyoka reference): theta's error is 1.2e-10 rad in the Euler-rate state (heyoka.py on that
+state: 1.2e-10 as well) and 2.2e-12 rad in the body-rate state (heyoka.py, on its own model).
+Earlier still, carrying u' as a state let its truncation error integrate into the phase (3.5e-10
+rad over 30 days at tol 1e-15).
 
 Kernels (FIELD_COUNTS): one per number of fields m, 1 and 2 (sunlight, and sunlight plus the
 solar wind of the memo's section 6).
 
 Parameters (``params(m)``): I_xy, I_z, then per field f (k1_f, k0_f, t_f, a_P0..3, a_X0..3,
-a_Y0..3, a_Z0..3), then W_phi, W_psi, Omega_z.  State: STATE = (v, theta, u, v', theta').
+a_Y0..3, a_Z0..3), then W_phi, W_psi, Omega_z.  State: STATE = (v, theta, u, Omega_x,
+Omega_y).
 """
 from functools import lru_cache
 
@@ -49,7 +67,8 @@ from symtop_gen.derive import symbols as S
 from symtop_gen.derive.codegen import INERTIA, KC0, KC1, P_REF, _src
 from symtop_gen.derive.scaled_state import MEAN_RATES, SCALED_STATE, substitution
 
-STATE = SCALED_STATE[:5]
+#: the kernels' state: the scaled angles and the body rate's x, y components
+STATE = SCALED_STATE[:3] + (S.Om_x, S.Om_y)
 
 FIELD_COUNTS = (1, 2)
 #: field count -> the orders its kernel is also emitted unrolled for (straight-line code, about
@@ -158,67 +177,136 @@ def _series_symbols(m):
     return tuple(s for f in range(m) for s in field_symbols(f)[1])
 
 
-def _pieces(m):
-    """[(name, five expressions)]: d/dt STATE split into the summands of outputs(m): the
-    torque-free part (rhs_scaled at P = 0, with u' = spin_rate_axial()) and, per field, its
-    torque's part a(K_f) - a(0) of (v'', theta'') (0 for the angles)."""
-    single = _single()
-    du = SCALED_STATE[5]
-    ax = {du: spin_rate_axial()}
-    zero = [e.xreplace({S.P: 0}) for e in single]
-    out = [("torque_free", tuple(e.xreplace(ax) for e in zero[:5]))]
+@lru_cache(maxsize=None)
+def euler_rates():
+    """(phi', theta', psi') in the body rate (Omega_x, Omega_y, Omega_z) and the angles: memo
+    eq. (14) (derive/kinematics.omega_body) solved for the Euler rates, its first two rows for
+    (phi', theta') (psi' is not in them), then the third for psi' = Omega_z - phi' cos(theta)
+    with phi' kept as the expression of the first (one shared subexpression)."""
+    from symtop_gen.derive.kinematics import omega_body
+    w = omega_body()
+    sol = sp.solve([sp.Eq(w[0], S.Om_x), sp.Eq(w[1], S.Om_y)], [S.dphi, S.dtheta], dict=True)
+    if len(sol) != 1:
+        raise AssertionError(f"Euler rates from the body rate: {sol}")
+    dphi, dth = (sp.factor(sp.trigsimp(sol[0][r])) for r in (S.dphi, S.dtheta))
+    sol = sp.solve(sp.Eq(w[2], S.Om_z), S.dpsi)
+    if len(sol) != 1:
+        raise AssertionError(f"psi' from Omega_z: {sol}")
+    return dphi, dth, sol[0].xreplace({S.dphi: dphi})
+
+
+def body_direction(f):
+    """p_body,f = R(phi, theta, psi) p_hat_f (memo eq. 37) as three plane rotations in turn,
+    R_z(phi), then R_x(theta), then R_z(psi) (derive/rotations.R_euler's factors), field f's
+    direction as its series symbols."""
+    from symtop_gen.derive.rotations import R_x, R_z
+    _, (_, pX, pY, pZ) = field_symbols(f)
+    q = sp.Matrix([pX, pY, pZ])
+    for R in (R_z(S.phi), R_x(S.theta), R_z(S.psi)):
+        q = R * q
+    return q
+
+
+def body_torque(m):
+    """The summed fully lit shield torque of m fields, body components, N m:
+    sum_f P_f (k1_f u_f + k0_f)(z_hat x p_body,f), u_f = z_hat . p_body,f (memo eqs. 47 + 49 as
+    derive/codegen.torque_coefficients writes them)."""
+    K = sp.zeros(3, 1)
+    z = sp.Matrix([0, 0, 1])
     for f in range(m):
-        pars, (P, pX, pY, pZ) = field_symbols(f)
-        rep = {S.p_X: pX, S.p_Y: pY, S.p_Z: pZ, S.P: P, KC1: pars[0], KC0: pars[1]}
-        out.append((f"field_{f}", (sp.S.Zero,) * 3 + tuple(
-            (single[i].xreplace(rep) - zero[i]).xreplace(ax) for i in (3, 4))))
-    return out
+        pars, (P, _, _, _) = field_symbols(f)
+        pb = body_direction(f)
+        K += P * (pars[0] * pb[2] + pars[1]) * z.cross(pb)
+    return K
 
 
 @lru_cache(maxsize=None)
-def _rewritten(m):
-    """Each piece of ``_pieces`` rewritten exactly for the recurrences (derive.taylor.rewrite,
-    two accelerations: u' is no state).  Rewritten apart, the pieces keep each field's torque
-    its own factored form (rewritten as one sum they are brought over one denominator, which
-    costs products between the fields' series)."""
-    from symtop_gen.derive.taylor import rewrite
-    pars = params(m) + _series_symbols(m)
-    return [rewrite(list(e), STATE, pars, spin_rate=False)[1] for _, e in _pieces(m)]
+def body_rate_accelerations(m):
+    """(Omega_x', Omega_y', Omega_z'): Euler's equations (memo eq. 4, derive/rigid_body) of the
+    symmetric top I = diag(I_xy, I_xy, I_z) solved for the body rate's derivative, then the
+    torque ``body_torque(m)`` put in (after the solve, so that it keeps its factored form)."""
+    from symtop_gen.derive.rigid_body import euler_equations
+    res = euler_equations((S.I_xy, S.I_xy, S.I_z))
+    dOm = (S.dOm_x, S.dOm_y, S.dOm_z)
+    sol = sp.solve(list(res), list(dOm), dict=True)
+    if len(sol) != 1:
+        raise AssertionError(f"Euler's equations: {sol}")
+    K = body_torque(m)
+    return tuple(sol[0][d].xreplace({S.K_x: K[0], S.K_y: K[1], S.K_z: K[2]}) for d in dOm)
 
 
 @lru_cache(maxsize=None)
-def taylor_form(m):
-    """(phi_dd, expressions): d/dt STATE as the sum of the rewritten pieces (``_rewritten``),
-    the fields' series as symbols (phi_dd is not used: no psi'')."""
-    parts = _rewritten(m)
-    out = list(parts[0][:3]) + [sp.Add(*(e[i] for e in parts)) for i in (3, 4)]
-    return sp.Symbol("phi_dd", real=True), out
+def body_rate_form(m):
+    """d/dt STATE under m fields (module docstring): (v', theta', u') from ``euler_rates`` less
+    the mean rates, (Omega_x', Omega_y') from ``body_rate_accelerations``; on the scaled state
+    (phi = v + W_phi t, psi = u + W_psi t), Omega_z a parameter."""
+    from symtop_gen.derive.scaled_state import W_phi, W_psi
+    rep = substitution()
+    rates = euler_rates()
+    acc = body_rate_accelerations(m)
+    out = [rates[0] - W_phi, rates[1], rates[2] - W_psi, acc[0], acc[1]]
+    return tuple(e.xreplace(rep) for e in out)
+
+
+def to_plain_body():
+    """(phi, theta, psi, phi', theta', psi') of STATE at time t, Omega_z a parameter."""
+    from symtop_gen.derive.scaled_state import to_plain
+    rep = substitution()
+    return to_plain()[:3] + [e.xreplace(rep) for e in euler_rates()]
+
+
+def from_plain_body():
+    """STATE of the plain state (phi, theta, psi, phi', theta', psi') at time t: the scaled
+    angles (derive/scaled_state.from_plain) and the body rate of memo eq. (14)."""
+    from symtop_gen.derive.kinematics import omega_body
+    from symtop_gen.derive.scaled_state import from_plain
+    return from_plain()[:3] + list(omega_body()[:2])
+
+
+def _plain(e):
+    """e on the scaled state back in the plain angles (phi, psi): sin(v + W_phi t) -> sin(phi)."""
+    from symtop_gen.derive.scaled_state import W_phi, W_psi, dv, u, v
+    return sp.sympify(e).xreplace({v: S.phi - W_phi * S.t, u: S.psi - W_psi * S.t,
+                                   dv: S.dphi - W_phi})
 
 
 def reference(m):
-    """d/dt STATE under m fields from outputs(m) (u' = spin_rate_axial())."""
+    """d/dt (v, theta, u, v', theta') under m fields from outputs(m), the Euler-rate form built
+    from generated rhs_scaled (u' = spin_rate_axial())."""
     ax = {SCALED_STATE[5]: spin_rate_axial()}
     return [e.xreplace(ax) for e in outputs(m)[:5]]
 
 
-def check_rewrite(m):
-    """(ok, residuals): each rewritten piece equals its piece exactly, the pieces sum to
-    ``reference(m)``, and the assembled form equals it."""
-    res = []
-    for new, (_, old) in zip(_rewritten(m), _pieces(m)):
-        res += _residuals(new, old)
-    ref = reference(m)
-    res += [sp.expand(sum(p[1][i] for p in _pieces(m)) - ref[i]) == 0 for i in range(5)]
-    res += _residuals(taylor_form(m)[1], ref)
-    return all(r is True for r in res), res
+@lru_cache(maxsize=None)
+def equivalence_residuals(m):
+    """The body-rate form against the Euler-rate form ``reference(m)``, in the plain angles:
+    with Omega = memo eq. (14) at the Euler-rate state, (1) the angles' rates of
+    ``body_rate_form`` equal reference's, and (2) d Omega_x/dt, d Omega_y/dt along reference
+    equal ``body_rate_form``'s.  Five booleans (each proved modulo sin^2 + cos^2 = 1, or None)."""
+    from symtop_gen.derive.kinematics import omega_body
+    from symtop_gen.derive.scaled_state import dv, u, v
+    from symtop_gen.derive.verify import trig_poly_zero
+    ref = [_plain(e) for e in reference(m)]          # (phi', theta', psi', phi'', theta'')
+    psi_rate = ref[2] + MEAN_RATES[1]
+    w = [e.xreplace({S.dpsi: psi_rate}) for e in omega_body()[:2]]
+    at = {S.Om_x: w[0], S.Om_y: w[1]}
+    form = [_plain(e).xreplace(at) for e in body_rate_form(m)]
+    out = [trig_poly_zero(sp.together(form[i] - ref[i])) for i in range(3)]
+    # d/dt of Omega_x, Omega_y (psi' = psi_rate) along the reference: chain rule in
+    # (phi, theta, psi, phi', theta') and t (Omega_z, the fields' series are parameters here)
+    xs = (S.phi, S.theta, S.psi, S.dphi, S.dtheta)
+    flows = [ref[0] + MEAN_RATES[0], ref[1], psi_rate, ref[3], ref[4]]
+    for i in range(2):
+        d = sum(sp.diff(w[i], x) * fx for x, fx in zip(xs, flows))
+        out.append(trig_poly_zero(sp.together(d - form[3 + i])))
+    return tuple(out)
 
 
-def _residuals(new, old):
-    """derive.taylor.rewrite_residuals for five expressions (no phi_dd)."""
-    from symtop_gen.derive.taylor import rewrite_residuals
-    pad = [sp.S.Zero]
-    return rewrite_residuals(sp.Symbol("phi_dd", real=True), list(new) + pad,
-                             list(old) + pad)[:5]
+@lru_cache(maxsize=None)
+def taylor_form(m):
+    """(phi_dd, expressions): ``body_rate_form(m)`` for the decomposition (phi_dd is not used:
+    the form has no Euler-angle acceleration)."""
+    return sp.Symbol("phi_dd", real=True), list(body_rate_form(m))
 
 
 @lru_cache(maxsize=None)
@@ -229,12 +317,12 @@ def decomposition(m):
 
 def kernel(m):
     from symtop_gen.derive.taylor import TaylorKernel
-    doc = ("memo eq. (18) with the summed fully lit shield torques of m = "
-           f"{m} tabulated fields (memo eqs. 47 + 49 for each) in the scaled state (beyond the "
-           "memo; derive/taylor_fields.py): the normalized Taylor coefficients C[i, k] = "
-           "x_i^(k)(t)/k!, k = 0..order, of the state x = (v, theta, u, v', theta') at y, "
-           "time t, p = PARAMS[m] (psi' from the axial body rate Omega_z); each field's P and "
-           "direction the polynomials in t - t_f of its grid cell")
+    doc = ("Euler's equations (memo eq. 4) and the kinematics of memo eq. (14) under the "
+           f"summed fully lit shield torques of m = {m} tabulated fields (memo eqs. 47 + 49 for "
+           "each; beyond the memo, derive/taylor_fields.py): the normalized Taylor "
+           "coefficients C[i, k] = x_i^(k)(t)/k!, k = 0..order, of the state x = (v, theta, "
+           "u, Omega_x, Omega_y) at y, time t, p = PARAMS[m] (Omega_z a parameter); each "
+           "field's P and direction the polynomials in t - t_f of its grid cell")
     return TaylorKernel(name(m), lambda: decomposition(m), STATE, params(m), doc)
 
 
@@ -242,8 +330,8 @@ def unrolled_kernels():
     """The kernels of UNROLLED as straight-line code (derive.taylor.UnrolledTaylorKernel)."""
     from symtop_gen.derive.taylor import UnrolledTaylorKernel
     return [UnrolledTaylorKernel(name(m), n, lambda m=m: decomposition(m), STATE, params(m),
-                                 f"memo eq. (18) with the summed torques of {m} tabulated "
-                                 "fields; beyond the memo")
+                                 f"Euler's equations (memo eq. 4) with the summed torques "
+                                 f"of {m} tabulated fields; beyond the memo")
             for m, orders in UNROLLED.items() for n in orders]
 
 
@@ -253,12 +341,12 @@ def module_taylor_fields():
     ks = [kernel(m) for m in FIELD_COUNTS]
     for m, k in zip(FIELD_COUNTS, ks):
         k.render()
-        ok, res = check_rewrite(m)
-        if not ok:
-            raise AssertionError(f"{k.name}: Taylor rewrite differs from the fields' RHS: {res}")
+        res = equivalence_residuals(m)
+        if res != (True,) * 5:
+            raise AssertionError(f"{k.name}: the body-rate form differs from the fields' RHS: "
+                                 f"{res}")
     from symtop_gen.codegen.emitter import Function
-    from symtop_gen.derive.scaled_state import to_plain
-    consts = {"STATE": ("v", "theta", "u", "dv", "dtheta"),
+    consts = {"STATE": ("v", "theta", "u", "Omega_x", "Omega_y"),
               "FIELD_COUNTS": FIELD_COUNTS,
               "FIELD_PARAMS": FIELD_PARAM_NAMES,
               "PARAMS": {m: param_names(m) for m in FIELD_COUNTS},
@@ -267,13 +355,17 @@ def module_taylor_fields():
               "OPERATIONS": {k.name: tuple(sorted(k.counts.items())) for k in ks}}
     return ("Taylor-method recurrences of the symmetric top under m tabulated pressure fields "
             "(memo eq. 18 with the summed torques of eqs. 47 + 49, beyond the memo) on the "
-            "scaled state; see derive/taylor_fields.py.  N_ROWS rows of work space serve every "
-            "kernel.", ks + [
+            "scaled angles and the body rate; see derive/taylor_fields.py.  N_ROWS rows of "
+            "work space serve every kernel.", ks + [
                 Function("to_plain_axial", "out = the plain state (phi, theta, psi, phi', "
                          "theta', psi') of the kernels' state y at time t, w = (W_phi, W_psi, "
-                         "Omega_z): psi' from the axial body rate (memo eq. 20).",
+                         "Omega_z): the Euler rates from the body rate (memo eq. 14 solved).",
                          [("t", S.t), ("y", STATE), ("w", MEAN_RATES + (S.Om_z,))],
-                         to_plain()[:5] + [spin_rate_axial() + MEAN_RATES[1]])]
+                         to_plain_body()),
+                Function("from_plain_body", "out = the kernels' state (v, theta, u, Omega_x, "
+                         "Omega_y) of the plain state y at time t, w = (W_phi, W_psi): the body "
+                         "rate of memo eq. (14).", [("t", S.t), ("y", S.ANGLES + S.RATES),
+                                                    ("w", MEAN_RATES)], from_plain_body())]
             + unrolled_kernels(),
             _src("rotations", "kinematics", "rigid_body", "cone_geometry", "surface_force",
                  "cone_torque", "flattop_torque", "codegen", "verify", "scaled_state",
@@ -295,10 +387,16 @@ def check_rows():
     rows.append(Row("taylor-fields-axial", "d Omega_z/dt = 0 under the summed fields' torques "
                     "(psi' from Omega_z; memo eqs. 19-20)", "agrees" if ok else "erratum",
                     "identically (mod sin^2 + cos^2 = 1)" if ok else "does not vanish"))
-    res = {m: check_rewrite(m) for m in FIELD_COUNTS}
-    ok = all(r[0] for r in res.values())
-    rows.append(Row("taylor-fields", "Taylor form of the fields' RHS on the scaled state (memo "
-                    "eq. 18 with the summed torques of eqs. 47 + 49) = the RHS it was built from",
+    ok = all(body_rate_accelerations(m)[2] == 0 for m in FIELD_COUNTS)
+    rows.append(Row("taylor-fields-axial-body", "Omega_z' = 0 in Euler's equations (memo eq. 4) "
+                    "under the summed fields' torques: Omega_z is a parameter of the body-rate "
+                    "kernels", "agrees" if ok else "erratum",
+                    "identically" if ok else "does not vanish"))
+    res = {m: equivalence_residuals(m) for m in FIELD_COUNTS}
+    ok = all(r == (True,) * 5 for r in res.values())
+    rows.append(Row("taylor-fields", "the fields' Taylor form in the body rate (Euler's "
+                    "equations, memo eq. 4, and eq. 14) = the fields' RHS on the scaled state "
+                    "(memo eq. 18 with the summed torques of eqs. 47 + 49)",
                     "agrees" if ok else "erratum",
                     "identically (mod sin^2 + cos^2 = 1)" if ok else f"differs: {res}"))
     return rows

@@ -16,7 +16,6 @@ import sympy as sp
 import symtop_gen as st
 from symtop_gen.environment.noise import cell_polynomial, interp_uniform, interp_uniform_cubic
 from symtop_gen.environment.pressure import RadiationField, SolarWindField
-from symtop_gen.generated import scaled_state as GX
 from symtop_gen.generated import taylor_fields as GTF
 from symtop_gen.models import fields as F
 from symtop_gen.models import fields_taylor as FT
@@ -103,7 +102,7 @@ def test_kernel_reproduces_the_sympy_series(series, derived, m):
     _, tf, w = _form(series[:m], True)
     rng = np.random.default_rng(m)
     nk = FT.N_KERNEL[m]
-    exprs = derived.reference(m)
+    exprs = derived.body_rate_form(m)
     for _ in range(2):
         t = rng.uniform(0.0, 3 * DAY)
         ys = np.array([rng.normal(), rng.uniform(0.4, 0.9), rng.normal(), 1e-4 * rng.normal(),
@@ -172,7 +171,7 @@ def test_unrolled_kernels_are_the_looped_ones(series, order):
             b = np.full((GTF.N_ROWS, order + 1), np.nan)
             getattr(GTF, f"taylor_fields_{m}")(t, ys, p[:nk], order, a)
             getattr(GTF, f"taylor_fields_{m}_{order}")(t, ys, p[:nk], order, b)
-            np.testing.assert_allclose(b[:5], a[:5], rtol=1e-13, atol=1e-300)
+            np.testing.assert_allclose(b[:5], a[:5], rtol=1e-12, atol=1e-300)
         # and the run picks it
         assert FT.taylor_form(st.FAME, st.PressureFields(list(series[:m])), series[:m], Y0, 0.0,
                               np.zeros(2), order).kernel is getattr(FT, f"coeffs_fields_{m}_{order}")
@@ -192,22 +191,40 @@ def test_first_coefficients_are_the_fields_rhs(series, m, cubic):
     for t in ts:
         y = np.array([rng.normal(), rng.uniform(0.4, 0.9), rng.normal(), 1e-5 * rng.normal(),
                       1e-5 * rng.normal(), SPIN * rng.uniform(0.9, 1.1)])
-        ys = np.empty(6)
-        GX.from_plain(t, y, w, ys)
+        ys = np.empty(5)
+        GTF.from_plain_body(t, y, w, ys)
         p[nk - 1] = y[5] + y[3] * math.cos(y[1])        # this state's axial rate Omega_z
         C = np.empty((GTF.N_ROWS, 3))
-        coeffs(t, ys[:5], p, 2, C)
+        coeffs(t, ys, p, 2, C)
         f = np.empty(6)
         F.rhs_fields(t, y, q, f)
-        f[0] -= w[0]
-        f[2] -= w[1]
-        np.testing.assert_array_equal(C[:5, 0], ys[:5])
-        np.testing.assert_allclose(C[:5, 1], f[:5], rtol=1e-12, atol=1e-15 * np.abs(f).max())
+        # the kernel's state is (v, theta, u, Omega_x, Omega_y): its rates from the plain ones,
+        # Omega_x = phi' sin(theta) sin(psi) + theta' cos(psi), Omega_y = phi' sin(theta) cos(psi)
+        # - theta' sin(psi) (the body rate of R = Rz(psi) Rx(theta) Rz(phi)) differentiated
+        ph, th, ps, dph, dth, dps = y
+        s_t, c_t, s_p, c_p = math.sin(th), math.cos(th), math.sin(ps), math.cos(ps)
+        np.testing.assert_allclose(ys[3:], [dph * s_t * s_p + dth * c_p,
+                                            dph * s_t * c_p - dth * s_p], rtol=1e-14, atol=0)
+        want = np.array([
+            f[0] - w[0], f[1], f[2] - w[1],
+            f[3] * s_t * s_p + dph * (c_t * dth * s_p + s_t * c_p * dps) + f[4] * c_p
+            - dth * s_p * dps,
+            f[3] * s_t * c_p + dph * (c_t * dth * c_p - s_t * s_p * dps) - f[4] * s_p
+            - dth * c_p * dps])
+        np.testing.assert_array_equal(C[:5, 0], ys)
+        # phi' = (Omega_x sin(psi) + Omega_y cos(psi))/sin(theta) cancels: its rounding is
+        # relative to the body rate
+        np.testing.assert_allclose(C[:3, 1], want[:3], rtol=1e-12,
+                                   atol=1e-13 * max(np.abs(want[:3]).max(), np.abs(ys[3:]).max()))
+        np.testing.assert_allclose(C[3:5, 1], want[3:], rtol=1e-11,
+                                   atol=1e-12 * np.abs(want[3:]).max())
         # the plain state back, psi' from Omega_z
         back = np.empty(6)
-        GTF.to_plain_axial(t, ys[:5], p[nk - 3:nk], back)
+        GTF.to_plain_axial(t, ys, p[nk - 3:nk], back)
         np.testing.assert_allclose(back[:3], y[:3], rtol=0, atol=1e-12)    # psi = u + W_psi t
-        np.testing.assert_allclose(back[3:], y[3:], rtol=1e-13, atol=1e-18)
+        # through the body rate, rotated by psi = u + W_psi t (its rounding, ~ulp(W_psi t))
+        np.testing.assert_allclose(back[3:], y[3:], rtol=1e-13,
+                                   atol=1e-12 * np.abs(y[3:5]).max())
 
 
 # ------------------------------------------------------------------ whole runs

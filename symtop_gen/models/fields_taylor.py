@@ -16,9 +16,10 @@ fields).  This module only feeds them the fields' grid cells:
 A time within CELL_TOL grid steps below a node counts as that node: a step that ends on a node
 (up to the rounding of t) starts the next cell rather than a step of ~1e-16 s.
 
-State: (v, theta, u, v', theta') (generated STATE): phi = v + W_phi t, psi = u + W_psi t, and
-psi' from the axial body rate Omega_z, a constant (memo eq. 20; every field's torque has no
-body-z part).  Parameters: the kernel's own (``N_KERNEL[m]`` values, generated PARAMS[m]: ...,
+State: (v, theta, u, Omega_x, Omega_y) (generated STATE): phi = v + W_phi t, psi = u + W_psi t,
+and the body rate's x, y components; the axial body rate Omega_z is a constant (memo eq. 20;
+every field's torque has no body-z part), a kernel parameter.  Generated from_plain_body and
+to_plain_axial map plain states in and out.  Parameters: the kernel's own (``N_KERNEL[m]`` values, generated PARAMS[m]: ...,
 W_phi, W_psi, Omega_z), then the packed fields of models.fields.pack_params.
 """
 import math
@@ -225,8 +226,8 @@ def _to_plain(wz):
 
 
 def taylor_form(sc, env, fields, y0, t0, w, order=None):
-    """The Taylor form of the fields' fully lit form on the detrended state (v, theta, u, v',
-    theta') with mean rates w, psi' from the axial body rate Omega_z of y0 (memo eq. 20)."""
+    """The Taylor form of the fields' fully lit form on the state (v, theta, u, Omega_x,
+    Omega_y) with mean rates w, the axial body rate Omega_z of y0 (memo eq. 20) a parameter."""
     from symtop_gen.models.shield import _invariants
     m = len(fields)
     stops, events = _FUNCS[m]
@@ -242,7 +243,7 @@ def taylor_form(sc, env, fields, y0, t0, w, order=None):
     wz = np.array([w[0], w[1], _invariants(sc, np.asarray(y0, dtype=np.float64))[0]])
     pk[-3:] = wz
     p = np.concatenate([pk, pack_params(sc, fields, env.cubic)])
-    ys0 = np.empty(6)
-    GX.from_plain(float(t0), np.asarray(y0, dtype=np.float64), w, ys0)
-    return TaylorForm(coeffs, GTF.N_ROWS, events, EVENT_NAMES, p, ys0[:5].copy(), w,
+    ys0 = np.empty(5)
+    GTF.from_plain_body(float(t0), np.asarray(y0, dtype=np.float64), w, ys0)
+    return TaylorForm(coeffs, GTF.N_ROWS, events, EVENT_NAMES, p, ys0, w,
                       _to_plain(wz), rate_rows=(3, 4), stops=stops)
