@@ -428,6 +428,14 @@ _d("taylor-fields-direction-norm-factor", "derive/taylor_fields.py",
    "nrm = sp.sqrt(qX ** 2 + qY ** 2 + qZ ** 2)", "nrm = sp.sqrt(qX ** 2 + qY ** 2 + 2 * qZ ** 2)",
    "factor: the norm of a field's interpolated direction in the fields' Taylor recurrences",
    [T_FT], "series_expressions")
+_g("gen-fields-taylor-body-rate-sign", "generated/taylor_fields.py", "from_plain_body",
+   "out[4] = -y[4]*_x1 + _x0*_x2", "out[4] = y[4]*_x1 + _x0*_x2",
+   "sign: the theta' part of the body rate's y component (the fields' Taylor start state)",
+   [T_FT])
+_r("fields-taylor-cell-events-tau", "symtop_gen/models/fields_taylor.py",
+   "tau = t - p[kb + 2]", "tau = (t - p[kb + 2]) * 1.001",
+   "factor: the time in the cell at which the Taylor form's events read a field", [T_FT],
+   "_scaled_events")
 _r("fields-taylor-next-node", "symtop_gen/models/fields_taylor.py", "tn = t0 + (i + 1) * dt",
    "tn = t0 + (i + 2) * dt", "factor: the grid node no Taylor step under pressure fields passes",
    [T_FT], "_next_node")
@@ -482,6 +490,8 @@ N_JAC = "tests/test_linear_response.py::test_emitted_jacobian_against_finite_dif
 FIRST = {
     "taylor-fields-direction-norm-factor": [T_FT + "::test_first_coefficients_are_the_fields_rhs"],
     "fields-taylor-next-node": [T_FT + "::test_stops_are_the_next_grid_node"],
+    "gen-fields-taylor-body-rate-sign": [T_FT + "::test_first_coefficients_are_the_fields_rhs"],
+    "fields-taylor-cell-events-tau": [T_FT + "::test_events_from_the_cell_are_the_fields_events"],
     "cell-polynomial-quadratic-sign": [T_FT + "::test_cell_polynomial_is_the_interpolant"],
     "shadow-s-breakpoints-skipped": ["tests/test_shadowing.py::test_the_direct_integral_is_continuous_where_light_first_enters_under_the_shield"],
     "shadow-direct-torque-to-k": ["tests/test_shadowing.py::test_direct_integral_equals_the_closed_forms_where_no_light_enters_the_hull"],

@@ -67,6 +67,34 @@ def test_stops_are_the_next_grid_node(series):
     assert tf.params.size > nk
 
 
+@pytest.mark.parametrize("m", [1, 2])
+def test_events_from_the_cell_are_the_fields_events(series, m):
+    """The Taylor form's events read each field from the cell set_cells wrote (no second
+    interpolation): the same values as models.fields' events_fields at the plain angles, in the
+    cell and at its end node; before any cell is set, events_fields itself."""
+    _, tf, w = _form(series[:m], True)
+    nk = FT.N_KERNEL[m]
+    ev = getattr(FT, f"events_fields_{m}")
+    rng = np.random.default_rng(5 + m)
+    a, b, plain = np.empty(3), np.empty(3), np.empty(6)
+    p = tf.params.copy()
+    y = np.array([0.2, 0.7, 0.1, 1e-5, 1e-5])
+    ev(0.0, y, p, a)                            # no cell set yet: the fallback
+    plain[:3] = (y[0], y[1], y[2])
+    F.events_fields(0.0, plain, p[nk:], b)
+    np.testing.assert_array_equal(a, b)
+    for _ in range(20):
+        t = rng.uniform(0.0, 3.5 * DAY)
+        t_c = 600.0 * math.floor(t / 600.0)
+        FT.set_cells(t_c + 1.0, p, nk)                    # the step's cell, set by its start
+        y = np.array([rng.normal(), rng.uniform(0.3, 1.2), rng.normal(), 1e-5, 1e-5])
+        for tt in (t, t_c + 600.0):                       # inside, and the cell's end node
+            ev(tt, y, p, a)
+            plain[:3] = (y[0] + w[0] * tt, y[1], y[2] + w[1] * tt)
+            F.events_fields(tt, plain, p[nk:], b)
+            np.testing.assert_allclose(a, b, rtol=1e-12, atol=1e-14)
+
+
 # ------------------------------------------------------------------ the recurrences
 def _series_of_field(a, tc, t, n):
     """mpmath series in (t' - t) of the cell polynomials a (P, X, Y, Z rows of 4) at t: P and

@@ -32,6 +32,7 @@ from symtop_gen.generated import scaled_state as GX
 from symtop_gen.generated import shield_torque as GS
 from symtop_gen.generated import taylor_fields as GTF
 from symtop_gen.models.fields import EVENT_NAMES, HEADER, PER_FIELD, _data_offset, events_fields
+from symtop_gen.models.spacecraft import THETA_MIN
 from symtop_gen.models.fields import field_geom, pack_params
 from symtop_gen.models.system import TaylorForm
 
@@ -111,11 +112,50 @@ def _next_node(t, q):
 
 @numba.njit(cache=True, nogil=True)
 def _scaled_events(t, y, p, nk, out):
-    a = np.empty(6)
+    """models.fields' events_fields at the plain angles of the detrended state y.  Where every
+    field's cell set in p[:nk] (set_cells) holds t, each field's P and direction are taken
+    from those cell polynomials (the interpolants events_fields evaluates, as
+    environment.noise.cell_polynomial writes them) and the lit margins from generated
+    validity_margins (memo eq. 33, psi-free): the same events without a second interpolation
+    per field.  Else (no cell set yet, as at the start) events_fields itself."""
+    q = p[nk:]
+    m = int(q[2])
+    inside = True
+    for f in range(m):
+        tc = p[2 + PER_KERNEL_FIELD * f + 2]
+        dt = q[HEADER + PER_FIELD * f + 9]
+        if not (t >= tc - CELL_TOL * dt and t <= tc + dt * (1.0 + CELL_TOL)):   # NaN: False
+            inside = False
+    a = np.empty(11)
     a[0] = y[0] + p[nk - 3] * t
     a[1] = y[1]
     a[2] = y[2] + p[nk - 2] * t
-    events_fields(t, a, p[nk:], out)
+    if not inside:
+        events_fields(t, a[:6], q, out)
+        return
+    out[0] = 1.0
+    out[1] = 1.0
+    for f in range(m):
+        kb = 2 + PER_KERNEL_FIELD * f
+        tau = t - p[kb + 2]
+        P = p[kb + 3] + tau * (p[kb + 4] + tau * (p[kb + 5] + tau * p[kb + 6]))
+        if P > 0.0:
+            nrm = 0.0
+            for c in range(3):
+                j = kb + 7 + 4 * c
+                v = p[j] + tau * (p[j + 1] + tau * (p[j + 2] + tau * p[j + 3]))
+                a[5 + c] = v
+                nrm += v * v
+            nrm = math.sqrt(nrm)
+            for c in range(3):
+                a[5 + c] /= nrm
+            base = HEADER + PER_FIELD * f
+            GS.validity_margins(a[:2], a[5:8], q[base:base + 8], a[8:11])
+            if a[8] < out[0]:
+                out[0] = a[8]
+            if a[9] < out[1]:
+                out[1] = a[9]
+    out[2] = abs(math.sin(y[1])) - THETA_MIN
 
 
 _NK1, _NK2 = N_KERNEL[1], N_KERNEL[2]
