@@ -66,6 +66,21 @@ def timed(fn, n):
     return statistics.median(ts), out
 
 
+#: the rounds of the final, alternating re-timing of each grade's two fastest settings
+ALTERNATE_ROUNDS = 7
+
+
+def alternate(fns, rounds):
+    """Median wall time of each of fns, run in turns (fns[0], fns[1], ..., fns[0], ...)."""
+    ts = [[] for _ in fns]
+    for _ in range(rounds):
+        for f, t in zip(fns, ts):
+            t0 = time.perf_counter()
+            f()
+            t.append(time.perf_counter() - t0)
+    return [statistics.median(t) for t in ts]
+
+
 def fields(days):
     """Sunlight and the solar wind on one 600 s grid covering the span (fixed seeds)."""
     end = (days + 1.0) * DAY
@@ -215,7 +230,9 @@ def section(hy, quick=False):
           "polynomials as parameters set cell by cell), not from derive/ or generated/.  "
           f"It agrees with st.Taylor to {agree:.1e} rad over 2 days (both at tol 1e-18, "
           "heyoka in long double).  Reference: the same heyoka model in long double.  Errors: "
-          "final state after the span.  Wall times: medians; heyoka's JIT in its own column; "
+          "final state after the span.  Wall times: medians (the table: of each setting's runs in "
+          "a row; the summary: the two fastest settings re-timed in turns, "
+          f"{ALTERNATE_ROUNDS} runs each); heyoka's JIT in its own column; "
           "the table of cell coefficients heyoka reads is computed before the timed runs.  "
           "Grades as the Sun-line bench.", ""]
     summary = []
@@ -245,12 +262,13 @@ def section(hy, quick=False):
             prop = (st.Taylor(tol=tol) if kind == "Taylor"
                     else st.DOP853(rtol=tol, atol=tol * 1e-3))
             st.simulate(SC, Y0, 10.0, env, propagator=prop)          # JIT / disk cache
-            tm, r = timed(lambda: st.simulate(SC, Y0, T, env, propagator=prop), n)
+            run = (lambda prop=prop: st.simulate(SC, Y0, T, env, propagator=prop))
+            tm, r = timed(run, n)
             assert r.status == 0, r.message
             e = [abs(float(np.longdouble(r.y_final[i]) - ref[i])) for i in range(3)]
             name = ("st.Taylor (generated kernels, mean rates out)" if kind == "Taylor"
                     else "st.DOP853 (plain state)")
-            rows.append((name, tol, getattr(r, "order", "-"), n, tm, r.n_steps, e, None))
+            rows.append((name, tol, getattr(r, "order", "-"), n, tm, r.n_steps, e, None, run))
             log("fields", grade, rows[-1])
         for kind, ww in (("plain", None), ("mean rates out", w)):
             sys_h = heyoka_system(hy, ks, ww)
@@ -260,10 +278,11 @@ def section(hy, quick=False):
                                         pars=np.zeros(2 * PER_FIELD))
                 jit = time.perf_counter() - t0
                 x0 = heyoka_start(ww)
-                tm, steps = timed(lambda: heyoka_run(ta, x0, table, T), n)
+                run = (lambda ta=ta, x0=x0: heyoka_run(ta, x0, table, T))
+                tm, steps = timed(run, n)
                 a = heyoka_angles(ta, T, ww)
                 e = [abs(float(a[i] - ref[i])) for i in range(3)]
-                rows.append((f"heyoka.py ({kind})", tol, ta.order, n, tm, steps, e, jit))
+                rows.append((f"heyoka.py ({kind})", tol, ta.order, n, tm, steps, e, jit, run))
                 log("fields", grade, rows[-1])
         L.append(f"#### {grade} grade ({days:g} d; target phi, theta <= {tg[0]:.1e} rad, "
                  f"psi <= {tg[2]:.1e} rad)")
@@ -274,25 +293,31 @@ def section(hy, quick=False):
                  "err phi | err theta | err psi | meets |")
         L.append("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|")
         best = {}
-        for name, tol, order, n_, tm, steps, e, jit in rows:
+        for name, tol, order, n_, tm, steps, e, jit, run in rows:
             ok = all(x <= t for x, t in zip(e, tg))
             side = "project" if name.startswith("st.") else "heyoka"
             if ok and (side not in best or tm < best[side][0]):
-                best[side] = (tm, name, tol, steps)
+                best[side] = (tm, name, tol, steps, run)
             L.append(f"| {name} | {tol:.1e} | {order} | {n_} | {tm:.4g} | {steps} | "
                      + (f"{jit:.2f}" if jit is not None else "-")
                      + f" | {e[0]:.1e} | {e[1]:.1e} | {e[2]:.1e} | {'yes' if ok else 'no'} |")
         L.append("")
         line = f"fields, {grade}: "
+        if len(best) == 2:
+            # the two fastest settings re-timed in turns (ours, heyoka's, ours, ...), so that a
+            # busy spell of the machine falls on both sides alike
+            alt = alternate([best["project"][4], best["heyoka"][4]], ALTERNATE_ROUNDS)
+            best = {k: (t,) + best[k][1:] for k, t in zip(("project", "heyoka"), alt)}
         for side in ("project", "heyoka"):
             if side in best:
-                tm, name, tol, steps = best[side]
+                tm, name, tol, steps = best[side][:4]
                 line += (f"{side} fastest meeting it {tm:.4g} s ({name}, tol {tol:.1e}, "
                          f"{steps} steps); ")
             else:
                 line += f"{side}: no setting of the sweep meets it; "
         if len(best) == 2:
-            line += f"**project / heyoka = {best['project'][0] / best['heyoka'][0]:.2f}**"
+            line += (f"**project / heyoka = {best['project'][0] / best['heyoka'][0]:.2f}** "
+                     f"(medians of {ALTERNATE_ROUNDS} runs each, in turns)")
         L.append(line)
         L.append("")
         summary.append(line)
