@@ -12,7 +12,7 @@ The catalogue covers what the documentation runs: the memo's FAME under a fixed 
 and across the partly lit boundary; Euler angles, quaternions, auto, the detrended state, the
 Taylor method, the exact solution, a parallel ensemble), in the Sun-line frame (circular and
 Kepler orbits; Euler angles, quaternions and the Taylor method), under pressure fields (DOP853
-and the Taylor method), a body
+and the Taylor method, also at the tolerances of its unrolled kernels), a body
 with three different moments, and FAME built from bands (fixed Sun and Sun line).  Anything
 else compiles at its first run, as before.
 """
@@ -83,6 +83,27 @@ def _fields(**kw):
     return run
 
 
+def _fields_unrolled():
+    """The fields' Taylor runs at the tolerances whose orders have unrolled kernels
+    (generated/taylor_fields.py UNROLLED; each compiles for 20-35 s; numba before 0.68 runs the
+    looped kernel there, already compiled by the row before)."""
+    st = _api()
+    from symtop_gen.generated.taylor_fields import UNROLLED
+    from symtop_gen.propagators.taylor import taylor_order
+    orders = sorted({n for ns in UNROLLED.values() for n in ns})
+    tols = [next(10.0 ** -k for k in range(8, 20) if taylor_order(10.0 ** -k) == n)
+            for n in orders]
+
+    def run():
+        r = None
+        for tol in tols:
+            r = _fields(propagator=st.Taylor(tol=tol))()
+            if np.any(np.asarray(r.status) < 0):
+                break
+        return r
+    return run
+
+
 def _general():
     st = _api()
     sc = st.GeneralSpacecraft.from_spacecraft(st.FAME, I_x=100.0, I_y=110.0)
@@ -117,6 +138,7 @@ def _catalogue():
         ("FAME, Sun line, Kepler orbit, Taylor", _sunline("kepler", propagator=st.Taylor())),
         ("FAME, pressure fields", _fields()),
         ("FAME, pressure fields, Taylor", _fields(propagator=st.Taylor())),
+        ("FAME, pressure fields, Taylor at the unrolled orders", _fields_unrolled()),
         ("a body with three moments, fixed Sun", _general),
         ("FAME from bands, fixed Sun", _bands("fixed")),
         ("FAME from bands, Sun line", _bands("sunline")),
@@ -133,6 +155,7 @@ CATALOGUE = ("FAME, fixed Sun", "FAME, fixed Sun, across the partly lit boundary
              "FAME, Sun line, quaternions", "FAME, Sun line, circular orbit, Taylor",
              "FAME, Sun line, Kepler orbit, Taylor", "FAME, pressure fields",
              "FAME, pressure fields, Taylor",
+             "FAME, pressure fields, Taylor at the unrolled orders",
              "a body with three moments, fixed Sun", "FAME from bands, fixed Sun",
              "FAME from bands, Sun line")
 
