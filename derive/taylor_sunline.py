@@ -27,6 +27,18 @@ psi' = Omega_z - phi' cos(theta) - lambda' (R e_Y)_z follows from the others
 the phase psi = u + W_psi t then drifts only through phi' and theta (a truncation error in a
 carried psi' would integrate into the phase), and psi'' is never computed.
 
+The Kepler kernels integrate the body rate.  Their state is (v, theta, u, Omega_x, Omega_y, nu)
+with Omega the inertial body rate in body components (``body_rate_form``: Euler's equations,
+memo eq. 4, and the Euler rates from Omega - lambda' R e_Y by memo eq. 14 solved), proved equal
+to the Euler-rate form above (``body_rate_residuals``, a ``make check`` row).  Both forms take
+the same steps, but the body rate's truncation errors are smaller (measured on the pressure
+fields, derive/taylor_fields.py: 50 times in theta over 30 days at tol 1e-12, the errors
+heyoka.py has on its body-rate model), so a grade is met one tolerance step looser, at the same
+cost per step on the Kepler orbit (22 series products plus one square against 20 plus three;
+measured 1.00-1.04 times the Euler-rate kernel per call).  The circular kernels keep the Euler
+rates: there the equations do not depend on psi at all, and the body rate (psi in every
+rotation) costs 15-18 % more per call.
+
 Kernels (VARIANTS): circular and Kepler, each for any p_hat fixed in the Sun-line frame and for
 p_hat along its Z axis (p_X = p_Y = 0, e.g. radiation (0, 0, -1): fewer operations).  The
 recurrences are built by derive/taylor.py (``rewrite``, ``decompose``, ``TaylorKernel``), the
@@ -34,14 +46,14 @@ rewrite proved exact (``rewrite_residuals``).
 
 Parameter layout TAYLOR_SUNLINE_PARAMS = codegen.PARAMS + (W_phi, W_psi) + (n_orb, e_orb) +
 (Omega_z,) (e_orb not read by the circular kernels).  State: STATE_CIRCULAR = (v, theta, u, v',
-theta') or STATE_KEPLER = STATE_CIRCULAR + (nu,).
+theta') or STATE_KEPLER = (v, theta, u, Omega_x, Omega_y, nu).
 """
 from functools import lru_cache
 
 import sympy as sp
 
 from symtop_gen.derive import symbols as S
-from symtop_gen.derive.codegen import PARAM_NAMES, PARAMS, _src
+from symtop_gen.derive.codegen import KC0, KC1, PARAM_NAMES, PARAMS, _src
 from symtop_gen.derive.earth_orbit import E_an, a_orb, e_orb, n_orb, rates, true_anomaly
 from symtop_gen.derive.scaled_state import MEAN_RATES, SCALED_STATE, scaled_rhs, substitution
 
@@ -50,7 +62,9 @@ ORBIT_TAYLOR = (n_orb, e_orb)
 TAYLOR_SUNLINE_PARAMS = PARAMS + MEAN_RATES + ORBIT_TAYLOR + (S.Om_z,)
 TAYLOR_SUNLINE_PARAM_NAMES = PARAM_NAMES + ("W_phi", "W_psi", "n_orb", "e_orb", "Omega_z")
 STATE_CIRCULAR = SCALED_STATE[:5]
-STATE_KEPLER = SCALED_STATE[:5] + (nu,)
+#: the Kepler kernels integrate the body rate (``body_rate_outputs``), the circular ones the
+#: Euler rates (module docstring)
+STATE_KEPLER = SCALED_STATE[:3] + (S.Om_x, S.Om_y, nu)
 ORBITS = ("circular", "kepler")
 #: kernel name -> (orbit, p_hat substitution, what it is for)
 VARIANTS = {
@@ -181,6 +195,85 @@ def outputs(variant, named=False):
     return tuple(out)
 
 
+def _rotated(v):
+    """R(phi, theta, psi) v (memo eq. 10) as the three plane rotations of R_euler in turn."""
+    from symtop_gen.derive.rotations import R_x, R_z
+    q = sp.Matrix(v)
+    for R in (R_z(S.phi), R_x(S.theta), R_z(S.psi)):
+        q = R * q
+    return q
+
+
+@lru_cache(maxsize=None)
+def body_rate_form(p_sub=()):
+    """d/dt (phi, theta, psi, Omega_x, Omega_y) in the plain angles, Omega the inertial body
+    rate (body components; Omega_z a parameter), lambda' = S.dlam and the pressure scale the
+    symbol of ``plain_accelerations`` (module docstring):
+
+    * the Euler rates from the body rate relative to the Sun-line frame,
+      Omega - lambda' R e_Y (derive/sunline_frame.omega_sunline: memo eq. 14 plus the frame's
+      turn), by memo eq. (14) solved (derive/taylor_fields.euler_rates);
+    * Euler's equations (memo eq. 4) of the symmetric top solved for (Omega_x', Omega_y'), with
+      K = P scale (k1 p_bz + k0)(z_hat x p_body), p_body = R p_hat (memo eqs. 37, 51-54);
+    p_sub: the p_hat substitution of a _z variant."""
+    from symtop_gen.derive.rigid_body import euler_equations
+    from symtop_gen.derive.taylor_fields import euler_rates
+    scale = plain_accelerations()[0]
+    eY = _rotated([0, 1, 0])
+    pb = _rotated([S.p_X, S.p_Y, S.p_Z]).xreplace(dict(p_sub))
+    rel = {o: o - S.dlam * e for o, e in zip((S.Om_x, S.Om_y, S.Om_z), eY)}
+    rates = [e.xreplace(rel) for e in euler_rates()]
+    res = euler_equations((S.I_xy, S.I_xy, S.I_z))
+    sol = sp.solve(list(res), [S.dOm_x, S.dOm_y, S.dOm_z], dict=True)
+    if len(sol) != 1:
+        raise AssertionError(f"Euler's equations: {sol}")
+    K = S.P * scale * (KC1 * pb[2] + KC0) * sp.Matrix([0, 0, 1]).cross(pb)
+    acc = [sol[0][d].xreplace({S.K_x: K[0], S.K_y: K[1], S.K_z: K[2]})
+           for d in (S.dOm_x, S.dOm_y, S.dOm_z)]
+    if sp.simplify(acc[2]) != 0:
+        raise AssertionError("Omega_z' does not vanish")
+    return tuple(rates) + tuple(acc[:2])
+
+
+@lru_cache(maxsize=None)
+def body_rate_residuals():
+    """The body-rate form against the Euler-rate one (``plain_accelerations``, psi' =
+    ``spin_rate_axial``), lambda', lambda'' and the scale symbolic, any p_hat: with Omega =
+    omega_sunline at the Euler-rate state, (1) the form's Euler rates are the state's, and
+    (2) d Omega_x/dt, d Omega_y/dt along the Euler-rate form (chain rule, lambda'' the rate of
+    lambda') equal the form's.  Five booleans (modulo sin^2 + cos^2 = 1)."""
+    from symtop_gen.derive.sunline_frame import omega_sunline
+    from symtop_gen.derive.verify import trig_poly_zero
+    psi_rate = spin_rate_axial()
+    # (phi'', theta'') at psi = 0 (they do not depend on psi), psi' from Omega_z
+    acc = [e.xreplace({S.dpsi: psi_rate}) for e in plain_accelerations()[1][:2]]
+    w = [e.xreplace({S.dpsi: psi_rate}) for e in omega_sunline()[:2]]
+    at = {S.Om_x: w[0], S.Om_y: w[1]}
+    form = [e.xreplace(at) for e in body_rate_form()]
+    out = [trig_poly_zero(sp.together(form[i] - r))
+           for i, r in enumerate((S.dphi, S.dtheta, psi_rate))]
+    xs = (S.phi, S.theta, S.psi, S.dphi, S.dtheta, S.dlam)
+    flows = (S.dphi, S.dtheta, psi_rate, acc[0], acc[1], S.ddlam)
+    for i in range(2):
+        d = sum(sp.diff(w[i], x) * f for x, f in zip(xs, flows))
+        out.append(trig_poly_zero(sp.together(d - form[3 + i])))
+    return tuple(out)
+
+
+@lru_cache(maxsize=None)
+def body_rate_outputs(variant):
+    """d/dt STATE_KEPLER of a Kepler variant: ``body_rate_form`` on the scaled state
+    (v' = phi' - W_phi, u' = psi' - W_psi; phi = v + W_phi t, psi = u + W_psi t) with the
+    orbit's lambda' and (1 AU/r)^2 as ORBIT_SYMBOLS, and nu' = lambda'."""
+    from symtop_gen.derive.scaled_state import W_phi, W_psi
+    rep = _orbit_subs(variant, True)
+    sub = substitution()
+    f = body_rate_form(VARIANTS[variant][1])
+    out = [f[0] - W_phi, f[1], f[2] - W_psi, f[3], f[4]]
+    out = [e.xreplace(rep).xreplace(sub) for e in out]
+    return tuple(out) + (rep[S.dlam],)
+
+
 def _aux(variant):
     if VARIANTS[variant][0] != "kepler":
         return ()
@@ -196,14 +289,20 @@ def taylor_form(variant):
     """(phi_dd, expressions): the variant's outputs rewritten exactly for the recurrences
     (derive.taylor.rewrite; two accelerations: psi' is no state)."""
     from symtop_gen.derive.taylor import rewrite
+    if VARIANTS[variant][0] == "kepler":
+        return sp.Symbol("phi_dd", real=True), list(body_rate_outputs(variant))
     return rewrite(outputs(variant, True), _state(variant),
                    TAYLOR_SUNLINE_PARAMS + tuple(s for s, _ in _aux(variant)),
                    angles=(nu,) if VARIANTS[variant][0] == "kepler" else (), spin_rate=False)
 
 
 def check_rewrite(variant):
-    """(ok, residuals): each rewritten output equals ``outputs`` exactly."""
+    """(ok, residuals): each rewritten output equals ``outputs`` exactly (a Kepler variant:
+    ``body_rate_residuals``, the body-rate form equals the Euler-rate one)."""
     from symtop_gen.derive.taylor import rewrite_residuals
+    if VARIANTS[variant][0] == "kepler":
+        res = list(body_rate_residuals())
+        return res == [True] * 5, res
     out = outputs(variant)
     phi_dd, new = taylor_form(variant)
     back = dict(_aux(variant))
@@ -221,8 +320,8 @@ def decomposition(variant):
 def kernel(variant):
     """The TaylorKernel of a variant."""
     from symtop_gen.derive.taylor import TaylorKernel
-    state = "(v, theta, u, v', theta', nu)" if VARIANTS[variant][0] == "kepler" else \
-        "(v, theta, u, v', theta')"
+    state = ("(v, theta, u, Omega_x, Omega_y, nu), the body rate (Euler's equations)"
+             if VARIANTS[variant][0] == "kepler" else "(v, theta, u, v', theta')")
     doc = ("memo eq. (18) with the Sun-line frame terms and memo eqs. (51)-(54) in the scaled "
            "state (beyond the memo; derive/taylor_sunline.py): the normalized Taylor "
            "coefficients C[i, k] = x_i^(k)(t)/k!, k = 0..order, of the state x = "
@@ -240,12 +339,29 @@ def initial_true_anomaly():
 
 def plain_state(orbit):
     """(phi, theta, psi, phi', theta', psi') of the kernels' state at time t: phi = v + W_phi t,
-    psi = u + W_psi t, phi' = v' + W_phi (derive.scaled_state.to_plain) and psi' =
-    spin_rate_axial() with the orbit's lambda'."""
+    psi = u + W_psi t (derive.scaled_state.to_plain); circular: phi' = v' + W_phi and psi' =
+    spin_rate_axial() with the orbit's lambda'; Kepler: the Euler rates of body_rate_form from
+    the body rate, lambda' of nu."""
     from symtop_gen.derive.scaled_state import to_plain
     dlam = orbit_rates(orbit)[0]
+    if orbit == "kepler":
+        rates = body_rate_form()[:3]
+        return to_plain()[:3] + [e.xreplace({S.dlam: dlam}).xreplace(substitution())
+                                 for e in rates]
     psi_rate = spin_rate_axial().xreplace({S.dlam: dlam}).xreplace(substitution())
     return to_plain()[:5] + [psi_rate]
+
+
+def kepler_state():
+    """STATE_KEPLER of the plain state (phi, theta, psi, phi', theta', psi') and nu at time t:
+    the scaled angles (derive.scaled_state.from_plain), the inertial body rate of
+    derive/sunline_frame.omega_sunline (memo eq. 14 plus R (0, lambda', 0)) with lambda' of nu,
+    and nu."""
+    from symtop_gen.derive.scaled_state import from_plain
+    from symtop_gen.derive.sunline_frame import omega_sunline
+    dlam = orbit_rates("kepler")[0]
+    w = [e.xreplace({S.dlam: dlam}) for e in omega_sunline()[:2]]
+    return from_plain()[:3] + w + [nu]
 
 
 def module_taylor_sunline():
@@ -260,7 +376,7 @@ def module_taylor_sunline():
             raise AssertionError(f"{k.name}: Taylor rewrite differs from the Sun-line RHS: {res}")
     dlam, ddlam, scale = orbit_rates_nu()
     consts = {"STATE_CIRCULAR": ("v", "theta", "u", "dv", "dtheta"),
-              "STATE_KEPLER": ("v", "theta", "u", "dv", "dtheta", "nu"),
+              "STATE_KEPLER": ("v", "theta", "u", "Omega_x", "Omega_y", "nu"),
               "TAYLOR_SUNLINE_PARAMS": TAYLOR_SUNLINE_PARAM_NAMES,
               "N_ROWS": max(k.n_rows for k in ks),
               "KERNEL_ORBIT": {v: VARIANTS[v][0] for v in VARIANTS},
@@ -281,6 +397,12 @@ def module_taylor_sunline():
                             "(memo eq. 20 in the Sun-line frame).",
                             [("t", S.t), ("y", state), ("p", TAYLOR_SUNLINE_PARAMS)],
                             plain_state(orbit)))
+    fns.append(Function("from_plain_kepler", "out = the Kepler kernels' state (v, theta, u, "
+                        "Omega_x, Omega_y, nu) of the plain state y and true anomaly nu at time "
+                        "t (p = TAYLOR_SUNLINE_PARAMS): the inertial body rate of memo eq. (14) "
+                        "plus R (0, lambda', 0).",
+                        [("t", S.t), ("y", S.ANGLES + S.RATES), ("p", TAYLOR_SUNLINE_PARAMS),
+                         ("nu", nu)], kepler_state()))
     return ("Taylor-method recurrences of the symmetric top in the Sun-line frame on the scaled "
             "state, circular and Kepler orbits (beyond the memo); see derive/taylor_sunline.py.  "
             "N_ROWS rows of work space serve every kernel.", ks + fns,
@@ -311,7 +433,8 @@ def check_rows():
     res = {v: check_rewrite(v) for v in VARIANTS}
     ok = all(r[0] for r in res.values())
     rows.append(Row("taylor-sunline", "Taylor form of the Sun-line RHS on the scaled state "
-                    "(memo eq. 18 + frame terms, eqs. 51-54) = the RHS it was built from",
+                    "(memo eq. 18 + frame terms, eqs. 51-54; the Kepler kernels' in the body "
+                    "rate, Euler's equations of memo eq. 4) = the RHS it was built from",
                     "agrees" if ok else "erratum",
                     "identically (mod sin^2 + cos^2 = 1)" if ok else f"differs: {res}"))
     return rows

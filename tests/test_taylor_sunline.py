@@ -92,16 +92,54 @@ def _kernel_case(orbit, p_hat, rng):
     pv = params_vector_sunline(sc, p_hat, P, orb)
     pk = np.concatenate([pv[:N_P], W, orb[:2], [Om_z]])
     if orbit == "kepler":
-        ys = np.append(ys, true_anomaly_kepler(t))
+        # the Kepler kernels' state: the inertial body rate (x, y) and the true anomaly
+        nu = true_anomaly_kepler(t)
+        Om, _ = _body_rate(y, np.zeros(6), s[2], 0.0)
+        kys = np.empty(6)
+        GTS.from_plain_kepler(t, y, pk, nu, kys)
+        # the angles through psi = u + W_psi t and back: ulp(W_psi t) ~ 2e-12 rad
+        np.testing.assert_allclose(kys[:3], ys[:3], rtol=0, atol=1e-11)
+        np.testing.assert_allclose(kys[3:5], Om, rtol=1e-13, atol=1e-13 * np.abs(Om).max())
+        assert kys[5] == nu
+        ys = kys
     name = f"taylor_sunline_{orbit}" + ("_z" if p_hat[0] == p_hat[1] == 0.0 else "")
     return name, t, ys, pk, y, pv[:N_SP], W
+
+
+def _rotation(phi, theta, psi):
+    """R = Rz(psi) Rx(theta) Rz(phi), reference -> body (frame rotations)."""
+    def rz(a):
+        return np.array([[math.cos(a), math.sin(a), 0.0], [-math.sin(a), math.cos(a), 0.0],
+                         [0.0, 0.0, 1.0]])
+    c, s_ = math.cos(theta), math.sin(theta)
+    return rz(psi) @ np.array([[1.0, 0.0, 0.0], [0.0, c, s_], [0.0, -s_, c]]) @ rz(phi)
+
+
+def _body_rate(y, f, dlam, ddlam):
+    """(Omega_x, Omega_y) of the plain Sun-line state y and their rates along its flow f: the
+    Euler-angle body rate w = (phi' sin(theta) sin(psi) + theta' cos(psi), phi' sin(theta)
+    cos(psi) - theta' sin(psi), phi' cos(theta) + psi') plus the frame's lambda' R e_Y, with
+    d(R e_Y)/dt = -w x R e_Y."""
+    ph, th, ps, dph, dth, dps = y
+    st_, ct, sp_, cp = math.sin(th), math.cos(th), math.sin(ps), math.cos(ps)
+    w = np.array([dph * st_ * sp_ + dth * cp, dph * st_ * cp - dth * sp_, dph * ct + dps])
+    wdot = np.array([f[3] * st_ * sp_ + dph * (ct * dth * sp_ + st_ * cp * dps) + f[4] * cp
+                     - dth * sp_ * dps,
+                     f[3] * st_ * cp + dph * (ct * dth * cp - st_ * sp_ * dps) - f[4] * sp_
+                     - dth * cp * dps])
+    eY = _rotation(ph, th, ps)[:, 1]
+    Om = w[:2] + dlam * eY[:2]
+    Omdot = wdot + ddlam * eY[:2] - dlam * np.cross(w, eY)[:2]
+    return Om, Omdot
 
 
 @pytest.mark.parametrize("orbit", ["circular", "kepler"])
 @pytest.mark.parametrize("p_hat", [Z, TILTED], ids=["z", "tilted"])
 def test_first_coefficients_are_the_sunline_rhs(orbit, p_hat):
     """C[:, 1] = the plain rhs_symtop_sunline in the kernel's state (v' = phi' - W_phi, theta',
-    u' = psi' - W_psi, phi'', theta''; nu' = lambda' of Newton's orbit), 2 C[:, 2] = its time
+    u' = psi' - W_psi, then phi'', theta'' or, on the Kepler orbit, the body rate's
+    (Omega_x', Omega_y') by the chain rule, typed here; nu' = lambda' of Newton's orbit),
+    2 C[:, 2] = its time
     derivative along the flow (psi'' from rhs_symtop_sunline, the accelerations' by central
     differences, error O(h^2)); generated to_plain gives the state built here."""
     rng = np.random.default_rng(7 if orbit == "kepler" else 3)
@@ -114,7 +152,10 @@ def test_first_coefficients_are_the_sunline_rhs(orbit, p_hat):
     GL.rhs_symtop_sunline(t, y, pp, f)
     orb = np.empty(5)
     GL.orbit_state(t, pp[N_P:], orb)
-    first = np.array([f[0] - W[0], f[1], f[2] - W[1], f[3], f[4]] + [orb[2]] * (n - 5))
+    kepler = orbit == "kepler"
+    Om, Omdot = _body_rate(y, f, orb[2], orb[3])
+    first = np.array([f[0] - W[0], f[1], f[2] - W[1]] + list(Omdot if kepler else f[3:5])
+                     + [orb[2]] * (n - 5))
     yp = np.empty(6)
     getattr(GTS, f"to_plain_{orbit}")(t, ys, pk, yp)
     np.testing.assert_allclose(yp, y, rtol=1e-15, atol=1e-18)
@@ -125,6 +166,12 @@ def test_first_coefficients_are_the_sunline_rhs(orbit, p_hat):
     GL.rhs_symtop_sunline(t + h, y + h * f, pp, fp)
     GL.rhs_symtop_sunline(t - h, y - h * f, pp, fm)
     dacc = (fp[3:5] - fm[3:5]) / (2 * h)
+    if kepler:                      # the body rate's second derivative, along the flow
+        op, om = np.empty(5), np.empty(5)
+        GL.orbit_state(t + h, pp[N_P:], op)
+        GL.orbit_state(t - h, pp[N_P:], om)
+        dacc = (_body_rate(y + h * f, fp, op[2], op[3])[1]
+                - _body_rate(y - h * f, fm, om[2], om[3])[1]) / (2 * h)
     np.testing.assert_allclose(2 * C[:3, 2], f[3:], rtol=1e-12, atol=1e-25)
     np.testing.assert_allclose(2 * C[3:5, 2], dacc, rtol=0, atol=1e-4 * np.abs(dacc).max())
     if n == 6:

@@ -116,11 +116,13 @@ def sunline_taylor_form(sc, y0, p_hat, P, orb, block, names, w):
     GL.invariants_sunline(y0, sc.inertia, s0[2], inv)
     p = np.concatenate([sc.inertia, p_hat, [P, a1, a0], w, orb[:2], [inv[0]], [lo, hi]])
     ys0 = np.empty(6)
-    GX.from_plain(0.0, y0, w, ys0)
-    ys0 = ys0[:5]
     kepler = orb[1] != 0.0
-    if kepler:
-        ys0 = np.append(ys0, GTS.true_anomaly_start(float(orb[2]), float(orb[1])))
+    if kepler:                # the body rate and the true anomaly (generated from_plain_kepler)
+        GTS.from_plain_kepler(0.0, y0, p[:N_TP], GTS.true_anomaly_start(float(orb[2]),
+                                                                          float(orb[1])), ys0)
+    else:
+        GX.from_plain(0.0, y0, w, ys0)
+        ys0 = ys0[:5].copy()
     z = p_hat[0] == p_hat[1] == 0.0
     name = "taylor_sunline_" + ("kepler" if kepler else "circular") + ("_z" if z else "")
     to_plain = _plain_columns(GTS.to_plain_kepler if kepler else GTS.to_plain_circular, p[:N_TP])

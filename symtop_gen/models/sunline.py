@@ -188,9 +188,10 @@ def taylor_form(sc, y0, p_hat, P, orb, w):
     """The fully lit Sun-line form's Taylor recurrences (generated/taylor_sunline.py,
     derive/taylor_sunline.py) on the scaled state (v, theta, u, v', theta') with mean rates w:
     psi' is no state but follows from the axial body rate Omega_z, constant (K_z = 0) and taken
-    from y0 (generated invariants_sunline).  Kepler orbit: the true anomaly nu as a sixth state
-    (nu(0) from the mean anomaly at t = 0, generated true_anomaly_start), its own equation
-    nu' = lambda'(nu) in the kernel.  For p_hat along Z (or no pressure) the kernel with
+    from y0 (generated invariants_sunline).  Kepler orbit: the state (v, theta, u, Omega_x,
+    Omega_y, nu), the inertial body rate instead of the Euler rates (derive/taylor_sunline.py
+    says why), and the true anomaly nu (nu(0) from the mean anomaly at t = 0, generated
+    true_anomaly_start) with its own equation nu' = lambda'(nu) in the kernel.  For p_hat along Z (or no pressure) the kernel with
     p_X = p_Y = 0 and its phi-free margins."""
     w = np.asarray(w, dtype=np.float64)
     y0 = np.asarray(y0, dtype=np.float64)
@@ -200,11 +201,13 @@ def taylor_form(sc, y0, p_hat, P, orb, w):
     GL.invariants_sunline(y0, sc.inertia, s0[2], inv)
     p = np.concatenate([head, w, orb[:2], [inv[0]]])
     ys0 = np.empty(6)
-    GX.from_plain(0.0, y0, w, ys0)
-    ys0 = ys0[:5]
     kepler = orb[1] != 0.0
-    if kepler:
-        ys0 = np.append(ys0, GTS.true_anomaly_start(float(orb[2]), float(orb[1])))
+    if kepler:                # the body rate and the true anomaly (generated from_plain_kepler)
+        GTS.from_plain_kepler(0.0, y0, p[:N_TP], GTS.true_anomaly_start(float(orb[2]),
+                                                                          float(orb[1])), ys0)
+    else:
+        GX.from_plain(0.0, y0, w, ys0)
+        ys0 = ys0[:5].copy()
     z = P == 0.0 or p_hat[0] == p_hat[1] == 0.0
     name = "taylor_sunline_" + ("kepler" if kepler else "circular") + ("_z" if z else "")
     if z and p_hat[0] == p_hat[1] == 0.0:
