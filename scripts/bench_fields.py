@@ -29,13 +29,13 @@ meeting it): astrometry, 365 d, |d phi|, |d theta| <= 1e-9 rad, |d psi| <= 1e-8 
 engineering, 30 d, |d phi|, |d theta| <= 1e-10 rad, |d psi| <= 1e-10 |psi|.
 """
 import math
-import statistics
 import sys
 import time
 
 import numpy as np
 
 import symtop_gen as st
+from bench_timing import ALTERNATE_ROUNDS, alternate, timed
 from symtop_gen.environment.pressure import RadiationField, SolarWindField
 from symtop_gen.generated import shield_torque as GS
 
@@ -55,30 +55,6 @@ PER_FIELD = 17
 
 def log(*a):
     print(*a, file=sys.stderr, flush=True)
-
-
-def timed(fn, n):
-    ts, out = [], None
-    for _ in range(n):
-        t0 = time.perf_counter()
-        out = fn()
-        ts.append(time.perf_counter() - t0)
-    return statistics.median(ts), out
-
-
-#: the rounds of the final, alternating re-timing of each grade's two fastest settings
-ALTERNATE_ROUNDS = 7
-
-
-def alternate(fns, rounds):
-    """Median wall time of each of fns, run in turns (fns[0], fns[1], ..., fns[0], ...)."""
-    ts = [[] for _ in fns]
-    for _ in range(rounds):
-        for f, t in zip(fns, ts):
-            t0 = time.perf_counter()
-            f()
-            t.append(time.perf_counter() - t0)
-    return [statistics.median(t) for t in ts]
 
 
 def fields(days):

@@ -39,13 +39,13 @@ meeting it): astrometry, 365 d, |d phi|, |d theta| <= 1e-9 rad, |d psi| <= 1e-8 
 engineering, 30 d, |d phi|, |d theta| <= 1e-10 rad, |d psi| <= 1e-10 |psi|.
 """
 import math
-import statistics
 import sys
 import time
 
 import numpy as np
 
 import symtop_gen as st
+from bench_timing import timed
 from symtop_gen.generated.constants import RADIATION_PRESSURE_1AU
 
 DAY = 86400.0
@@ -64,15 +64,6 @@ N_SAMPLES = 9                 # Fourier samples of the azimuth integrand (exact 
 
 def log(*a):
     print(*a, file=sys.stderr, flush=True)
-
-
-def timed(fn, n):
-    ts, out = [], None
-    for _ in range(n):
-        t0 = time.perf_counter()
-        out = fn()
-        ts.append(time.perf_counter() - t0)
-    return statistics.median(ts), out
 
 
 # ------------------------------------------------------------------ heyoka's model

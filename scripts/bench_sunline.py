@@ -33,13 +33,13 @@ Grades (the final state after the span; each side's fastest setting meeting it):
 * engineering: 30 days, 1e-10 relative: |d phi|, |d theta| <= 1e-10 rad, |d psi| <= 1e-10 |psi|.
 """
 import math
-import statistics
 import sys
 import time
 
 import numpy as np
 
 import symtop_gen as st
+from bench_timing import ALTERNATE_ROUNDS, alternate, timed
 from symtop_gen.generated import shield_torque as GS
 from symtop_gen.generated.constants import RADIATION_PRESSURE_1AU, SIDEREAL_YEAR
 
@@ -60,15 +60,6 @@ HY_SWEEP = (1e-10, 1e-11, 1e-12, 1e-13, 1e-14, 1e-15, 2.0 ** -52)
 
 def log(*a):
     print(*a, file=sys.stderr, flush=True)
-
-
-def timed(fn, n):
-    ts, out = [], None
-    for _ in range(n):
-        t0 = time.perf_counter()
-        out = fn()
-        ts.append(time.perf_counter() - t0)
-    return statistics.median(ts), out
 
 
 def environment(orbit):
@@ -172,7 +163,9 @@ def section(hy, quick=False):
     L += ["heyoka's model: written in scripts/bench_sunline.py from the physics (Euler's "
           "equations in the body rate, the kinematics of the turning frame, the textbook "
           "true-anomaly equation), not from derive/ or generated/.  Reference: the same heyoka "
-          "model in long double.  Errors: final state after the span.  Wall times: medians; "
+          "model in long double.  Errors: final state after the span.  Wall times: medians (the "
+          "summary's: each side's fastest setting re-timed in turns, "
+          f"{ALTERNATE_ROUNDS} runs each); "
           "heyoka's JIT (taylor_adaptive construction) in its own column.  Engineering grade: "
           "30 d, |d phi|, |d theta| <= 1e-10 rad, |d psi| <= 1e-10 |psi|; astrometry: 365 d, "
           "axis <= 1e-9 rad, spin phase <= 1e-8 rad.", ""]
@@ -210,17 +203,18 @@ def section(hy, quick=False):
             rows = []
             n = 3 if days > 100 else 5
             for tol in OUR_SWEEP:
-                tm, r = timed(lambda: st.simulate(SC, Y0, T, m, propagator=st.Taylor(tol=tol)),
-                              n)
+                ours = (lambda tol=tol, T=T: st.simulate(SC, Y0, T, m,
+                                                         propagator=st.Taylor(tol=tol)))
+                tm, r = timed(ours, n)
                 assert r.status == 0, r.message
                 e = [abs(float(np.longdouble(r.y_final[i]) - ref[i])) for i in range(3)]
                 rows.append(("st.Taylor (generated kernels, mean rates out)", tol, r.order, n,
-                             tm, r.n_steps, e, None))
+                             tm, r.n_steps, e, None, ours))
                 log(orbit, grade, rows[-1])
             for (kind, tol), ta in tas.items():
                 x0 = heyoka_start(orbit, None if kind == "plain" else w)
 
-                def run():
+                def run(ta=ta, x0=x0, T=T):
                     ta.time = 0.0
                     ta.state[:] = x0
                     return ta.propagate_until(T)
@@ -229,7 +223,7 @@ def section(hy, quick=False):
                 a = heyoka_angles(ta, T, None if kind == "plain" else w)
                 e = [abs(float(a[i] - ref[i])) for i in range(3)]
                 rows.append((f"heyoka.py ({kind})", tol, ta.order, n, tm, int(res[3]), e,
-                             jits[(kind, tol)]))
+                             jits[(kind, tol)], run))
                 log(orbit, grade, rows[-1])
             L.append(f"#### {orbit} orbit, {grade} grade ({days:g} d; target phi, theta <= "
                      f"{tg[0]:.1e} rad, psi <= {tg[2]:.1e} rad)")
@@ -240,26 +234,30 @@ def section(hy, quick=False):
                      "err phi | err theta | err psi | meets |")
             L.append("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|")
             best = {}
-            for name, tol, order, n_, tm, steps, e, jit in rows:
+            for name, tol, order, n_, tm, steps, e, jit, fn in rows:
                 ok = all(x <= t for x, t in zip(e, tg))
                 side = "project" if name.startswith("st.") else "heyoka"
                 if ok and (side not in best or tm < best[side][0]):
-                    best[side] = (tm, name, tol, steps)
+                    best[side] = (tm, name, tol, steps, fn)
                 L.append(f"| {name} | {tol:.1e} | {order} | {n_} | {tm:.4g} | {steps} | "
                          + (f"{jit:.2f}" if jit is not None else "-")
                          + f" | {e[0]:.1e} | {e[1]:.1e} | {e[2]:.1e} | {'yes' if ok else 'no'} |")
             L.append("")
             line = f"{orbit}, {grade}: "
+            if len(best) == 2:        # the two fastest settings re-timed in turns
+                alt = alternate([best["project"][4], best["heyoka"][4]], ALTERNATE_ROUNDS)
+                best = {k: (t,) + best[k][1:] for k, t in zip(("project", "heyoka"), alt)}
             for side in ("project", "heyoka"):
                 if side in best:
-                    tm, name, tol, steps = best[side]
+                    tm, name, tol, steps = best[side][:4]
                     line += f"{side} fastest meeting it {tm:.4g} s ({name}, tol {tol:.1e}, " \
                             f"{steps} steps); "
                 else:
                     line += f"{side}: no setting of the sweep meets it; "
             if len(best) == 2:
                 ratio = best["project"][0] / best["heyoka"][0]
-                line += f"**project / heyoka = {ratio:.2f}**"
+                line += (f"**project / heyoka = {ratio:.2f}** (medians of {ALTERNATE_ROUNDS} "
+                         "runs each, in turns)")
             L.append(line)
             L.append("")
             summary.append(line)
