@@ -78,6 +78,13 @@ VARIANTS = {
                                 "(p_X = p_Y = 0); p[2], p[3] are not read"),
 }
 
+#: kernel -> the orders it is also emitted unrolled for (straight-line code,
+#: derive.taylor.UnrolledTaylorKernel): the Kepler orbit with p_hat along Z at the orders of the
+#: tolerances 1e-12 and 1e-14 (the bench's two grades) and machine eps (the default); 1.14-1.22
+#: times faster per call than the looped kernel, 10-22 s of compile each at first use (the
+#: circular kernels gain 1.05-1.15 and are not unrolled)
+UNROLLED = {"taylor_sunline_kepler_z": (15, 18, 20)}
+
 
 def focal_radius():
     """r(nu) = a (1 - e^2)/(1 + e cos nu), the focal equation (checked against r(E) in
@@ -330,6 +337,16 @@ def kernel(variant):
                         TAYLOR_SUNLINE_PARAMS, doc)
 
 
+def unrolled_kernels():
+    """The kernels of UNROLLED as straight-line code (derive.taylor.UnrolledTaylorKernel)."""
+    from symtop_gen.derive.taylor import UnrolledTaylorKernel
+    return [UnrolledTaylorKernel(v, n, lambda v=v: decomposition(v), _state(v),
+                                 TAYLOR_SUNLINE_PARAMS,
+                                 "memo eq. (18) with the Sun-line frame terms and memo eqs. "
+                                 f"(51)-(54), {VARIANTS[v][2]}; beyond the memo")
+            for v, orders in UNROLLED.items() for n in orders]
+
+
 def initial_true_anomaly():
     """nu at t = 0 from the mean anomaly M_0: derive/earth_orbit.py's continuous nu(E) at
     E(M_0) by its unrolled Newton solution of Kepler's equation (the start state only)."""
@@ -380,6 +397,7 @@ def module_taylor_sunline():
               "TAYLOR_SUNLINE_PARAMS": TAYLOR_SUNLINE_PARAM_NAMES,
               "N_ROWS": max(k.n_rows for k in ks),
               "KERNEL_ORBIT": {v: VARIANTS[v][0] for v in VARIANTS},
+              "UNROLLED": UNROLLED,
               "OPERATIONS": {k.name: tuple(sorted(k.counts.items())) for k in ks}}
     fns = [Function("true_anomaly_start", "nu at t = 0 (rad) of the Kepler orbit with mean "
                     "anomaly M_0 at t = 0 and eccentricity e_orb (continuous nu(E) of "
@@ -405,7 +423,8 @@ def module_taylor_sunline():
                          ("nu", nu)], kepler_state()))
     return ("Taylor-method recurrences of the symmetric top in the Sun-line frame on the scaled "
             "state, circular and Kepler orbits (beyond the memo); see derive/taylor_sunline.py.  "
-            "N_ROWS rows of work space serve every kernel.", ks + fns,
+            "N_ROWS rows of work space serve every kernel (and the unrolled ones of UNROLLED).",
+            ks + fns + unrolled_kernels(),
             _src("rotations", "kinematics", "rigid_body", "cone_geometry", "surface_force",
                  "cone_torque", "flattop_torque", "codegen", "verify", "scaled_state",
                  "equations_of_motion", "sunline_frame", "earth_orbit", "emit_sunline", "taylor",

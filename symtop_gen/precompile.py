@@ -12,7 +12,7 @@ The catalogue covers what the documentation runs: the memo's FAME under a fixed 
 and across the partly lit boundary; Euler angles, quaternions, auto, the detrended state, the
 Taylor method, the exact solution, a parallel ensemble), in the Sun-line frame (circular and
 Kepler orbits; Euler angles, quaternions and the Taylor method), under pressure fields (DOP853
-and the Taylor method, also at the tolerances of its unrolled kernels), a body
+and the Taylor method), the Taylor method also at the tolerances of its unrolled kernels, a body
 with three different moments, and FAME built from bands (fixed Sun and Sun line).  Anything
 else compiles at its first run, as before.
 """
@@ -83,21 +83,30 @@ def _fields(**kw):
     return run
 
 
-def _fields_unrolled():
-    """The fields' Taylor runs at the tolerances whose orders have unrolled kernels
-    (generated/taylor_fields.py UNROLLED; each compiles for 20-35 s; numba before 0.68 runs the
-    looped kernel there, already compiled by the row before)."""
-    st = _api()
-    from symtop_gen.generated.taylor_fields import UNROLLED
+def _unrolled_tables():
+    from symtop_gen.generated.taylor_fields import UNROLLED as fields
+    from symtop_gen.generated.taylor_sunline import UNROLLED as sunline
+    return fields, sunline
+
+
+def _tolerances(unrolled):
+    """One tolerance per order of a generated UNROLLED table (orders of ceil(-ln(tol)/2 + 1))."""
     from symtop_gen.propagators.taylor import taylor_order
-    orders = sorted({n for ns in UNROLLED.values() for n in ns})
-    tols = [next(10.0 ** -k for k in range(8, 20) if taylor_order(10.0 ** -k) == n)
-            for n in orders]
+    orders = sorted({n for ns in unrolled.values() for n in ns})
+    return [next(10.0 ** -k for k in range(8, 20) if taylor_order(10.0 ** -k) == n)
+            for n in orders if n < taylor_order(2.0 ** -52)]
+
+
+def _unrolled(make, unrolled):
+    """The Taylor runs ``make(propagator)`` at the tolerances whose orders have unrolled kernels
+    (each compiles for 10-35 s; the default order's is the row without tolerance; numba before
+    0.68 runs the looped kernel there, compiled already by that row)."""
+    st = _api()
 
     def run():
         r = None
-        for tol in tols:
-            r = _fields(propagator=st.Taylor(tol=tol))()
+        for tol in _tolerances(unrolled):
+            r = make(st.Taylor(tol=tol))()
             if np.any(np.asarray(r.status) < 0):
                 break
         return r
@@ -136,9 +145,12 @@ def _catalogue():
         ("FAME, Sun line, quaternions", _sunline("circular", formulation="quaternion")),
         ("FAME, Sun line, circular orbit, Taylor", _sunline("circular", propagator=st.Taylor())),
         ("FAME, Sun line, Kepler orbit, Taylor", _sunline("kepler", propagator=st.Taylor())),
+        ("FAME, Sun line, Kepler orbit, Taylor at the unrolled orders",
+         _unrolled(lambda prop: _sunline("kepler", propagator=prop), _unrolled_tables()[1])),
         ("FAME, pressure fields", _fields()),
         ("FAME, pressure fields, Taylor", _fields(propagator=st.Taylor())),
-        ("FAME, pressure fields, Taylor at the unrolled orders", _fields_unrolled()),
+        ("FAME, pressure fields, Taylor at the unrolled orders",
+         _unrolled(lambda prop: _fields(propagator=prop), _unrolled_tables()[0])),
         ("a body with three moments, fixed Sun", _general),
         ("FAME from bands, fixed Sun", _bands("fixed")),
         ("FAME from bands, Sun line", _bands("sunline")),
@@ -153,7 +165,8 @@ CATALOGUE = ("FAME, fixed Sun", "FAME, fixed Sun, across the partly lit boundary
              "FAME, fixed Sun, exact solution", "FAME, fixed Sun, parallel ensemble",
              "FAME, Sun line, circular orbit", "FAME, Sun line, Kepler orbit",
              "FAME, Sun line, quaternions", "FAME, Sun line, circular orbit, Taylor",
-             "FAME, Sun line, Kepler orbit, Taylor", "FAME, pressure fields",
+             "FAME, Sun line, Kepler orbit, Taylor",
+             "FAME, Sun line, Kepler orbit, Taylor at the unrolled orders", "FAME, pressure fields",
              "FAME, pressure fields, Taylor",
              "FAME, pressure fields, Taylor at the unrolled orders",
              "a body with three moments, fixed Sun", "FAME from bands, fixed Sun",

@@ -194,7 +194,8 @@ def test_true_anomaly_against_keplers_equation(fame):
     system = st.Model(sc, env("kepler")).system(y0)
     order = taylor_order(2.0 ** -52)
     tf = system.extras["taylor"](order, system.extras["mean_rates"]())
-    assert tf.y0.size == 6 and tf.kernel is GTS.taylor_sunline_kepler_z
+    from symtop_gen.models.sunline import taylor_kernel
+    assert tf.y0.size == 6 and tf.kernel is taylor_kernel("taylor_sunline_kepler_z", order)
     core = make_taylor_solver(tf.kernel, tf.n_rows, tf.events, len(tf.event_names))
     T = 60 * DAY
     y_fin = np.empty(6)
@@ -235,3 +236,37 @@ def test_what_has_no_sunline_kernel_is_refused_by_name(fame):
     with pytest.raises(ValueError, match="Taylor cannot run.*'quaternion'"):
         st.simulate(sc, y0, DAY, env("circular"), propagator=st.Taylor(),
                     formulation="quaternion")
+
+
+# the lowest unrolled order only: every order is written by the same generator (each compiles
+# for 10-25 s with numba 0.68; before it the runtime keeps the looped kernels)
+@pytest.mark.parametrize("order", [min(n for ns in GTS.UNROLLED.values() for n in ns)])
+def test_unrolled_kernels_are_the_looped_ones(order):
+    from symtop_gen.models.sunline import taylor_kernel
+    from symtop_gen.propagators.taylor import USE_UNROLLED
+    if not USE_UNROLLED:
+        pytest.skip("numba before 0.68: the unrolled kernels are not used")
+    rng = np.random.default_rng(order)
+    for name, orders in GTS.UNROLLED.items():
+        if order not in orders:
+            continue
+        orbit = GTS.KERNEL_ORBIT[name]
+        for _ in range(3):
+            kname, t, ys, pk, _, _, _ = _kernel_case(orbit, Z, rng)
+            assert kname == name
+            a = np.full((GTS.N_ROWS, order + 1), np.nan)
+            b = np.full((GTS.N_ROWS, order + 1), np.nan)
+            getattr(GTS, name)(t, ys, pk, order, a)
+            getattr(GTS, f"{name}_{order}")(t, ys, pk, order, b)
+            np.testing.assert_allclose(b[:ys.size], a[:ys.size], rtol=1e-12, atol=1e-300)
+        assert taylor_kernel(name, order) is getattr(GTS, f"{name}_{order}")
+
+
+def test_older_numba_runs_the_looped_kernels():
+    from symtop_gen.models.sunline import taylor_kernel
+    from symtop_gen.propagators.taylor import USE_UNROLLED
+    for name, orders in GTS.UNROLLED.items():
+        for order in orders:
+            want = getattr(GTS, f"{name}_{order}") if USE_UNROLLED else getattr(GTS, name)
+            assert taylor_kernel(name, order) is want
+        assert taylor_kernel(name, max(orders) + 1) is getattr(GTS, name)

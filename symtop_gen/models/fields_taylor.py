@@ -35,13 +35,9 @@ from symtop_gen.models.fields import EVENT_NAMES, HEADER, PER_FIELD, _data_offse
 from symtop_gen.models.spacecraft import THETA_MIN
 from symtop_gen.models.fields import field_geom, pack_params
 from symtop_gen.models.system import TaylorForm
+from symtop_gen.propagators.taylor import USE_UNROLLED  # noqa: F401  (numba >= 0.68)
 
 FIELD_COUNTS = GTF.FIELD_COUNTS
-#: numba before 0.68 compiles the unrolled kernels about ten times slower (order 15: 273 s with
-#: numba 0.60 against 25 s with 0.68.1 on the same 2-core machine), so there the looped kernels
-#: serve every order
-UNROLLED_FROM_NUMBA = (0, 68)
-USE_UNROLLED = tuple(int(x) for x in numba.__version__.split(".")[:2]) >= UNROLLED_FROM_NUMBA
 PER_KERNEL_FIELD = len(GTF.FIELD_PARAMS)
 N_KERNEL = {m: len(GTF.PARAMS[m]) for m in FIELD_COUNTS}
 CELL_TOL = 1e-9

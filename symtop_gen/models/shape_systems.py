@@ -356,7 +356,8 @@ def sunline_system(sc, env, y0, formulation, options):
         extras = {}
         if blocks[j][2]:          # k linear in u on the start piece: the memo's Taylor kernel
             extras["taylor"] = lambda order, w: ST.sunline_taylor_form(
-                sc, y0, env.p_hat, env.P, orb, blocks[j][3], ST.event_names(blocks, j), w)
+                sc, y0, env.p_hat, env.P, orb, blocks[j][3], ST.event_names(blocks, j), w,
+                order)
         return System(f"{sc!r} in {env!r}", {"shape": form}, "shape", y0,
                       time=TimeDependence("analytic"), drift=axial_rate_drift(orb, sc.inertia),
                       extras=extras, label=f"-sunline-{env.orbit}")

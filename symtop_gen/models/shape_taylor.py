@@ -100,14 +100,14 @@ def fixed_sun_taylor_form(sc, y0, p_hat, P, block, names, order, w):
                       w, _to_plain_columns(w))
 
 
-def sunline_taylor_form(sc, y0, p_hat, P, orb, block, names, w):
+def sunline_taylor_form(sc, y0, p_hat, P, orb, block, names, w, order=None):
     """The Taylor form of the shape's piece ``block`` (piece_blocks, polynomial) in the
     Sun-line frame: generated taylor_sunline (circular or Kepler orbit, _z for p_hat along Z)
     with k1 = a1, k0 = a0, on the state of models.sunline.taylor_form (psi' from the constant
     axial body rate, the true anomaly a state on the Kepler orbit)."""
     from symtop_gen.generated import sunline as GL
     from symtop_gen.generated import taylor_sunline as GTS
-    from symtop_gen.models.sunline import N_TP, _plain_columns
+    from symtop_gen.models.sunline import N_TP, _plain_columns, taylor_kernel
     w = np.asarray(w, dtype=np.float64)
     y0 = np.asarray(y0, dtype=np.float64)
     lo, hi, a0, a1 = (float(v) for v in block[:4])
@@ -126,5 +126,6 @@ def sunline_taylor_form(sc, y0, p_hat, P, orb, block, names, w):
     z = p_hat[0] == p_hat[1] == 0.0
     name = "taylor_sunline_" + ("kepler" if kepler else "circular") + ("_z" if z else "")
     to_plain = _plain_columns(GTS.to_plain_kepler if kepler else GTS.to_plain_circular, p[:N_TP])
-    return TaylorForm(getattr(GTS, name), GTS.N_ROWS, piece_events_z if z else piece_events,
+    return TaylorForm(taylor_kernel(name, order), GTS.N_ROWS,
+                      piece_events_z if z else piece_events,
                       names, p, ys0, w, to_plain, rate_rows=(3, 4))

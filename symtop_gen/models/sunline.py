@@ -20,6 +20,7 @@ from symtop_gen.generated import sunline as GL
 from symtop_gen.generated import taylor_scaled as GT
 from symtop_gen.generated import taylor_sunline as GTS
 from symtop_gen.models.system import Form, System, TaylorForm, TimeDependence
+from symtop_gen.propagators.taylor import USE_UNROLLED
 from symtop_gen.models.shield import N_P, _check_sc, body_direction, check_lit, validity_events
 from symtop_gen.models.spacecraft import (THETA_MIN, _finite, check_pressure, check_state,
                                           check_t_end, check_t_eval, check_unit_vector)
@@ -184,7 +185,16 @@ def _plain_columns(to_plain, p):
     return convert
 
 
-def taylor_form(sc, y0, p_hat, P, orb, w):
+def taylor_kernel(name, order=None):
+    """Generated taylor_sunline's kernel ``name``, or its unrolled form at ``order`` where one
+    is generated (UNROLLED) and numba compiles it in good time (propagators.taylor's
+    USE_UNROLLED)."""
+    if USE_UNROLLED and order in GTS.UNROLLED.get(name, ()):
+        return getattr(GTS, f"{name}_{order}")
+    return getattr(GTS, name)
+
+
+def taylor_form(sc, y0, p_hat, P, orb, w, order=None):
     """The fully lit Sun-line form's Taylor recurrences (generated/taylor_sunline.py,
     derive/taylor_sunline.py) on the scaled state (v, theta, u, v', theta') with mean rates w:
     psi' is no state but follows from the axial body rate Omega_z, constant (K_z = 0) and taken
@@ -220,8 +230,8 @@ def taylor_form(sc, y0, p_hat, P, orb, w):
         p = np.concatenate([p, sc.geom])
     to_plain = _plain_columns(GTS.to_plain_kepler if kepler else GTS.to_plain_circular,
                               p[:N_TP])
-    return TaylorForm(getattr(GTS, name), GTS.N_ROWS, events, EVENT_NAMES, p, ys0, w, to_plain,
-                      rate_rows=(3, 4))
+    return TaylorForm(taylor_kernel(name, order), GTS.N_ROWS, events, EVENT_NAMES, p, ys0, w,
+                      to_plain, rate_rows=(3, 4))
 
 
 def system(sc, env, y0, formulation, options):
@@ -258,7 +268,7 @@ def system(sc, env, y0, formulation, options):
     return System(f"symmetric top in {env!r}", {"fully_lit": form}, "fully_lit", y0,
                   time=TimeDependence("analytic"), drift=drift,
                   extras={"mean_rates": mean_rates,
-                          "taylor": lambda order, w: taylor_form(sc, y0, p_hat, P, orb, w)},
+                          "taylor": lambda order, w: taylor_form(sc, y0, p_hat, P, orb, w, order)},
                   label=f"-sunline-{env.orbit}")
 
 

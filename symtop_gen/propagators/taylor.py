@@ -35,6 +35,7 @@ of high-order Taylor methods", Experimental Mathematics 14 (2005) 99-117; F. Bis
 """
 import math
 
+import numba
 import numpy as np
 from numba import njit
 
@@ -44,6 +45,13 @@ SUCCESS, EVENT, STEP_TOO_SMALL, MAX_STEPS, NON_FINITE = 0, 1, -1, -2, -3
 TOL_RANGE = (1e-25, 1e-2)
 _EVENT_XTOL = 1e-12
 _EVENT_MAXITER = 200
+
+
+#: numba before 0.68 compiles the generated unrolled (straight-line) Taylor kernels about ten
+#: times slower (the fields' order-15 kernel: 273 s with numba 0.60 against 25 s with 0.68.1 on
+#: the same 2-core machine), so there the models run their looped kernels at every order
+UNROLLED_FROM_NUMBA = (0, 68)
+USE_UNROLLED = tuple(int(x) for x in numba.__version__.split(".")[:2]) >= UNROLLED_FROM_NUMBA
 
 
 def taylor_order(tol):
