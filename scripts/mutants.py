@@ -423,6 +423,11 @@ _g("gen-taylor-sunline-ddlam-factor", "generated/taylor_sunline.py", "orbit_rate
    "out[1] = 2.0*_x2*_x2*_x2", "out[1] = 3.0*_x2*_x2*_x2",
    "factor: lambda'' of the true anomaly (the Sun-line Taylor method's orbit)",
    ["tests/test_taylor_sunline.py"])
+_g("gen-taylor-sunline-kepler-frame-rate-sign", "generated/taylor_sunline.py",
+   "from_plain_kepler", "out[3] = y[4]*_x0 + _x0*_x4 + _x1*_x2 + _x1*_x5",
+   "out[3] = y[4]*_x0 - _x0*_x4 + _x1*_x2 + _x1*_x5",
+   "sign: part of the frame's turn lambda' R e_Y in the Kepler kernels' start body rate",
+   ["tests/test_taylor_sunline.py"])
 T_FT = "tests/test_fields_taylor.py"
 _d("taylor-fields-direction-norm-factor", "derive/taylor_fields.py",
    "nrm = sp.sqrt(qX ** 2 + qY ** 2 + qZ ** 2)", "nrm = sp.sqrt(qX ** 2 + qY ** 2 + 2 * qZ ** 2)",
