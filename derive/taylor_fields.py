@@ -64,7 +64,7 @@ from functools import lru_cache
 import sympy as sp
 
 from symtop_gen.derive import symbols as S
-from symtop_gen.derive.codegen import INERTIA, KC0, KC1, P_REF, _src
+from symtop_gen.derive.codegen import INERTIA, KC0, KC1, _src
 from symtop_gen.derive.scaled_state import MEAN_RATES, SCALED_STATE, substitution
 
 #: the kernels' state: the scaled angles and the body rate's x, y components
@@ -375,7 +375,8 @@ def module_taylor_fields():
 
 def check_rows():
     """make check rows (beyond the memo): superposition holds (the accelerations are affine in
-    the torque) and each kernel's rewrite is exact."""
+    the torque), Omega_z is constant under the fields' torques (in the Euler-rate form and in
+    Euler's equations), and each kernel's body-rate form equals the Euler-rate form."""
     from symtop_gen.derive.verify import Row
     lin = linearity_residuals()
     ok = all(r == 0 for r in lin)
