@@ -94,6 +94,8 @@ from symtop_gen.generated import scaled_state as GX  # noqa: E402
 from symtop_gen.generated import symtop_rhs as GR  # noqa: E402
 from symtop_gen.generated.constants import RADIATION_PRESSURE_1AU  # noqa: E402
 from symtop_gen.models.shield import params_vector  # noqa: E402
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from bench_timing import timed  # noqa: E402
 
 DAY = 86400.0
 RTOL, ATOL = 1e-10, 1e-12
@@ -119,14 +121,6 @@ def machine():
             f"numba threads {numba.get_num_threads()}; load average at this point "
             f"{os.getloadavg()[0]:.2f} (other processes share the cores)")
 
-
-def timed(fn, n):
-    ts, out = [], None
-    for _ in range(n):
-        t0 = time.perf_counter()
-        out = fn()
-        ts.append(time.perf_counter() - t0)
-    return statistics.median(ts), out
 
 
 # ----------------------------------------------------------------------------------------------

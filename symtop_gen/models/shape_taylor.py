@@ -107,7 +107,7 @@ def sunline_taylor_form(sc, y0, p_hat, P, orb, block, names, w, order=None):
     axial body rate, the true anomaly a state on the Kepler orbit)."""
     from symtop_gen.generated import sunline as GL
     from symtop_gen.generated import taylor_sunline as GTS
-    from symtop_gen.models.sunline import N_TP, _plain_columns, taylor_kernel
+    from symtop_gen.models.sunline import N_TP, _plain_columns, kernel_start, taylor_kernel
     w = np.asarray(w, dtype=np.float64)
     y0 = np.asarray(y0, dtype=np.float64)
     lo, hi, a0, a1 = (float(v) for v in block[:4])
@@ -115,14 +115,8 @@ def sunline_taylor_form(sc, y0, p_hat, P, orb, block, names, w, order=None):
     GL.orbit_state(0.0, orb, s0)
     GL.invariants_sunline(y0, sc.inertia, s0[2], inv)
     p = np.concatenate([sc.inertia, p_hat, [P, a1, a0], w, orb[:2], [inv[0]], [lo, hi]])
-    ys0 = np.empty(6)
     kepler = orb[1] != 0.0
-    if kepler:                # the body rate and the true anomaly (generated from_plain_kepler)
-        GTS.from_plain_kepler(0.0, y0, p[:N_TP], GTS.true_anomaly_start(float(orb[2]),
-                                                                          float(orb[1])), ys0)
-    else:
-        GX.from_plain(0.0, y0, w, ys0)
-        ys0 = ys0[:5].copy()
+    ys0 = kernel_start(y0, w, p, orb)
     z = p_hat[0] == p_hat[1] == 0.0
     name = "taylor_sunline_" + ("kepler" if kepler else "circular") + ("_z" if z else "")
     to_plain = _plain_columns(GTS.to_plain_kepler if kepler else GTS.to_plain_circular, p[:N_TP])

@@ -194,6 +194,20 @@ def taylor_kernel(name, order=None):
     return getattr(GTS, name)
 
 
+def kernel_start(y0, w, p, orb):
+    """The Sun-line kernels' state at t = 0 of the plain state y0 (p[:N_TP] =
+    TAYLOR_SUNLINE_PARAMS): circular, the detrended Euler rates (generated from_plain); Kepler,
+    the inertial body rate and the true anomaly (generated from_plain_kepler, nu(0) from the
+    mean anomaly by true_anomaly_start)."""
+    ys0 = np.empty(6)
+    if orb[1] != 0.0:
+        nu0 = GTS.true_anomaly_start(float(orb[2]), float(orb[1]))
+        GTS.from_plain_kepler(0.0, y0, p[:N_TP], nu0, ys0)
+        return ys0
+    GX.from_plain(0.0, y0, w, ys0)
+    return ys0[:5].copy()
+
+
 def taylor_form(sc, y0, p_hat, P, orb, w, order=None):
     """The fully lit Sun-line form's Taylor recurrences (generated/taylor_sunline.py,
     derive/taylor_sunline.py) on the scaled state (v, theta, u, v', theta') with mean rates w:
@@ -210,14 +224,8 @@ def taylor_form(sc, y0, p_hat, P, orb, w, order=None):
     GL.orbit_state(0.0, orb, s0)
     GL.invariants_sunline(y0, sc.inertia, s0[2], inv)
     p = np.concatenate([head, w, orb[:2], [inv[0]]])
-    ys0 = np.empty(6)
     kepler = orb[1] != 0.0
-    if kepler:                # the body rate and the true anomaly (generated from_plain_kepler)
-        GTS.from_plain_kepler(0.0, y0, p[:N_TP], GTS.true_anomaly_start(float(orb[2]),
-                                                                          float(orb[1])), ys0)
-    else:
-        GX.from_plain(0.0, y0, w, ys0)
-        ys0 = ys0[:5].copy()
+    ys0 = kernel_start(y0, w, p, orb)
     z = P == 0.0 or p_hat[0] == p_hat[1] == 0.0
     name = "taylor_sunline_" + ("kepler" if kepler else "circular") + ("_z" if z else "")
     if z and p_hat[0] == p_hat[1] == 0.0:
