@@ -299,6 +299,10 @@ _r("shadow-s-breakpoints-skipped", "symtop_gen/models/shadow.py",
    "    bp = np.array([0.0, 1.0])\n    tot = 0.0\n",
    "dropped: the s-breakpoints of the direct integral (one adaptive quadrature over each band)",
    ["tests/test_shadowing.py"], "_face_integral")
+_r("pole-frame-root-side", "symtop_gen/models/pole_frame.py", "if br[k + 3 * j + 2] > 0.0:",
+   "if br[k + 3 * j + 2] < 0.0:",
+   "swap: the sides of the unit circle in the winding of the reference-frame phi, psi (p_hat off Z)",
+   ["tests/test_pole_frame.py"], "_lift")
 _r("exact-theta-rate-sign", RX, "dth = -dxdu * nu / s", "dth = dxdu * nu / s",
    "sign: theta' of the exact solution", [T_EXACT])
 _r("exact-one-root-factor", RX, "den = (1.0 - cn) + rho * (1.0 + cn)", "den = (1.0 - cn) + 1.01 * rho * (1.0 + cn)",

@@ -50,6 +50,7 @@ from symtop_gen.generated import shield_torque as GS
 from symtop_gen.models.shape import HEADER as _SHAPE_HEADER
 from symtop_gen.models.shape import PIECE_STRIDE as _SHAPE_PIECE
 from symtop_gen.models.shape import k_of_u as _shape_k
+from symtop_gen.models.pole_frame import N_BRANCH, branch_table, reference_branch
 from symtop_gen.models.shield import _check_sc
 from symtop_gen.models.spacecraft import check_pressure, check_state, check_unit_vector
 
@@ -195,8 +196,8 @@ def ellippi(n, m):
 (I_CASE, I_M, I_NU, I_U0, I_PU, I_T, I_X1, I_D, I_Z3, I_C0, I_S0SQ, I_PHI0, I_PSI0, I_WPHI,
  I_WPSI, I_DPHI, I_DPSI, I_PP0, I_PS0, I_LAM, I_MU, I_W3, I_SPHI, I_STH, I_OPHI, I_OTH, I_OPSI,
  I_GEN, I_M0) = range(29)
-I_REF0 = I_M0 + 9          # reference-frame phi0, psi0 (branch of the general mapping)
-I_AGM = I_REF0 + 2         # n, 2^n a_n, m_n, then c_i / a_i, i = 1..n (agm_table)
+I_REF0 = I_M0 + 9          # the branch table of the general mapping (pole_frame.branch_table)
+I_AGM = I_REF0 + N_BRANCH         # n, 2^n a_n, m_n, then c_i / a_i, i = 1..n (agm_table)
 N_PR = I_AGM + 3 + 9
 
 
@@ -388,15 +389,15 @@ def _euler_matrix(ph, th, ps):
 @numba.njit(cache=True)
 def _to_reference(ph, th, ps, dph, dth, dps, pr, out, j):
     """Pole-frame Euler angles and rates -> reference frame (general p_hat): R_ref = R_pole M,
-    rates through the body angular velocity (memo eq. 14).  phi, psi on the branch nearest
-    phi0 + (phi_pole - phi0_pole), psi likewise."""
-    _to_reference_m(ph, th, ps, dph, dth, dps, pr[I_M0:I_M0 + 9], pr[I_PHI0], pr[I_PSI0],
-                    pr[I_REF0], pr[I_REF0 + 1], out, j)
+    rates through the body angular velocity (memo eq. 14).  phi, psi on the continuous branch
+    of the start state (pole_frame.reference_branch with the table in pr)."""
+    _to_reference_m(ph, th, ps, dph, dth, dps, pr[I_M0:I_M0 + 9],
+                    pr[I_REF0:I_REF0 + N_BRANCH], out, j)
 
 
 @numba.njit(cache=True)
-def _to_reference_m(ph, th, ps, dph, dth, dps, Mflat, phi0p, psi0p, phi0r, psi0r, out, j):
-    """_to_reference with the rotation and the branch references given explicitly."""
+def _to_reference_m(ph, th, ps, dph, dth, dps, Mflat, branch, out, j):
+    """_to_reference with the rotation and the branch table given explicitly."""
     Rp = _euler_matrix(ph, th, ps)
     M = np.ascontiguousarray(Mflat).reshape((3, 3))
     R = Rp @ M
@@ -404,10 +405,7 @@ def _to_reference_m(ph, th, ps, dph, dth, dps, Mflat, phi0p, psi0p, phi0r, psi0r
     t2 = math.atan2(st_, R[2, 2])
     f2 = math.atan2(R[2, 0], -R[2, 1])
     p2 = math.atan2(R[0, 2], R[1, 2])
-    gf = phi0r + (ph - phi0p)
-    gp = psi0r + (ps - psi0p)
-    f2 += 2.0 * math.pi * round((gf - f2) / (2.0 * math.pi))
-    p2 += 2.0 * math.pi * round((gp - p2) / (2.0 * math.pi))
+    f2, p2 = reference_branch(Mflat, branch, ph, th, ps, f2, p2)
     sps, cps, sth = math.sin(ps), math.cos(ps), math.sin(th)
     wx = dph * sps * sth + dth * cps
     wy = dph * cps * sth - dth * sps
@@ -443,7 +441,7 @@ def _sample_rates(pr, n):
 (J_T, J_X1, J_D, J_C0, J_S0SQ, J_CHI0, J_HBAR, J_TCHI0, J_PHI0, J_PSI0, J_FBAR, J_GBAR, J_DPHI,
  J_DPSI, J_SF0, J_SG0, J_LAM, J_MU, J_W3, J_SPHI, J_STH, J_OPHI, J_OTH, J_OPSI, J_GEN, J_M0) = range(26)
 J_REF0 = J_M0 + 9
-N_PQ = J_REF0 + 2
+N_PQ = J_REF0 + N_BRANCH
 GAUSS_X, GAUSS_W = np.polynomial.legendre.leggauss(24)
 
 
@@ -641,8 +639,8 @@ def chi_kernel(t, pq, ah, bt, bf, bg, out):
             out[4, j] = pq[J_STH] * dth
             out[5, j] = dpsi
         else:
-            _to_reference_m(ph, th, ps, dphi, dth, dpsi, pq[J_M0:J_M0 + 9], pq[J_PHI0],
-                            pq[J_PSI0], pq[J_REF0], pq[J_REF0 + 1], out, j)
+            _to_reference_m(ph, th, ps, dphi, dth, dpsi, pq[J_M0:J_M0 + 9],
+                            pq[J_REF0:J_REF0 + N_BRANCH], out, j)
 
 
 @numba.njit(cache=True)
@@ -682,7 +680,7 @@ def _chi_samples(N, x1, D, st, inertia, geom, kk, gx, gw):
 (K_T, K_X1, K_D, K_C0, K_S0SQ, K_CHIB, K_TAB, K_PHI0, K_PSI0, K_FPI, K_GPI, K_TOFF, K_F0, K_G0,
  K_LAM, K_MU, K_W3, K_SPHI, K_STH, K_OPHI, K_OTH, K_OPSI, K_GEN, K_M0) = range(24)
 K_REF0 = K_M0 + 9
-N_PC = K_REF0 + 2
+N_PC = K_REF0 + N_BRANCH
 
 
 @numba.njit(cache=True)
@@ -784,8 +782,8 @@ def cross_kernel(t, pc, hA, tA, fA, gA, hB, tB, fB, gB, out):
             out[4, j] = pc[K_STH] * dth
             out[5, j] = dpsi
         else:
-            _to_reference_m(ph, th, ps, dphi, dth, dpsi, pc[K_M0:K_M0 + 9], pc[K_PHI0],
-                            pc[K_PSI0], pc[K_REF0], pc[K_REF0 + 1], out, j)
+            _to_reference_m(ph, th, ps, dphi, dth, dpsi, pc[K_M0:K_M0 + 9],
+                            pc[K_REF0:K_REF0 + N_BRANCH], out, j)
 
 
 @numba.njit(cache=True)
@@ -916,8 +914,8 @@ def pieces_kernel(t, pc, meta, tstart, ser, out):
             out[4, j] = pc[K_STH] * dth
             out[5, j] = dpsi
         else:
-            _to_reference_m(ph, th, ps, dphi, dth, dpsi, pc[K_M0:K_M0 + 9], pc[K_PHI0],
-                            pc[K_PSI0], pc[K_REF0], pc[K_REF0 + 1], out, j)
+            _to_reference_m(ph, th, ps, dphi, dth, dpsi, pc[K_M0:K_M0 + 9],
+                            pc[K_REF0:K_REF0 + N_BRANCH], out, j)
 
 
 @numba.njit(cache=True)
@@ -1147,7 +1145,8 @@ class ExactMotion:
         pr[I_DPHI], pr[I_DPSI] = wphi * T, wpsi * T
         pr[I_PP0] = sine_series(bphi, om * u0)
         pr[I_PS0] = sine_series(bpsi, om * u0)
-        self._fill_mapping(pr, (I_GEN, I_SPHI, I_OPHI, I_STH, I_OTH, I_OPSI, I_M0, I_REF0))
+        self._fill_mapping(pr, (I_GEN, I_SPHI, I_OPHI, I_STH, I_OTH, I_OPSI, I_M0, I_REF0),
+                           (c1, c2))
         self._pr, self._bphi, self._bpsi = pr, bphi, bpsi
         self.nutation_period = T
         self.elliptic_parameter = m
@@ -1191,11 +1190,13 @@ class ExactMotion:
         return M, sf, sth, ph0, th0, ps0, dph0, dth0, c0, s0, w3, ext
 
     # ------------------------------------------------------------------ helpers
-    def _fill_mapping(self, arr, idx):
+    def _fill_mapping(self, arr, idx, c_band):
         """The pole -> caller frame map into arr at idx = (gen, s_phi, o_phi, s_theta, o_theta,
         o_psi, M, ref0).  p_hat = +-Z: phi = s_phi phi_p + o_phi, theta = s_theta theta_p +
         o_theta, psi = psi_p + o_psi, the offsets taken from y0 itself so that state(0)
-        reproduces y0; else the rotation M (R_ref = R_pole M)."""
+        reproduces y0; else the rotation M (R_ref = R_pole M) and the branch table of the
+        nutation band c_band = (cos theta_p at the turning points) (pole_frame.branch_table:
+        ValueError where the band reaches the reference Z axis)."""
         sf, sth, ext, M, ph0, th0, ps0 = self._map
         y0 = self.y0
         i_gen, i_sf, i_of, i_st, i_ot, i_op, i_m, i_ref = idx
@@ -1210,7 +1211,8 @@ class ExactMotion:
             arr[i_gen] = 1.0
             arr[i_st], arr[i_ot] = 1.0, 0.0
             arr[i_m:i_m + 9] = M.ravel()
-            arr[i_ref], arr[i_ref + 1] = y0[0], y0[2]
+            band = [math.acos(min(1.0, max(-1.0, c))) for c in c_band]
+            arr[i_ref:i_ref + N_BRANCH] = branch_table(M, band, (ph0, th0, ps0), (y0[0], y0[2]))
 
     def _finish(self, c1, c2, wphi, wpsi, s_th, o_th):
         th_a, th_b = math.atan2(math.sqrt(1 - c1 * c1), c1), math.atan2(math.sqrt(1 - c2 * c2), c2)
@@ -1334,7 +1336,8 @@ class ExactMotion:
         pq[J_DPHI], pq[J_DPSI] = 2 * math.pi * fbar, 2 * math.pi * gbar
         pq[J_SF0], pq[J_SG0] = sine_series(bf, chi0), sine_series(bg, chi0)
         pq[J_LAM], pq[J_MU], pq[J_W3] = dph0 * s0 * s0, sc.I_z * w3 / sc.I_xy, w3
-        self._fill_mapping(pq, (J_GEN, J_SPHI, J_OPHI, J_STH, J_OTH, J_OPSI, J_M0, J_REF0))
+        self._fill_mapping(pq, (J_GEN, J_SPHI, J_OPHI, J_STH, J_OTH, J_OPSI, J_M0, J_REF0),
+                           (c1, c2))
         self._pq, self._chi_series = pq, (ah, bt, bf, bg)
         self.regime = "partly lit"
         self.case = "partly lit (quadrature, chi series)"
@@ -1419,7 +1422,8 @@ class ExactMotion:
         if -s0 * dth0 < 0:                              # on the way back: chi = 2 pi - chi0
             t0, f0, g0 = T - t0, 2 * fpi - f0, 2 * gpi - g0
         pc[K_TOFF], pc[K_F0], pc[K_G0] = t0, f0, g0
-        self._fill_mapping(pc, (K_GEN, K_SPHI, K_OPHI, K_STH, K_OTH, K_OPSI, K_M0, K_REF0))
+        self._fill_mapping(pc, (K_GEN, K_SPHI, K_OPHI, K_STH, K_OTH, K_OPSI, K_M0, K_REF0),
+                           (c1, c2))
         self._pc, self._cross_series = pc, ser
         self.n_fourier = max(len(c) for c in ser)
         self.regime = "crossing"
@@ -1509,7 +1513,8 @@ class ExactMotion:
         if -s0 * dth0 < 0:                              # on the way back: chi = 2 pi - chi0
             t0, f0, g0 = T - t0, 2 * fpi - f0, 2 * gpi - g0
         pc[K_TOFF], pc[K_F0], pc[K_G0] = t0, f0, g0
-        self._fill_mapping(pc, (K_GEN, K_SPHI, K_OPHI, K_STH, K_OTH, K_OPSI, K_M0, K_REF0))
+        self._fill_mapping(pc, (K_GEN, K_SPHI, K_OPHI, K_STH, K_OTH, K_OPSI, K_M0, K_REF0),
+                           (c1, c2))
         self._pc = pc
         self._piece_series = (np.ascontiguousarray(meta), np.ascontiguousarray(starts[:, 0]),
                               np.ascontiguousarray(ser))
