@@ -303,6 +303,14 @@ _r("pole-frame-root-side", "symtop_gen/models/pole_frame.py", "if br[k + 3 * j +
    "if br[k + 3 * j + 2] < 0.0:",
    "swap: the sides of the unit circle in the winding of the reference-frame phi, psi (p_hat off Z)",
    ["tests/test_pole_frame.py"], "_lift")
+_r("taylor-reach-certify-factor", "symtop_gen/propagators/taylor.py",
+   "if not g_lo[k] > 2.0 * reach_lip * bound:", "if not g_lo[k] > 0.0 * reach_lip * bound:",
+   "factor: the certified subdivision of a Taylor step against its events (every piece certified)",
+   ["tests/test_taylor_partly_lit.py"])
+_r("scaled-event-reach-lipschitz", "symtop_gen/models/scaled.py", "EVENT_REACH_Z = ((1,), 1.0)",
+   "EVENT_REACH_Z = ((1,), 0.5)",
+   "factor: the declared Lipschitz constant of the fixed-Sun Taylor forms' events",
+   ["tests/test_taylor_partly_lit.py"])
 _r("exact-theta-rate-sign", RX, "dth = -dxdu * nu / s", "dth = dxdu * nu / s",
    "sign: theta' of the exact solution", [T_EXACT])
 _r("exact-one-root-factor", RX, "den = (1.0 - cn) + rho * (1.0 + cn)", "den = (1.0 - cn) + 1.01 * rho * (1.0 + cn)",

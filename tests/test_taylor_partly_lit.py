@@ -11,6 +11,7 @@ import sympy as sp
 
 import symtop_gen as st
 from symtop_gen.generated import partly_lit as GPL
+from symtop_gen.generated.constants import RADIATION_PRESSURE_1AU
 from symtop_gen.generated import scaled_state as GX
 from symtop_gen.generated import taylor_partly_lit as GPT
 from symtop_gen.models.scaled import BRIDGE_MARGIN
@@ -190,3 +191,53 @@ def test_p_hat_off_the_z_axis_still_stops_at_the_boundary():
     y[1] = sc.alpha + 1e-2
     with pytest.raises(ValueError, match="Taylor cannot run.*p_hat along the reference Z axis"):
         st.simulate(sc, y, 300.0, p_hat, P, propagator=st.Taylor())
+
+
+@pytest.mark.parametrize("p_z", [-1.0, 1.0])
+def test_event_reach_declarations_hold(p_z):
+    """Each form declares the rows its events depend on and their Lipschitz constant (the Taylor
+    core skips its event samples on that promise): at random pairs of states, differing in every
+    row, |g(y1) - g(y2)| <= lipschitz * max over those rows of |y1 - y2|."""
+    from symtop_gen.models.scaled import partly_lit_taylor_forms
+    sc, y0, _, P = _plit_case()
+    if p_z > 0:
+        y0 = y0.copy()
+        y0[1] = math.pi - y0[1]
+    forms, _ = partly_lit_taylor_forms(sc, y0, np.array([0.0, 0.0, p_z]), P, 20,
+                                       np.array([1e-5, 5e-3]))
+    rng = np.random.default_rng(3)
+    for name, tf in forms.items():
+        rows, lip = tf.event_reach
+        n_ev = len(tf.event_names)
+        g1, g2 = np.empty(n_ev), np.empty(n_ev)
+        worst = 0.0
+        for _ in range(3000):
+            y1 = tf.y0 + rng.normal(size=tf.y0.size) * [3.0, 0.5, 3.0, 1e-3, 1e-3, 1e-3][:tf.y0.size]
+            y2 = y1 + rng.normal(size=tf.y0.size) * rng.choice([1e-6, 1e-3, 0.3])
+            y1[1], y2[1] = (float(np.clip(v, 1e-3, math.pi - 1e-3)) for v in (y1[1], y2[1]))
+            tf.events(rng.uniform(0, 1e6), y1, tf.params, g1)
+            tf.events(rng.uniform(0, 1e6), y2, tf.params, g2)
+            worst = max(worst, float(np.max(np.abs(g1 - g2)))
+                        - lip * max(abs(y1[r] - y2[r]) for r in rows))
+        assert worst <= 1e-14, (name, worst)
+
+
+def test_short_excursions_across_the_boundary_are_seen():
+    """A nutation that pokes past alpha for ~4 s each period (steps ~30-100 s): every crossing
+    of the exact solution is reported (with samples at step / 8, 26 of the 194 were)."""
+    w = 2 * math.pi / 1200
+    y0 = np.array([0.0, math.radians(35), 0.0, 0.0, 1e-5, w])
+    P = RADIATION_PRESSURE_1AU
+    sc = st.FAME
+    for _ in range(4):                      # alpha just below the top of the nutation
+        hi = st.exact_motion(sc, y0, [0, 0, -1.0], P).turning_points[1]
+        sc = st.FAME.replace(alpha=hi - 3e-7)
+    ex = st.exact_motion(sc, y0, [0, 0, -1.0], P)
+    assert ex.regime == "crossing"
+    T = 86400.0
+    tt = np.linspace(0.0, T, 400001)
+    above = ex.state(tt)[1] > sc.alpha
+    n_exact = int(np.count_nonzero(np.diff(above.astype(int))))
+    r = st.simulate(sc, y0, T, [0, 0, -1.0], P, propagator=st.Taylor())
+    assert r.status == 0, r.message
+    assert len(r.crossings) == n_exact > 150, (len(r.crossings), n_exact)

@@ -135,10 +135,20 @@ def taylor_form(sc, y0, p_hat, P, order, w):
 #: O(margin^(3/2)) relative (the dark-arc correction, derive/partly_lit.py), ~3e-11 of the
 #: torque at the band's far side: below the round-off of a step for FAME-like spacecraft.
 BRIDGE_MARGIN = 1e-7
-#: points of each step at which the three forms evaluate their events: the fully lit
-#: recurrences take steps (~100 s for FAME) longer than a short excursion into the partly lit
-#: range or out of it, which an end-of-step check alone would miss
+#: points of each step at which a form without event_reach evaluates its events (the three
+#: forms below declare it, and the Taylor core then certifies each step's pieces instead): the
+#: fully lit recurrences take steps (~100 s for FAME) longer than a short excursion into the
+#: partly lit range or out of it, which an end-of-step check alone would miss
 EVENT_SAMPLES = 8
+#: what the three forms' events (generated validity_margins_z, and validity_margins_scaled with
+#: p_X = p_Y = 0: memo eq. 33 either way; p_hat along Z, |p_Z| = 1) depend on: theta only
+#: (row 1), with Lipschitz constant 1 (tests/test_taylor_partly_lit.py checks both claims).  The cone margin
+#: -p_Z cos(theta) sin(alpha) - cos(alpha) |p_Z sin(theta)| has |d/dtheta| <= sin(alpha)
+#: |sin(theta)| + cos(alpha) |cos(theta)| <= 1 (Cauchy-Schwarz, 0 < alpha < pi/2); the top
+#: margin -p_Z cos(theta) and |sin(theta)| - THETA_MIN have |d/dtheta| <= 1.  So a step whose
+#: theta polynomial cannot reach any margin is checked at its end only (Taylor core's
+#: event_reach); the EVENT_SAMPLES points are spent near the boundary, where they are needed.
+EVENT_REACH_Z = ((1,), 1.0)
 BRIDGE_EVENT_NAMES = ("bridge_end", "shield_fully_lit", "top_unlit", "theta_singular")
 PARTLY_LIT_TAYLOR_EVENT_NAMES = ("bridge_start", "top_unlit", "theta_singular")
 
@@ -180,7 +190,9 @@ def partly_lit_taylor_forms(sc, y0, p_hat, P, order, w):
       bridge_start (margin -BRIDGE_MARGIN) returns to the bridge.
 
     ``on_event`` of each form maps an event name to (next form, crossing or None).  Each form
-    evaluates its events at EVENT_SAMPLES points of every step; the partly lit one also limits
+    declares its events' reach (EVENT_REACH_Z: theta alone, Lipschitz 1), so the Taylor core
+    certifies each step's pieces against every event and looks closer only where it cannot
+    (down to step / REACH_SPLIT); the partly lit one also limits
     its steps by its sqrt rows' radii (generated BRANCH_ROWS: the branch point on the
     boundary)."""
     from symtop_gen.generated import taylor_partly_lit as GPT
@@ -192,17 +204,17 @@ def partly_lit_taylor_forms(sc, y0, p_hat, P, order, w):
     forms = {
         "fully_lit": dataclasses.replace(
             full, on_event={"shield_partly_lit": ("bridge", "partly_lit")},
-            event_samples=EVENT_SAMPLES),
+            event_samples=EVENT_SAMPLES, event_reach=EVENT_REACH_Z),
         "bridge": TaylorForm(full.kernel, full.n_rows, bridge_events_z, BRIDGE_EVENT_NAMES,
                              full.params, full.y0, w, full.to_plain,
                              on_event={"bridge_end": ("partly_lit", None),
                                        "shield_fully_lit": ("fully_lit", "fully_lit")},
-                             event_samples=EVENT_SAMPLES),
+                             event_samples=EVENT_SAMPLES, event_reach=EVENT_REACH_Z),
         "partly_lit": TaylorForm(GPT.taylor_partly_lit_z, GPT.N_ROWS, partly_lit_events_z,
                                  PARTLY_LIT_TAYLOR_EVENT_NAMES, pp, full.y0, w, full.to_plain,
                                  on_event={"bridge_start": ("bridge", None)},
                                  branch_rows=GPT.BRANCH_ROWS["taylor_partly_lit_z"],
-                                 event_samples=EVENT_SAMPLES),
+                                 event_samples=EVENT_SAMPLES, event_reach=EVENT_REACH_Z),
     }
     g = np.empty(3)
     GX.validity_margins_scaled(0.0, full.y0, w, pv[2:5], pv[N_P:], g)

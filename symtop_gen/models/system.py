@@ -229,7 +229,10 @@ class TaylorForm:
     also limits the step; ``event_samples``: points of each step (its end included) at which
     the events are evaluated on the step polynomial; ``stops``: None, or a compiled
     ``stops(t_hi, t_lo, params)`` giving the first time after t_hi + t_lo that no step may pass
-    (where the kernel's series stop being valid, e.g. a tabulated field's grid node)."""
+    (where the kernel's series stop being valid, e.g. a tabulated field's grid node);
+    ``event_reach``: () or (rows, lipschitz) when every event is a function of those state rows
+    with |d event| <= lipschitz * max |d row|: a step whose polynomial cannot bring any event to
+    zero is then checked at its end only, not at its event_samples interior points."""
     kernel: Any
     n_rows: int
     events: Any
@@ -243,6 +246,7 @@ class TaylorForm:
     branch_rows: tuple = ()
     event_samples: int = 1
     stops: Any = None
+    event_reach: tuple = ()
 
 
 PARTLY_LIT_MODES = ("continue", "stop")

@@ -222,7 +222,7 @@ def specialise(kind, prologue, funcs, consts, body):
 
     kind: a short tag ("dop853", "taylor", "ensemble") for the file name; prologue: import
     lines the body needs; funcs: {global name: numba dispatcher} the body calls (rhs, events,
-    ...); consts: {global name: int, bool or tuple of ints}; body: source of ``@numba.njit(cache=True)``
+    ...); consts: {global name: int, float, bool or tuple of ints}; body: source of ``@numba.njit(cache=True)``
     functions.  With every function importable the module is written into ``cache_dir()`` (once)
     and imported, so numba caches it on disk; otherwise it is built in memory without the disk
     cache."""

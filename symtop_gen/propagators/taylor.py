@@ -45,6 +45,10 @@ SUCCESS, EVENT, STEP_TOO_SMALL, MAX_STEPS, NON_FINITE = 0, 1, -1, -2, -3
 TOL_RANGE = (1e-25, 1e-2)
 _EVENT_XTOL = 1e-12
 _EVENT_MAXITER = 200
+#: with event_reach, a piece of a step that the bound cannot certify is halved down to
+#: step / REACH_SPLIT; an excursion across an event and back inside a piece that short is the
+#: only kind that can go unseen (the plain sampling misses those shorter than step / n_sub)
+REACH_SPLIT = 256
 
 
 #: numba before 0.68 compiles the generated unrolled (straight-line) Taylor kernels about ten
@@ -130,11 +134,14 @@ def _branch_step(C, r, order, rhofac):
 # branch_rows: rows of C (series of sqrt) whose own radius of convergence also limits the step
 # (``_branch_step``; branch_rows = (-1,) when n_branch = 0), and has_stops, stops: with
 # has_stops, no step goes past stops(t_hi, t_lo, p), the first time after t_hi + t_lo where the
-# kernel's series stop being valid (e.g. a tabulated field's next grid node).
+# kernel's series stop being valid (e.g. a tabulated field's next grid node), and n_reach,
+# reach_rows, reach_lip: the events are functions of those rows with Lipschitz constant
+# reach_lip (n_reach = 0: unknown), which lets a step far from every event skip its interior
+# event samples.
 _CORE_PROLOGUE = """\
 from symtop_gen.propagators.taylor import (
-    EVENT, MAX_STEPS, NON_FINITE, STEP_TOO_SMALL, SUCCESS, _EVENT_MAXITER, _EVENT_XTOL,
-    _branch_step, _horner_delta, _state_at, _step_size, _two_sum)
+    EVENT, MAX_STEPS, NON_FINITE, REACH_SPLIT, STEP_TOO_SMALL, SUCCESS, _EVENT_MAXITER,
+    _EVENT_XTOL, _branch_step, _horner_delta, _state_at, _step_size, _two_sum)
 """
 
 _CORE_TEMPLATE = '''\
@@ -200,6 +207,8 @@ def core(y0, t0, t_end, p, order, w, t_eval, max_steps, y_eval, y_final):
     g_lo = np.empty(n_ev)
     g_hi = np.empty(n_ev)
     gbuf = np.empty(n_ev)
+    s_lo = np.empty(max(n_reach, 1))
+    s_b = np.empty(max(n_reach, 1))
     t_hi, t_lo = t0, 0.0
     n_eval = t_eval.shape[0]
     j_eval = 0
@@ -256,30 +265,77 @@ def core(y0, t0, t_end, p, order, w, t_eval, max_steps, y_eval, y_final):
         if has_events:
             t_new, _ = _two_sum(t_hi, h + t_lo)
             events(t_new, x_new, p, g_new)
-            # the step polynomial sampled at n_sub - 1 interior points too: the first
-            # sub-interval where an event goes from > 0 to <= 0 holds the crossing
             lo = 0.0
             g_lo[:] = g_old
-            for m in range(1, n_sub + 1):
-                if m < n_sub:
-                    hi = h * m / n_sub
-                    _state_at(C, n, order, hi, x_hi, x_lo, ybuf)
-                    tt, _ = _two_sum(t_hi, hi + t_lo)
-                    events(tt, ybuf, p, g_hi)
-                else:
-                    hi = h
-                    g_hi[:] = g_new
-                for k in range(n_events):
-                    if g_lo[k] > 0.0 and g_hi[k] <= 0.0:
-                        tr = locate(k, g_lo[k], g_hi[k], lo, hi, t_hi, t_lo, C, n, order,
-                                    x_hi, x_lo, p, ybuf, gbuf)
-                        if fired < 0 or tr < tau_stop:
-                            fired = k
-                            tau_stop = tr
-                if fired >= 0:
-                    break
-                lo = hi
-                g_lo[:] = g_hi
+            if n_reach > 0:
+                # certified subdivision: over [lo, b] the rows the events depend on move by at
+                # most S(b) - S(lo), S(x) = sum_k |C[r, k]| x^k (monotone), so an event that
+                # is above 2 reach_lip (S(b) - S(lo)) at lo cannot reach zero there; a piece
+                # that cannot be certified is halved down to h / REACH_SPLIT and then checked
+                # at its ends, as the plain sampling does
+                for i in range(n_reach):
+                    s_lo[i] = 0.0
+                b = h
+                while True:
+                    bound = 0.0
+                    for i in range(n_reach):
+                        r = reach_rows[i]
+                        sb = abs(C[r, order])
+                        for k in range(order - 1, 0, -1):
+                            sb = sb * b + abs(C[r, k])
+                        s_b[i] = sb * b
+                        if s_b[i] - s_lo[i] > bound:
+                            bound = s_b[i] - s_lo[i]
+                    safe = True
+                    for k in range(n_events):
+                        if not g_lo[k] > 2.0 * reach_lip * bound:
+                            safe = False
+                    if not safe and b - lo > h / REACH_SPLIT:
+                        b = lo + 0.5 * (b - lo)
+                        continue
+                    if b == h:
+                        g_hi[:] = g_new
+                    else:
+                        _state_at(C, n, order, b, x_hi, x_lo, ybuf)
+                        tt, _ = _two_sum(t_hi, b + t_lo)
+                        events(tt, ybuf, p, g_hi)
+                    for k in range(n_events):
+                        if g_lo[k] > 0.0 and g_hi[k] <= 0.0:
+                            tr = locate(k, g_lo[k], g_hi[k], lo, b, t_hi, t_lo, C, n, order,
+                                        x_hi, x_lo, p, ybuf, gbuf)
+                            if fired < 0 or tr < tau_stop:
+                                fired = k
+                                tau_stop = tr
+                    if fired >= 0 or b == h:
+                        break
+                    lo = b
+                    g_lo[:] = g_hi
+                    for i in range(n_reach):
+                        s_lo[i] = s_b[i]
+                    b = h
+            else:
+                # the step polynomial sampled at n_sub - 1 interior points too: the first
+                # sub-interval where an event goes from > 0 to <= 0 holds the crossing
+                for m in range(1, n_sub + 1):
+                    if m < n_sub:
+                        hi = h * m / n_sub
+                        _state_at(C, n, order, hi, x_hi, x_lo, ybuf)
+                        tt, _ = _two_sum(t_hi, hi + t_lo)
+                        events(tt, ybuf, p, g_hi)
+                    else:
+                        hi = h
+                        g_hi[:] = g_new
+                    for k in range(n_events):
+                        if g_lo[k] > 0.0 and g_hi[k] <= 0.0:
+                            tr = locate(k, g_lo[k], g_hi[k], lo, hi, t_hi, t_lo, C, n, order,
+                                        x_hi, x_lo, p, ybuf, gbuf)
+                            if fired < 0 or tr < tau_stop:
+                                fired = k
+                                tau_stop = tr
+                    if fired >= 0:
+                        break
+                    lo = hi
+                    g_lo[:] = g_hi
         while j_eval < n_eval:
             tau = (t_eval[j_eval] - t_hi) - t_lo
             if tau > tau_stop:
@@ -320,12 +376,15 @@ def _no_stops(t_hi, t_lo, p):  # pragma: no cover - placeholder, never called wi
     return math.inf
 
 
-def _build_core(coeffs, events, n_events, n_rows, branch_rows=(), event_samples=1, stops=None):
+def _build_core(coeffs, events, n_events, n_rows, branch_rows=(), event_samples=1, stops=None,
+                event_reach=()):
     from symtop_gen.propagators.specialise import specialise
+    rows, lip = event_reach if event_reach else ((), 0.0)
     consts = {"has_events": n_events > 0, "n_events": n_events, "n_ev": max(n_events, 1),
               "n_rows": n_rows, "n_sub": int(event_samples), "n_branch": len(branch_rows),
               "branch_rows": tuple(int(r) for r in branch_rows) or (-1,),
-              "has_stops": stops is not None}
+              "has_stops": stops is not None, "n_reach": len(rows),
+              "reach_rows": tuple(int(r) for r in rows) or (-1,), "reach_lip": float(lip)}
     fns = {"coeffs": coeffs, "events": events, "stops": _no_stops if stops is None else stops}
     ns = specialise("taylor", _CORE_PROLOGUE, fns, consts, _CORE_TEMPLATE)
     if hasattr(ns, "__file__"):
@@ -344,7 +403,7 @@ _CACHE = {}
 
 
 def make_taylor_solver(coeffs, n_rows, events=None, n_events=0, branch_rows=(),
-                       event_samples=1, stops=None):
+                       event_samples=1, stops=None, event_reach=()):
     """The compiled core for a coefficient kernel (cached per (kernel, events, n_events,
     n_rows, branch_rows) in the process, and on disk when the kernel and events can be imported
     by module and name: symtop_gen.propagators.specialise).  branch_rows: rows of C whose own
@@ -352,11 +411,19 @@ def make_taylor_solver(coeffs, n_rows, events=None, n_events=0, branch_rows=(),
     are evaluated at that many equally spaced points of each step (its end included), so that
     an excursion across a boundary and back shorter than a step is still seen if it lasts
     longer than step / event_samples; stops: ``stops(t_hi, t_lo, p)``, the first time after
-    t_hi + t_lo that no step may pass (where the kernel's series stop being valid), or None."""
-    key = (coeffs, events, n_events, n_rows, tuple(branch_rows), int(event_samples), stops)
+    t_hi + t_lo that no step may pass (where the kernel's series stop being valid), or None;
+    event_reach: () or (rows, lipschitz), where every event is a function of those state rows
+    with |d event| <= lipschitz max |d row|: a step whose polynomial moves those rows by at most
+    reach = max_r sum_k |C[r, k]| h^k, with every event at the step's start above
+    2 lipschitz reach, cannot cross zero inside it, and is checked at its end only."""
+    event_reach = (tuple(int(r) for r in event_reach[0]), float(event_reach[1])) \
+        if event_reach else ()
+    key = (coeffs, events, n_events, n_rows, tuple(branch_rows), int(event_samples), stops,
+           event_reach)
     if key not in _CACHE:
         _CACHE[key] = _build_core(coeffs, _no_events if events is None else events, n_events,
-                                  n_rows, tuple(branch_rows), int(event_samples), stops)
+                                  n_rows, tuple(branch_rows), int(event_samples), stops,
+                                  event_reach)
     return _CACHE[key]
 
 
