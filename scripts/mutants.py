@@ -311,6 +311,11 @@ _r("scaled-event-reach-lipschitz", "symtop_gen/models/scaled.py", "EVENT_REACH_Z
    "EVENT_REACH_Z = ((1,), 0.5)",
    "factor: the declared Lipschitz constant of the fixed-Sun Taylor forms' events",
    ["tests/test_taylor_partly_lit.py"])
+_r("pole-frame-taylor-p-hat-sign", "symtop_gen/models/scaled.py",
+   "partly_lit_taylor_forms(sc, yp0, np.array([0.0, 0.0, 1.0]), P, order, w)",
+   "partly_lit_taylor_forms(sc, yp0, np.array([0.0, 0.0, -1.0]), P, order, w)",
+   "sign: p_hat in the pole frame of the fixed-Sun Taylor forms (p_hat off Z)",
+   ["tests/test_taylor_partly_lit.py"], "pole_frame_taylor_forms")
 _r("exact-theta-rate-sign", RX, "dth = -dxdu * nu / s", "dth = dxdu * nu / s",
    "sign: theta' of the exact solution", [T_EXACT])
 _r("exact-one-root-factor", RX, "den = (1.0 - cn) + rho * (1.0 + cn)", "den = (1.0 - cn) + 1.01 * rho * (1.0 + cn)",

@@ -186,9 +186,14 @@ def _check_times(system, t_end, t_eval):
     return t_end, check_t_eval(t_eval, t_end, t0)
 
 
-def _mean_rates(system, mean_rates):
+def _mean_rates(system, mean_rates, own=None):
+    """The mean rates given, else the System's extra ``own`` (a form's state whose rates differ
+    from the System's, e.g. a pole frame's), else its extra ``mean_rates``, else the initial
+    rates of the secular angles."""
     if mean_rates is not None:
         return np.array(mean_rates, dtype=np.float64)
+    if own is not None and own in system.extras:
+        return np.array(system.extras[own](), dtype=np.float64)
     if "mean_rates" in system.extras:
         return np.array(system.extras["mean_rates"](), dtype=np.float64)
     y0 = system.y0
@@ -466,8 +471,8 @@ class Taylor(Propagator):
         system = model.system(y0, formulation, Options(self.partly_lit))
         if not (system.needs("taylor") or self._through(system)):
             _refuse(self, model, formulation, "its System brings no Taylor-coefficient kernels "
-                    "from this state (the shield is not fully lit, and the partly lit "
-                    "recurrences need p_hat along the reference Z axis)", "DOP853() or SciPy()")
+                    "from this state (the shield is not fully lit at y0, and with "
+                    "partly_lit='stop' only the fully lit recurrences run)", "DOP853() or SciPy()")
         return self.run(system, t_end, t_eval)
 
     def _through(self, system):
@@ -482,7 +487,8 @@ class Taylor(Propagator):
                                                    taylor_order)
         t_end, t_eval = _check_times(system, t_end, t_eval)
         order = taylor_order(self.tol)
-        w = _mean_rates(system, self.mean_rates)
+        w = _mean_rates(system, self.mean_rates,
+                        "taylor_forms_mean_rates" if self._through(system) else None)
         if self._through(system):
             forms, name = system.extras["taylor_forms"](order, w)
         else:

@@ -43,7 +43,8 @@ def default_propagator(models, formulation):
     brings Taylor kernels (a Spacecraft, formulation "euler"; for an ensemble: every member),
     where the DOP853 default would stop at the same partly-lit boundary; else DOP853(rtol=1e-10,
     atol=1e-12, partly_lit="continue"), the memo-style default: the fixed Sun (whose default
-    runs on through the partly lit shield for any p_hat, Taylor only for p_hat along Z), pressure fields, general bodies,
+    runs on through the partly lit shield for any p_hat and state; Taylor there needs p_hat along Z or a
+    nutation band clear of the reference Z axis), pressure fields, general bodies,
     shapes of bands and the quaternion formulations."""
     models = list(models) if isinstance(models, (list, tuple)) else [models]
     # the memo's Spacecraft only: a shape's Taylor form holds on one piece of k(u) and stops at
@@ -56,7 +57,7 @@ def default_propagator(models, formulation):
     if models and all(isinstance(m.environment, FixedSun) and isinstance(m.spacecraft, Spacecraft)
                       and "taylor" in m.extras(formulation) for m in models):
         why = ("the fixed Sun: DOP853 runs on through a partly lit shield for any p_hat, "
-               "Taylor only for p_hat along Z")
+               "Taylor there needs p_hat along Z or a nutation band clear of the reference Z axis")
     else:
         why = "no Taylor form for this model and formulation"
     return (_legacy_propagator(None, None, None, None, None, None),

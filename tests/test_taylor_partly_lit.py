@@ -179,18 +179,51 @@ def test_stop_mode_and_bad_option():
     assert BRIDGE_MARGIN > 0
 
 
-def test_p_hat_off_the_z_axis_still_stops_at_the_boundary():
-    """The partly lit recurrences are for p_hat along Z only: another p_hat keeps the fully lit
-    Taylor form, which stops at the boundary, and a partly lit start is refused by name."""
+def _turned(y0, beta):
+    """(Q, p_hat, y0 in the frame turned by beta about X): the same motion with p_hat off Z."""
+    from symtop_gen.models.pole_frame import state_to_pole
+    c, s = math.cos(beta), math.sin(beta)
+    Q = np.array([[1.0, 0.0, 0.0], [0.0, c, s], [0.0, -s, c]])      # new components = Q old
+    return Q, Q @ np.array([0.0, 0.0, -1.0]), state_to_pole(y0, Q)
+
+
+@pytest.mark.parametrize("beta", [1e-4, 0.7, 2.5])
+def test_p_hat_off_the_z_axis_runs_in_the_pole_frame(beta):
+    """With p_hat off Z the forms run in p_hat's pole frame: the crossing times are those of the
+    same motion with p_hat = -Z, and the state agrees with the exact solution, phi and psi on
+    the reference frame's continuous branch."""
+    sc, y0, p_z, P = _plit_case()
+    y0 = y0.copy()
+    y0[0], y0[2] = 0.3, 0.2
+    _, p_hat, y0n = _turned(y0, beta)
+    te = np.linspace(0.0, 3000.0, 7)
+    rz = st.simulate(sc, y0, 3000.0, p_z, P, t_eval=te, propagator=st.Taylor())
+    rn = st.simulate(sc, y0n, 3000.0, p_hat, P, t_eval=te, propagator=st.Taylor())
+    assert rn.status == 0 and len(rn.crossings) == len(rz.crossings) >= 5, rn.message
+    assert [c[1] for c in rn.crossings] == [c[1] for c in rz.crossings]
+    dt = np.abs(np.array([c[0] for c in rn.crossings]) - [c[0] for c in rz.crossings])
+    assert dt.max() < 1e-8, dt
+    d = np.abs(st.exact_motion(sc, y0n, p_hat, P).state(te) - rn.y).max(axis=1)
+    assert d[:3].max() < 1e-11 and d[3:].max() < 1e-14, d
+    assert np.max(np.abs(rn.y[:, 0] - y0n)) < 1e-13
+
+
+def test_p_hat_off_the_z_axis_stop_mode_and_refusals():
+    """partly_lit="stop" keeps the fully lit form (it stops at the boundary) and refuses a
+    partly lit start by name; a nutation band that reaches the reference Z axis is refused by
+    name, since phi and psi have no branch to follow there."""
     sc, y0, _, P = _plit_case()
     e = 1e-4
     p_hat = np.array([math.sin(e), 0.0, -math.cos(e)])
-    r = st.simulate(sc, y0, 300.0, p_hat, P, propagator=st.Taylor())
+    r = st.simulate(sc, y0, 300.0, p_hat, P, propagator=st.Taylor(partly_lit="stop"))
     assert r.status == 1 and r.stop_reason == "shield_partly_lit" and not r.crossings
     y = y0.copy()
     y[1] = sc.alpha + 1e-2
-    with pytest.raises(ValueError, match="Taylor cannot run.*p_hat along the reference Z axis"):
-        st.simulate(sc, y, 300.0, p_hat, P, propagator=st.Taylor())
+    with pytest.raises(ValueError, match="y0 / p_hat: the shield is not fully lit"):
+        st.simulate(sc, y, 300.0, p_hat, P, propagator=st.Taylor(partly_lit="stop"))
+    _, p_hat, y0n = _turned(y0, -y0[1])         # the axis starts near the new Z axis
+    with pytest.raises(ValueError, match="pole frame.*nutation band"):
+        st.simulate(sc, y0n, 300.0, p_hat, P, propagator=st.Taylor())
 
 
 @pytest.mark.parametrize("p_z", [-1.0, 1.0])

@@ -50,7 +50,10 @@ from symtop_gen.generated import shield_torque as GS
 from symtop_gen.models.shape import HEADER as _SHAPE_HEADER
 from symtop_gen.models.shape import PIECE_STRIDE as _SHAPE_PIECE
 from symtop_gen.models.shape import k_of_u as _shape_k
-from symtop_gen.models.pole_frame import N_BRANCH, branch_table, reference_branch
+from symtop_gen.models.pole_frame import N_BRANCH, branch_table
+from symtop_gen.models.pole_frame import rotation_to_pole as _rotation_to_pole
+from symtop_gen.models.pole_frame import state_to_pole
+from symtop_gen.models.pole_frame import to_reference as _to_reference_m
 from symtop_gen.models.shield import _check_sc
 from symtop_gen.models.spacecraft import check_pressure, check_state, check_unit_vector
 
@@ -368,56 +371,12 @@ def exact_kernel(t, pr, bphi, bpsi, out):
 
 
 @numba.njit(cache=True)
-def _euler_matrix(ph, th, ps):
-    """R = Rz(psi) Rx(theta) Rz(phi) (memo eq. 10)."""
-    cf, sf = math.cos(ph), math.sin(ph)
-    ct, st = math.cos(th), math.sin(th)
-    cp, sp_ = math.cos(ps), math.sin(ps)
-    R = np.empty((3, 3))
-    R[0, 0] = cp * cf - sp_ * ct * sf
-    R[0, 1] = cp * sf + sp_ * ct * cf
-    R[0, 2] = sp_ * st
-    R[1, 0] = -sp_ * cf - cp * ct * sf
-    R[1, 1] = -sp_ * sf + cp * ct * cf
-    R[1, 2] = cp * st
-    R[2, 0] = st * sf
-    R[2, 1] = -st * cf
-    R[2, 2] = ct
-    return R
-
-
-@numba.njit(cache=True)
 def _to_reference(ph, th, ps, dph, dth, dps, pr, out, j):
     """Pole-frame Euler angles and rates -> reference frame (general p_hat): R_ref = R_pole M,
     rates through the body angular velocity (memo eq. 14).  phi, psi on the continuous branch
     of the start state (pole_frame.reference_branch with the table in pr)."""
     _to_reference_m(ph, th, ps, dph, dth, dps, pr[I_M0:I_M0 + 9],
                     pr[I_REF0:I_REF0 + N_BRANCH], out, j)
-
-
-@numba.njit(cache=True)
-def _to_reference_m(ph, th, ps, dph, dth, dps, Mflat, branch, out, j):
-    """_to_reference with the rotation and the branch table given explicitly."""
-    Rp = _euler_matrix(ph, th, ps)
-    M = np.ascontiguousarray(Mflat).reshape((3, 3))
-    R = Rp @ M
-    st_ = math.sqrt(R[2, 0] ** 2 + R[2, 1] ** 2)
-    t2 = math.atan2(st_, R[2, 2])
-    f2 = math.atan2(R[2, 0], -R[2, 1])
-    p2 = math.atan2(R[0, 2], R[1, 2])
-    f2, p2 = reference_branch(Mflat, branch, ph, th, ps, f2, p2)
-    sps, cps, sth = math.sin(ps), math.cos(ps), math.sin(th)
-    wx = dph * sps * sth + dth * cps
-    wy = dph * cps * sth - dth * sps
-    wz = dph * math.cos(th) + dps
-    s2, c2 = math.sin(p2), math.cos(p2)
-    d_ph = (wx * s2 + wy * c2) / st_
-    out[0, j] = f2
-    out[1, j] = t2
-    out[2, j] = p2
-    out[3, j] = d_ph
-    out[4, j] = wx * c2 - wy * s2
-    out[5, j] = wz - d_ph * R[2, 2]
 
 
 @numba.njit(cache=True)
@@ -930,40 +889,6 @@ def _piece_points(y, c0, L, x1, D, st, inertia, geom, kk, gx, gw):
 
 
 # ---------------------------------------------------------------------------- set-up
-def _rotation_to_pole(p_hat):
-    """M (3x3) with M p_hat = e_z, and (linear?, s_phi, s_theta, o_phi, o_theta, o_psi): for
-    p_hat = +-Z the pole-frame angles are a linear map of the reference ones."""
-    p = np.asarray(p_hat, dtype=np.float64)
-    if p[0] == 0.0 and p[1] == 0.0:
-        if p[2] > 0:
-            return np.eye(3), (True, 1.0, 1.0, 0.0, 0.0, 0.0)
-        # Rz(psi) Rx(theta) Rz(phi) Rx(pi) = Rz(psi + pi) Rx(pi - theta) Rz(pi - phi)
-        return np.diag([1.0, -1.0, -1.0]), (True, -1.0, -1.0, math.pi, math.pi, math.pi)
-    ez = p / np.linalg.norm(p)
-    a = np.array([0.0, 0.0, 1.0]) if abs(ez[2]) < 0.9 else np.array([1.0, 0.0, 0.0])
-    ex = np.cross(a, ez)
-    ex /= np.linalg.norm(ex)
-    ey = np.cross(ez, ex)
-    return np.array([ex, ey, ez]), (False, 1.0, 1.0, 0.0, 0.0, 0.0)
-
-
-def _euler_from_matrix(R):
-    th = math.atan2(math.hypot(R[2, 0], R[2, 1]), R[2, 2])
-    return math.atan2(R[2, 0], -R[2, 1]), th, math.atan2(R[0, 2], R[1, 2])
-
-
-def _omega_body(y):
-    ph, th, ps, dph, dth, dps = y
-    return np.array([dph * math.sin(ps) * math.sin(th) + dth * math.cos(ps),
-                     dph * math.cos(ps) * math.sin(th) - dth * math.sin(ps),
-                     dph * math.cos(th) + dps])
-
-
-def _rates_from_omega(w, th, ps):
-    d_ph = (w[0] * math.sin(ps) + w[1] * math.cos(ps)) / math.sin(th)
-    return d_ph, w[0] * math.cos(ps) - w[1] * math.sin(ps), w[2] - d_ph * math.cos(th)
-
-
 def _bairstow(a, s, p, iters=60):
     """Quadratic factor x^2 - s x + p of the quartic sum a_i x^i (Newton on (s, p)), with
     f = -(x^2 - s x + p)(g2 x^2 + g1 x + g0).  Returns (s, p, (g0, g1, g2), converged)."""
@@ -1174,10 +1099,7 @@ class ExactMotion:
                 yp[1] = th
             self._lin = True
         else:
-            R = _euler_matrix_py(y0[0], y0[1], y0[2]) @ M.T
-            ph, th, ps = _euler_from_matrix(R)
-            w = _omega_body(y0)
-            yp = np.array([ph, th, ps, *_rates_from_omega(w, th, ps)])
+            yp = state_to_pole(y0, M)
             ext = 0.0
             self._lin = False
         self._yp0 = yp
@@ -1725,10 +1647,6 @@ class ShapeExactMotion(ExactMotion):
 
     def closed_form_rates(self):
         return None
-
-
-def _euler_matrix_py(ph, th, ps):
-    return np.asarray(_euler_matrix(ph, th, ps))
 
 
 def exact_motion(sc, y0, p_hat, P):

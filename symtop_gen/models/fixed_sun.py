@@ -17,9 +17,10 @@ run restarts there on the other form: no step straddles the kink.  Each crossing
 (t, "partly_lit" | "fully_lit"), the state entered.  The top going dark (Sun angle >= 90 deg)
 stops the run (``top_unlit``): the model assumes the body is shielded, which is false there.
 Extras: ``taylor`` (the generated Taylor recurrences of the fully lit form, on the detrended
-state), ``taylor_forms`` (with partly_lit "continue", p_hat along Z and P > 0: the fully lit and
-partly lit recurrences and the bridge between them, symtop_gen.models.scaled
-``partly_lit_taylor_forms``), ``exact`` (the closed-form solution), ``mean_rates`` (memo eq. 57 and the axial
+state), ``taylor_forms`` (with partly_lit "continue" and P > 0: the fully lit and partly lit
+recurrences and the bridge between them, symtop_gen.models.scaled ``partly_lit_taylor_forms``;
+p_hat off Z: the same in p_hat's pole frame, ``pole_frame_taylor_forms``, with its own mean
+rates ``taylor_forms_mean_rates``), ``exact`` (the closed-form solution), ``mean_rates`` (memo eq. 57 and the axial
 integral).
 """
 import numpy as np
@@ -73,6 +74,9 @@ def system(sc, env, y0, options):
         extras["taylor"] = lambda order, w: _taylor_form(sc, y0, p_hat, P, order, w)
     if cont and P > 0 and p_hat[0] == p_hat[1] == 0.0:
         extras["taylor_forms"] = lambda order, w: _taylor_forms(sc, y0, p_hat, P, order, w)
+    elif cont and P > 0:
+        extras["taylor_forms"] = lambda order, w: _pole_taylor_forms(sc, y0, p_hat, P, order, w)
+        extras["taylor_forms_mean_rates"] = lambda: _pole_mean_rates(sc, y0, p_hat, P)
     return System(f"symmetric top in {env!r}", forms, start, y0, drift=drift, extras=extras,
                   crossing_message="crossed the lit / partly-lit boundary {n} times")
 
@@ -97,6 +101,16 @@ def _taylor_form(sc, y0, p_hat, P, order, w):
 def _taylor_forms(sc, y0, p_hat, P, order, w):
     from symtop_gen.models.scaled import partly_lit_taylor_forms
     return partly_lit_taylor_forms(sc, y0, p_hat, P, order, w)
+
+
+def _pole_taylor_forms(sc, y0, p_hat, P, order, w):
+    from symtop_gen.models.scaled import pole_frame_taylor_forms
+    return pole_frame_taylor_forms(sc, y0, p_hat, P, order, w)
+
+
+def _pole_mean_rates(sc, y0, p_hat, P):
+    from symtop_gen.models.scaled import pole_frame_mean_rates
+    return pole_frame_mean_rates(sc, y0, p_hat, P)
 
 
 def _exact_motion(sc, y0, p_hat, P):

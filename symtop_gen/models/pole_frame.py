@@ -153,4 +153,103 @@ def branch_table(M, theta_band, start_pole, start_ref, name="y0 / p_hat"):
     return br
 
 
-__all__ = ["N_BRANCH", "BAND_MARGIN", "branch_table", "reference_branch"]
+# ---------------------------------------------------------------------------------------------
+# the pole frame and the map back
+# ---------------------------------------------------------------------------------------------
+def rotation_to_pole(p_hat):
+    """M (3x3) with M p_hat = e_z, and (linear?, s_phi, s_theta, o_phi, o_theta, o_psi): for
+    p_hat = +-Z the pole-frame angles are a linear map of the reference ones."""
+    p = np.asarray(p_hat, dtype=np.float64)
+    if p[0] == 0.0 and p[1] == 0.0:
+        if p[2] > 0:
+            return np.eye(3), (True, 1.0, 1.0, 0.0, 0.0, 0.0)
+        # Rz(psi) Rx(theta) Rz(phi) Rx(pi) = Rz(psi + pi) Rx(pi - theta) Rz(pi - phi)
+        return np.diag([1.0, -1.0, -1.0]), (True, -1.0, -1.0, math.pi, math.pi, math.pi)
+    ez = p / np.linalg.norm(p)
+    a = np.array([0.0, 0.0, 1.0]) if abs(ez[2]) < 0.9 else np.array([1.0, 0.0, 0.0])
+    ex = np.cross(a, ez)
+    ex /= np.linalg.norm(ex)
+    ey = np.cross(ez, ex)
+    return np.array([ex, ey, ez]), (False, 1.0, 1.0, 0.0, 0.0, 0.0)
+
+
+def euler_from_matrix(R):
+    """(phi, theta, psi) of R = Rz(psi) Rx(theta) Rz(phi) (memo eq. 10), theta in [0, pi]."""
+    th = math.atan2(math.hypot(R[2, 0], R[2, 1]), R[2, 2])
+    return math.atan2(R[2, 0], -R[2, 1]), th, math.atan2(R[0, 2], R[1, 2])
+
+
+def state_to_pole(y0, M):
+    """The Euler state y0 (reference frame) in the frame R_pole = R_ref M^T: the angles from the
+    rotation, the rates through the body angular velocity, which both frames share (generated
+    rates_to_omega, omega_to_rates: memo eq. 14)."""
+    from symtop_gen.generated import quaternion as GQ
+    y0 = np.asarray(y0, dtype=np.float64)
+    R = np.asarray(euler_matrix(y0[0], y0[1], y0[2])) @ np.asarray(M).T
+    ang = np.array(euler_from_matrix(R))
+    w = np.empty(3)
+    GQ.rates_to_omega(y0, w)
+    r = np.empty(3)
+    GQ.omega_to_rates(ang, w, r)
+    return np.concatenate([ang, r])
+
+
+@numba.njit(cache=True)
+def euler_matrix(ph, th, ps):
+    """R = Rz(psi) Rx(theta) Rz(phi) (memo eq. 10)."""
+    cf, sf = math.cos(ph), math.sin(ph)
+    ct, st = math.cos(th), math.sin(th)
+    cp, sp_ = math.cos(ps), math.sin(ps)
+    R = np.empty((3, 3))
+    R[0, 0] = cp * cf - sp_ * ct * sf
+    R[0, 1] = cp * sf + sp_ * ct * cf
+    R[0, 2] = sp_ * st
+    R[1, 0] = -sp_ * cf - cp * ct * sf
+    R[1, 1] = -sp_ * sf + cp * ct * cf
+    R[1, 2] = cp * st
+    R[2, 0] = st * sf
+    R[2, 1] = -st * cf
+    R[2, 2] = ct
+    return R
+
+
+@numba.njit(cache=True)
+def to_reference(ph, th, ps, dph, dth, dps, Mflat, branch, out, j):
+    """Pole-frame Euler angles and rates -> reference frame into out[:, j]: R_ref = R_pole M,
+    the rates through the body angular velocity (memo eq. 14), phi and psi on the branch of
+    the table ``branch`` (reference_branch)."""
+    Rp = euler_matrix(ph, th, ps)
+    M = np.ascontiguousarray(Mflat).reshape((3, 3))
+    R = Rp @ M
+    st_ = math.sqrt(R[2, 0] ** 2 + R[2, 1] ** 2)
+    t2 = math.atan2(st_, R[2, 2])
+    f2 = math.atan2(R[2, 0], -R[2, 1])
+    p2 = math.atan2(R[0, 2], R[1, 2])
+    f2, p2 = reference_branch(Mflat, branch, ph, th, ps, f2, p2)
+    sps, cps, sth = math.sin(ps), math.cos(ps), math.sin(th)
+    wx = dph * sps * sth + dth * cps
+    wy = dph * cps * sth - dth * sps
+    wz = dph * math.cos(th) + dps
+    s2, c2 = math.sin(p2), math.cos(p2)
+    d_ph = (wx * s2 + wy * c2) / st_
+    out[0, j] = f2
+    out[1, j] = t2
+    out[2, j] = p2
+    out[3, j] = d_ph
+    out[4, j] = wx * c2 - wy * s2
+    out[5, j] = wz - d_ph * R[2, 2]
+
+
+@numba.njit(cache=True)
+def to_reference_columns(ys, Mflat, branch):
+    """to_reference of every column of the pole-frame Euler states ys (6, k)."""
+    out = np.empty((6, ys.shape[1]))
+    for j in range(ys.shape[1]):
+        to_reference(ys[0, j], ys[1, j], ys[2, j], ys[3, j], ys[4, j], ys[5, j], Mflat, branch,
+                     out, j)
+    return out
+
+
+__all__ = ["N_BRANCH", "BAND_MARGIN", "branch_table", "reference_branch", "rotation_to_pole",
+           "euler_from_matrix", "state_to_pole", "euler_matrix", "to_reference",
+           "to_reference_columns"]

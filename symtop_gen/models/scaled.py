@@ -221,3 +221,58 @@ def partly_lit_taylor_forms(sc, y0, p_hat, P, order, w):
     start = ("fully_lit" if g[0] > 0.0 else "bridge" if g[0] > -BRIDGE_MARGIN
              else "partly_lit")
     return forms, start
+
+
+# ---------------------------------------------------------------------------------------------
+# any fixed p_hat: the same forms in p_hat's pole frame
+# ---------------------------------------------------------------------------------------------
+def _pole_start(sc, y0, p_hat, P):
+    """(M, pole-frame y0, branch table) for a Taylor run in the frame whose Z axis is p_hat:
+    M p_hat = e_z (pole_frame.rotation_to_pole), the nutation band from the exact solution's
+    turning points (the motion is integrable with p_hat fixed), the branch of pole_frame."""
+    from symtop_gen.models.exact import ExactMotion
+    from symtop_gen.models.pole_frame import branch_table, rotation_to_pole, state_to_pole
+    M, _ = rotation_to_pole(p_hat)
+    yp0 = state_to_pole(y0, M)
+    try:
+        band = ExactMotion(sc, y0, p_hat, P).turning_points
+        br = branch_table(M, band, yp0[:3], (y0[0], y0[2]))
+    except ValueError as e:
+        raise ValueError("st.Taylor() through the partly lit range with p_hat off the Z axis "
+                         "runs in p_hat's pole frame, and reports phi and psi on the branch "
+                         f"that the nutation band allows; here: {e}") from e
+    return M, yp0, br
+
+
+def pole_frame_mean_rates(sc, y0, p_hat, P):
+    """The default mean rates (W_phi, W_psi) of :func:`pole_frame_taylor_forms`' state: those of
+    default_mean_rates for the pole-frame state, p_hat = +Z (rad/s)."""
+    from symtop_gen.models.pole_frame import rotation_to_pole, state_to_pole
+    M, _ = rotation_to_pole(p_hat)
+    return default_mean_rates(sc, state_to_pole(y0, M), np.array([0.0, 0.0, 1.0]), P)
+
+
+def pole_frame_taylor_forms(sc, y0, p_hat, P, order, w):
+    """:func:`partly_lit_taylor_forms` for any fixed p_hat (beyond the memo).  The torque depends
+    on p_hat in body components only, so the motion in the frame whose Z axis is p_hat (R_pole =
+    R_ref M^T) is the same motion: the forms run there with p_hat = +Z (w: that state's mean
+    rates, :func:`pole_frame_mean_rates`), and each form's to_plain maps back to the reference
+    frame (pole_frame.to_reference_columns, phi and psi on the continuous branch of y0).
+    Raises ValueError where that branch does not exist (the nutation band reaches the reference
+    Z axis)."""
+    import dataclasses
+
+    from symtop_gen.models.pole_frame import to_reference_columns
+    M, yp0, br = _pole_start(sc, y0, p_hat, P)
+    Mf = np.ascontiguousarray(M.ravel())
+    forms, start = partly_lit_taylor_forms(sc, yp0, np.array([0.0, 0.0, 1.0]), P, order, w)
+
+    def back(to_plain):
+        def convert(t, ys):
+            yp = np.asarray(to_plain(t, ys), dtype=np.float64)
+            if yp.ndim == 1:
+                return to_reference_columns(np.ascontiguousarray(yp.reshape(6, 1)), Mf, br)[:, 0]
+            return to_reference_columns(np.ascontiguousarray(yp), Mf, br)
+        return convert
+
+    return {k: dataclasses.replace(f, to_plain=back(f.to_plain)) for k, f in forms.items()}, start
