@@ -8,7 +8,9 @@ the force P A cos(chi) [p - A_s (p - 2 (p.N) N) - (2/3)(D + E) N] at its centroi
 thermal re-emission coefficient (1 - A_s - D)(eps_lit - eps_other)/(eps_lit + eps_other)
 (McInnes's non-ideal sail with Lambertian emitters).  The torque is the sum of centroid x force.
 Its error is O(h^2) (flat facets, centroid rule, and lit/unlit decided per facet where the
-force is proportional to cos chi, which vanishes on the terminator).
+force is proportional to cos chi, which vanishes on the terminator).  Where shadow edges cross
+the mesh, ``cut=True`` cuts the facets they cross (``_lit_parts``) to keep it O(h^2); taken whole,
+those facets make it O(h).
 """
 import numpy as np
 
@@ -73,8 +75,60 @@ def _shadowed(origins, d, v0, e1, e2, own, chunk=128):
     return out
 
 
-def mesh_torque(bands, p_hat, P, n_g, n_per_m):
-    """Body-frame torque (N m) of pressure P along p_hat (body components) on the mesh."""
+def _lit_parts(lit, N, v0, v1, v2, d, e1, e2, bisections=24, pull=1e-7):
+    """The sunlit part of each facet in ``lit`` (those facing the Sun): (area fraction,
+    centroid of the lit part).  Each vertex is ray-tested from just inside the facet (pulled
+    toward its centroid by ``pull`` of the way, and 1e-9 off it along N).  A facet whose three
+    vertices agree is taken whole, lit or shaded as its centroid's ray says.  Where they
+    disagree, the shadow edge is found on the two edges from the odd vertex out by bisecting
+    the ray test along them (``bisections`` halvings), and the facet is cut by the straight
+    line through those two points: off the curved shadow edge by O(h^2), so the lit area is
+    right to O(h^3) per cut facet and O(h^2) in all."""
+    cen = (v0[lit] + v1[lit] + v2[lit]) / 3.0
+    off = 1e-9 * N[lit]
+    verts = [v0[lit], v1[lit], v2[lit]]
+    inside = [v + pull * (cen - v) + off for v in verts]
+    shaded_v = np.stack([_shadowed(q, d, v0, e1, e2, lit) for q in inside], axis=1)
+    shaded_c = _shadowed(cen + off, d, v0, e1, e2, lit)
+    frac = np.where(shaded_c, 0.0, 1.0)
+    ctr = cen.copy()
+    mixed = np.nonzero(shaded_v.any(axis=1) & ~shaded_v.all(axis=1))[0]
+    if mixed.size == 0:
+        return frac, ctr
+    odd = np.where(shaded_v[mixed].sum(axis=1) == 1, np.argmax(shaded_v[mixed], axis=1),
+                   np.argmin(shaded_v[mixed], axis=1))
+    V = np.stack(verts, axis=1)[mixed]
+    ii = np.arange(mixed.size)
+    a, b, c = V[ii, odd], V[ii, (odd + 1) % 3], V[ii, (odd + 2) % 3]
+    own = lit[mixed]; cm = cen[mixed]; om = off[mixed]
+    a_shaded = shaded_v[mixed, odd]
+    def crossing(x, y):
+        lo, hi = np.zeros(mixed.size), np.ones(mixed.size)
+        for _ in range(bisections):
+            mid = 0.5 * (lo + hi)
+            q = x + mid[:, None] * (y - x)
+            sh = _shadowed(q + pull * (cm - q) + om, d, v0, e1, e2, own)
+            same = sh == a_shaded
+            lo = np.where(same, mid, lo); hi = np.where(same, hi, mid)
+        return x + (0.5 * (lo + hi))[:, None] * (y - x)
+    pb, pc = crossing(a, b), crossing(a, c)
+    full = 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1)
+    t_area = 0.5 * np.linalg.norm(np.cross(pb - a, pc - a), axis=1)
+    t_cen = (a + pb + pc) / 3.0
+    q1 = 0.5 * np.linalg.norm(np.cross(b - pb, c - pb), axis=1)
+    q2 = 0.5 * np.linalg.norm(np.cross(c - pb, pc - pb), axis=1)
+    q_area = q1 + q2
+    q_cen = (q1[:, None] * (pb + b + c) / 3.0 + q2[:, None] * (pb + c + pc) / 3.0) / np.maximum(q_area, 1e-300)[:, None]
+    frac[mixed] = np.where(a_shaded, q_area, t_area) / full
+    ctr[mixed] = np.where(a_shaded[:, None], q_cen, t_cen)
+    return frac, ctr
+
+
+def mesh_torque(bands, p_hat, P, n_g, n_per_m, cut=False):
+    """Body-frame torque (N m) of pressure P along p_hat (body components) on the mesh.  cut:
+    a facet crossed by a shadow edge counts its lit part only (:func:`_lit_parts`), so the
+    error stays O(h^2) with shadows; else each facet is lit or shaded whole, as its centroid's
+    ray says, which is O(h) where shadow edges cross the mesh."""
     v0, v1, v2, n, area, of, ob = build_mesh(bands, n_g, n_per_m)
     p = np.asarray(p_hat, dtype=float)
     cen = (v0 + v1 + v2) / 3.0
@@ -86,16 +140,22 @@ def mesh_torque(bands, p_hat, P, n_g, n_per_m):
         lit = np.nonzero(cos_chi > 0)[0]
         if lit.size == 0:
             continue
-        sh = _shadowed(cen[lit] + 1e-9 * N[lit], -p, v0, e1, e2, lit)
-        idx = lit[~sh]
+        if cut:
+            frac, ctr = _lit_parts(lit, N, v0, v1, v2, -p, e1, e2)
+            keep = frac > 0
+            idx, w, at = lit[keep], frac[keep], ctr[keep]
+        else:
+            sh = _shadowed(cen[lit] + 1e-9 * N[lit], -p, v0, e1, e2, lit)
+            idx = lit[~sh]
+            w, at = np.ones(idx.size), cen[idx]
         A, D = opt[idx, 0], opt[idx, 1]
         E = np.array([_thermal(a, d, el, eo) for a, d, el, eo in
                       zip(A, D, opt[idx, 2], other[idx, 2])]) if np.isfinite(opt[idx, 2]).all() \
             else np.zeros(idx.size)
         Ni = N[idx]
         pN = Ni @ p
-        F = (P * cos_chi[idx] * area[idx])[:, None] * (
+        F = (P * cos_chi[idx] * area[idx] * w)[:, None] * (
             p[None, :] - A[:, None] * (p[None, :] - 2 * pN[:, None] * Ni)
             - ((2.0 / 3.0) * (D + E))[:, None] * Ni)
-        K += np.cross(cen[idx], F).sum(axis=0)
+        K += np.cross(at, F).sum(axis=0)
     return K

@@ -1,7 +1,8 @@
 """Self-shadowing of a shape of bands (symtop_gen.models.shadow, the direct integral of k(u)
 with ray tests): against the unshadowed closed forms where no light enters the hull, an open
 cylinder shading its own inside, and the triangle-mesh reference (tests/mesh_reference.py, its
-own Moller-Trumbore ray tests, no derived code) converging to it at shadowed Sun angles."""
+own Moller-Trumbore ray tests, no derived code, the facets cut along shadow edges) converging
+to it as 1/N^2 at shadowed Sun angles."""
 import math
 import os
 import sys
@@ -60,19 +61,19 @@ def test_an_open_cylinder_shades_its_own_inside():
 @pytest.mark.parametrize("xi_deg", [50.0, 120.0])
 def test_the_mesh_converges_to_the_direct_integral_at_shadowed_sun_angles(xi_deg):
     """The spinner at Sun angles where its shield shades its body (50 deg) and where light
-    enters under the shield (120 deg).  Facets cut by a shadow edge are lit or not as a whole,
-    so the mesh converges as 1/N there, not 1/N^2: its error against the direct integral must
-    halve from N = 24 to 48 (measured ratios 1.9 and 2.0; errors 5.9e-4, 3.1e-4 at 50 deg and
-    6.3e-3, 3.2e-3 at 120 deg).  An error in the direct integral would stop that halving."""
+    enters under the shield (120 deg).  With the facets crossed by a shadow edge cut along it,
+    the mesh converges as 1/N^2: its error against the direct integral falls 4-fold from N = 12
+    to 24 (measured 4.0008 and 4.0016; errors 2.9e-2, 7.3e-3 at 50 deg and 2.1e-2, 5.2e-3 at
+    120 deg), and the Richardson extrapolation (4 K_24 - K_12) / 3 meets the direct integral to
+    1.9e-6 and 2.9e-6 of |k|.  An error in the direct integral above that would show."""
     u = -math.cos(math.radians(xi_deg))
     qq = math.sqrt(1.0 - u * u)
     k = SH.k_direct(SPINNER.shape, u)
-    err = []
-    for n in (24, 48):
-        K = mesh_torque(_mesh_bands(SPINNER.shape), np.array([qq, 0.0, u]), 1.0, n, n * 0.5)
-        err.append(abs(K[1] / qq - k) / abs(k))
-    assert err[1] < 1e-2
-    assert 1.6 < err[0] / err[1] < 2.5, err
+    ks = [mesh_torque(_mesh_bands(SPINNER.shape), np.array([qq, 0.0, u]), 1.0, n, n * 0.5,
+                      cut=True)[1] / qq for n in (12, 24)]
+    err = [abs(x - k) / abs(k) for x in ks]
+    assert 3.6 < err[0] / err[1] < 4.4, err
+    assert abs((4 * ks[1] - ks[0]) / 3 - k) < 2e-5 * abs(k), ((4 * ks[1] - ks[0]) / 3, k)
 
 
 def test_the_direct_integral_is_continuous_where_light_first_enters_under_the_shield():
