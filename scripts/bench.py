@@ -777,6 +777,56 @@ def partly_lit_taylor_section(quick=False):
         L.append(f"| {name} | {tm * 1e3:.2f} ms | {tm / t_tay:.2f}x | {n} | {nc} | "
                  f"{err[:3].max():.1e} | {err[3:].max():.1e} | {dc:.1e} |")
     L.append("")
+    return L + _through_cost_lines(quick, sc, y0, te, T, reps)
+
+
+def _through_cost_lines(quick, sc_cross, y0_cross, te_cross, T_cross, reps):
+    """Markdown lines: what running through the partly lit range costs st.Taylor.  Away from
+    the boundary (the memo's FAME case, 30 d): partly_lit "continue" (three forms, each step
+    certified against the events) against "stop" (one form, its end checked), in turns in one
+    process.  p_hat off Z (the forms in p_hat's pole frame): the crossing case above turned by
+    0.7 rad about X, against the same run along -Z."""
+    from symtop_gen.models.pole_frame import state_to_pole
+    sys.path.insert(0, str(ROOT / "scripts"))
+    from bench_timing import alternate
+    w = 2 * math.pi / st.FAME_SPIN_PERIOD
+    y0 = np.array([0.0, st.FAME_SUN_ANGLE, 0.0, 0.0, 0.0, w])
+    T = (0.5 if quick else 30.0) * DAY
+    te = np.linspace(0.0, T, 1001)
+    P = RADIATION_PRESSURE_1AU
+    c, s = math.cos(0.7), math.sin(0.7)
+    Q = np.array([[1.0, 0.0, 0.0], [0.0, c, s], [0.0, -s, c]])
+    y0q = state_to_pole(y0_cross, Q)
+    runs = {
+        "memo FAME, partly_lit=\"stop\"": lambda: st.simulate(
+            st.FAME, y0, T, P_HAT, P, t_eval=te, propagator=st.Taylor(partly_lit="stop")),
+        "memo FAME, partly_lit=\"continue\"": lambda: st.simulate(
+            st.FAME, y0, T, P_HAT, P, t_eval=te, propagator=st.Taylor()),
+        "crossing case, p_hat = -Z": lambda: st.simulate(
+            sc_cross, y0_cross, T_cross, P_HAT, P, t_eval=te_cross, propagator=st.Taylor()),
+        "crossing case, p_hat turned 0.7 rad (pole frame)": lambda: st.simulate(
+            sc_cross, y0q, T_cross, Q @ P_HAT, P, t_eval=te_cross, propagator=st.Taylor()),
+    }
+    res = {k: f() for k, f in runs.items()}
+    for k, r in res.items():
+        assert r.status == 0, (k, r.message)
+    n = 1 if quick else reps
+    names = list(runs)
+    med = {}
+    for pair in (names[:2], names[2:]):          # in turns: the pair sees the same load
+        med.update(zip(pair, alternate([runs[k] for k in pair], n)))
+    L = ["### What running through costs st.Taylor", "",
+         f"Medians of {n} runs, each pair in turns.  The memo's FAME case (Sun angle 35 deg, "
+         f"theta' = 0, {T / DAY:g} d, 1001 samples) never comes near alpha: \"continue\" runs "
+         "three forms whose steps are certified against the events, \"stop\" one form checked "
+         "at each step's end.  The crossing case above with p_hat off Z runs in p_hat's pole frame.",
+         "", "| run | wall time (median) | steps | crossings | / first of its pair |",
+         "|---|---:|---:|---:|---:|"]
+    for i, k in enumerate(names):
+        base = med[names[0]] if i < 2 else med[names[2]]
+        L.append(f"| {k} | {med[k] * 1e3:.2f} ms | {res[k].n_steps} | {len(res[k].crossings)} | "
+                 f"{med[k] / base:.2f} |")
+    L.append("")
     return L
 
 
