@@ -191,6 +191,21 @@ def locate(k, fa, fb, lo, hi, t_hi, t_lo, C, n, order, x_hi, x_lo, p, ybuf, gbuf
     return xcur
 
 @numba.njit(cache=True)
+def first_crossing(g_lo, g_hi, lo, hi, t_hi, t_lo, C, n, order, x_hi, x_lo, p, ybuf, gbuf,
+                   fired, tau_stop):
+    """(event, tau) of the earliest crossing (> 0 at lo, <= 0 at hi) on [lo, hi], located on the
+    step polynomial, if earlier than (fired, tau_stop)."""
+    for k in range(n_events):
+        if g_lo[k] > 0.0 and g_hi[k] <= 0.0:
+            tr = locate(k, g_lo[k], g_hi[k], lo, hi, t_hi, t_lo, C, n, order, x_hi, x_lo, p,
+                        ybuf, gbuf)
+            if fired < 0 or tr < tau_stop:
+                fired = k
+                tau_stop = tr
+    return fired, tau_stop
+
+
+@numba.njit(cache=True)
 def core(y0, t0, t_end, p, order, w, t_eval, max_steps, y_eval, y_final):
     """Integrate from t0 to t_end (> t0).  Returns (status, t_final, n_filled, n_steps,
     event_index, h_min, h_max)."""
@@ -299,13 +314,8 @@ def core(y0, t0, t_end, p, order, w, t_eval, max_steps, y_eval, y_final):
                         _state_at(C, n, order, b, x_hi, x_lo, ybuf)
                         tt, _ = _two_sum(t_hi, b + t_lo)
                         events(tt, ybuf, p, g_hi)
-                    for k in range(n_events):
-                        if g_lo[k] > 0.0 and g_hi[k] <= 0.0:
-                            tr = locate(k, g_lo[k], g_hi[k], lo, b, t_hi, t_lo, C, n, order,
-                                        x_hi, x_lo, p, ybuf, gbuf)
-                            if fired < 0 or tr < tau_stop:
-                                fired = k
-                                tau_stop = tr
+                    fired, tau_stop = first_crossing(g_lo, g_hi, lo, b, t_hi, t_lo, C, n, order,
+                                                     x_hi, x_lo, p, ybuf, gbuf, fired, tau_stop)
                     if fired >= 0 or b == h:
                         break
                     lo = b
@@ -325,13 +335,8 @@ def core(y0, t0, t_end, p, order, w, t_eval, max_steps, y_eval, y_final):
                     else:
                         hi = h
                         g_hi[:] = g_new
-                    for k in range(n_events):
-                        if g_lo[k] > 0.0 and g_hi[k] <= 0.0:
-                            tr = locate(k, g_lo[k], g_hi[k], lo, hi, t_hi, t_lo, C, n, order,
-                                        x_hi, x_lo, p, ybuf, gbuf)
-                            if fired < 0 or tr < tau_stop:
-                                fired = k
-                                tau_stop = tr
+                    fired, tau_stop = first_crossing(g_lo, g_hi, lo, hi, t_hi, t_lo, C, n, order,
+                                                     x_hi, x_lo, p, ybuf, gbuf, fired, tau_stop)
                     if fired >= 0:
                         break
                     lo = hi
