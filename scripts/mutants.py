@@ -307,9 +307,9 @@ _r("taylor-reach-certify-factor", "symtop_gen/propagators/taylor.py",
    "if not g_lo[k] > 2.0 * reach_lip * bound:", "if not g_lo[k] > 0.0 * reach_lip * bound:",
    "factor: the certified subdivision of a Taylor step against its events (every piece certified)",
    ["tests/test_taylor_partly_lit.py"])
-_r("scaled-event-reach-lipschitz", "symtop_gen/models/scaled.py", "EVENT_REACH_Z = ((1,), 1.0)",
+_r("shield-event-reach-lipschitz", "symtop_gen/models/shield.py", "EVENT_REACH_Z = ((1,), 1.0)",
    "EVENT_REACH_Z = ((1,), 0.5)",
-   "factor: the declared Lipschitz constant of the fixed-Sun Taylor forms' events",
+   "factor: the declared Lipschitz constant of the Taylor forms' validity events (p_hat along Z)",
    ["tests/test_taylor_partly_lit.py"])
 _r("pole-frame-taylor-p-hat-sign", "symtop_gen/models/scaled.py",
    "partly_lit_taylor_forms(sc, yp0, np.array([0.0, 0.0, 1.0]), P, order, w)",

@@ -25,8 +25,12 @@ BANDS = from_spacecraft(st.FAME)
 def test_fame_from_bands_in_taylor_is_fames_taylor_run(p_hat):
     y0 = [0.1, st.FAME_SUN_ANGLE, 0.2, 1e-6, 2e-6, SPIN]
     te = np.linspace(0.0, 30 * DAY, 31)
-    a = st.simulate(st.FAME, y0, 30 * DAY, p_hat, P, t_eval=te, propagator=st.Taylor(tol=1e-15))
-    b = st.simulate(BANDS, y0, 30 * DAY, p_hat, P, t_eval=te, propagator=st.Taylor(tol=1e-15))
+    # partly_lit="stop": st.FAME's one fully lit form in the reference frame, the kernel the
+    # shape's piece runs (with "continue" and p_hat off Z, st.FAME runs in p_hat's pole frame)
+    a = st.simulate(st.FAME, y0, 30 * DAY, p_hat, P, t_eval=te,
+                    propagator=st.Taylor(tol=1e-15, partly_lit="stop"))
+    b = st.simulate(BANDS, y0, 30 * DAY, p_hat, P, t_eval=te,
+                    propagator=st.Taylor(tol=1e-15, partly_lit="stop"))
     assert a.status == b.status == 0 and b.method.startswith("taylor")
     # the same kernel with the bands' (a1, a0) for st.FAME's (k1, k0): measured 1.8e-12 rad
     assert np.max(np.abs(a.y - b.y)) < 1e-10

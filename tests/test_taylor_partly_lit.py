@@ -226,38 +226,57 @@ def test_p_hat_off_the_z_axis_stop_mode_and_refusals():
         st.simulate(sc, y0n, 300.0, p_hat, P, propagator=st.Taylor())
 
 
-@pytest.mark.parametrize("p_z", [-1.0, 1.0])
-def test_event_reach_declarations_hold(p_z):
+def _reach_forms():
+    """Every Taylor form that declares event_reach: the fixed-Sun forms through the partly lit
+    range (p_hat = -Z and +Z), the fixed-Sun fully lit form, the Sun-line forms (circular and
+    Kepler orbits)."""
+    from symtop_gen.models import sunline as SL
+    from symtop_gen.models.scaled import partly_lit_taylor_forms, taylor_form
+    sc, y0, _, P = _plit_case()
+    w = np.array([1e-5, 5e-3])
+    out = {}
+    for p_z in (-1.0, 1.0):
+        y = y0.copy()
+        if p_z > 0:
+            y[1] = math.pi - y[1]
+        forms, _ = partly_lit_taylor_forms(sc, y, np.array([0.0, 0.0, p_z]), P, 20, w)
+        out.update({f"{k}, p_z = {p_z:+g}": f for k, f in forms.items()})
+    out["fully lit only"] = taylor_form(sc, y0, np.array([0.0, 0.0, -1.0]), P, 20, w)
+    for orbit, e in (("circular", None), ("kepler", 0.0167)):
+        orb = SL.orbit_vector(orbit, e, 0.9, None)
+        out[f"Sun line, {orbit}"] = SL.taylor_form(st.FAME, y0, np.array([0.0, 0.0, -1.0]), P,
+                                                   orb, w)
+    return out
+
+
+@pytest.mark.parametrize("name", list(_reach_forms()))
+def test_event_reach_declarations_hold(name):
     """Each form declares the rows its events depend on and their Lipschitz constant (the Taylor
     core skips its event samples on that promise): at random pairs of states, differing in every
     row, |g(y1) - g(y2)| <= lipschitz * max over those rows of |y1 - y2|."""
-    from symtop_gen.models.scaled import partly_lit_taylor_forms
-    sc, y0, _, P = _plit_case()
-    if p_z > 0:
-        y0 = y0.copy()
-        y0[1] = math.pi - y0[1]
-    forms, _ = partly_lit_taylor_forms(sc, y0, np.array([0.0, 0.0, p_z]), P, 20,
-                                       np.array([1e-5, 5e-3]))
+    tf = _reach_forms()[name]
+    assert tf.event_reach, name
+    rows, lip = tf.event_reach
     rng = np.random.default_rng(3)
-    for name, tf in forms.items():
-        rows, lip = tf.event_reach
-        n_ev = len(tf.event_names)
-        g1, g2 = np.empty(n_ev), np.empty(n_ev)
-        worst = 0.0
-        for _ in range(3000):
-            y1 = tf.y0 + rng.normal(size=tf.y0.size) * [3.0, 0.5, 3.0, 1e-3, 1e-3, 1e-3][:tf.y0.size]
-            y2 = y1 + rng.normal(size=tf.y0.size) * rng.choice([1e-6, 1e-3, 0.3])
-            y1[1], y2[1] = (float(np.clip(v, 1e-3, math.pi - 1e-3)) for v in (y1[1], y2[1]))
-            tf.events(rng.uniform(0, 1e6), y1, tf.params, g1)
-            tf.events(rng.uniform(0, 1e6), y2, tf.params, g2)
-            worst = max(worst, float(np.max(np.abs(g1 - g2)))
-                        - lip * max(abs(y1[r] - y2[r]) for r in rows))
-        assert worst <= 1e-14, (name, worst)
+    n_ev = len(tf.event_names)
+    g1, g2 = np.empty(n_ev), np.empty(n_ev)
+    scale = np.array([3.0, 0.5, 3.0, 1e-3, 1e-3, 1e-3, 1.0])[:tf.y0.size]
+    worst = 0.0
+    for _ in range(3000):
+        y1 = tf.y0 + rng.normal(size=tf.y0.size) * scale
+        y2 = y1 + rng.normal(size=tf.y0.size) * rng.choice([1e-6, 1e-3, 0.3])
+        y1[1], y2[1] = (float(np.clip(v, 1e-3, math.pi - 1e-3)) for v in (y1[1], y2[1]))
+        tf.events(rng.uniform(0, 1e6), y1, tf.params, g1)
+        tf.events(rng.uniform(0, 1e6), y2, tf.params, g2)
+        worst = max(worst, float(np.max(np.abs(g1 - g2)))
+                    - lip * max(abs(y1[r] - y2[r]) for r in rows))
+    assert worst <= 1e-14, (name, worst)
 
 
 def test_short_excursions_across_the_boundary_are_seen():
     """A nutation that pokes past alpha for ~4 s each period (steps ~30-100 s): every crossing
-    of the exact solution is reported (with samples at step / 8, 26 of the 194 were)."""
+    of the exact solution is reported (with samples at step / 8, 26 of the 194 were), and the
+    fully lit form alone stops at the first."""
     w = 2 * math.pi / 1200
     y0 = np.array([0.0, math.radians(35), 0.0, 0.0, 1e-5, w])
     P = RADIATION_PRESSURE_1AU
@@ -274,3 +293,8 @@ def test_short_excursions_across_the_boundary_are_seen():
     r = st.simulate(sc, y0, T, [0, 0, -1.0], P, propagator=st.Taylor())
     assert r.status == 0, r.message
     assert len(r.crossings) == n_exact > 150, (len(r.crossings), n_exact)
+    # partly_lit="stop" (one fully lit form): the run stops at the first excursion
+    t_first = tt[np.argmax(above)]
+    rs = st.simulate(sc, y0, T, [0, 0, -1.0], P, propagator=st.Taylor(partly_lit="stop"))
+    assert rs.stop_reason == "shield_partly_lit", rs.message
+    assert abs(rs.t_final - r.crossings[0][0]) < 1e-6 and abs(rs.t_final - t_first) < 0.5

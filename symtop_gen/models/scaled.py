@@ -19,7 +19,7 @@ import numpy as np
 
 from symtop_gen.generated import scaled_state as GX
 from symtop_gen.generated import taylor_scaled as GT
-from symtop_gen.models.shield import EVENT_NAMES, N_P, invariants, params_vector
+from symtop_gen.models.shield import EVENT_NAMES, EVENT_REACH_Z, N_P, invariants, params_vector
 from symtop_gen.design import precession_rate
 from symtop_gen.models.spacecraft import THETA_MIN
 from symtop_gen.models.system import Detrended, TaylorForm
@@ -121,7 +121,8 @@ def taylor_form(sc, y0, p_hat, P, order, w):
         p = np.concatenate([p[:N_P + 2], g])
     else:
         events = scaled_events
-    return TaylorForm(kernel, GT.N_ROWS, events, EVENT_NAMES, p, ys0, w, _to_plain_columns(w))
+    return TaylorForm(kernel, GT.N_ROWS, events, EVENT_NAMES, p, ys0, w, _to_plain_columns(w),
+                      event_reach=EVENT_REACH_Z if events is events_z else ())
 
 
 # ---------------------------------------------------------------------------------------------
@@ -140,15 +141,6 @@ BRIDGE_MARGIN = 1e-7
 #: fully lit recurrences take steps (~100 s for FAME) longer than a short excursion into the
 #: partly lit range or out of it, which an end-of-step check alone would miss
 EVENT_SAMPLES = 8
-#: what the three forms' events (generated validity_margins_z, and validity_margins_scaled with
-#: p_X = p_Y = 0: memo eq. 33 either way; p_hat along Z, |p_Z| = 1) depend on: theta only
-#: (row 1), with Lipschitz constant 1 (tests/test_taylor_partly_lit.py checks both claims).  The cone margin
-#: -p_Z cos(theta) sin(alpha) - cos(alpha) |p_Z sin(theta)| has |d/dtheta| <= sin(alpha)
-#: |sin(theta)| + cos(alpha) |cos(theta)| <= 1 (Cauchy-Schwarz, 0 < alpha < pi/2); the top
-#: margin -p_Z cos(theta) and |sin(theta)| - THETA_MIN have |d/dtheta| <= 1.  So a step whose
-#: theta polynomial cannot reach any margin is checked at its end only (Taylor core's
-#: event_reach); the EVENT_SAMPLES points are spent near the boundary, where they are needed.
-EVENT_REACH_Z = ((1,), 1.0)
 BRIDGE_EVENT_NAMES = ("bridge_end", "shield_fully_lit", "top_unlit", "theta_singular")
 PARTLY_LIT_TAYLOR_EVENT_NAMES = ("bridge_start", "top_unlit", "theta_singular")
 

@@ -132,6 +132,18 @@ def rhs(t, y, sc, p_hat, P):
     return out
 
 
+#: what the Taylor forms' validity events for p_hat along Z depend on (generated
+#: validity_margins_z, and validity_margins_scaled with p_X = p_Y = 0: memo eq. 33 either way;
+#: |p_Z| = 1; the fixed-Sun forms and the Sun-line ones, whose state also has theta in row 1):
+#: theta only, with Lipschitz constant 1 (tests/test_taylor_partly_lit.py checks both claims).
+#: The cone margin -p_Z cos(theta) sin(alpha) - cos(alpha) |p_Z sin(theta)| has |d/dtheta| <=
+#: sin(alpha) |sin(theta)| + cos(alpha) |cos(theta)| <= 1 (Cauchy-Schwarz, 0 < alpha < pi/2);
+#: the top margin -p_Z cos(theta) and |sin(theta)| - THETA_MIN have |d/dtheta| <= 1.  So the
+#: Taylor core (event_reach) certifies a step whose theta polynomial cannot reach any margin,
+#: and looks closer only near the boundary, where an excursion shorter than a step can hide.
+EVENT_REACH_Z = ((1,), 1.0)
+
+
 @numba.njit(cache=True)
 def validity_events(y, p_ref, P, geom, out):
     """out = (min cos chi on the cone, cos chi of the top, |sin theta| - THETA_MIN): the fully

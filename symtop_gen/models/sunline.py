@@ -21,7 +21,8 @@ from symtop_gen.generated import taylor_scaled as GT
 from symtop_gen.generated import taylor_sunline as GTS
 from symtop_gen.models.system import Form, System, TaylorForm, TimeDependence
 from symtop_gen.propagators.taylor import USE_UNROLLED
-from symtop_gen.models.shield import N_P, _check_sc, body_direction, check_lit, validity_events
+from symtop_gen.models.shield import (EVENT_REACH_Z, N_P, _check_sc, body_direction, check_lit,
+                                      validity_events)
 from symtop_gen.models.spacecraft import (THETA_MIN, _finite, check_pressure, check_state,
                                           check_t_end, check_t_eval, check_unit_vector)
 
@@ -239,7 +240,8 @@ def taylor_form(sc, y0, p_hat, P, orb, w, order=None):
     to_plain = _plain_columns(GTS.to_plain_kepler if kepler else GTS.to_plain_circular,
                               p[:N_TP])
     return TaylorForm(taylor_kernel(name, order), GTS.N_ROWS, events, EVENT_NAMES, p, ys0, w,
-                      to_plain, rate_rows=(3, 4))
+                      to_plain, rate_rows=(3, 4),
+                      event_reach=EVENT_REACH_Z if events is taylor_events_z else ())
 
 
 def system(sc, env, y0, formulation, options):
