@@ -229,7 +229,7 @@ def test_p_hat_off_the_z_axis_stop_mode_and_refusals():
 def _reach_forms():
     """Every Taylor form that declares event_reach: the fixed-Sun forms through the partly lit
     range (p_hat = -Z and +Z), the fixed-Sun fully lit form, the Sun-line forms (circular and
-    Kepler orbits)."""
+    Kepler orbits), a shape's piece (fixed Sun, Sun line)."""
     from symtop_gen.models import sunline as SL
     from symtop_gen.models.scaled import partly_lit_taylor_forms, taylor_form
     sc, y0, _, P = _plit_case()
@@ -246,6 +246,15 @@ def _reach_forms():
         orb = SL.orbit_vector(orbit, e, 0.9, None)
         out[f"Sun line, {orbit}"] = SL.taylor_form(st.FAME, y0, np.array([0.0, 0.0, -1.0]), P,
                                                    orb, w)
+    from symtop_gen.models import shape_presets as SP
+    from symtop_gen.models import shape_taylor as STY
+    disk = SP.gaia_like_sunshield()
+    block = np.array([-0.9, -0.2, 0.3, -1.1])           # a piece (lo, hi, a0, a1)
+    out["shape piece, fixed Sun"] = STY.fixed_sun_taylor_form(
+        disk, y0, np.array([0.0, 0.0, -1.0]), P, block, STY.event_names([block], 0), 20, w)
+    orb = SL.orbit_vector("circular", None, 0.0, None)
+    out["shape piece, Sun line"] = STY.sunline_taylor_form(
+        disk, y0, np.array([0.0, 0.0, -1.0]), P, orb, block, STY.event_names([block], 0), w)
     return out
 
 

@@ -22,6 +22,7 @@ import numpy as np
 from symtop_gen.generated import band_torque as GBT
 from symtop_gen.generated import scaled_state as GX
 from symtop_gen.generated import taylor_scaled as GT
+from symtop_gen.models.shield import EVENT_REACH_Z
 from symtop_gen.models.spacecraft import THETA_MIN
 from symtop_gen.models.system import TaylorForm
 
@@ -97,7 +98,7 @@ def fixed_sun_taylor_form(sc, y0, p_hat, P, block, names, order, w):
     kernel = (getattr(GU, f"{name}_{order}") if order in GU.UNROLLED.get(name, ())
               else getattr(GT, name))
     return TaylorForm(kernel, GT.N_ROWS, piece_events_z if z else piece_events, names, p, ys0,
-                      w, _to_plain_columns(w))
+                      w, _to_plain_columns(w), event_reach=EVENT_REACH_Z if z else ())
 
 
 def sunline_taylor_form(sc, y0, p_hat, P, orb, block, names, w, order=None):
@@ -122,4 +123,5 @@ def sunline_taylor_form(sc, y0, p_hat, P, orb, block, names, w, order=None):
     to_plain = _plain_columns(GTS.to_plain_kepler if kepler else GTS.to_plain_circular, p[:N_TP])
     return TaylorForm(taylor_kernel(name, order), GTS.N_ROWS,
                       piece_events_z if z else piece_events,
-                      names, p, ys0, w, to_plain, rate_rows=(3, 4))
+                      names, p, ys0, w, to_plain, rate_rows=(3, 4),
+                      event_reach=EVENT_REACH_Z if z else ())

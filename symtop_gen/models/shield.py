@@ -134,7 +134,8 @@ def rhs(t, y, sc, p_hat, P):
 
 #: what the Taylor forms' validity events for p_hat along Z depend on (generated
 #: validity_margins_z, and validity_margins_scaled with p_X = p_Y = 0: memo eq. 33 either way;
-#: |p_Z| = 1; the fixed-Sun forms and the Sun-line ones, whose state also has theta in row 1):
+#: |p_Z| = 1; the fixed-Sun forms and the Sun-line ones, whose state also has theta in row 1;
+#: and a shape's piece events u - lo, hi - u with u = p_Z cos(theta), shape_taylor):
 #: theta only, with Lipschitz constant 1 (tests/test_taylor_partly_lit.py checks both claims).
 #: The cone margin -p_Z cos(theta) sin(alpha) - cos(alpha) |p_Z sin(theta)| has |d/dtheta| <=
 #: sin(alpha) |sin(theta)| + cos(alpha) |cos(theta)| <= 1 (Cauchy-Schwarz, 0 < alpha < pi/2);
