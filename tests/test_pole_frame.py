@@ -116,8 +116,16 @@ def test_exact_motion_off_z_over_precession_periods(name):
 
 
 def test_exact_motion_refuses_a_band_through_z():
-    """A nutation band that holds the reference Z axis's direction is refused by name."""
+    """A nutation band that holds the reference Z axis's direction: the motion's figures stand
+    (they do not depend on the frame), its reference-frame state is refused by name."""
     p_hat = _unit([0.6, 0.0, -0.8])                 # Z is 36.87 deg from -p_hat
     y0 = _axis_state(p_hat, math.acos(0.8), 2.0, dtheta=1e-3)
+    ex = st.exact_motion(st.FAME, y0, p_hat, P1)
+    M, _ = PF.rotation_to_pole(p_hat)                # the same motion with p_hat = +Z
+    same = st.exact_motion(st.FAME, PF.state_to_pole(y0, M), [0.0, 0.0, 1.0], P1)
+    assert abs(ex.nutation_period / same.nutation_period - 1) < 1e-12
+    assert abs(ex.mean_precession_rate / same.mean_precession_rate - 1) < 1e-10
     with pytest.raises(ValueError, match=r"y0 / p_hat: the symmetry axis's nutation band"):
-        st.exact_motion(st.FAME, y0, p_hat, P1)
+        ex.state([0.0, 86400.0])
+    with pytest.raises(ValueError, match=r"y0 / p_hat: the symmetry axis's nutation band"):
+        st.simulate(st.FAME, y0, 86400.0, p_hat, P1, propagator=st.Exact())

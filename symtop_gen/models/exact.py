@@ -932,7 +932,10 @@ class ExactMotion:
     frame (+-Z) or the pole frame; nutation_amplitude = (theta_max - theta_min)/2;
     elliptic_parameter m; case ("three real roots" / "one real root"); stop_time (inf: the
     closed form holds for all t -- construction refuses otherwise) and validity (a note).
-    ``state(t)`` -> (6, len(t)) array (phi, theta, psi, phi', theta', psi') at any times.
+    ``state(t)`` -> (6, len(t)) array (phi, theta, psi, phi', theta', psi') at any times;
+    ValueError (naming y0 / p_hat) where p_hat is off Z and the nutation band reaches the
+    reference Z axis, so that phi and psi have no branch to follow (pole_frame.branch_table):
+    the motion's figures (period, rates, turning points) are still given.
 
     Raises ValueError (from the constructor) naming the argument, or the regime that is not
     covered; state(t) raises ValueError for non-finite times."""
@@ -1134,7 +1137,13 @@ class ExactMotion:
             arr[i_st], arr[i_ot] = 1.0, 0.0
             arr[i_m:i_m + 9] = M.ravel()
             band = [math.acos(min(1.0, max(-1.0, c))) for c in c_band]
-            arr[i_ref:i_ref + N_BRANCH] = branch_table(M, band, (ph0, th0, ps0), (y0[0], y0[2]))
+            try:
+                arr[i_ref:i_ref + N_BRANCH] = branch_table(M, band, (ph0, th0, ps0),
+                                                           (y0[0], y0[2]))
+            except ValueError as e:
+                # the motion's figures (period, rates, turning points) stand; its
+                # reference-frame phi and psi do not: state() says so
+                self._branch_error = str(e)
 
     def _finish(self, c1, c2, wphi, wpsi, s_th, o_th):
         th_a, th_b = math.atan2(math.sqrt(1 - c1 * c1), c1), math.atan2(math.sqrt(1 - c2 * c2), c2)
@@ -1527,6 +1536,8 @@ class ExactMotion:
         ta = np.atleast_1d(np.asarray(t, dtype=np.float64))
         if ta.ndim != 1 or not np.all(np.isfinite(ta)):
             raise ValueError("t must be a finite scalar or 1-D array of times (s)")
+        if getattr(self, "_branch_error", None):
+            raise ValueError(self._branch_error)
         out = np.empty((6, ta.size))
         if self.regime == "partly lit":
             ah, bt, bf, bg = self._chi_series

@@ -25,7 +25,7 @@ shorter than pi that does not pass through +-Z, the azimuth turns by less than p
 Both f vanish on the unit circle only where the symmetry axis is along +-Z of the reference
 frame, at theta_p = beta or pi - beta (beta the angle between p_hat and Z).  So the branch is
 exact for a nutation band [theta_lo, theta_hi] that holds neither, and :func:`branch_table`
-refuses a band that does.  There the reference-frame angles depend on which side of the Z axis
+refuses a band that does (the exact solution then gives its figures but no state).  There the reference-frame angles depend on which side of the Z axis
 each pass goes, which the pole-frame solution does not keep.
 
 The table (N_BRANCH floats): cos theta_c, sin theta_c, then for (node, spin) two roots each as
