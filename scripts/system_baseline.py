@@ -64,7 +64,10 @@ def cases():
         "scaled_tilt": ((st.FAME, Y0, 5 * DAY, TILT, P), dict(propagator=st.DOP853(
             1e-13, 1e-15, state="scaled", partly_lit="stop"))),
         "taylor_z": ((st.FAME, Y0, 5 * DAY, Z, P), dict(t_eval=te, propagator=st.Taylor(1e-15))),
-        "taylor_tilt": ((st.FAME, Y0, 5 * DAY, TILT, P), dict(t_eval=te, propagator=st.Taylor(1e-15))),
+        # the fully lit form in the reference frame, as recorded ("continue" now runs a p_hat
+        # off Z in its pole frame: another path, tested in tests/test_taylor_partly_lit.py)
+        "taylor_tilt": ((st.FAME, Y0, 5 * DAY, TILT, P),
+                        dict(t_eval=te, propagator=st.Taylor(1e-15, partly_lit="stop"))),
         "exact": ((st.FAME, Y0_EXACT, 5 * DAY, Z, P), dict(t_eval=te, propagator=st.Exact())),
         "sym_quat": ((st.FAME, Y0, 2 * DAY, TILT, P), dict(t_eval=te2, formulation="quaternion")),
         "sym_auto_pole": ((st.FAME, pole, 2 * DAY, Z, 0.0), dict(t_eval=te2, formulation="auto")),

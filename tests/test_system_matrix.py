@@ -5,7 +5,9 @@ per-model drivers (the commit and CPU are in the file), run again through st.sim
 Bit for bit where the arithmetic is unchanged (every case: the same generated functions, the same
 integrator calls) and the machine code can be (the numba version and CPU model of the file);
 with another numba or CPU, which may compile other instructions, within the runs' tolerance.  The only intended difference: pressure-field runs now report the drift
-of their axial rate (memo eq. 20), which they did not before.
+of their axial rate (memo eq. 20), which they did not before.  The Taylor run with p_hat off Z
+is recorded on the fully lit form in the reference frame, which is now
+Taylor(partly_lit="stop"); with "continue" such a run goes through p_hat's pole frame.
 """
 import sys
 from pathlib import Path
