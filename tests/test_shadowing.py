@@ -37,7 +37,7 @@ def test_direct_integral_equals_the_closed_forms_where_no_light_enters_the_hull(
     inside the hull included) is the sum of the outward hull faces' closed forms: measured
     <= 3e-15 of max |k|."""
     sc = PRESETS[name]()
-    lo, hi = sc.u_range
+    lo, hi = sc.closed_form_range
     us = np.linspace(lo, hi, 7)[1:-1]
     kd = SH.k_direct(sc.shape, us)
     kc = sc.k(us, 1.0)
@@ -84,15 +84,24 @@ def test_the_direct_integral_is_continuous_where_light_first_enters_under_the_sh
     u = -0.83064).  On 201 points past the
     opening no step of k may exceed 3 times the median step (measured: 2.0; the 3e-3 jump was
     120 median steps)."""
-    lo = SPINNER.u_range[1]
+    lo = SPINNER.closed_form_range[1]
     us = np.linspace(lo + 1e-6, lo + 4e-3, 201)
     k = SH.k_direct(SPINNER.shape, us)
     steps = np.abs(np.diff(k))
     assert np.max(steps) <= 3.0 * np.median(steps), np.max(steps) / np.median(steps)
 
 
-@pytest.mark.parametrize("u", [-0.8306, -0.5, 0.0123, 0.3846, 0.7, 0.9999])
-def test_each_face_s_breakpoints_bound_pieces_of_one_arc_structure(u):
+GAIA = PRESETS["gaia_like_sunshield"]()
+
+
+@pytest.mark.parametrize("sc, u", [(SPINNER, -0.8306), (SPINNER, -0.5), (SPINNER, 0.0123),
+                                   (SPINNER, 0.3846), (SPINNER, 0.7), (SPINNER, 0.9999),
+                                   # a ray tangent to the body starts touching it at its
+                                   # bottom rim: found only as the tangent point's height
+                                   (GAIA, 0.8226405180208598), (GAIA, 0.94)],
+                         ids=["spinner-a", "spinner-b", "spinner-c", "spinner-d", "spinner-e",
+                              "spinner-f", "gaia-tangent-point", "gaia-near-axis"])
+def test_each_face_s_breakpoints_bound_pieces_of_one_arc_structure(sc, u):
     """face_breakpoints at u: on every piece between two consecutive breakpoints of every face
     of the spinner, the rings' lit, unshadowed arcs keep one structure (the same events bound
     them: ring_signature equal at 7 points of the piece), so the ring integral is smooth there
@@ -101,7 +110,7 @@ def test_each_face_s_breakpoints_bound_pieces_of_one_arc_structure(u):
     shield meets the body; the shield's own rays at grazing, u near its |dz|/L = 5/13), and
     there the ray test decides by its tolerance t > 1e-11 scale (k moves by 3.8e-9, 1.8e-9 of
     |k|, when that tolerance is 1e-9: about 2e-11 of |k| at 1e-11)."""
-    bands, _, scale = SH.shape_arrays(SPINNER.shape)
+    bands, _, scale = SH.shape_arrays(sc.shape)
     vids = SH.vertex_ids(bands)
     verts = SH._vertices(bands)
     q = math.sqrt(1.0 - u * u)

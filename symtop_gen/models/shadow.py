@@ -153,7 +153,7 @@ def _ring(s, i, sigma, optics, u, q, bands, scale, cand):
                 zE = zj0 if e == 0 else zj1
                 RE = rj0 if e == 0 else rj1
                 t = (z - zE) / u
-                if t > 0.0:
+                if t > 0.0 and RE > 0.0:       # a circle of radius 0 bounds nothing
                     cand[nc] = (r * r + t * t * q * q - RE * RE) / (2.0 * t * q * r)
                     nc += 1
         dzj = zj1 - zj0
@@ -287,7 +287,7 @@ def ring_signature(s, i, sigma, u, bands, vids, scale):
                 zE = zj0 if e == 0 else zj1
                 RE = rj0 if e == 0 else rj1
                 t = (z - zE) / u
-                if t > 0.0:
+                if t > 0.0 and RE > 0.0:
                     c = (r * r + t * t * q * q - RE * RE) / (2.0 * t * q * r)
                     if -1.0 < c < 1.0:
                         vid = 10 + vids[j, e]
@@ -365,7 +365,11 @@ def _vertices(bands):
 def _event(kind, j, s, i, sigma, u, q, bands, verts):
     """cos g of one event of ring s of face sigma of band i (_ring's candidates), or NaN where
     it does not exist: kind 0 the terminator, 1 the end circle at vertex j, 2 / 3 the + / - ray
-    tangent to band j, 4 the t = 0 crossing of band j's roots, 5 / 6 the ends g = 0 / pi."""
+    tangent to band j, 4 the t = 0 crossing of band j's roots, 5 / 6 the ends g = 0 / pi; and
+    two heights that are not in cos g: 7 / 8 the + / - tangent point's above band j's lower end,
+    9 / 10 above its upper end (where a tangent ray starts or stops touching the band itself,
+    which changes the arc structure without two cos g events crossing), 11 the 0 they are
+    compared with."""
     r0, z0, r1, z1 = bands[i, 0], bands[i, 1], bands[i, 2], bands[i, 3]
     dr, dz = r1 - r0, z1 - z0
     L = math.sqrt(dr * dr + dz * dz)
@@ -375,6 +379,8 @@ def _event(kind, j, s, i, sigma, u, q, bands, verts):
         return 1.0
     if kind == 6:
         return -1.0
+    if kind == 11:
+        return 0.0
     if kind == 0:
         al = sigma * dz * q / L
         if al == 0.0:
@@ -389,6 +395,8 @@ def _event(kind, j, s, i, sigma, u, q, bands, verts):
         if not t > 0.0:
             return math.nan
         RE = verts[j, 1]
+        if not RE > 0.0:
+            return math.nan
         return (r * r + t * t * q * q - RE * RE) / (2.0 * t * q * r)
     rj0, zj0, rj1, zj1 = bands[j, 0], bands[j, 1], bands[j, 2], bands[j, 3]
     dzj = zj1 - zj0
@@ -403,6 +411,15 @@ def _event(kind, j, s, i, sigma, u, q, bands, verts):
     if A * C < 0.0:
         return math.nan
     sq = math.sqrt(A * C)
+    if kind >= 7:
+        # the height of the tangent point of the + (7, 9) / - (8, 10) ray above band j's lower
+        # (7, 8) / upper (9, 10) end: the double root t = B / A = +-sqrt(A C) / A of the ray
+        # against band j's cone, at z - t u
+        if A == 0.0:
+            return math.nan
+        t = (sq if kind == 7 or kind == 9 else -sq) / A
+        zt = z - t * u
+        return zt - (min(zj0, zj1) if kind <= 8 else max(zj0, zj1))
     return (c0 * b * u + (sq if kind == 2 else -sq)) / (q * r)
 
 
@@ -442,21 +459,24 @@ def face_breakpoints(i, sigma, u, q, bands, verts):
     dr, dz = r1 - r0, z1 - z0
     # the events of this face (kind, index)
     nv = verts.shape[0]
-    kinds = np.empty(3 + nv + 3 * n, dtype=np.int64)
-    idx = np.empty(3 + nv + 3 * n, dtype=np.int64)
+    kinds = np.empty(4 + nv + 7 * n, dtype=np.int64)
+    idx = np.empty(4 + nv + 7 * n, dtype=np.int64)
     ne = 0
     for k in (0, 5, 6):
         kinds[ne], idx[ne] = k, 0
         ne += 1
     for v in range(nv):
-        kinds[ne], idx[ne] = 1, v
-        ne += 1
+        if verts[v, 1] > 0.0:            # an end circle on the axis bounds no ray's hit
+            kinds[ne], idx[ne] = 1, v
+            ne += 1
     for j in range(n):
         if j == i or bands[j, 3] == bands[j, 1]:
             continue                  # the band's own tangents and t = 0 are its terminator
-        for k in (2, 3, 4):
+        for k in (2, 3, 4, 7, 8, 9, 10):
             kinds[ne], idx[ne] = k, j
             ne += 1
+    kinds[ne], idx[ne] = 11, 0          # 0: the roots of the tangent points' heights
+    ne += 1
     # where events begin or end: z(s) at a vertex height; r(s) = +-c0_j(s) (A C = 0)
     st = [0.0, 1.0]
     if dz != 0.0:
@@ -496,12 +516,12 @@ def face_breakpoints(i, sigma, u, q, bands, verts):
                 x = sb - 1e-13 * (sb - sa)
             ss[k] = x
         # every event at every sample once; a pair's difference is then a subtraction
-        exists = np.ones(ne, dtype=np.bool_)
+        exists = np.zeros(ne, dtype=np.bool_)
         for e in range(ne):
             for k in range(M + 1):
                 ev[e, k] = _event(kinds[e], idx[e], ss[k], i, sigma, u, q, bands, verts)
-                if not math.isfinite(ev[e, k]):
-                    exists[e] = False       # an event that does not exist here
+                if math.isfinite(ev[e, k]):
+                    exists[e] = True        # an event that exists somewhere on the stretch
         for pa in range(ne):
             if not exists[pa]:
                 continue
@@ -509,11 +529,19 @@ def face_breakpoints(i, sigma, u, q, bands, verts):
                 ka, ja, kb, jb = kinds[pa], idx[pa], kinds[pb], idx[pb]
                 if (ka == 5 or ka == 6) and (kb == 5 or kb == 6):
                     continue
+                # cos g events pair with each other; a tangent point's height (7-10) with 0
+                if (ka >= 7 or kb >= 7) and not ((ka == 11) != (kb == 11)
+                                                  and min(ka, kb) >= 7):
+                    continue
                 if not exists[pb]:
                     continue
                 for k in range(M + 1):
                     fs[k] = ev[pa, k] - ev[pb, k]
                 for k in range(M):
+                    # a sample where either event does not exist (at a stretch's end the
+                    # round-off of A C or t can take it out) brackets nothing
+                    if not (math.isfinite(fs[k]) and math.isfinite(fs[k + 1])):
+                        continue
                     if fs[k] == 0.0:
                         out.append(ss[k])
                     elif (fs[k] > 0.0) != (fs[k + 1] > 0.0):
@@ -524,6 +552,9 @@ def face_breakpoints(i, sigma, u, q, bands, verts):
                     # close together, or none
                     lo_k = max(k - 1, 0)
                     hi_k = min(k + 1, M)
+                    if not (math.isfinite(fs[lo_k]) and math.isfinite(fs[k])
+                            and math.isfinite(fs[hi_k])):
+                        continue
                     if abs(fs[k]) > abs(fs[lo_k]) or abs(fs[k]) > abs(fs[hi_k]):
                         continue
                     if (fs[lo_k] > 0.0) != (fs[k] > 0.0) or (fs[hi_k] > 0.0) != (fs[k] > 0.0):
