@@ -341,7 +341,9 @@ def _rebuilt(sc, move=None, optics=None):
             front = Optics(**o)
             back = front if same else back
         bands.append(Band(p0, p1, front=front, back=back))
-    return AxisymmetricSpacecraft(Shape(bands), I_xy=sc.I_xy, I_z=sc.I_z)
+    # the closed forms only: a shadow table per moved shape would cost seconds each, so a
+    # move at a shadowed Sun angle gives NaN (as one that leaves the range)
+    return AxisymmetricSpacecraft(Shape(bands), I_xy=sc.I_xy, I_z=sc.I_z, shadows=False)
 
 
 def shape_period_sensitivities(sc, theta, spin_rate, p_hat, P, phi=0.0, rel_step=1e-5):
@@ -354,7 +356,8 @@ def shape_period_sensitivities(sc, theta, spin_rate, p_hat, P, phi=0.0, rel_step
     Central differences, the shape rebuilt with the parameter moved by +-h, h = rel_step times
     the shape's size (m) or rel_step (optics): truncation O(h^2).  A move that makes the
     shape invalid (optics above 1, bands crossing) or takes the Sun angle out of the moved
-    shape's range gives NaN for that parameter.
+    shape's closed-form range gives NaN for that parameter (the moved shapes are built with
+    shadows=False: at a shadowed Sun angle every sensitivity is NaN).
 
     Raises ValueError as shape_precession_rate, and where the precession is nulled."""
     w0 = shape_precession_rate(sc, theta, spin_rate, p_hat, P, phi)
@@ -387,7 +390,8 @@ def shape_period_sensitivities(sc, theta, spin_rate, p_hat, P, phi=0.0, rel_step
 def _parameter_builder(sc, parameter):
     """(current value, build(value) -> spacecraft) for a band parameter named as in
     :func:`shape_period_sensitivities`: ((r, z), "r" | "z") a profile vertex, (i, "specular" |
-    "diffuse") band i's front optics."""
+    "diffuse") band i's front optics; the rebuilt spacecraft have the closed forms only
+    (shadows=False)."""
     vertices = {p for b in sc.shape.bands for p in (b.p0, b.p1)}
     if (not isinstance(parameter, tuple) or len(parameter) != 2):
         raise ValueError("parameter must be ((r, z), 'r' | 'z') for a profile vertex or "

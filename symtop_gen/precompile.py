@@ -13,7 +13,8 @@ and across the partly lit boundary; Euler angles, quaternions, auto, the detrend
 Taylor method, the exact solution, a parallel ensemble), in the Sun-line frame (circular and
 Kepler orbits; Euler angles, quaternions and the Taylor method), under pressure fields (DOP853
 and the Taylor method), the Taylor method also at the tolerances of its unrolled kernels, a body
-with three different moments, and FAME built from bands (fixed Sun and Sun line).  Anything
+with three different moments, FAME built from bands (fixed Sun and Sun line), and a shadowed
+shape (the spinner preset at 60 deg, whose shadow table it also builds into the cache).  Anything
 else compiles at its first run, as before.
 """
 import math
@@ -127,6 +128,16 @@ def _bands(env):
     return lambda: st.simulate(sc, _y0(), _SHORT, *where)
 
 
+def _shadowed():
+    """The spinner preset at a 60 deg Sun angle, where its shield shades its body: builds (or
+    loads) its shadow table into the cache and compiles the table's kernel."""
+    st = _api()
+    from symtop_gen.models.shape_presets import spinner_with_flared_shield
+    sc = spinner_with_flared_shield()
+    y0 = [0.0, math.radians(60.0), 0.0, 0.0, 0.0, 2 * math.pi / 1200]
+    return st.simulate(sc, y0, _SHORT, _Z, _P)
+
+
 def _catalogue():
     st = _api()
     return [
@@ -154,6 +165,7 @@ def _catalogue():
         ("a body with three moments, fixed Sun", _general),
         ("FAME from bands, fixed Sun", _bands("fixed")),
         ("FAME from bands, Sun line", _bands("sunline")),
+        ("a shadowed shape (the spinner preset), fixed Sun", _shadowed),
     ]
 
 
@@ -170,7 +182,7 @@ CATALOGUE = ("FAME, fixed Sun", "FAME, fixed Sun, across the partly lit boundary
              "FAME, pressure fields, Taylor",
              "FAME, pressure fields, Taylor at the unrolled orders",
              "a body with three moments, fixed Sun", "FAME from bands, fixed Sun",
-             "FAME from bands, Sun line")
+             "FAME from bands, Sun line", "a shadowed shape (the spinner preset), fixed Sun")
 
 
 def precompile(only=None, echo=print):

@@ -40,7 +40,7 @@ def test_fast_top_rate_is_the_simulated_mean_precession():
 
 
 def _brute_roots(sc, n=200001):
-    lo, hi = sc.u_range
+    lo, hi = sc.u_range                  # the shadow table's part too, where there is one
     u = np.linspace(lo, hi, n)
     k = sc.k(u, 1.0)
     i = np.nonzero(np.sign(k[:-1]) * np.sign(k[1:]) < 0)[0]
@@ -55,7 +55,9 @@ def _brute_roots(sc, n=200001):
                                            Band((1.0, 0.3), (1.0, -1.0), diffuse=0.4),
                                            Band((0.0, -1.0), (1.0, -1.0), specular=0.1)]),
                                     I_xy=10.0, I_z=12.0), 0),
-    (SP.gaia_like_sunshield, 0)])
+    # no root on the closed-form range; two past it, in the shadow table (measured: Sun
+    # angles 65.2 and 111.6 deg)
+    (SP.gaia_like_sunshield, 2)])
 def test_nulling_sun_angles_are_the_sign_changes_of_k(make, n_roots):
     sc = make()
     got = design.nulling_sun_angles(sc)

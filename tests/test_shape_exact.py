@@ -78,9 +78,17 @@ def test_a_nutation_across_a_breakpoint_is_fames_crossing_solution(y0):
 
 
 def test_what_the_shape_exact_motion_does_not_cover_is_refused_by_name():
-    sc = SP.gaia_like_sunshield()
+    """With shadows=False the Gaia-like shield's closed forms end at 48 deg: a nutation that
+    leaves them, or a start past them, is refused by name.  With the shadow table (the
+    default) the same nutation is solved, its turning point past 48 deg."""
+    from symtop_gen.models.shape import AxisymmetricSpacecraft
+    shaded = SP.gaia_like_sunshield()
+    sc = AxisymmetricSpacecraft(shaded.shape, shaded.I_xy, shaded.I_z, shadows=False)
     w = 2 * math.pi / SP.GAIA_SPIN_PERIOD
+    y0 = [0.0, SP.GAIA_SUN_ANGLE, 0.0, 0.0, 0.0, w]
     with pytest.raises(ValueError, match="leaves the shape's range"):
-        st.exact_motion(sc, [0.0, SP.GAIA_SUN_ANGLE, 0.0, 0.0, 0.0, w], Z, RADIATION_PRESSURE_1AU)
+        st.exact_motion(sc, y0, Z, RADIATION_PRESSURE_1AU)
     with pytest.raises(ValueError, match="outside the shape's range"):
         st.exact_motion(sc, [0.0, math.radians(60.0), 0.0, 0.0, 0.0, w], Z, RADIATION_PRESSURE_1AU)
+    ex = st.exact_motion(shaded, y0, Z, RADIATION_PRESSURE_1AU)
+    assert max(ex.turning_points) > math.acos(-sc.closed_form_range[1])

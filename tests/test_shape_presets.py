@@ -12,7 +12,7 @@ from symtop_gen.models.shape_config import load_spacecraft, spacecraft_from_tabl
 
 
 def test_presets_build_and_state_their_ranges():
-    deg = {k: math.degrees(f().sun_angle_range[1]) for k, f in SP.PRESETS.items()}
+    deg = {k: math.degrees(math.acos(-f().closed_form_range[1])) for k, f in SP.PRESETS.items()}
     assert deg["fame"] == pytest.approx(90.0) and deg["spherical_cap_shield"] == pytest.approx(90.0)
     assert 45.0 < deg["gaia_like_sunshield"] < 50.0         # covers Gaia's 45 deg Sun angle
     assert deg["spinner_with_flared_shield"] == pytest.approx(math.degrees(math.atan(1 / 1.5)))

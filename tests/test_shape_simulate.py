@@ -123,8 +123,13 @@ def test_an_ensemble_of_a_shape_is_its_single_runs():
 
 
 def test_a_shape_stops_where_it_would_shade_itself():
+    """With shadows=False the spinner stops where its closed forms end (the body shaded by the
+    shield beyond 33.7 deg), and a start past it is refused; with the shadow table (the
+    default) the same run goes on."""
     from symtop_gen.models import shape_presets as SP
-    sc = SP.spinner_with_flared_shield()          # the body shaded by the shield beyond 33.7 deg
+    from symtop_gen.models.shape import AxisymmetricSpacecraft
+    shaded = SP.spinner_with_flared_shield()
+    sc = AxisymmetricSpacecraft(shaded.shape, shaded.I_xy, shaded.I_z, shadows=False)
     lo_deg, hi_deg = np.degrees(sc.sun_angle_range)
     xi = math.radians(hi_deg) - 0.01          # just inside the range, tilting out of it
     y0 = [0.0, xi, 0.0, 0.0, 2e-4, 2 * math.pi / 600]
@@ -132,6 +137,8 @@ def test_a_shape_stops_where_it_would_shade_itself():
     assert r.status == 1 and r.stop_reason == "sun_angle_above_range"
     with pytest.raises(ValueError, match="outside the shape's range"):
         st.simulate(sc, [0.0, math.radians(hi_deg) + 0.05, 0.0, 0.0, 0.0, 0.01], DAY, Z, P)
+    on = st.simulate(shaded, y0, DAY, Z, P)
+    assert on.status == 0 and on.t_final == DAY, on.message
 
 
 @pytest.mark.parametrize("where, formulation", [("fixed", "euler"), ("fixed", "quaternion"),

@@ -71,15 +71,19 @@ def test_spacecraft_refuses_bad_moments_and_open_shapes():
         AxisymmetricSpacecraft(can(), I_xy=1.0, I_z=2.5)
     with pytest.raises(ValueError, match="shape must be a symtop_gen.Shape"):
         AxisymmetricSpacecraft("cone", I_xy=1.0, I_z=1.0)
-    # an open cylinder lets light in through both ends: no range of Sun angles is exact
-    with pytest.raises(ValueError, match="not modelled"):
-        AxisymmetricSpacecraft(Shape([Band((1.0, 0.5), (1.0, -0.5))]), I_xy=1.0, I_z=1.0)
+    # an open cylinder lets light in through both ends: no range of Sun angles is exact in
+    # closed form, so without the shadow table it is refused
+    with pytest.raises(ValueError, match="shadows=False that is not modelled"):
+        AxisymmetricSpacecraft(Shape([Band((1.0, 0.5), (1.0, -0.5))]), I_xy=1.0, I_z=1.0,
+                               shadows=False)
+    with pytest.raises(ValueError, match="shadows must be True or False"):
+        AxisymmetricSpacecraft(can(), I_xy=1.0, I_z=1.0, shadows="yes")
 
 
 def test_out_of_range_is_refused_never_extrapolated():
     with pytest.raises(ValueError, match=r"Sun angle from body \+z in \[0, 90\] deg"):
         FAME_BANDS.k(0.1, 1e-5)
-    with pytest.raises(ValueError, match="shadowed shapes are not modelled"):
+    with pytest.raises(ValueError, match="made with shadows=False"):
         st.torque(FAME_BANDS, 0.0, math.radians(100.0), 0.0, [0.0, 0.0, -1.0], 1e-5)
     with pytest.raises(ValueError, match="part must be 'total'"):
         st.torque(FAME_BANDS, 0.0, 0.5, 0.0, [0.0, 0.0, -1.0], 1e-5, part="cone")
@@ -110,8 +114,10 @@ def test_opening_sets_the_range():
     sc = AxisymmetricSpacecraft(sh, I_xy=100.0, I_z=120.0)
     (seg, n), = sh.openings
     assert np.ravel(sorted(seg)) == pytest.approx([1.0, -1.5, 2.0, 0.0])
-    assert sc.u_range[0] == -1.0 and sc.u_range[1] == pytest.approx(-abs(n[0]))
-    assert math.degrees(sc.sun_angle_range[1]) == pytest.approx(math.degrees(math.atan(1.0 / 1.5)))
+    assert sc.closed_form_range[0] == -1.0 and sc.closed_form_range[1] == pytest.approx(-abs(n[0]))
+    assert math.degrees(math.acos(-sc.closed_form_range[1])) == pytest.approx(
+        math.degrees(math.atan(1.0 / 1.5)))
+    assert sc.u_range == (-1.0, 1.0)              # the shadow table beyond
     assert [i for i, _ in sh.exposed] == [0, 1, 3]          # the cylinder is inside the hull
 
 
@@ -143,7 +149,7 @@ def test_potential_matches_st_fame_and_is_minus_integral_of_k():
     assert FAME_BANDS.potential(0.0, P) == 0.0
     can_sc = AxisymmetricSpacecraft(can(), I_xy=100.0, I_z=120.0)
     for sc in (FAME_BANDS, can_sc):
-        lo, hi = sc.u_range
+        lo, hi = sc.closed_form_range
         for u in np.linspace(lo + 0.01, hi - 0.01, 6):          # off the cusp at 0
             h = 1e-5
             dV = (sc.potential(u + h, 1e-5) - sc.potential(u - h, 1e-5)) / (2 * h)
@@ -199,7 +205,7 @@ def test_interface_for_propagators():
     sc = FAME_BANDS
     assert sc.inertia.tolist() == [st.FAME.I_xy, st.FAME.I_z]
     q = sc.k_params()
-    assert q.dtype == np.float64 and q[0] == 2 and tuple(q[1:3]) == sc.u_range
+    assert q.dtype == np.float64 and q[0] == 2 and tuple(q[1:3]) == sc.closed_form_range
     q[0] = 99                                  # a copy
     assert sc.k_params()[0] == 2
     assert k_of_u(-0.5, sc.k_params()) * 1e-5 == pytest.approx(sc.k(-0.5, 1e-5), rel=1e-15)
@@ -337,7 +343,7 @@ def test_drawing_direction_only_swaps_the_faces():
 def test_potential_reference_when_zero_is_outside_the_range():
     from symtop_gen.models.shape_presets import spinner_with_flared_shield
     sc = spinner_with_flared_shield()
-    lo, hi = sc.u_range
+    lo, hi = sc.closed_form_range
     assert hi < 0 and sc.potential(hi, 1e-5) == 0.0
     for u in np.linspace(lo + 0.01, hi - 0.01, 5):
         h = 1e-5
@@ -364,8 +370,8 @@ def test_the_packed_pieces_are_the_sum_of_the_face_closed_forms():
             Band((r1, zb), (r1, zb - 0.7), diffuse=0.3),
             Band((0.0, zb - 0.7), (r1, zb - 0.7), specular=0.2)]), 1.0, 1.0))
     for sc in shapes:
-        lo, hi = sc.u_range
-        us = np.concatenate([rng.uniform(lo, hi, 200), sc.breakpoints()])
+        lo, hi = sc.closed_form_range
+        us = np.concatenate([rng.uniform(lo, hi, 200), sc._closed_form_breakpoints()])
         scale = float(np.max(np.abs(sc.k(np.linspace(lo, hi, 201), 1.0))))
         q = sc.k_params()
         for u in us:
@@ -373,8 +379,8 @@ def test_the_packed_pieces_are_the_sum_of_the_face_closed_forms():
                          for i, s in sc.shape.exposed)
             assert abs(k_of_u(u, q) - direct) <= 1e-13 * scale
         blocks = sc.piece_blocks()
-        assert blocks[0][0] == lo and blocks[-1][1] == hi
-        for (a, b, poly, block) in blocks:
+        assert blocks[0][0] == sc.u_range[0] and blocks[-1][1] == sc.u_range[1]
+        for (a, b, poly, block) in blocks:       # the shadow table's pieces too
             for u in np.linspace(a, b, 7)[1:-1]:
                 k = k_piece_polynomial(u, block, 0) if poly else k_piece(u, block, 0)
                 assert abs(k - k_of_u(u, q)) <= 1e-14 * scale

@@ -40,6 +40,7 @@ import numba
 import numpy as np
 
 from symtop_gen.generated import band_torque as GB
+from symtop_gen.models import shadow_table as ST
 from symtop_gen.models.spacecraft import (_finite, as_float_array, check_fraction, check_positive,
                                           check_pressure, check_unit_vector)
 
@@ -320,6 +321,8 @@ def k_of_u_at(u, p, o):
         else:
             lo = mid + 1
     b = o + HEADER + PIECE_STRIDE * lo
+    if p[b + 5] < 0.0:                   # a piece of the shadow table (models.shadow_table)
+        return ST.table_value(u, p, o + int(p[b + 4]))
     k = p[b + 1] + p[b + 2] * u
     if p[b + 3] != 0.0:
         k += p[b + 3] * math.sqrt(max(0.0, 1.0 - u * u))
@@ -347,7 +350,11 @@ def k_piece_polynomial(u, p, o):
 def k_piece(u, p, o):
     """k(u) on one piece between breakpoints (piece_blocks, block at p[o]): a0 + a1 u + a2 q
     (the fully lit and cylinder faces' generated forms summed) plus the generated
-    face_k_partial of each face partly lit there (derive/band_torque.py)."""
+    face_k_partial of each face partly lit there (derive/band_torque.py); on a piece of the
+    shadow table (a negative count of partly lit faces) its Chebyshev series
+    (models.shadow_table.table_value)."""
+    if p[o + 5] < 0.0:                   # a piece of the shadow table (models.shadow_table)
+        return ST.table_value(u, p, o + PIECE_BLOCK_HEAD)
     k = p[o + 2] + p[o + 3] * u + p[o + 4] * math.sqrt(max(0.0, 1.0 - u * u))
     off = o + PIECE_BLOCK_HEAD
     for i in range(int(p[o + 5])):
@@ -355,7 +362,7 @@ def k_piece(u, p, o):
     return k
 
 
-def pack_pieces(u_range, cuts, faces):
+def pack_pieces(u_range, cuts, faces, table=()):
     """The packed array q read by :func:`k_of_u` for the exposed faces' coefficient vectors
     ``faces`` (generated band_face_coefficients) on ``u_range``, split at the sorted ``cuts``
     (the breakpoints with the range's ends).  Each face's regime on a piece is the generated
@@ -363,11 +370,22 @@ def pack_pieces(u_range, cuts, faces):
     only where |u| = u_b or, for an annulus, where u = 0).  Layout: HEADER floats (number of
     exposed faces, u_lo, u_hi, number of pieces), then per piece PIECE_STRIDE floats (upper
     end, a0, a1, a2, index in q of its first partly lit face's vector, their number), then
-    those vectors, FACE_STRIDE floats each."""
-    cuts = [float(c) for c in cuts]
+    those vectors, FACE_STRIDE floats each.  ``table``: pieces (a, b, Chebyshev coefficients) of
+    the shadow table outside u_range (models.shadow_table), packed in order with a count of
+    partly lit faces of -1 and the index of their block (a, b, n, c_0..c_{n-1})."""
+    cuts = [float(c) for c in cuts] if cuts is not None else []
+    spans = [(x0, x1, None) for x0, x1 in zip(cuts[:-1], cuts[1:])]
+    spans += [(a, b, c) for a, b, c in table]
+    spans.sort(key=lambda sp: sp[0])
     pieces, blocks = [], []
-    at = HEADER + PIECE_STRIDE * (len(cuts) - 1)
-    for x0, x1 in zip(cuts[:-1], cuts[1:]):
+    at = HEADER + PIECE_STRIDE * len(spans)
+    for x0, x1, cheb in spans:
+        if cheb is not None:             # a table piece: (a, b, n, c_0..c_{n-1})
+            blk = np.concatenate([[x0, x1, float(len(cheb))], cheb])
+            pieces.append([x1, 0.0, 0.0, 0.0, float(at), -1.0])
+            blocks.append(blk)
+            at += blk.shape[0]
+            continue
         mid = 0.5 * (x0 + x1)
         a = [0.0, 0.0, 0.0]
         part = []
@@ -385,7 +403,9 @@ def pack_pieces(u_range, cuts, faces):
         pieces.append([x1, *a, float(at if part else 0), float(len(part))])
         blocks += part
         at += FACE_STRIDE * len(part)
-    head = [float(len(faces)), float(u_range[0]), float(u_range[1]), float(len(pieces))]
+    lo = min([u_range[0]] + [a for a, _, _ in table]) if u_range else table[0][0]
+    hi = max([u_range[1]] + [b for _, b, _ in table]) if u_range else table[-1][1]
+    head = [float(len(faces)), float(lo), float(hi), float(len(pieces))]
     return np.concatenate([np.array(head), np.array(pieces, dtype=np.float64).ravel(),
                            *[np.asarray(c, dtype=np.float64) for c in blocks]])
 
@@ -403,35 +423,52 @@ _GL_T, _GL_W = np.polynomial.legendre.leggauss(40)
 class AxisymmetricSpacecraft:
     """A rigid symmetric top whose outside is an axisymmetric :class:`Shape`.  SI units.
 
-    I_xy  transverse principal moment, kg m^2, > 0
-    I_z   axial principal moment, kg m^2, in (0, 2 I_xy] (triangle inequality)
+    I_xy     transverse principal moment, kg m^2, > 0
+    I_z      axial principal moment, kg m^2, in (0, 2 I_xy] (triangle inequality)
+    shadows  True (the default): where part of the shape shades another (u outside the
+             shape's closed-form range, Shape.u_range), k(u) is the shadow table of
+             models.shadow_table (built at the first call that needs it, a few seconds, then
+             kept on disk), so the torque is modelled at every Sun angle, u_range = [-1, 1].
+             False: only the closed-form range, and u outside it is refused (the faster build,
+             and the range the closed forms alone are exact on).
 
-    The torque is K = P k(u) (z_hat x p_hat_body), exact on ``u_range`` (module docstring).
+    The torque is K = P k(u) (z_hat x p_hat_body) (module docstring): the closed forms on
+    ``closed_form_range``, the shadow table outside it.
     Interface for propagators: ``inertia``, ``k_params()`` (the packed float64 array) and the
     njit kernel ``k_of_u(u, q)`` of this module, ``u_range``.
 
-    Raises ValueError for bad moments, a shape that is not a Shape, or a shape that lets
-    sunlight into its own hull at every Sun direction (its shadows are not modelled)."""
+    Raises ValueError for bad moments, a shape that is not a Shape, or, with shadows=False, a
+    shape that lets sunlight into its own hull at every Sun direction."""
 
     is_axisymmetric_shape = True
 
-    def __init__(self, shape, I_xy, I_z):
+    def __init__(self, shape, I_xy, I_z, shadows=True):
         if isinstance(shape, (list, tuple)):
             shape = Shape(shape)
         if not isinstance(shape, Shape):
             raise ValueError(f"shape must be a symtop_gen.Shape, got {type(shape).__name__}")
+        if shadows not in (True, False):
+            raise ValueError(f"shadows must be True or False, got {shadows!r}")
         self.shape = shape
         self.I_xy = check_positive("I_xy", I_xy)
         self.I_z = check_positive("I_z", I_z)
         if self.I_z > 2 * self.I_xy:
             raise ValueError(f"I_z must be <= 2 I_xy = {2 * self.I_xy} (triangle inequality of a "
                              f"rigid body's moments), got {self.I_z}")
-        if shape.u_range is None:
+        if shape.u_range is None and not shadows:
             raise ValueError("shape: sunlight enters its convex hull through an opening at "
                              "every Sun direction, so part of it shades another part at every "
-                             "Sun angle; shadowed shapes are not modelled (close the hull, e.g. "
-                             "with an end disk, or see the module docstring)")
-        self.u_range = tuple(float(v) for v in shape.u_range)
+                             "Sun angle; with shadows=False that is not modelled (use "
+                             "shadows=True, the shadow table, or close the hull)")
+        self.shadows = bool(shadows)
+        self.closed_form_range = (None if shape.u_range is None
+                                  else tuple(float(v) for v in shape.u_range))
+        lo, hi = self.closed_form_range or (1.0, 1.0)
+        self._table_ranges = ([r for r in ((-1.0, lo), (hi, 1.0)) if r[1] > r[0]]
+                              if shadows else [])
+        if shape.u_range is None:
+            self._table_ranges = [(-1.0, 1.0)]
+        self.u_range = (-1.0, 1.0) if self._table_ranges else self.closed_form_range
         faces = []
         for i, sigma in shape.exposed:
             b = shape.bands[i]
@@ -439,8 +476,47 @@ class AxisymmetricSpacecraft:
             GB.band_face_coefficients(b.segment, b.face(sigma), c)
             faces.append(c)
         self._faces = faces
-        self._q = pack_pieces(self.u_range, self.breakpoints(), faces)
-        self._q.setflags(write=False)
+        self._q_closed = None
+        if self.closed_form_range:
+            self._q_closed = pack_pieces(self.closed_form_range, self._closed_form_breakpoints(),
+                                         faces)
+            self._q_closed.setflags(write=False)
+        self._packed = None if self._table_ranges else self._q_closed
+        self._table = None
+
+    @property
+    def _q(self):
+        """The packed shape (pack_pieces) on all of u_range: the shadow table is built or
+        loaded at the first use."""
+        if self._packed is None:
+            cuts = self._closed_form_breakpoints() if self.closed_form_range else None
+            q = pack_pieces(self.closed_form_range, cuts, self._faces,
+                            self.shadow_table()["pieces"])
+            q.setflags(write=False)
+            self._packed = q
+        return self._packed
+
+    def _q_for(self, lo, hi):
+        """The packed shape for u in [lo, hi]: the closed forms alone when they cover it (no
+        table is built for a call that stays in the closed-form range)."""
+        c = self.closed_form_range
+        if c is not None and c[0] <= lo and hi <= c[1]:
+            return self._q_closed
+        return self._q
+
+    def shadow_table(self):
+        """The shadow table outside closed_form_range (models.shadow_table.table_for), a dict:
+        ``pieces`` [(a, b, Chebyshev coefficients)], ``points`` the singular points found,
+        ``kmax`` max |k| (m^3), ``checks`` [(a, b, miss)] each piece's largest difference from
+        the direct integral at its check points, relative to kmax, and ``accuracy`` the
+        largest of them.  None when the closed forms cover [-1, 1] or shadows=False."""
+        if not self._table_ranges:
+            return None
+        if self._table is None:
+            pieces, points, kmax, checks = ST.table_for(self.shape, self._table_ranges)
+            self._table = {"pieces": pieces, "points": points, "kmax": kmax, "checks": checks,
+                           "accuracy": max((c[2] for c in checks), default=0.0)}
+        return self._table
 
     # -------------------------------------------------------------------------- interface
     @property
@@ -462,8 +538,9 @@ class AxisymmetricSpacecraft:
         polynomial, block) with block the float64 array read by :func:`k_piece` (or, when
         polynomial is True -- no cylinder and no partly lit face there -- by
         :func:`k_piece_polynomial`): (u_lo, u_hi, a0, a1, a2, number of partly lit faces, their
-        coefficient vectors), the same numbers as k_params() (pack_pieces).  A right-hand side
-        that runs on one piece and restarts at its ends reads k without a search or a branch."""
+        coefficient vectors; or, on a piece of the shadow table, -1 and its Chebyshev block),
+        the same numbers as k_params() (pack_pieces).  A right-hand side that runs on one piece
+        and restarts at its ends reads k without a search."""
         q = self._q
         n = int(q[3])
         out = []
@@ -472,7 +549,11 @@ class AxisymmetricSpacecraft:
             b = HEADER + PIECE_STRIDE * j
             hi, a0, a1, a2, off, m = q[b:b + PIECE_STRIDE]
             m = int(m)
-            faces = q[int(off):int(off) + FACE_STRIDE * m] if m else np.empty(0)
+            if m < 0:                    # a shadow-table piece: its (a, b, n, c...) block
+                n_c = int(q[int(off) + 2])
+                faces = q[int(off):int(off) + ST.BLOCK_HEAD + n_c]
+            else:
+                faces = q[int(off):int(off) + FACE_STRIDE * m] if m else np.empty(0)
             block = np.concatenate([[lo, hi, a0, a1, a2, float(m)], faces])
             out.append((float(lo), float(hi), bool(m == 0 and a2 == 0.0), block))
             lo = hi
@@ -495,7 +576,8 @@ class AxisymmetricSpacecraft:
             raise ValueError(
                 f"{name} = z_hat . p_hat_body must be in [{lo:.12g}, {hi:.12g}] (Sun angle from "
                 f"body +z in [{xi[0]:.6g}, {xi[1]:.6g}] deg), where no part of the shape shades "
-                f"another; got {float(u[bad].ravel()[0])!r} (shadowed shapes are not modelled)")
+                f"another; got {float(u[bad].ravel()[0])!r} (this spacecraft was made with "
+                "shadows=False; shadows=True models the shadowed Sun angles)")
         return u
 
     def k(self, u, P):
@@ -506,14 +588,25 @@ class AxisymmetricSpacecraft:
         u = self._check_u(u)
         flat = np.ascontiguousarray(u, dtype=np.float64).ravel()
         out = np.empty_like(flat)
-        _k_many(flat, self._q, P, out)
+        if flat.size:
+            _k_many(flat, self._q_for(float(flat.min()), float(flat.max())), P, out)
         return out.reshape(u.shape) if u.ndim else float(out[0])
 
     def breakpoints(self):
-        """Sorted u in u_range where k(u) is not smooth, with the range's ends: each exposed
-        band's regime breakpoints +-|dz|/L (k is C^1 there, derive/band_torque.py; 0 for an
-        annulus, a cusp) and the ends of u_range."""
-        lo, hi = self.u_range
+        """Sorted u in u_range where k(u) is not smooth, with the range's ends: on the closed-form
+        range each exposed band's regime breakpoints +-|dz|/L (k is C^1 there,
+        derive/band_torque.py; 0 for an annulus, a cusp) and its ends; outside it the ends of
+        the shadow table's pieces (its singular points, models.shadow_table)."""
+        pts = set()
+        if self.closed_form_range:
+            pts |= {float(v) for v in self._closed_form_breakpoints()}
+        if self._table_ranges:
+            for a, b, _ in self.shadow_table()["pieces"]:
+                pts |= {float(a), float(b)}
+        return np.array(sorted(pts))
+
+    def _closed_form_breakpoints(self):
+        lo, hi = self.closed_form_range
         pts = {lo, hi}
         for i, _ in self.shape.exposed:
             b = self.shape.bands[i]
@@ -528,27 +621,29 @@ class AxisymmetricSpacecraft:
     def potential(self, u, P):
         """V(u) = -P int_{u_ref}^{u} k(v) dv, J (array in, array out), the potential of
         K = -V'(u) (z_hat x p_hat) with p_hat fixed (energy T + V conserved).  The constant:
-        V(u_ref) = 0 at u_ref = the point of u_range nearest to 0 (u_ref = 0 when 0 is in the
-        range; st.FAME's potential differs from this one by a constant: it is 0 where its fully
+        V(u_ref) = 0 at u_ref = the point of closed_form_range nearest to 0 (u_ref = 0 when 0 is
+        in the range, or when there is no closed-form range; st.FAME's potential differs from this one by a constant: it is 0 where its fully
         lit polynomial is).  Quadrature: 40-point Gauss-Legendre on each smooth
         piece between breakpoints in t, u = a + (b - a)(1 - cos t)/2, which makes the
         (|u| - u_b)^(3/2) terms at the breakpoints smooth."""
         P = check_pressure(P)
         u = self._check_u(u)
-        lo, hi = self.u_range
+        lo, hi = self.closed_form_range or self.u_range
         ref = min(max(0.0, lo), hi)
-        bps = self.breakpoints()
         flat = np.atleast_1d(u).astype(np.float64).ravel()
-        out = np.array([-P * self._integral(ref, float(v), bps) for v in flat])
+        out = np.array([-P * self._integral(ref, float(v)) for v in flat])
         return out.reshape(u.shape) if u.ndim else float(out[0])
 
-    def _integral(self, a, b, bps):
+    def _integral(self, a, b):
         """int_a^b k(v) dv (unit pressure), split at the breakpoints."""
         if a == b:
             return 0.0
         sgn = 1.0
         if b < a:
             a, b, sgn = b, a, -1.0
+        q = self._q_for(a, b)
+        bps = (self._closed_form_breakpoints() if q is self._q_closed and q is not None
+               else self.breakpoints())
         cuts = [a] + [float(x) for x in bps if a < x < b] + [b]
         tot = 0.0
         t = (np.pi / 2) * (_GL_T + 1.0)
@@ -557,7 +652,7 @@ class AxisymmetricSpacecraft:
             uu = x0 + (x1 - x0) * (1.0 - np.cos(t)) / 2
             jac = (x1 - x0) * np.sin(t) / 2
             kk = np.empty_like(uu)
-            _k_many(np.clip(uu, x0, x1), self._q, 1.0, kk)
+            _k_many(np.clip(uu, x0, x1), q, 1.0, kk)
             tot += float(np.sum(w * jac * kk))
         return sgn * tot
 
@@ -604,22 +699,27 @@ class AxisymmetricSpacecraft:
         u = float(min(1.0, max(-1.0, pb[2])))
         self._check_u(u, "u (from phi, theta, psi and p_hat)")
         out = np.empty(3)
-        GB.torque_from_k(pb, float(k_of_u(u, self._q)), P, out)
+        GB.torque_from_k(pb, float(k_of_u(u, self._q_for(u, u))), P, out)
         return out
 
     def __repr__(self):
-        return (f"AxisymmetricSpacecraft({self.shape!r}, I_xy={self.I_xy}, I_z={self.I_z})")
+        extra = "" if self.shadows else ", shadows=False"
+        return (f"AxisymmetricSpacecraft({self.shape!r}, I_xy={self.I_xy}, I_z={self.I_z}"
+                f"{extra})")
 
 
-def from_spacecraft(sc):
+def from_spacecraft(sc, shadows=False):
     """The memo's spacecraft (st.Spacecraft: flat top + cone-frustum shield) as bands: the top
     (0, h)-(a, h) with albedo_top/diffuse_top, the shield (a, h)-(b, h - (b - a) cot(alpha))
     with albedo_cone/diffuse_cone (memo section 3, Figure 2), the same moments.  The back faces
-    carry the front optics; they are in the dark on the whole range, u in [-1, 0]."""
+    carry the front optics; they are in the dark on the whole range, u in [-1, 0].
+    shadows=False (the default) keeps st.Spacecraft's range: past 90 deg the memo's unmodelled
+    body would be lit, so the shield's underside alone is not the spacecraft there;
+    shadows=True tabulates the two bands' own shadows anyway."""
     zb = sc.h - (sc.b - sc.a) * math.cos(sc.alpha) / math.sin(sc.alpha)
     shape = Shape([Band((0.0, sc.h), (sc.a, sc.h), specular=sc.albedo_top, diffuse=sc.diffuse_top),
                    Band((sc.a, sc.h), (sc.b, zb), specular=sc.albedo_cone, diffuse=sc.diffuse_cone)])
-    return AxisymmetricSpacecraft(shape, I_xy=sc.I_xy, I_z=sc.I_z)
+    return AxisymmetricSpacecraft(shape, I_xy=sc.I_xy, I_z=sc.I_z, shadows=shadows)
 
 
 def profile_bands(r, z=None, z_range=None, n=None, tolerance=None, **optics):

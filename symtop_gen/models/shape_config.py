@@ -25,7 +25,7 @@ from pathlib import Path
 
 from symtop_gen.models.shape import AxisymmetricSpacecraft, Band, Optics, Shape
 
-SHAPE_KEYS = ("I_xy", "I_z", "band", "preset")
+SHAPE_KEYS = ("I_xy", "I_z", "band", "preset", "shadows")
 BAND_KEYS = ("p0", "p1", "specular", "diffuse", "emissivity", "back")
 OPTICS_KEYS = ("specular", "diffuse", "emissivity")
 
@@ -83,9 +83,10 @@ def spacecraft_from_table(t, where="shape"):
         if name not in PRESETS:
             raise ValueError(f"{where}.preset must be one of {sorted(PRESETS)}, got {name!r}")
         sc = PRESETS[name]()
-        if "I_xy" in t or "I_z" in t:
+        if "I_xy" in t or "I_z" in t or "shadows" in t:
             sc = AxisymmetricSpacecraft(sc.shape, I_xy=_number(f"{where}.I_xy", t.get("I_xy", sc.I_xy)),
-                                        I_z=_number(f"{where}.I_z", t.get("I_z", sc.I_z)))
+                                        I_z=_number(f"{where}.I_z", t.get("I_z", sc.I_z)),
+                                        shadows=_shadows(t, where, sc.shadows))
         return sc
     for k in ("I_xy", "I_z"):
         if k not in t:
@@ -95,7 +96,16 @@ def spacecraft_from_table(t, where="shape"):
         raise ValueError(f"{where}: give at least one [[{where}.band]] table (or a preset)")
     shape = Shape([band_from_table(b, f"{where}.band[{i}]") for i, b in enumerate(bands)])
     return AxisymmetricSpacecraft(shape, I_xy=_number(f"{where}.I_xy", t["I_xy"]),
-                                  I_z=_number(f"{where}.I_z", t["I_z"]))
+                                  I_z=_number(f"{where}.I_z", t["I_z"]),
+                                  shadows=_shadows(t, where, True))
+
+
+def _shadows(t, where, default):
+    """The ``shadows`` key: true (the shadow table outside the closed-form range) or false."""
+    v = t.get("shadows", default)
+    if not isinstance(v, bool):
+        raise ValueError(f"{where}.shadows must be true or false, got {v!r}")
+    return v
 
 
 def load_spacecraft(path):

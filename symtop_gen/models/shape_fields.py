@@ -120,7 +120,7 @@ def absorbing(sc):
     """The spacecraft ``sc`` with every face of its shape absorbing (no specular or diffuse
     part, no thermal re-emission): what an absorbed field (albedo_override = 0) sees."""
     shape = Shape([Band(b.p0, b.p1) for b in sc.shape.bands])
-    return AxisymmetricSpacecraft(shape, I_xy=sc.I_xy, I_z=sc.I_z)
+    return AxisymmetricSpacecraft(shape, I_xy=sc.I_xy, I_z=sc.I_z, shadows=sc.shadows)
 
 
 def pack_params(sc, fields, cubic, s_lo, s_hi):
@@ -164,7 +164,7 @@ def system(sc, env, y0, formulation, options):
         lo, hi = np.degrees(sc.sun_angle_range)
         raise ValueError(f"y0: some field's Sun angle at t0 is outside the shape's range "
                          f"[{lo:.6g}, {hi:.6g}] deg, where part of it would shade another "
-                         "(shadowed shapes are not modelled)")
+                         "(the spacecraft was made with shadows=False)")
     lo_t, hi_t = grid_span(fields)
     nodes = np.unique(np.concatenate([s.t0 + s.dt * np.arange(s.n) for s in fields]))
 

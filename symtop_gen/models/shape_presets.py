@@ -3,7 +3,8 @@
 Every function returns a :class:`~symtop_gen.models.shape.AxisymmetricSpacecraft`.  A number
 that is published is said so with its source; every other number is *assumed* (chosen to give
 a plausible spacecraft), and the docstring says which.  The radiation-pressure model is the
-bands' (derive/band_torque.py); each preset is exact on its ``u_range``.
+bands' (derive/band_torque.py): the closed forms on each preset's ``closed_form_range``, its
+shadow table (models.shadow_table) outside it where the preset models shadows.
 """
 import math
 
@@ -33,7 +34,8 @@ def gaia_like_sunshield():
     the centre of mass, a closed cylindrical body of radius 1.75 m and 3.0 m height behind it,
     the Sun-side optics (solar cells and blankets: specular 0.1, diffuse 0.2), the body's
     (specular 0.05, diffuse 0.3), and the moments I_xy = 2200, I_z = 3000 kg m^2.
-    Exact for Sun angles up to the hull opening's edge, about 48 deg."""
+    Closed forms for Sun angles up to the hull opening's edge, about 48 deg; the shadow
+    table (models.shadow_table) beyond."""
     h, R, rb, zb = 0.4, 5.1, 1.75, 0.4 - 3.0
     shape = Shape([Band((0.0, h), (R, h), specular=0.1, diffuse=0.2),
                    Band((rb, h), (rb, zb), specular=0.05, diffuse=0.3),
@@ -48,8 +50,8 @@ def spinner_with_flared_shield():
     shield flaring from it to radius 2.0 m at z = 0 (specular 0.3), a closed body of radius
     1.0 m hanging from the shield's underside to z = -1.5 m (diffuse 0.3), I_xy = 300,
     I_z = 380 kg m^2.  At Sun angles above about 33.7 deg sunlight reaches the body under the
-    shield's rim (the hull's conical opening is lit): part of the spacecraft shades another,
-    which is not modelled, so the torque is refused there."""
+    shield's rim (the hull's conical opening is lit) and part of the spacecraft shades
+    another: there k(u) is the shadow table (models.shadow_table), so every Sun angle runs."""
     z_at_body = 0.5 - 0.5 * (1.0 - 0.8) / (2.0 - 0.8)        # the shield's height at r = 1 m
     shape = Shape([Band((0.0, 0.5), (0.8, 0.5), specular=0.1),
                    Band((0.8, 0.5), (2.0, 0.0), specular=0.3),
@@ -63,9 +65,12 @@ def spherical_cap_shield(n_bands=24):
     centre of mass, rim radius 1.5 m), approximated by n_bands chords of the profile
     (``profile_bands``; the largest distance between profile and chords is returned by
     ``spherical_cap_deviation``).  All numbers are *assumed*: specular 0.2, diffuse 0.1,
-    I_xy = 150, I_z = 200 kg m^2.  Exact (for the chords) for Sun angles in [0, 90] deg."""
+    I_xy = 150, I_z = 200 kg m^2.  Exact (for the chords) for Sun angles in [0, 90] deg; made
+    with shadows=False, as st.FAME: past 90 deg the sunshade's underside, where the
+    spacecraft's unmodelled body hangs, would be lit (and a shadow table of 24 bands would take
+    minutes to build: its cost grows as the cube of the number of bands)."""
     bands, _ = _cap_bands(n_bands)
-    return AxisymmetricSpacecraft(Shape(bands), I_xy=150.0, I_z=200.0)
+    return AxisymmetricSpacecraft(Shape(bands), I_xy=150.0, I_z=200.0, shadows=False)
 
 
 def spherical_cap_deviation(n_bands=24):

@@ -285,7 +285,7 @@ def _check_start(sc, u, name="y0 / p_hat"):
         xi = np.degrees(sc.sun_angle_range)
         raise ValueError(f"{name}: the Sun angle {math.degrees(math.acos(-u)):.6g} deg is "
                          f"outside the shape's range [{xi[0]:.6g}, {xi[1]:.6g}] deg, where part "
-                         "of it would shade another (shadowed shapes are not modelled)")
+                         "of it would shade another (the spacecraft was made with shadows=False)")
 
 
 def _drift(sc, p_hat, P):

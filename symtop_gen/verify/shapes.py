@@ -241,11 +241,13 @@ def shape_checks(sc, n=16, seed=31, run_days=0.25):
     if not isinstance(sc, AxisymmetricSpacecraft):
         raise ValueError(f"sc must be a symtop_gen.AxisymmetricSpacecraft, got {type(sc).__name__}")
     rng = np.random.default_rng(seed)
-    lo, hi = sc.u_range
+    rows = _table_rows(sc, n, rng)
+    if sc.closed_form_range is None:          # no closed-form range: the table alone
+        return rows + _energy_rows(sc, sc.u_range, run_days)
+    lo, hi = sc.closed_form_range
     us = rng.uniform(max(lo, -0.999), min(hi, 0.999), n)
     scale = float(np.max(np.abs(sc.k(np.linspace(lo, hi, 401), 1.0))))
     scale = scale if scale > 0 else 1.0
-    rows = []
     worst = axial = 0.0
     for u in us:
         K = np.zeros(3)
@@ -280,13 +282,49 @@ def shape_checks(sc, n=16, seed=31, run_days=0.25):
     rows.append(("st.torque: sine of the angle between K and z_hat x p_body", ang, 1e-14,
                  ang <= 1e-14))
     jump = 0.0
-    for b in sc.breakpoints()[1:-1]:
+    bps = sc._closed_form_breakpoints()
+    for b in bps[1:-1]:
         d = 1e-12
         jump = max(jump, abs(sc.k(min(b + d, hi), 1.0) - sc.k(max(b - d, lo), 1.0)) / scale)
-    nb = len(sc.breakpoints()) - 2
+    nb = len(bps) - 2
     rows.append((f"k continuous at the {nb} interior breakpoint(s): max |k(b+d) - k(b-d)| / "
                  "max|k|, d = 1e-12", jump, 1e-9, jump <= 1e-9))
+    return rows + _energy_rows(sc, (lo, hi), run_days)
+
+
+def _table_rows(sc, n, rng):
+    """The shadow table's checks (none without one): against the direct integral of
+    models.shadow at n random u of its pieces and 1e-9 of a piece's width from each end, and
+    continuity at the pieces' ends; both relative to max|k|."""
+    from symtop_gen.models import shadow as SH
+    tab = sc.shadow_table()
+    if tab is None:
+        return []
+    pieces = tab["pieces"]
+    us = [a + (b - a) * x for a, b, _ in pieces for x in (1e-9, 1 - 1e-9)]
+    us += list(rng.uniform(-1.0, 1.0, n))
+    lo, hi = sc.closed_form_range or (2.0, 2.0)
+    us = np.array([u for u in us if not lo <= u <= hi])
+    us = np.clip(us, -1.0 + 1e-12, 1.0 - 1e-12)
+    err = float(np.max(np.abs(sc.k(us, 1.0) - SH.k_direct(sc.shape, us)))) / tab["kmax"]
+    jump = 0.0
+    for (_, b0, c0), (a1, _, c1) in zip(pieces[:-1], pieces[1:]):
+        if b0 == a1:
+            jump = max(jump, abs(np.polynomial.chebyshev.chebval(1.0, c0)
+                                 - np.polynomial.chebyshev.chebval(-1.0, c1)))
+    jump /= tab["kmax"]
+    return [(f"shadow table ({len(pieces)} Chebyshev pieces) vs the direct integral with ray "
+             f"tests, {us.size} u (random, and next to each singular point), max |diff| / "
+             "max|k|", err, 1e-9, err <= 1e-9),
+            ("shadow table continuous at its pieces' ends: max |jump| / max|k|", jump, 1e-10,
+             jump <= 1e-10)]
+
+
+def _energy_rows(sc, span, run_days):
+    import symtop_gen as st
     from symtop_gen.generated import invariants as GI
+    from symtop_gen.generated.constants import RADIATION_PRESSURE_1AU
+    lo, hi = span
     u_mid = 0.5 * (max(lo, -0.99) + min(hi, 0.99))
     y0 = [0.0, math.acos(-u_mid), 0.0, 0.0, 0.0, 2 * math.pi / 3600.0]
     p_hat = np.array([0.0, 0.0, -1.0])
@@ -306,7 +344,8 @@ def shape_checks(sc, n=16, seed=31, run_days=0.25):
         E, V = [], []
         for y in r.y.T:
             GI.invariants(np.ascontiguousarray(y), sc.inertia, inv)
-            v = sc.potential(min(max(st.body_direction(y[0], y[1], y[2], p_hat)[2], lo), hi), P)
+            v = sc.potential(min(max(st.body_direction(y[0], y[1], y[2], p_hat)[2],
+                                     sc.u_range[0]), sc.u_range[1]), P)
             E.append(inv[1] + v)
             V.append(v)
         swing = max(V) - min(V)
@@ -320,11 +359,17 @@ def shape_checks(sc, n=16, seed=31, run_days=0.25):
 
 def shape_checks_markdown(sc, rows, source=""):
     """The report of shape_checks as Markdown lines."""
+    c = sc.closed_form_range
+    where = ("no closed-form range" if c is None else
+             f"closed forms on u in [{c[0]:.12g}, {c[1]:.12g}] (Sun angle "
+             f"{math.degrees(math.acos(-c[0])):.6g}-{math.degrees(math.acos(-c[1])):.6g} deg)")
+    tab = sc.shadow_table()
+    if tab is not None:
+        where += (f", the shadow table ({len(tab['pieces'])} pieces, {len(tab['points'])} "
+                  "singular points) elsewhere")
     L = [f"# Checks of the shape {source}".rstrip(), "",
-         f"{len(sc.shape)} band(s), {len(sc.shape.exposed)} exposed face(s), u_range "
-         f"[{sc.u_range[0]:.12g}, {sc.u_range[1]:.12g}] (Sun angle "
-         f"{math.degrees(sc.sun_angle_range[0]):.6g}-{math.degrees(sc.sun_angle_range[1]):.6g} "
-         "deg).", "", "| check | measured | tolerance | |", "|---|---:|---:|---|"]
+         f"{len(sc.shape)} band(s), {len(sc.shape.exposed)} exposed face(s), {where}.", "",
+         "| check | measured | tolerance | |", "|---|---:|---:|---|"]
     for name, v, tol, ok in rows:
         L.append(f"| {name} | {v:.2e} | {tol:.0e} | {'ok' if ok else 'FAILED'} |")
     L += ["", "all checks pass" if all(r[3] for r in rows) else "SOME CHECKS FAILED", ""]

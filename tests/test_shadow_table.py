@@ -1,0 +1,150 @@
+"""The shadow table (symtop_gen.models.shadow_table): k(u) of a shape past its closed-form range
+as Chebyshev series between singular points, against the direct integral of
+symtop_gen.models.shadow at random u and next to every singular point; continuity at the
+points; the disk cache; and shadowed runs through every door (energy held, the exact motion)."""
+import math
+
+import numpy as np
+import pytest
+
+import symtop_gen as st
+from symtop_gen.models import shadow as SH
+from symtop_gen.models import shadow_table as T
+from symtop_gen.models.shape import AxisymmetricSpacecraft, Band, Shape, k_of_u
+from symtop_gen.models.shape_presets import gaia_like_sunshield, spinner_with_flared_shield
+
+SPINNER = spinner_with_flared_shield()
+GAIA = gaia_like_sunshield()
+P = 4.514e-6
+
+
+def _near_grazing(sc, u, width):
+    """Is u within width of a regime point where a band's own rays graze it (+-|dz|/L)?"""
+    return any(abs(u - v) < width for v in T.regime_points(sc.shape) if v != 0.0)
+
+
+@pytest.mark.parametrize("sc", [SPINNER, GAIA], ids=["spinner", "gaia"])
+def test_the_table_meets_the_direct_integral(sc):
+    """At 4 random u in every piece and at 1e-9 and 1e-6 of its width from each end: within
+    2e-12 of max|k| everywhere but next to a grazing point, u = 0 and the axis (measured: 1.3e-12
+    at the spinner's u = 0.6986, inside a piece, so a weak singular point is missed there),
+    within 1e-9 there (measured: median
+    1e-14; spinner 9e-11 at 7.5e-7 below u = 5/13, where the shield's own rays graze it and
+    the structure changes many times within 3e-5; gaia 1.5e-11 at 3e-10 from the axis, the
+    direct integral's own error there)."""
+    tab = sc.shadow_table()
+    rng = np.random.default_rng(7)
+    us = []
+    for a, b, _ in tab["pieces"]:
+        w = b - a
+        us += list(a + w * rng.random(4))
+        us += [a + 1e-9 * w, a + 1e-6 * w, b - 1e-6 * w, b - 1e-9 * w]
+    us = np.clip(np.array(us), -1.0 + 1e-12, 1.0 - 1e-12)
+    kd = SH.k_direct(sc.shape, us)
+    kt = sc.k(us, 1.0)
+    err = np.abs(kt - kd) / tab["kmax"]
+    # next to u = 0 the annuli's rays run along them, and next to the axis q -> 0: there the
+    # direct integral's own error is ~1e-12 of max|k|
+    away = np.array([not _near_grazing(sc, u, 1e-4) and 1e-6 < abs(u) < 1 - 1e-8 for u in us])
+    assert np.max(err[away]) <= 2e-12, (us[away][np.argmax(err[away])], np.max(err[away]))
+    assert np.max(err) <= 1e-9, (us[np.argmax(err)], np.max(err))
+    assert tab["accuracy"] <= 1e-9
+
+
+@pytest.mark.parametrize("sc", [SPINNER, GAIA], ids=["spinner", "gaia"])
+def test_k_is_continuous_at_every_singular_point(sc):
+    """k(u) is continuous (the lit area changes by nothing at a structure change): the series
+    on either side of each piece end agree there to 1e-11 of max|k|, and the table meets the
+    closed forms at the ends of the closed-form range."""
+    tab = sc.shadow_table()
+    pieces = tab["pieces"]
+    for (a0, b0, c0), (a1, b1, c1) in zip(pieces[:-1], pieces[1:]):
+        if b0 != a1:
+            continue
+        left = np.polynomial.chebyshev.chebval(1.0, c0)
+        right = np.polynomial.chebyshev.chebval(-1.0, c1)
+        assert abs(left - right) <= 1e-11 * tab["kmax"], (b0, left, right)
+    lo, hi = sc.closed_form_range
+    q = sc.k_params()
+    for end, inside in ((lo, lo + 1e-13), (hi, hi - 1e-13)):
+        if -1.0 < end < 1.0:
+            series = [np.polynomial.chebyshev.chebval(1.0 if b == end else -1.0, c)
+                      for a, b, c in pieces if end in (a, b)]
+            assert series and abs(series[0] - k_of_u(inside, q)) <= 1e-11 * tab["kmax"]
+
+
+def test_the_table_finds_the_spinner_singular_points():
+    """The spinner's singular points: the regime points of its shield (+-5/13) and annuli (0),
+    the closed-form range's end and its mirror (+-0.83205, where the shadow of the shield's rim
+    first reaches the body's bottom rim), and the structure changes between: each at most
+    1e-12 from the direct computation that found it."""
+    pts = SPINNER.shadow_table()["points"]
+    assert pts[0] == SPINNER.closed_form_range[1] and pts[-1] == 1.0
+    for v in (-5 / 13, 0.0, 5 / 13, -SPINNER.closed_form_range[1]):
+        assert np.min(np.abs(pts - v)) <= 1e-12, v
+    assert 6 <= len(pts) <= 16
+
+
+def test_the_table_is_kept_on_disk_by_the_shape(tmp_path, monkeypatch):
+    """A second spacecraft of the same shape reads the table from the cache directory (the
+    build is not called); another shape, or other optics, gets its own file."""
+    monkeypatch.setenv("SYMTOP_GEN_CACHE_DIR", str(tmp_path))
+    shape = Shape([Band((1.0, 0.5), (1.0, -0.5), specular=0.4, diffuse=0.2)])    # open can
+    a = AxisymmetricSpacecraft(shape, I_xy=1.0, I_z=1.2)
+    ka = a.k([-0.5, 0.3], 1.0)
+    files = list((tmp_path / "shadow_tables").glob("*.npz"))
+    assert len(files) == 1
+
+    def no_build(*args):
+        raise AssertionError("built again")
+    monkeypatch.setattr(T, "build", no_build)
+    b = AxisymmetricSpacecraft(Shape([Band((1.0, 0.5), (1.0, -0.5), specular=0.4,
+                                           diffuse=0.2)]), I_xy=2.0, I_z=2.0)
+    assert np.array_equal(b.k([-0.5, 0.3], 1.0), ka)
+    other = AxisymmetricSpacecraft(Shape([Band((1.0, 0.5), (1.0, -0.5), specular=0.3)]),
+                                   I_xy=1.0, I_z=1.2)
+    with pytest.raises(AssertionError, match="built again"):
+        other.k(0.1, 1.0)
+    # an open can has no closed-form range at all: the table covers [-1, 1]
+    assert a.closed_form_range is None and a.u_range == (-1.0, 1.0)
+    assert abs(ka[0] - SH.k_direct(shape, -0.5)) <= 1e-12 * a.shadow_table()["kmax"]
+
+
+def test_without_shadows_the_range_is_refused():
+    sc = AxisymmetricSpacecraft(SPINNER.shape, I_xy=SPINNER.I_xy, I_z=SPINNER.I_z,
+                                shadows=False)
+    assert sc.u_range == sc.closed_form_range and sc.shadow_table() is None
+    with pytest.raises(ValueError, match="made with shadows=False"):
+        sc.k(0.0, 1.0)
+    y0 = [0.0, math.radians(60.0), 0.0, 0.0, 0.0, 2 * math.pi / 1200]
+    with pytest.raises(ValueError, match="shadows=False"):
+        st.simulate(sc, y0, 100.0, [0.0, 0.0, -1.0], P)
+
+
+@pytest.mark.parametrize("formulation", ["euler", "quaternion"])
+def test_a_shadowed_run_holds_its_integrals(formulation):
+    """The spinner at a 60 deg Sun angle (its shield shades its body) for 10 days: energy
+    T + V and L . p_hat held to 1e-9 (relative), and the run agrees with the exact motion."""
+    y0 = [0.0, math.radians(60.0), 0.0, 0.0, 2e-5, 2 * math.pi / 1200]
+    r = st.simulate(SPINNER, y0, 10 * 86400.0, [0.0, 0.0, -1.0], P, formulation=formulation,
+                    rtol=1e-12, atol=1e-14)
+    assert r.status == 0, r.message
+    assert r.drift["energy"] < 1e-9 and r.drift["L_p"] < 1e-9, r.drift
+    if formulation == "euler":
+        ex = st.exact_motion(SPINNER, y0, [0.0, 0.0, -1.0], P)
+        ye = np.ravel(ex.state(r.t[-1]))
+        assert np.max(np.abs(ye[:3] - r.y[:3, -1])) < 1e-6
+
+
+def test_a_run_from_the_closed_forms_into_the_shade():
+    """Started just inside the closed-form range with a nutation that takes the Sun angle past
+    the hull opening's edge (33.7 deg): the run crosses into the table and back, with energy
+    held to 1e-9 (measured 1.7e-10; 9e-14 on a run that stays in the closed-form range)."""
+    xi = math.acos(-SPINNER.closed_form_range[1])
+    y0 = [0.0, xi - 0.004, 0.0, 0.0, 1e-4, 2 * math.pi / 1200]
+    r = st.simulate(SPINNER, y0, 2 * 86400.0, [0.0, 0.0, -1.0], P, rtol=1e-12, atol=1e-14,
+                    t_eval=np.linspace(0.0, 2 * 86400.0, 4001))
+    assert r.status == 0, r.message
+    theta = r.y[1]
+    assert theta.max() > xi > theta.min()
+    assert r.drift["energy"] < 1e-9, r.drift
