@@ -659,7 +659,7 @@ def shapes_section(quick=False):
          "| shape | exposed faces | k_of_u (ns) |", "|---|---:|---:|"]
     for name, make in SP.PRESETS.items():
         sc = make()
-        lo, hi = sc.u_range
+        lo, hi = sc.closed_form_range         # the shadow table's cost: _shadowed_lines
         us = rng.uniform(lo, hi, n)
         L.append(f"| {name} | {int(sc.k_params()[0])} | {best(loop_k, us, sc.k_params()):.0f} |")
     fame = from_spacecraft(st.FAME)
@@ -726,7 +726,111 @@ def shapes_section(quick=False):
           "short breakpoint row: twice as many) interleaved runs.  Target: FAME from bands within 1.5x of st.FAME.", "",
           "| FAME, Sun angle, span | st.FAME (ms) | from bands (ms) | ratio |",
           "|---|---:|---:|---:|", *rows]
-    return L + [""]
+    return L + [""] + _shadowed_lines(quick, days, sim_reps, reps, y0)
+
+
+def _shadowed_lines(quick, days, sim_reps, reps, y0_fame):
+    """Markdown lines: the shadow table (models.shadow_table) of the spinner and Gaia-like
+    presets -- its build (in a fresh cache directory, the compiled code already loaded), its
+    k_of_u cost against the closed forms', a 30-day st.simulate at a shadowed Sun angle against
+    st.FAME's at 35 deg (interleaved), and st.exact_motion's cost per sample there."""
+    import os
+    import tempfile
+
+    import numba
+
+    from symtop_gen.models import shape_presets as SP
+    from symtop_gen.models.shape import AxisymmetricSpacecraft, k_of_u
+
+    @numba.njit
+    def loop_k(us, q):
+        acc = 0.0
+        for x in us:
+            acc += k_of_u(x, q)
+        return acc
+
+    builds = []
+    made = {}
+    old = os.environ.get("SYMTOP_GEN_CACHE_DIR")
+    for name in ("spinner_with_flared_shield", "gaia_like_sunshield"):
+        base = SP.PRESETS[name]()
+        base.shadow_table()                        # compiled code (and the table) loaded
+        with tempfile.TemporaryDirectory() as d:
+            os.environ["SYMTOP_GEN_CACHE_DIR"] = d
+            try:
+                t0 = time.perf_counter()
+                sc = AxisymmetricSpacecraft(base.shape, base.I_xy, base.I_z)
+                tab = sc.shadow_table()
+                t_build = time.perf_counter() - t0
+                t0 = time.perf_counter()
+                AxisymmetricSpacecraft(base.shape, base.I_xy, base.I_z).shadow_table()
+                t_load = time.perf_counter() - t0
+            finally:
+                if old is None:
+                    os.environ.pop("SYMTOP_GEN_CACHE_DIR", None)
+                else:
+                    os.environ["SYMTOP_GEN_CACHE_DIR"] = old
+        made[name] = sc
+        n = 10 ** 4 if quick else 10 ** 6
+        rng = np.random.default_rng(3)
+        lo, hi = sc.closed_form_range
+        q = sc.k_params()
+        loop_k(rng.uniform(-1.0, 1.0, 10), q)
+
+        def per_call(us):
+            ts = []
+            for _ in range(reps):
+                t0 = time.perf_counter()
+                loop_k(us, q)
+                ts.append(time.perf_counter() - t0)
+            return min(ts) / us.shape[0] * 1e9
+        k_closed = per_call(rng.uniform(lo, hi, n))
+        k_table = per_call(rng.uniform(hi, 1.0, n))
+        builds.append(f"| {name} | {len(tab['pieces'])} | {len(tab['points'])} | "
+                      f"{t_build:.2f} | {t_load * 1e3:.1f} | {tab['accuracy']:.1e} | "
+                      f"{k_closed:.0f} | {k_table:.0f} |")
+    spinner = made["spinner_with_flared_shield"]
+    y_sh = [0.0, math.radians(60.0), 0.0, 0.0, 2e-5, W]
+    span = days * DAY
+    for sc, yy in ((st.FAME, y0_fame), (spinner, y_sh)):
+        st.simulate(sc, yy, span / 30, P_HAT, P)                      # JIT
+    ts = {0: [], 1: []}
+    for _ in range(sim_reps):
+        for i, (sc, yy) in enumerate(((st.FAME, y0_fame), (spinner, y_sh))):
+            t0 = time.perf_counter()
+            r = st.simulate(sc, yy, span, P_HAT, P)
+            ts[i].append(time.perf_counter() - t0)
+            assert r.status == 0, r.message
+    m0, m1 = float(np.median(ts[0])), float(np.median(ts[1]))
+    n_t = 10 ** 4 if quick else 10 ** 5
+    tt = np.linspace(0.0, 30 * DAY, n_t)
+    t0 = time.perf_counter()
+    ex = st.exact_motion(spinner, y_sh, P_HAT, P)
+    t_ex = time.perf_counter() - t0
+    ex.state(tt[:10])
+    es = []
+    for _ in range(reps):
+        t0 = time.perf_counter()
+        ex.state(tt)
+        es.append(time.perf_counter() - t0)
+    return ["## Shadowed shapes: the shadow table", "",
+            "`scripts/bench.py --shapes`.  Build: in a fresh cache directory with the compiled "
+            "code already loaded (2 cores); load: the same table read back from disk.  "
+            "Accuracy: the largest miss of a piece at its check points against the direct "
+            f"integral, of max|k|.  k_of_u: ns per call in a compiled loop (best of {reps}), "
+            "random u in the closed-form range and in the table's.  Targets: build <= 5 s.", "",
+            "| preset | pieces | singular points | build (s) | load (ms) | accuracy | "
+            "k_of_u closed forms (ns) | k_of_u table (ns) |", "|---|---:|---:|---:|---:|---:|---:|---:|",
+            *builds, "",
+            f"A {days:g}-day `st.simulate` (DOP853, rtol 1e-10) of the spinner at a 60 deg Sun "
+            f"angle (its shield shades its body: k from the table) against st.FAME at 35 deg, "
+            f"medians of {sim_reps} interleaved runs; `st.exact_motion` of the same spinner "
+            f"motion: construction and cost per sample ({n_t} samples over 30 days, median of "
+            f"{reps}).  Targets: simulate within 2x of st.FAME; <= 2 us per sample.", "",
+            "| st.FAME 35 deg (ms) | spinner 60 deg (ms) | ratio | exact: build (ms) | "
+            "exact: per sample (ns) |", "|---:|---:|---:|---:|---:|",
+            f"| {m0 * 1e3:.1f} | {m1 * 1e3:.1f} | {m1 / m0:.2f} | {t_ex * 1e3:.1f} | "
+            f"{float(np.median(es)) / n_t * 1e9:.0f} |", ""]
 
 
 def partly_lit_taylor_section(quick=False):
