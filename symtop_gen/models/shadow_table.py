@@ -274,9 +274,6 @@ def fit_pieces(shape, points):
             batch.append((a, b, splits, n, out, idx))
             us.append(_u_of_x(a, b, x[idx]))
         ks = _k_at(arrays, np.concatenate(us)) if us else np.empty(0)
-        if os.environ.get("SYMTOP_GEN_TABLE_LOG"):
-            print("fit round:", len(batch), "pieces,", ks.shape[0], "values; widths",
-                  sorted(f"{b - a:.1e}" for a, b, *_ in batch)[:6], flush=True)
         at = 0
         for a, b, splits, n, out, idx in batch:
             out[idx] = ks[at:at + idx.shape[0]]
