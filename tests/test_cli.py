@@ -185,9 +185,12 @@ def test_check_a_shape_writes_its_checks(tmp_path):
     text = (tmp_path / "rep" / "shape_check_report.md").read_text()
     assert text.rstrip("\n") == r.stdout.rstrip("\n") and "all checks pass" in text
     for what in ("direct quadrature of every exposed face", "z_hat x p_body",
-                 "continuous at the 1 interior breakpoint", "energy T + V(u)"):
+                 "continuous at the 1 interior breakpoint", "energy T + V(u)",
+                 "shadow table", "vs the direct integral with ray tests"):
         assert what in text
-    assert text.count("| ok |") == 6
+    # 6 checks of the closed forms and the run, 2 of the shadow table past 90 deg (a shape of
+    # bands models its shadows unless shadows = false)
+    assert text.count("| ok |") == 8
     bad = tmp_path / "b.toml"
     bad.write_text(SHAPE_TOML.replace("specular = 0.3", "specular = 1.3"))
     r = run("check", "--spacecraft", str(bad), "--out", str(tmp_path / "rep2"), cwd=ROOT)

@@ -325,6 +325,7 @@ def _energy_rows(sc, span, run_days):
     from symtop_gen.generated import invariants as GI
     from symtop_gen.generated.constants import RADIATION_PRESSURE_1AU
     lo, hi = span
+    rows = []
     u_mid = 0.5 * (max(lo, -0.99) + min(hi, 0.99))
     y0 = [0.0, math.acos(-u_mid), 0.0, 0.0, 0.0, 2 * math.pi / 3600.0]
     p_hat = np.array([0.0, 0.0, -1.0])
