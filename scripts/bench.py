@@ -792,16 +792,20 @@ def _shadowed_lines(quick, days, sim_reps, reps, y0_fame):
     spinner = made["spinner_with_flared_shield"]
     y_sh = [0.0, math.radians(60.0), 0.0, 0.0, 2e-5, W]
     span = days * DAY
-    for sc, yy in ((st.FAME, y0_fame), (spinner, y_sh)):
+    # the spinner and the Gaia-like shield at 60 deg (both in their tables), with FAME's spin
+    runs = ((st.FAME, y0_fame), (spinner, y_sh), (made["gaia_like_sunshield"], y_sh))
+    for sc, yy in runs:
         st.simulate(sc, yy, span / 30, P_HAT, P)                      # JIT
-    ts = {0: [], 1: []}
+    ts = {i: [] for i in range(len(runs))}
+    steps = {}
     for _ in range(sim_reps):
-        for i, (sc, yy) in enumerate(((st.FAME, y0_fame), (spinner, y_sh))):
+        for i, (sc, yy) in enumerate(runs):
             t0 = time.perf_counter()
             r = st.simulate(sc, yy, span, P_HAT, P)
             ts[i].append(time.perf_counter() - t0)
             assert r.status == 0, r.message
-    m0, m1 = float(np.median(ts[0])), float(np.median(ts[1]))
+            steps[i] = r.n_steps
+    m0, m1, m2 = (float(np.median(ts[i])) for i in range(3))
     n_t = 10 ** 4 if quick else 10 ** 5
     tt = np.linspace(0.0, 30 * DAY, n_t)
     t0 = time.perf_counter()
@@ -822,14 +826,17 @@ def _shadowed_lines(quick, days, sim_reps, reps, y0_fame):
             "| preset | pieces | singular points | build (s) | load (ms) | accuracy | "
             "k_of_u closed forms (ns) | k_of_u table (ns) |", "|---|---:|---:|---:|---:|---:|---:|---:|",
             *builds, "",
-            f"A {days:g}-day `st.simulate` (DOP853, rtol 1e-10) of the spinner at a 60 deg Sun "
-            f"angle (its shield shades its body: k from the table) against st.FAME at 35 deg, "
-            f"medians of {sim_reps} interleaved runs; `st.exact_motion` of the same spinner "
-            f"motion: construction and cost per sample ({n_t} samples over 30 days, median of "
-            f"{reps}).  Targets: simulate within 2x of st.FAME; <= 2 us per sample.", "",
-            "| st.FAME 35 deg (ms) | spinner 60 deg (ms) | ratio | exact: build (ms) | "
-            "exact: per sample (ns) |", "|---:|---:|---:|---:|---:|",
-            f"| {m0 * 1e3:.1f} | {m1 * 1e3:.1f} | {m1 / m0:.2f} | {t_ex * 1e3:.1f} | "
+            f"A {days:g}-day `st.simulate` (DOP853, rtol 1e-10) of the spinner and the Gaia-like "
+            f"shield at a 60 deg Sun angle (shadowed: k from the table; st.FAME's 20-min spin) "
+            f"against st.FAME at 35 deg, medians of {sim_reps} interleaved runs (steps in "
+            f"brackets); `st.exact_motion` of the same spinner motion: construction and cost "
+            f"per sample ({n_t} samples over 30 days, median of {reps}).  Targets: simulate "
+            "within 2x of st.FAME; <= 2 us per sample.", "",
+            "| st.FAME 35 deg (ms) | spinner 60 deg (ms) | ratio | Gaia-like 60 deg (ms) | "
+            "ratio | exact: build (ms) | exact: per sample (ns) |",
+            "|---:|---:|---:|---:|---:|---:|---:|",
+            f"| {m0 * 1e3:.1f} [{steps[0]}] | {m1 * 1e3:.1f} [{steps[1]}] | {m1 / m0:.2f} | "
+            f"{m2 * 1e3:.1f} [{steps[2]}] | {m2 / m0:.2f} | {t_ex * 1e3:.1f} | "
             f"{float(np.median(es)) / n_t * 1e9:.0f} |", ""]
 
 

@@ -148,3 +148,54 @@ def test_a_run_from_the_closed_forms_into_the_shade():
     theta = r.y[1]
     assert theta.max() > xi > theta.min()
     assert r.drift["energy"] < 1e-9, r.drift
+
+
+@pytest.mark.parametrize("sc", [SPINNER, GAIA], ids=["spinner", "gaia"])
+def test_the_runtime_form_meets_each_piece_series(sc):
+    """What a right-hand side evaluates (models.shadow_table.runtime_block: halves in
+    s = sqrt(w), cells of degree-7 polynomials) against each piece's Chebyshev series: within
+    2e-14 of max|k| at random u, on both sides of the middle and of every cell edge (measured
+    <= 7e-15), and the recorded runtime_error is what it was fitted to."""
+    tab = sc.shadow_table()
+    q = sc.k_params()
+    rng = np.random.default_rng(11)
+    assert tab["runtime_error"] <= T.RUNTIME_TOL
+    assert tab["accuracy"] >= max(c[2] for c in tab["checks"])
+    for (a, b, c), (a2, b2, blk) in zip(tab["pieces"], tab["blocks"]):
+        assert (a, b) == (a2, b2)
+        m = int(blk[3])
+        assert blk.shape[0] == T.block_length(blk, 0)
+        # cell edges in s, both halves: w = s^2 and w = 1 - s^2, a little either side
+        s_edges = np.arange(1, m) / (m * math.sqrt(2.0))
+        w = np.concatenate([s_edges ** 2, 1.0 - s_edges ** 2, [0.5], rng.random(400)])
+        w = np.concatenate([w * (1 - 1e-12), w * (1 + 1e-12), w])
+        w = w[(w > 1e-9) & (w < 1 - 1e-9)]
+        u = a + (b - a) * w
+        kt = np.array([k_of_u(x, q) for x in u])
+        err = np.max(np.abs(kt - T.series_value(a, b, c, u))) / tab["kmax"]
+        assert err <= 2e-14, (a, b, err)
+
+
+def test_stale_tables_are_pruned(tmp_path):
+    """When a table is written, the same shape's tables from other source go at once, other
+    shapes' tables from other source once unused for STALE_AGE, and this source's are kept."""
+    import os
+    import time
+    d = tmp_path / "shadow_tables"
+    d.mkdir()
+    new = d / "aaaa-1111111111111111.npz"
+    names = {"same_shape_old": "aaaa-2222222222222222.npz",
+             "other_shape_old_recent": "bbbb-2222222222222222.npz",
+             "other_shape_old_unused": "cccc-2222222222222222.npz",
+             "other_shape_this_source": "dddd-1111111111111111.npz",
+             "unfinished_write": "eeee-1111111111111111.123.tmp.npz"}
+    for f in [new, *[d / n for n in names.values()]]:
+        f.write_bytes(b"x")
+    old = time.time() - T.STALE_AGE - 10.0
+    for key in ("other_shape_old_unused", "unfinished_write", "other_shape_this_source"):
+        os.utime(d / names[key], (old, old))
+    gone = {f.name for f in T.prune(new)}
+    assert gone == {names[k] for k in ("same_shape_old", "other_shape_old_unused",
+                                       "unfinished_write")}
+    assert new.exists() and (d / names["other_shape_this_source"]).exists()
+    assert (d / names["other_shape_old_recent"]).exists()

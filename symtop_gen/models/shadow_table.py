@@ -24,12 +24,17 @@ A right-hand side needs it in nanoseconds, so it is tabulated once per shape:
    coefficients are below TOL max|k|, then cut to the last coefficient above TOL max|k| / 10.
    A piece that does not converge at 99 nodes is halved (at most MAX_SPLITS times).
 3. **Evaluation** (:func:`table_value`): a binary search over the pieces' ends is done by the
-   caller (shape.k_of_u_at); per piece one asin, one sqrt and a Clenshaw sum.
+   caller (shape.k_of_u_at).  Each piece's series is re-expanded once, when the shape is
+   packed, into its runtime form (:func:`runtime_block`): halves of the piece in s = sqrt(w)
+   or sqrt(1 - w), w = (u - a)/(b - a), cut into equal cells of s with a degree-7 polynomial
+   each, within RUNTIME_TOL max|k| of the series.  Per call: one sqrt, a cell index and an
+   Estrin sum; no asin, no search inside the piece.
 
 The build costs a few hundred direct integrals (seconds, shared between numba's threads) and
 is kept on disk (:func:`table_for`) under the shape's digest and the source hash of the
-modules that compute it.  The accuracy is measured, not assumed: tests/test_shadow_table.py
-compares the table with the direct integral at random u and next to every singular point.
+modules that compute it; tables no longer read are pruned (:func:`prune`).  The accuracy is
+measured, not assumed: tests/test_shadow_table.py compares the table with the direct integral
+at random u and next to every singular point, and the runtime form with the series.
 """
 import hashlib
 import math
@@ -57,8 +62,16 @@ TOL = 1e-13
 NODE_COUNTS = (11, 33, 99)
 #: how often a piece whose series does not converge at the last node count may be halved
 MAX_SPLITS = 4
-#: floats before a piece's coefficients in its block: (a, b, number of coefficients)
-BLOCK_HEAD = 3
+#: the runtime form (runtime_block): coefficients per cell of s (a degree-7 polynomial;
+#: table_value's Estrin sum is written for exactly this many)
+CELL_TERMS = 8
+#: the runtime form meets the piece's series to this, of max|k|
+RUNTIME_TOL = 1e-14
+#: at most this many cells of s per half piece
+MAX_CELLS = 1024
+#: floats before a runtime block's cells: (a, b, 1/(b - a), cells per half m)
+RUNTIME_HEAD = 4
+SQRT2 = math.sqrt(2.0)
 
 
 # ----------------------------------------------------------------------------- the structure
@@ -322,23 +335,102 @@ def fit_pieces(shape, points):
     return pieces, kmax, checks
 
 
+def series_value(a, b, c, u):
+    """The piece's series (a, b, c from fit_pieces) at u in [a, b] (numpy, array in, array
+    out): the Chebyshev series in x = 2 t - 1, u = a + (b - a) sin^2(pi t / 2)."""
+    w = np.clip((np.asarray(u, dtype=np.float64) - a) / (b - a), 0.0, 1.0)
+    x = (4.0 / math.pi) * np.arcsin(np.sqrt(w)) - 1.0
+    return np.polynomial.chebyshev.chebval(x, c)
+
+
+def _half_series(c, s, upper):
+    """The piece's series at s = sqrt(w) (lower half) or s = sqrt(1 - w) (upper half),
+    w = (u - a)/(b - a) = sin^2(pi t / 2): t = (2/pi) asin(s), or 1 - that."""
+    t = (2.0 / math.pi) * np.arcsin(s)
+    if upper:
+        t = 1.0 - t
+    return np.polynomial.chebyshev.chebval(2.0 * t - 1.0, c)
+
+
+def runtime_block(a, b, c, scale):
+    """The form a right-hand side evaluates (:func:`table_value`) of the piece (a, b, c) of
+    fit_pieces, and its largest difference from the series, relative to ``scale`` (max|k|).
+
+    The piece is cut at its middle, w = (u - a)/(b - a) = 1/2.  On the lower half
+    s = sqrt(w), on the upper half s = sqrt(1 - w), each s in [0, 1/sqrt 2]: the square-root
+    terms of k at the piece's ends are odd powers of s, and k(s) = series(t(s)) with
+    t = (2/pi) asin(s) is analytic there (asin's singularities are at s = +-1), so no asin is
+    needed at run time.  Each half is split into m equal cells in s; on each, k is
+    interpolated at CELL_TERMS first-kind Chebyshev nodes of the cell's x in [-1, 1] and the
+    interpolant written in powers of x (a degree-7 polynomial, summed by Estrin's scheme at run
+    time: three levels of multiply-adds where a Chebyshev recurrence is a chain of 3 d).  m is
+    doubled from 1 until every cell meets the series to RUNTIME_TOL scale at 2 CELL_TERMS + 1
+    points (its ends and the extrema of the next Chebyshev polynomial), the power form as
+    evaluated; at most MAX_CELLS.  Block: (a, b, 1/(b - a), m, then 2 m cells of CELL_TERMS
+    power coefficients: the lower half's from s = 0 up, then the upper half's)."""
+    d = CELL_TERMS
+    smax = math.sqrt(0.5)
+    xn = np.cos(math.pi * (np.arange(d) + 0.5) / d)            # first-kind nodes
+    xt = np.cos(math.pi * np.arange(2 * d + 1) / (2 * d))      # where the fit is checked
+    # the interpolant's Chebyshev coefficients from its values at xn (discrete orthogonality)
+    T = np.cos(np.outer(np.arange(d), math.pi * (np.arange(d) + 0.5) / d)) * (2.0 / d)
+    T[0] *= 0.5
+    m = 1
+    while True:
+        cells, err = [], 0.0
+        for upper in (False, True):
+            for j in range(m):
+                s0, s1 = smax * j / m, smax * (j + 1) / m
+                f = _half_series(c, s0 + (s1 - s0) * 0.5 * (xn + 1.0), upper)
+                cj = np.zeros(d)
+                pw = np.polynomial.chebyshev.cheb2poly(T @ f)
+                cj[:pw.shape[0]] = pw
+                ref = _half_series(c, s0 + (s1 - s0) * 0.5 * (xt + 1.0), upper)
+                err = max(err, float(np.max(np.abs(_estrin(xt, cj) - ref))))
+                cells.append(cj)
+        if err <= RUNTIME_TOL * scale or m >= MAX_CELLS:
+            break
+        m *= 2
+    block = np.concatenate([[a, b, 1.0 / (b - a), float(m)], np.concatenate(cells)])
+    return block, err / max(scale, 1e-300)
+
+
+def _estrin(x, c):
+    """The degree-7 power series c at x, in table_value's order of operations."""
+    x2 = x * x
+    x4 = x2 * x2
+    return ((c[0] + c[1] * x) + x2 * (c[2] + c[3] * x)
+            + x4 * ((c[4] + c[5] * x) + x2 * (c[6] + c[7] * x)))
+
+
+def block_length(p, o):
+    """The number of floats of the runtime block at p[o] (:func:`runtime_block`)."""
+    return RUNTIME_HEAD + 2 * int(p[o + 3]) * CELL_TERMS
+
+
 @numba.njit(cache=True, error_model='numpy')
 def table_value(u, p, o):
-    """The table piece's k(u) (block at p[o]: a, b, n, c_0..c_{n-1}): the Chebyshev series in
-    x = 2 t - 1, u = a + (b - a) sin^2(pi t / 2), by Clenshaw's recurrence; u is held in
-    [a, b]."""
-    a, b = p[o], p[o + 1]
-    n = int(p[o + 2])
-    w = (u - a) / (b - a)
+    """The table piece's k(u) from its runtime block at p[o] (:func:`runtime_block`: a, b,
+    1/(b - a), m, 2 m cells of CELL_TERMS power coefficients): w = (u - a)/(b - a) held in
+    [0, 1]; s = sqrt(w) below the middle, sqrt(1 - w) above; the cell of s (m equal cells on
+    [0, 1/sqrt 2]), x in [-1, 1] across it, and the cell's degree-7 polynomial in x by
+    Estrin's scheme.  One sqrt, no asin, no loop."""
+    m = int(p[o + 3])
+    w = (u - p[o]) * p[o + 2]
     w = min(max(w, 0.0), 1.0)
-    x = (4.0 / math.pi) * math.asin(math.sqrt(w)) - 1.0
-    c = o + BLOCK_HEAD
-    b1 = 0.0
-    b2 = 0.0
-    x2 = 2.0 * x
-    for k in range(n - 1, 0, -1):
-        b1, b2 = x2 * b1 - b2 + p[c + k], b1
-    return x * b1 - b2 + p[c]
+    if w <= 0.5:
+        z = math.sqrt(w) * (SQRT2 * m)
+        cell = 0
+    else:
+        z = math.sqrt(1.0 - w) * (SQRT2 * m)
+        cell = m
+    j = min(int(z), m - 1)
+    x = 2.0 * (z - j) - 1.0
+    c = o + RUNTIME_HEAD + (cell + j) * CELL_TERMS
+    x2 = x * x
+    x4 = x2 * x2
+    return ((p[c] + p[c + 1] * x) + x2 * (p[c + 2] + p[c + 3] * x)
+            + x4 * ((p[c + 4] + p[c + 5] * x) + x2 * (p[c + 6] + p[c + 7] * x)))
 
 
 def build(shape, ranges):
@@ -378,7 +470,8 @@ def table_path(shape):
 
 def table_for(shape, ranges):
     """The table of ``shape`` on ``ranges`` (:func:`build`), from the disk cache when it is
-    there, else built and written.  Returns (pieces, singular points, max|k|, checks)."""
+    there, else built and written (and the folder pruned, :func:`prune`).  Returns (pieces,
+    singular points, max|k|, checks)."""
     path = table_path(shape)
     key = np.array([v for r in ranges for v in r], dtype=np.float64)
     if path is not None and path.exists():
@@ -390,7 +483,12 @@ def table_for(shape, ranges):
                                np.array(coef[splits[j]:splits[j + 1]]))
                               for j in range(ends.shape[0])]
                     checks = [(float(a), float(b), float(m)) for a, b, m in z["checks"]]
-                    return pieces, np.array(z["points"]), float(z["kmax"]), checks
+                    found = pieces, np.array(z["points"]), float(z["kmax"]), checks
+                else:
+                    found = None
+            if found is not None:
+                os.utime(path)               # its age is the time since it was last used
+                return found
         except (OSError, KeyError, ValueError):
             pass
     pieces, points, kmax, checks = build(shape, ranges)
@@ -404,6 +502,37 @@ def table_for(shape, ranges):
                      coef=np.concatenate([c for _, _, c in pieces]), splits=splits,
                      checks=np.array(checks, dtype=np.float64).reshape(-1, 3))
             os.replace(tmp, path)
+            prune(path)
         except OSError:
             pass
     return pieces, points, kmax, checks
+
+
+#: a table written by other source (another version of the modules that compute it) is
+#: removed when it has not been used for this long (s)
+STALE_AGE = 30 * 86400.0
+
+
+def prune(path):
+    """Remove from ``path``'s folder the tables this source will not read: the same shape's
+    tables written by other source, at once (``path`` supersedes them; another installed
+    version sharing the folder would build its own again, seconds), and any table of other
+    source, or a write left unfinished, unused (not read or written) for STALE_AGE.  The tables
+    of this source are kept.  Returns the paths removed."""
+    import time
+    digest, source = path.stem.rsplit("-", 1)
+    now = time.time()
+    gone = []
+    for f in path.parent.glob("*.npz"):
+        if f == path or "-" not in f.stem:
+            continue
+        d, src = f.name.split(".")[0].rsplit("-", 1)
+        if src == source and ".tmp" not in f.name:
+            continue
+        try:
+            if (d == digest and ".tmp" not in f.name) or now - f.stat().st_mtime > STALE_AGE:
+                f.unlink()
+                gone.append(f)
+        except OSError:
+            pass
+    return gone

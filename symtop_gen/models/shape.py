@@ -351,7 +351,7 @@ def k_piece(u, p, o):
     """k(u) on one piece between breakpoints (piece_blocks, block at p[o]): a0 + a1 u + a2 q
     (the fully lit and cylinder faces' generated forms summed) plus the generated
     face_k_partial of each face partly lit there (derive/band_torque.py); on a piece of the
-    shadow table (a negative count of partly lit faces) its Chebyshev series
+    shadow table (a negative count of partly lit faces) its runtime form
     (models.shadow_table.table_value)."""
     if p[o + 5] < 0.0:                   # a piece of the shadow table (models.shadow_table)
         return ST.table_value(u, p, o + PIECE_BLOCK_HEAD)
@@ -370,9 +370,9 @@ def pack_pieces(u_range, cuts, faces, table=()):
     only where |u| = u_b or, for an annulus, where u = 0).  Layout: HEADER floats (number of
     exposed faces, u_lo, u_hi, number of pieces), then per piece PIECE_STRIDE floats (upper
     end, a0, a1, a2, index in q of its first partly lit face's vector, their number), then
-    those vectors, FACE_STRIDE floats each.  ``table``: pieces (a, b, Chebyshev coefficients) of
-    the shadow table outside u_range (models.shadow_table), packed in order with a count of
-    partly lit faces of -1 and the index of their block (a, b, n, c_0..c_{n-1})."""
+    those vectors, FACE_STRIDE floats each.  ``table``: pieces (a, b, runtime block) of the
+    shadow table outside u_range (models.shadow_table.runtime_block), packed in order with a
+    count of partly lit faces of -1 and the index of their block."""
     cuts = [float(c) for c in cuts] if cuts is not None else []
     spans = [(x0, x1, None) for x0, x1 in zip(cuts[:-1], cuts[1:])]
     spans += [(a, b, c) for a, b, c in table]
@@ -380,8 +380,8 @@ def pack_pieces(u_range, cuts, faces, table=()):
     pieces, blocks = [], []
     at = HEADER + PIECE_STRIDE * len(spans)
     for x0, x1, cheb in spans:
-        if cheb is not None:             # a table piece: (a, b, n, c_0..c_{n-1})
-            blk = np.concatenate([[x0, x1, float(len(cheb))], cheb])
+        if cheb is not None:             # a table piece: its runtime block
+            blk = np.asarray(cheb, dtype=np.float64)
             pieces.append([x1, 0.0, 0.0, 0.0, float(at), -1.0])
             blocks.append(blk)
             at += blk.shape[0]
@@ -491,7 +491,7 @@ class AxisymmetricSpacecraft:
         if self._packed is None:
             cuts = self._closed_form_breakpoints() if self.closed_form_range else None
             q = pack_pieces(self.closed_form_range, cuts, self._faces,
-                            self.shadow_table()["pieces"])
+                            self.shadow_table()["blocks"])
             q.setflags(write=False)
             self._packed = q
         return self._packed
@@ -508,14 +508,23 @@ class AxisymmetricSpacecraft:
         """The shadow table outside closed_form_range (models.shadow_table.table_for), a dict:
         ``pieces`` [(a, b, Chebyshev coefficients)], ``points`` the singular points found,
         ``kmax`` max |k| (m^3), ``checks`` [(a, b, miss)] each piece's largest difference from
-        the direct integral at its check points, relative to kmax, and ``accuracy`` the
-        largest of them.  None when the closed forms cover [-1, 1] or shadows=False."""
+        the direct integral at its check points, relative to kmax, ``blocks`` [(a, b, block)]
+        the pieces' runtime forms (models.shadow_table.runtime_block, what k_of_u evaluates),
+        ``runtime_error`` their largest difference from the series, relative to kmax, and
+        ``accuracy`` the largest check miss plus runtime_error.  None when the closed forms
+        cover [-1, 1] or shadows=False."""
         if not self._table_ranges:
             return None
         if self._table is None:
             pieces, points, kmax, checks = ST.table_for(self.shape, self._table_ranges)
+            blocks, rerr = [], 0.0
+            for a, b, c in pieces:
+                blk, e = ST.runtime_block(a, b, c, kmax)
+                blocks.append((a, b, blk))
+                rerr = max(rerr, e)
             self._table = {"pieces": pieces, "points": points, "kmax": kmax, "checks": checks,
-                           "accuracy": max((c[2] for c in checks), default=0.0)}
+                           "blocks": blocks, "runtime_error": rerr,
+                           "accuracy": max((c[2] for c in checks), default=0.0) + rerr}
         return self._table
 
     # -------------------------------------------------------------------------- interface
@@ -538,7 +547,7 @@ class AxisymmetricSpacecraft:
         polynomial, block) with block the float64 array read by :func:`k_piece` (or, when
         polynomial is True -- no cylinder and no partly lit face there -- by
         :func:`k_piece_polynomial`): (u_lo, u_hi, a0, a1, a2, number of partly lit faces, their
-        coefficient vectors; or, on a piece of the shadow table, -1 and its Chebyshev block),
+        coefficient vectors; or, on a piece of the shadow table, -1 and its runtime block),
         the same numbers as k_params() (pack_pieces).  A right-hand side that runs on one piece
         and restarts at its ends reads k without a search."""
         q = self._q
@@ -549,9 +558,8 @@ class AxisymmetricSpacecraft:
             b = HEADER + PIECE_STRIDE * j
             hi, a0, a1, a2, off, m = q[b:b + PIECE_STRIDE]
             m = int(m)
-            if m < 0:                    # a shadow-table piece: its (a, b, n, c...) block
-                n_c = int(q[int(off) + 2])
-                faces = q[int(off):int(off) + ST.BLOCK_HEAD + n_c]
+            if m < 0:                    # a shadow-table piece: its runtime block
+                faces = q[int(off):int(off) + ST.block_length(q, int(off))]
             else:
                 faces = q[int(off):int(off) + FACE_STRIDE * m] if m else np.empty(0)
             block = np.concatenate([[lo, hi, a0, a1, a2, float(m)], faces])

@@ -36,7 +36,8 @@ from symtop_gen.generated import quaternion as GQ
 from symtop_gen.generated import shield_torque as GS
 from symtop_gen.generated import sunline as GL
 from symtop_gen.generated import sunline_bodies as GSB
-from symtop_gen.models.shape import k_of_u_at, k_piece, k_piece_polynomial
+from symtop_gen.models.shadow_table import table_value
+from symtop_gen.models.shape import PIECE_BLOCK_HEAD, k_of_u_at, k_piece, k_piece_polynomial
 from symtop_gen.models.shield import along_z
 from symtop_gen.models.system import (RESTART, Form, ReportedState, System, TimeDependence,
                                       Transition)
@@ -142,6 +143,27 @@ def rhs_piece_polynomial_z(t, y, p, out):
 
 
 @numba.njit(cache=True)
+def rhs_piece_table(t, y, p, out):
+    """rhs_piece on a piece of the shadow table: its runtime form read by
+    models.shadow_table.table_value directly.  Not through k_piece: its call (k_piece holds a
+    loop and is not inlined) measured ~50 ns more per stage in a serial chain of right-hand
+    sides, as a DOP853 step is."""
+    u = GBT.axis_cosine(y, p[2:5])
+    GBT.accel_symtop_scalar_k(y, p[2:5], p[0:2],
+                              p[5] * table_value(u, p, HEAD + PIECE_BLOCK_HEAD), out[3:])
+    out[0], out[1], out[2] = y[3], y[4], y[5]
+
+
+@numba.njit(cache=True)
+def rhs_piece_table_z(t, y, p, out):
+    """rhs_piece_table for p_hat along Z."""
+    u = GBT.axis_cosine_z(y, p[2:5])
+    GBT.accel_symtop_scalar_k_z(y, p[2:5], p[0:2],
+                                p[5] * table_value(u, p, HEAD + PIECE_BLOCK_HEAD), out[3:])
+    out[0], out[1], out[2] = y[3], y[4], y[5]
+
+
+@numba.njit(cache=True)
 def _piece_events(u, p, out):
     out[0] = u - p[HEAD] if p[HEAD] > -1.0 else 1.0
     out[1] = p[HEAD + 1] - u if p[HEAD + 1] < 1.0 else 1.0
@@ -175,6 +197,8 @@ def _piecewise_euler_system(sc, env, ye0, yq0, head, drift):
     for j, (lo, hi, poly, block) in enumerate(blocks):
         if poly:
             rhs = rhs_piece_polynomial_z if z else rhs_piece_polynomial
+        elif block[5] < 0.0:             # a piece of the shadow table
+            rhs = rhs_piece_table_z if z else rhs_piece_table
         else:
             rhs = rhs_piece_z if z else rhs_piece
         names = ("sun_angle_below_range" if j == 0 else "breakpoint_below",
