@@ -307,7 +307,7 @@ def k_of_u(u, q):
     return k_of_u_at(u, q, 0)
 
 
-@numba.njit(cache=True, error_model='numpy')
+@numba.njit(cache=True, error_model='numpy', inline='always')
 def k_of_u_at(u, p, o):
     """:func:`k_of_u` for the packed shape stored in p from index o on (q = p[o:], without
     making the view: the form a right-hand side calls, p its parameter vector)."""
@@ -346,7 +346,7 @@ def k_piece_polynomial(u, p, o):
     return p[o + 2] + p[o + 3] * u
 
 
-@numba.njit(cache=True, error_model='numpy')
+@numba.njit(cache=True, error_model='numpy', inline='always')
 def k_piece(u, p, o):
     """k(u) on one piece between breakpoints (piece_blocks, block at p[o]): a0 + a1 u + a2 q
     (the fully lit and cylinder faces' generated forms summed) plus the generated
