@@ -114,3 +114,31 @@ def test_entry_points_validate(fame):
         st.simulate_general(sc, y0, 10.0, [0, 0, 2.0], P)
     with pytest.raises(ValueError, match="theta"):
         st.simulate_general(sc, [0, 0, 0, 0, 0, w], 10.0, p, 0.0)
+
+
+@pytest.mark.parametrize("frame", ["fixed", "sunline"])
+def test_compiled_state_conversions_are_the_per_sample_ones(frame):
+    """The frames' compiled conversions of whole segments (to_euler_many, to_quaternion_many,
+    what the reports call) give the per-sample to_euler / to_quaternion bit for bit: random
+    quaternions (not normalised) and branch references (some undefined), states at the pole
+    (NaN angles), random Euler states and times."""
+    from symtop_gen.models.sunline import SunLineFrame
+    fr = G.FixedFrame if frame == "fixed" else SunLineFrame(
+        np.array([2 * math.pi / (365.25 * 86400.0), 0.0167, 0.3]))
+    rng = np.random.default_rng(5)
+    n = 400
+    t = rng.uniform(0.0, 3e7, n)
+    qs = rng.normal(size=(7, n))
+    qs[:4, ::13] = np.array([1.0, 1e-9, -2e-9, 0.0])[:, None]      # at the pole
+    near = rng.normal(scale=30.0, size=(2, n))
+    near[0, ::7] = np.nan
+    near[1, ::5] = np.nan
+    a = fr.to_euler_many(t, qs, near)
+    b = np.stack([fr.to_euler(t[k], qs[:, k], near[:, k]) for k in range(n)], axis=1)
+    assert np.array_equal(np.isnan(a), np.isnan(b)) and np.isnan(a[0, ::13]).all()
+    assert np.array_equal(np.nan_to_num(a), np.nan_to_num(b))
+    es = np.concatenate([rng.uniform(-10.0, 10.0, size=(3, n)),
+                         rng.normal(scale=1e-3, size=(3, n))])
+    a = fr.to_quaternion_many(t, es)
+    b = np.stack([fr.to_quaternion(t[k], es[:, k]) for k in range(n)], axis=1)
+    assert np.array_equal(a, b)

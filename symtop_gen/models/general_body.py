@@ -241,6 +241,50 @@ def quaternion_to_euler(yq, near=None):
     return out
 
 
+@numba.njit(cache=True)
+def quaternions_to_euler(qs, near, s_min, out):
+    """quaternion_to_euler of each column of qs (7, n), compiled: out (6, n) the Euler states,
+    phi and psi of column k on the 2 pi branch nearest near[:, k] (where finite); NaN but theta
+    where |sin(theta)| < s_min (generated quat_to_euler, sin_theta_quat, omega_to_rates)."""
+    q = np.empty(4)
+    ang = np.empty(3)
+    r = np.empty(3)
+    two_pi = 2.0 * math.pi
+    for k in range(qs.shape[1]):
+        nq = math.sqrt(qs[0, k] ** 2 + qs[1, k] ** 2 + qs[2, k] ** 2 + qs[3, k] ** 2)
+        for i in range(4):
+            q[i] = qs[i, k] / nq
+        GQ.quat_to_euler(q, ang)
+        out[1, k] = ang[1]
+        if GQ.sin_theta_quat(q) < s_min:
+            out[0, k] = out[2, k] = out[3, k] = out[4, k] = out[5, k] = math.nan
+            continue
+        if math.isfinite(near[0, k]):
+            ang[0] += two_pi * round((near[0, k] - ang[0]) / two_pi)
+        if math.isfinite(near[1, k]):
+            ang[2] += two_pi * round((near[1, k] - ang[2]) / two_pi)
+        out[0, k], out[2, k] = ang[0], ang[2]
+        GQ.omega_to_rates(ang, qs[4:, k].copy(), r)
+        out[3, k], out[4, k], out[5, k] = r[0], r[1], r[2]
+
+
+@numba.njit(cache=True)
+def eulers_to_quaternion(es, out):
+    """euler_to_quaternion of each column of es (6, n), compiled: out (7, n) (generated
+    euler_to_quat, rates_to_omega)."""
+    y = np.empty(6)
+    q = np.empty(4)
+    w = np.empty(3)
+    for k in range(es.shape[1]):
+        for i in range(6):
+            y[i] = es[i, k]
+        GQ.euler_to_quat(y[:3], q)
+        GQ.rates_to_omega(y, w)
+        for i in range(4):
+            out[i, k] = q[i]
+        out[4, k], out[5, k], out[6, k] = w[0], w[1], w[2]
+
+
 def invariants_quaternion(sc, yq):
     """(kinetic energy, |L|, L_ref x, y, z, |q|) at (q, Omega) for principal moments of sc."""
     body, _ = _body(sc)
@@ -303,14 +347,27 @@ class FixedFrame:
     def to_euler(t, yq, near=None):
         return quaternion_to_euler(yq, near)
 
+    @staticmethod
+    def to_quaternion_many(t, es):
+        """to_quaternion of each column of es (6, n) (finite Euler states)."""
+        out = np.empty((7, es.shape[1]))
+        eulers_to_quaternion(np.ascontiguousarray(es, dtype=np.float64), out)
+        return out
+
+    @staticmethod
+    def to_euler_many(t, qs, near):
+        """to_euler of each column of qs (7, n) with branch references near (2, n)."""
+        out = np.empty((6, qs.shape[1]))
+        quaternions_to_euler(np.ascontiguousarray(qs, dtype=np.float64),
+                             np.ascontiguousarray(near, dtype=np.float64), THETA_MIN, out)
+        return out
+
 
 def _euler_report(frame):
     def report(t, y, y_final, steps, carry):
         """An Euler segment reported with its quaternion states."""
         es = np.asarray(y)
-        qs = np.empty((7, es.shape[1]))
-        for k in range(es.shape[1]):
-            qs[:, k] = frame.to_quaternion(t[k], es[:, k])
+        qs = frame.to_quaternion_many(np.asarray(t, dtype=np.float64), es)
         ye_end = np.array(y_final, dtype=np.float64)
         carry = dict(carry, last=(ye_end[0], ye_end[2]))
         return Segment(np.asarray(t), es, qs, ye_end,
@@ -339,9 +396,7 @@ def _quaternion_report(frame):
         pos = np.empty(order.size, dtype=np.int64)
         pos[order] = np.arange(order.size)
         out_pos = pos[t_steps.size:]
-        es = np.empty((6, qs.shape[1]))
-        for k in range(qs.shape[1]):
-            es[:, k] = frame.to_euler(t[k], qs[:, k], br[:, out_pos[k]])
+        es = frame.to_euler_many(np.asarray(t, dtype=np.float64), qs, br[:, out_pos])
         last = (br[0, -1], br[1, -1])
         yq_end = np.array(y_final, dtype=np.float64)
         yq_end[:4] /= np.linalg.norm(yq_end[:4])

@@ -54,12 +54,24 @@ def default_mean_rates(sc, y0, p_hat, P, fully_lit=None):
 
 def plain_columns(t, ys, w):
     """The plain states (6, k) of the scaled states ys (6, k) at the times t (k,)."""
-    y = np.empty_like(ys)
+    y = np.empty((6, np.shape(ys)[1]))
+    _plain_many(np.ascontiguousarray(t, dtype=np.float64),
+                np.ascontiguousarray(ys, dtype=np.float64),
+                np.ascontiguousarray(w, dtype=np.float64), y)
+    return y
+
+
+@numba.njit(cache=True)
+def _plain_many(t, ys, w, out):
+    """generated to_plain of each column of ys at t[j], compiled."""
+    y = np.empty(ys.shape[0])
     col = np.empty(6)
     for j in range(ys.shape[1]):
-        GX.to_plain(float(t[j]), np.ascontiguousarray(ys[:, j]), w, col)
-        y[:, j] = col
-    return y
+        for i in range(ys.shape[0]):
+            y[i] = ys[i, j]
+        GX.to_plain(t[j], y, w, col)
+        for i in range(6):
+            out[i, j] = col[i]
 
 
 @numba.njit(cache=True)

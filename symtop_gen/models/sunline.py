@@ -14,9 +14,11 @@ import numba
 import numpy as np
 
 from symtop_gen.generated import constants as C
+from symtop_gen.generated import quaternion as GQ
 from symtop_gen.generated import scaled_state as GX
 from symtop_gen.generated import shield_torque as GS
 from symtop_gen.generated import sunline as GL
+from symtop_gen.generated import sunline_bodies as GSB
 from symtop_gen.generated import taylor_scaled as GT
 from symtop_gen.generated import taylor_sunline as GTS
 from symtop_gen.models.system import Form, System, TaylorForm, TimeDependence
@@ -178,12 +180,37 @@ def _plain_columns(to_plain, p):
             to_plain(float(t), np.ascontiguousarray(ys), p, out)
             return out
         y = np.empty((6, ys.shape[1]))
-        col = np.empty(6)
-        for j in range(ys.shape[1]):
-            to_plain(float(t[j]), np.ascontiguousarray(ys[:, j]), p, col)
-            y[:, j] = col
+        many(np.ascontiguousarray(t, dtype=np.float64), np.ascontiguousarray(ys), p, y)
         return y
+    many = {GTS.to_plain_kepler: _plain_many_kepler,
+            GTS.to_plain_circular: _plain_many_circular}[to_plain]
     return convert
+
+
+@numba.njit(cache=True)
+def _plain_many_circular(t, ys, p, out):
+    """generated to_plain_circular of each column of ys at t[j], compiled."""
+    y = np.empty(ys.shape[0])
+    col = np.empty(6)
+    for j in range(ys.shape[1]):
+        for i in range(ys.shape[0]):
+            y[i] = ys[i, j]
+        GTS.to_plain_circular(t[j], y, p, col)
+        for i in range(6):
+            out[i, j] = col[i]
+
+
+@numba.njit(cache=True)
+def _plain_many_kepler(t, ys, p, out):
+    """generated to_plain_kepler of each column of ys at t[j], compiled."""
+    y = np.empty(ys.shape[0])
+    col = np.empty(6)
+    for j in range(ys.shape[1]):
+        for i in range(ys.shape[0]):
+            y[i] = ys[i, j]
+        GTS.to_plain_kepler(t[j], y, p, col)
+        for i in range(6):
+            out[i, j] = col[i]
 
 
 def taylor_kernel(name, order=None):
@@ -321,6 +348,66 @@ class SunLineFrame:
         self.GQ.omega_to_rates(np.ascontiguousarray(e[:3]), rel, r)
         e[3:] = r
         return e
+
+    def to_quaternion_many(self, t, es):
+        """to_quaternion of each column of es (6, n) at the times t (n,): compiled
+        (:func:`_sunline_quaternions`)."""
+        out = np.empty((7, es.shape[1]))
+        _sunline_quaternions(np.ascontiguousarray(t, dtype=np.float64),
+                             np.ascontiguousarray(es, dtype=np.float64), self.orb, out)
+        return out
+
+    def to_euler_many(self, t, qs, near):
+        """to_euler of each column of qs (7, n) at the times t (n,), branch references near
+        (2, n): compiled (general_body.quaternions_to_euler, then the rates relative to the
+        frame, :func:`_sunline_rates`)."""
+        from symtop_gen.models.general_body import quaternions_to_euler
+        qs = np.ascontiguousarray(qs, dtype=np.float64)
+        out = np.empty((6, qs.shape[1]))
+        quaternions_to_euler(qs, np.ascontiguousarray(near, dtype=np.float64), THETA_MIN, out)
+        _sunline_rates(np.ascontiguousarray(t, dtype=np.float64), qs, self.orb, out)
+        return out
+
+
+@numba.njit(cache=True)
+def _sunline_quaternions(t, es, orb, out):
+    """SunLineFrame.to_quaternion of each column of es at t[k] (generated euler_to_quat,
+    orbit_state, omega_sunline_body)."""
+    s = np.empty(5)
+    y = np.empty(6)
+    q = np.empty(4)
+    w = np.empty(3)
+    for k in range(es.shape[1]):
+        for i in range(6):
+            y[i] = es[i, k]
+        GQ.euler_to_quat(y[:3], q)
+        GL.orbit_state(t[k], orb, s)
+        GSB.omega_sunline_body(y, s[2], w)
+        for i in range(4):
+            out[i, k] = q[i]
+        out[4, k], out[5, k], out[6, k] = w[0], w[1], w[2]
+
+
+@numba.njit(cache=True)
+def _sunline_rates(t, qs, orb, out):
+    """The Euler rates out[3:, k] of SunLineFrame.to_euler, from Omega relative to the Sun-line
+    frame at t[k] (generated orbit_state, relative_rate_sunline, omega_to_rates), where the
+    angles out[:3, k] are defined."""
+    s = np.empty(5)
+    rel = np.empty(3)
+    r = np.empty(3)
+    ang = np.empty(3)
+    y = np.empty(7)
+    for k in range(qs.shape[1]):
+        if math.isnan(out[0, k]):
+            continue
+        GL.orbit_state(t[k], orb, s)
+        for i in range(7):
+            y[i] = qs[i, k]
+        GSB.relative_rate_sunline(y, s[2], rel)
+        ang[0], ang[1], ang[2] = out[0, k], out[1, k], out[2, k]
+        GQ.omega_to_rates(ang, rel, r)
+        out[3, k], out[4, k], out[5, k] = r[0], r[1], r[2]
 
 
 def attitude_system(sc, env, y0, formulation, options):
