@@ -754,22 +754,27 @@ def _shadowed_lines(quick, days, sim_reps, reps, y0_fame):
     old = os.environ.get("SYMTOP_GEN_CACHE_DIR")
     for name in ("spinner_with_flared_shield", "gaia_like_sunshield"):
         base = SP.PRESETS[name]()
-        base.shadow_table()                        # compiled code (and the table) loaded
-        with tempfile.TemporaryDirectory() as d:
-            os.environ["SYMTOP_GEN_CACHE_DIR"] = d
-            try:
-                t0 = time.perf_counter()
-                sc = AxisymmetricSpacecraft(base.shape, base.I_xy, base.I_z)
-                tab = sc.shadow_table()
-                t_build = time.perf_counter() - t0
-                t0 = time.perf_counter()
-                AxisymmetricSpacecraft(base.shape, base.I_xy, base.I_z).shadow_table()
-                t_load = time.perf_counter() - t0
-            finally:
-                if old is None:
-                    os.environ.pop("SYMTOP_GEN_CACHE_DIR", None)
-                else:
-                    os.environ["SYMTOP_GEN_CACHE_DIR"] = old
+        base.shadow_table()                        # the table (from the cache, or built)
+        # built twice, each in a fresh cache directory: the first build in the process also
+        # loads (or compiles) the build's compiled code, the second is the build alone
+        for attempt in range(2):
+            with tempfile.TemporaryDirectory() as d:
+                os.environ["SYMTOP_GEN_CACHE_DIR"] = d
+                try:
+                    t0 = time.perf_counter()
+                    sc = AxisymmetricSpacecraft(base.shape, base.I_xy, base.I_z)
+                    tab = sc.shadow_table()
+                    t_build = time.perf_counter() - t0
+                    t0 = time.perf_counter()
+                    AxisymmetricSpacecraft(base.shape, base.I_xy, base.I_z).shadow_table()
+                    t_load = time.perf_counter() - t0
+                finally:
+                    if old is None:
+                        os.environ.pop("SYMTOP_GEN_CACHE_DIR", None)
+                    else:
+                        os.environ["SYMTOP_GEN_CACHE_DIR"] = old
+            if attempt == 0:
+                t_first = t_build
         made[name] = sc
         n = 10 ** 4 if quick else 10 ** 6
         rng = np.random.default_rng(3)
@@ -787,7 +792,7 @@ def _shadowed_lines(quick, days, sim_reps, reps, y0_fame):
         k_closed = per_call(rng.uniform(lo, hi, n))
         k_table = per_call(rng.uniform(hi, 1.0, n))
         builds.append(f"| {name} | {len(tab['pieces'])} | {len(tab['points'])} | "
-                      f"{t_build:.2f} | {t_load * 1e3:.1f} | {tab['accuracy']:.1e} | "
+                      f"{t_first:.2f} | {t_build:.2f} | {t_load * 1e3:.1f} | {tab['accuracy']:.1e} | "
                       f"{k_closed:.0f} | {k_table:.0f} |")
     spinner = made["spinner_with_flared_shield"]
     y_sh = [0.0, math.radians(60.0), 0.0, 0.0, 2e-5, W]
@@ -818,13 +823,15 @@ def _shadowed_lines(quick, days, sim_reps, reps, y0_fame):
         ex.state(tt)
         es.append(time.perf_counter() - t0)
     return ["## Shadowed shapes: the shadow table", "",
-            "`scripts/bench.py --shapes`.  Build: in a fresh cache directory with the compiled "
-            "code already loaded (2 cores); load: the same table read back from disk.  "
+            "`scripts/bench.py --shapes`.  Build: in a fresh cache directory (2 cores), the "
+            "first in the process (its compiled code loaded from numba's cache as well) and a "
+            "second one; load: the same table read back from disk (with its runtime form).  "
             "Accuracy: the largest miss of a piece at its check points against the direct "
             f"integral, of max|k|.  k_of_u: ns per call in a compiled loop (best of {reps}), "
             "random u in the closed-form range and in the table's.  Targets: build <= 5 s.", "",
-            "| preset | pieces | singular points | build (s) | load (ms) | accuracy | "
-            "k_of_u closed forms (ns) | k_of_u table (ns) |", "|---|---:|---:|---:|---:|---:|---:|---:|",
+            "| preset | pieces | singular points | first build (s) | build (s) | load (ms) | "
+            "accuracy | k_of_u closed forms (ns) | k_of_u table (ns) |",
+            "|---|---:|---:|---:|---:|---:|---:|---:|---:|",
             *builds, "",
             f"A {days:g}-day `st.simulate` (DOP853, rtol 1e-10) of the spinner and the Gaia-like "
             f"shield at a 60 deg Sun angle (shadowed: k from the table; st.FAME's 20-min spin) "

@@ -375,28 +375,35 @@ def runtime_block(a, b, c, scale):
     # the interpolant's Chebyshev coefficients from its values at xn (discrete orthogonality)
     T = np.cos(np.outer(np.arange(d), math.pi * (np.arange(d) + 0.5) / d)) * (2.0 / d)
     T[0] *= 0.5
+    # ... and in powers of x: Chebyshev to power basis is linear (columns: cheb2poly of e_k)
+    C = np.zeros((d, d))
+    for k in range(d):
+        pw = np.polynomial.chebyshev.cheb2poly(np.eye(d)[k])
+        C[:pw.shape[0], k] = pw
+    fit = (C @ T).T                      # values at xn (rows) -> power coefficients
     m = 1
     while True:
+        s0 = smax * np.arange(m) / m
+        h = smax / m
+        sn = (s0[:, None] + h * 0.5 * (xn + 1.0)).ravel()
+        st = (s0[:, None] + h * 0.5 * (xt + 1.0)).ravel()
         cells, err = [], 0.0
         for upper in (False, True):
-            for j in range(m):
-                s0, s1 = smax * j / m, smax * (j + 1) / m
-                f = _half_series(c, s0 + (s1 - s0) * 0.5 * (xn + 1.0), upper)
-                cj = np.zeros(d)
-                pw = np.polynomial.chebyshev.cheb2poly(T @ f)
-                cj[:pw.shape[0]] = pw
-                ref = _half_series(c, s0 + (s1 - s0) * 0.5 * (xt + 1.0), upper)
-                err = max(err, float(np.max(np.abs(_estrin(xt, cj) - ref))))
-                cells.append(cj)
+            cj = _half_series(c, sn, upper).reshape(m, d) @ fit
+            ref = _half_series(c, st, upper).reshape(m, xt.shape[0])
+            err = max(err, float(np.max(np.abs(_estrin(xt[None, :], cj) - ref))))
+            cells.append(cj.ravel())
         if err <= RUNTIME_TOL * scale or m >= MAX_CELLS:
             break
         m *= 2
-    block = np.concatenate([[a, b, 1.0 / (b - a), float(m)], np.concatenate(cells)])
+    block = np.concatenate([[a, b, 1.0 / (b - a), float(m)], *cells])
     return block, err / max(scale, 1e-300)
 
 
 def _estrin(x, c):
-    """The degree-7 power series c at x, in table_value's order of operations."""
+    """The degree-7 power series of each row of c (k, 8) at x (broadcast against k rows), in
+    table_value's order of operations."""
+    c = [c[:, i:i + 1] for i in range(CELL_TERMS)]
     x2 = x * x
     x4 = x2 * x2
     return ((c[0] + c[1] * x) + x2 * (c[2] + c[3] * x)
