@@ -187,6 +187,8 @@ def _plain_columns(to_plain, p):
     return convert
 
 
+# One loop per kernel, not one taking the kernel as an argument: numba does not find such a
+# function in its disk cache again (a compile of ~0.75 s in every process, measured).
 @numba.njit(cache=True)
 def _plain_many_circular(t, ys, p, out):
     """generated to_plain_circular of each column of ys at t[j], compiled."""
