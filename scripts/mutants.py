@@ -295,8 +295,8 @@ _r("shadow-direct-torque-to-k", "symtop_gen/models/shadow.py", "    return K / q
    "    return K / (q * (1.0 + 1e-6))\n", "factor: k = K_y / q of the ray-tested direct integral",
    ["tests/test_shadowing.py"], "k_direct_arrays")
 _r("shadow-s-breakpoints-skipped", "symtop_gen/models/shadow.py",
-   "    bp = face_breakpoints(i, sigma, u, q, bands, verts)\n    tot = 0.0\n",
-   "    bp = np.array([0.0, 1.0])\n    tot = 0.0\n",
+   "    bp = face_breakpoints(i, sigma, u, q, bands, verts)\n    cap = ",
+   "    bp = np.array([0.0, 1.0])\n    cap = ",
    "dropped: the s-breakpoints of the direct integral (one adaptive quadrature over each band)",
    ["tests/test_shadowing.py"], "_face_integral")
 _r("shadow-tangent-point-heights-dropped", "symtop_gen/models/shadow.py",

@@ -31,9 +31,12 @@ s are found first (:func:`face_breakpoints`): every event is a closed form in s,
 difference is sampled on each stretch of s between the begin / end points and its roots are
 bracketed -- by a sign change, or, where two roots lie close together (a patch of light or
 shade born inside a band), by a local extremum of the difference that a golden-section search
-takes across zero -- and bisected to round-off.  G is then integrated over each piece between
-them by globally adaptive Gauss-Kronrod (7/15 points) to an absolute tolerance of QUAD_TOL
-scale^3 q per face on K_y, shared between the pieces by length (scale: the shape's size).
+takes across zero -- and bisected to round-off.  G is then integrated over the pieces between
+them by one globally adaptive Gauss-Kronrod (7/15 points) per face, to an absolute tolerance
+of QUAD_TOL scale^3 q on its K_y (scale: the shape's size): each piece starts as one interval,
+and the interval of largest error estimate, whichever piece holds it, is bisected.  (Sharing
+the tolerance between the pieces by length instead asked a piece 1e-9 wide for 1e-9 of it,
+below its round-off, and spent MAX_INTERVALS on it: 30x the cost next to singular points.)
 Without the split the quadrature missed a narrow lit part until it reached a node, and k(u)
 jumped (tests/test_shadowing.py).  :func:`ring_signature` names a ring's arc structure (which
 events bound its lit runs), for the checks of that split. k = K_y / q (unit pressure; K = P k
@@ -41,11 +44,11 @@ events bound its lit runs), for the checks of that split. k = K_y / q (unit pres
 Lambertian diffuse D, thermal re-emission E, f = cos chi [(1 - A) p - (2 A cos chi + (2/3)(D +
 E)) N] per unit area.
 
-What it is for. The direct integral costs milliseconds per u (5-10 ms for the spinner preset, up
-to 0.2 s within 1e-8 of the axis), so it is the reference for checks and design studies at
-shadowed Sun angles, not a right-hand side: the runtime's k(u) (AxisymmetricSpacecraft) stays on
-the shape's closed-form range u_range, where no light enters the hull and the direct integral
-equals the closed forms to round-off (tests/test_shadowing.py).
+What it is for. The direct integral costs milliseconds per u (3-6 ms for the spinner preset,
+half of it face_breakpoints; up to ~60 ms within 1e-6 of the axis), so it is the reference for
+checks and design studies at shadowed Sun angles and what the shadow table is built from
+(models.shadow_table), not a right-hand side.  On the shape's closed-form range, where no light
+enters the hull, it equals the closed forms to round-off (tests/test_shadowing.py).
 """
 import math
 
@@ -55,7 +58,7 @@ import numpy as np
 
 #: absolute tolerance of each face's s-quadrature, in units of scale^3
 QUAD_TOL = 2e-15
-#: most intervals of one face's s-quadrature
+#: most bisections of one face's s-quadrature (shared by all its pieces)
 MAX_INTERVALS = 600
 
 _M = 16
@@ -597,14 +600,24 @@ def face_breakpoints(i, sigma, u, q, bands, verts):
 
 
 @numba.njit(cache=True, error_model='numpy')
-def _segment_integral(a, b, i, sigma, optics, u, q, bands, scale, tol, cand, ia, ib, iv, ie):
-    """Globally adaptive Gauss-Kronrod over s in [a, b] (a piece with one arc structure): the
-    interval of largest error estimate is bisected until the estimates sum to <= tol
-    (absolute) or MAX_INTERVALS are used."""
-    ia[0], ib[0] = a, b
-    iv[0], ie[0] = _gk(a, b, i, sigma, optics, u, q, bands, scale, cand)
-    n = 1
-    while n < MAX_INTERVALS - 1:
+def _face_integral(i, sigma, optics, u, q, bands, scale, tol, verts):
+    """int_0^1 of face sigma of band i's ring integral: split at face_breakpoints, then one
+    globally adaptive Gauss-Kronrod over all the pieces (module docstring): the interval of
+    largest error estimate, in whichever piece it lies, is bisected until the estimates sum
+    to <= tol (absolute) or MAX_INTERVALS bisections are made."""
+    cand = np.empty(1 + 5 * bands.shape[0] + 4)
+    bp = face_breakpoints(i, sigma, u, q, bands, verts)
+    cap = bp.shape[0] - 1 + MAX_INTERVALS
+    ia = np.empty(cap)
+    ib = np.empty(cap)
+    iv = np.empty(cap)
+    ie = np.empty(cap)
+    n = 0
+    for k in range(bp.shape[0] - 1):
+        ia[n], ib[n] = bp[k], bp[k + 1]
+        iv[n], ie[n] = _gk(bp[k], bp[k + 1], i, sigma, optics, u, q, bands, scale, cand)
+        n += 1
+    while n < cap:
         err = 0.0
         worst = 0
         for k in range(n):
@@ -616,7 +629,8 @@ def _segment_integral(a, b, i, sigma, optics, u, q, bands, scale, tol, cand, ia,
         a, b = ia[worst], ib[worst]
         m = 0.5 * (a + b)
         if not (a < m < b):
-            break
+            ie[worst] = 0.0          # at round-off width: its estimate cannot shrink further
+            continue
         ib[worst] = m
         iv[worst], ie[worst] = _gk(a, m, i, sigma, optics, u, q, bands, scale, cand)
         ia[n], ib[n] = m, b
@@ -625,24 +639,6 @@ def _segment_integral(a, b, i, sigma, optics, u, q, bands, scale, tol, cand, ia,
     tot = 0.0
     for k in range(n):
         tot += iv[k]
-    return tot
-
-
-@numba.njit(cache=True, error_model='numpy')
-def _face_integral(i, sigma, optics, u, q, bands, scale, tol, verts):
-    """int_0^1 of face sigma of band i's ring integral: split at face_breakpoints, each piece
-    by adaptive Gauss-Kronrod to its share of tol."""
-    cand = np.empty(1 + 5 * bands.shape[0] + 4)
-    ia = np.empty(MAX_INTERVALS)
-    ib = np.empty(MAX_INTERVALS)
-    iv = np.empty(MAX_INTERVALS)
-    ie = np.empty(MAX_INTERVALS)
-    bp = face_breakpoints(i, sigma, u, q, bands, verts)
-    tot = 0.0
-    for k in range(bp.shape[0] - 1):
-        a, b = bp[k], bp[k + 1]
-        tot += _segment_integral(a, b, i, sigma, optics, u, q, bands, scale,
-                                 tol * (b - a), cand, ia, ib, iv, ie)
     return tot
 
 
