@@ -299,6 +299,14 @@ _r("shadow-s-breakpoints-skipped", "symtop_gen/models/shadow.py",
    "    bp = np.array([0.0, 1.0])\n    cap = ",
    "dropped: the s-breakpoints of the direct integral (one adaptive quadrature over each band)",
    ["tests/test_shadowing.py"], "_face_integral")
+_r("shadow-self-test-on-outer-faces", "symtop_gen/models/shadow.py",
+   "    return i if sigma * dz <= 0.0 else -1\n", "    return -1\n",
+   "dropped: a band's outer face left out of its own ray test (round-off self-hits at grazing)",
+   ["tests/test_shadow_table.py"], "_self_test")
+_r("shadow-self-test-skipped-on-inner-faces", "symtop_gen/models/shadow.py",
+   "    return i if sigma * dz <= 0.0 else -1\n", "    return i\n",
+   "dropped: the inner face's ray test against its own band (the inside of a can shades itself)",
+   ["tests/test_shadowing.py"], "_self_test")
 _r("shadow-tangent-point-heights-dropped", "symtop_gen/models/shadow.py",
    "        for k in (2, 3, 4, 7, 8, 9, 10):\n", "        for k in (2, 3, 4):\n",
    "dropped: the tangent points' heights among the direct integral's s-breakpoints",

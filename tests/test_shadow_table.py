@@ -26,29 +26,34 @@ def _near_grazing(sc, u, width):
 @pytest.mark.parametrize("sc", [SPINNER, GAIA], ids=["spinner", "gaia"])
 def test_the_table_meets_the_direct_integral(sc):
     """At 4 random u in every piece and at 1e-9 and 1e-6 of its width from each end: within
-    2e-12 of max|k| everywhere but next to a grazing point, u = 0 and the axis (measured: 1.3e-12
-    at the spinner's u = 0.6986, inside a piece, so a weak singular point is missed there),
-    within 1e-9 there (measured: median
-    1e-14; spinner 9e-11 at 7.5e-7 below u = 5/13, where the shield's own rays graze it and
-    the structure changes many times within 3e-5; gaia 1.5e-11 at 3e-10 from the axis, the
-    direct integral's own error there)."""
+    5e-13 of max|k| away from the singular points' closest neighbourhood (measured 2.2e-13), and
+    everywhere within 2.5e-12 of max|k| plus the conditioning of k at u, 16 eps |dk/du| (k is
+    sqrt-like next to the axis: a double u there leaves k uncertain by eps |dk/du| whatever
+    computes it).  Measured: spinner 1.8e-12 at 1.2e-9 from u = -5/13, where its shield's own
+    rays graze its underside, 1.3e-12 at 4e-10 from u = 0; gaia 1.5e-11 at 3.3e-10 from the axis,
+    where the conditioning term is 1.7e-11."""
     tab = sc.shadow_table()
     rng = np.random.default_rng(7)
-    us = []
+    us, ends = [], []
     for a, b, _ in tab["pieces"]:
         w = b - a
-        us += list(a + w * rng.random(4))
-        us += [a + 1e-9 * w, a + 1e-6 * w, b - 1e-6 * w, b - 1e-9 * w]
+        pts = list(a + w * rng.random(4)) + [a + 1e-9 * w, a + 1e-6 * w, b - 1e-6 * w,
+                                              b - 1e-9 * w]
+        us += pts
+        ends += [(a, b)] * len(pts)
     us = np.clip(np.array(us), -1.0 + 1e-12, 1.0 - 1e-12)
     kd = SH.k_direct(sc.shape, us)
     kt = sc.k(us, 1.0)
     err = np.abs(kt - kd) / tab["kmax"]
-    # next to u = 0 the annuli's rays run along them, and next to the axis q -> 0: there the
-    # direct integral's own error is ~1e-12 of max|k|
-    away = np.array([not _near_grazing(sc, u, 1e-4) and 1e-6 < abs(u) < 1 - 1e-8 for u in us])
-    assert np.max(err[away]) <= 2e-12, (us[away][np.argmax(err[away])], np.max(err[away]))
-    assert np.max(err) <= 1e-9, (us[np.argmax(err)], np.max(err))
-    assert tab["accuracy"] <= 1e-9
+    dist = np.array([min(u - a, b - u) for u, (a, b) in zip(us, ends)])
+    h = 0.5 * dist
+    slope = np.abs(sc.k(us + h, 1.0) - sc.k(us - h, 1.0)) / (2.0 * h)
+    cond = 16.0 * np.finfo(float).eps * slope / tab["kmax"]
+    away = np.array([not _near_grazing(sc, u, 1e-4) and 1e-6 < abs(u) < 1 - 1e-6 for u in us])
+    assert np.max(err[away]) <= 5e-13, (us[away][np.argmax(err[away])], np.max(err[away]))
+    worst = int(np.argmax(err - cond))
+    assert np.all(err <= 2.5e-12 + cond), (us[worst], err[worst], cond[worst])
+    assert tab["accuracy"] <= 5e-12, tab["accuracy"]
 
 
 @pytest.mark.parametrize("sc", [SPINNER, GAIA], ids=["spinner", "gaia"])

@@ -4,8 +4,9 @@ The direct integral (:func:`k_direct`).  Rotate p_hat_body about z to p = (q, 0,
 q = sqrt(1 - u^2).  A point of band i, X(s, g) = (r cos g, r sin g, z) with r = r0 + s dr,
 z = z0 + s dz, on face sigma (unit normal N = sigma (-dz cos g, -dz sin g, dr)/L), is lit if
 cos chi = -p . N > 0 and *unshadowed* if its ray toward the Sun, X - t p for t > 0, meets no band
-(another one, or band i itself elsewhere: the inside of a cylinder, a concave profile).  The
-ray against band j:
+(another one, or band i itself elsewhere: the inside of a cylinder or cone, a concave profile;
+from its outer face or an annulus band i cannot shade itself and is not tested, _self_test).
+The ray against band j:
 
 * a cone or cylinder r = a + b z (b = dr_j/dz_j) on z in [z_lo, z_hi]: (r cos g - t q)^2 +
   r^2 sin^2 g = (c0 - b u t)^2, c0 = a + b z, the quadratic A t^2 - 2 B t + C = 0 with
@@ -77,11 +78,26 @@ _WG = np.array([0.129484966168869693270611432679082, 0.2797053914892766679014677
                 0.381830050505118944950369775488975, 0.417959183673469387755102040816327])
 
 
+@numba.njit(cache=True, error_model='numpy', inline='always')
+def _self_test(i, sigma, dz):
+    """The band a lit point of face sigma of band i (dz = z1 - z0) need not ray-test: band i
+    itself on its outer face (sigma dz < 0: N is the outward normal of the convex solid
+    r <= a + b z whose boundary holds the band, so a ray leaving a lit point lies beyond the
+    tangent plane there and never returns) and on either face of an annulus (a plane); -1 on
+    the inner face of a cone or cylinder, which can shade itself.  Left to the ray test, a lit
+    point next to grazing (its ray nearly along the band's generator) met the band itself at
+    t ~ eps through round-off, and k(u) was wrong by up to 5e-10 of max|k| there."""
+    return i if sigma * dz <= 0.0 else -1
+
+
 @numba.njit(cache=True, error_model='numpy')
-def _hits(x, y, z, u, q, bands, scale):
-    """Does the ray (x, y, z) - t (q, 0, u), t > 0, meet a band?"""
+def _hits(x, y, z, u, q, bands, scale, skip):
+    """Does the ray (x, y, z) - t (q, 0, u), t > 0, meet a band (band ``skip`` left out; -1:
+    none)?"""
     eps = 1e-11 * scale
     for j in range(bands.shape[0]):
+        if j == skip:
+            continue
         r0, z0, r1, z1 = bands[j, 0], bands[j, 1], bands[j, 2], bands[j, 3]
         dzj = z1 - z0
         if dzj == 0.0:
@@ -209,7 +225,7 @@ def _ring(s, i, sigma, optics, u, q, bands, scale, cand):
         if al * cg + be <= 0.0:
             continue
         sg = math.sin(gm)
-        if _hits(r * cg, r * sg, z, u, q, bands, scale):
+        if _hits(r * cg, r * sg, z, u, q, bands, scale, _self_test(i, sigma, dz)):
             continue
         part = coef[0] * (gb - ga)
         for n in range(1, 5):
@@ -329,7 +345,8 @@ def ring_signature(s, i, sigma, u, bands, vids, scale):
             continue
         gm = 0.5 * (ga + gb)
         cg = math.cos(gm)
-        lit = al * cg + be > 0.0 and not _hits(r * cg, r * math.sin(gm), z, u, q, bands, scale)
+        lit = al * cg + be > 0.0 and not _hits(r * cg, r * math.sin(gm), z, u, q, bands, scale,
+                                                _self_test(i, sigma, dz))
         if lit and not lit_prev:
             start = cid[order[k]]
         if lit_prev and not lit:
