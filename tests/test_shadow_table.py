@@ -18,20 +18,14 @@ GAIA = gaia_like_sunshield()
 P = 4.514e-6
 
 
-def _near_grazing(sc, u, width):
-    """Is u within width of a regime point where a band's own rays graze it (+-|dz|/L)?"""
-    return any(abs(u - v) < width for v in T.regime_points(sc.shape) if v != 0.0)
-
-
 @pytest.mark.parametrize("sc", [SPINNER, GAIA], ids=["spinner", "gaia"])
 def test_the_table_meets_the_direct_integral(sc):
     """At 4 random u in every piece and at 1e-9 and 1e-6 of its width from each end: within
-    5e-13 of max|k| away from the singular points' closest neighbourhood (measured 2.2e-13), and
-    everywhere within 2.5e-12 of max|k| plus the conditioning of k at u, 16 eps |dk/du| (k is
+    1e-13 of max|k| (measured 1.2e-14) plus the conditioning of k at u, 16 eps |dk/du| (k is
     sqrt-like next to the axis: a double u there leaves k uncertain by eps |dk/du| whatever
-    computes it).  Measured: spinner 1.8e-12 at 1.2e-9 from u = -5/13, where its shield's own
-    rays graze its underside, 1.3e-12 at 4e-10 from u = 0; gaia 1.5e-11 at 3.3e-10 from the axis,
-    where the conditioning term is 1.7e-11."""
+    computes it; measured: gaia 1.0e-12 at 3.3e-10 from the axis, where that term is 1.7e-11).
+    The table's own proof, its largest check miss plus its runtime form's error, is within
+    1e-12 (measured 1.2e-13 spinner, 2.4e-13 gaia)."""
     tab = sc.shadow_table()
     rng = np.random.default_rng(7)
     us, ends = [], []
@@ -49,11 +43,9 @@ def test_the_table_meets_the_direct_integral(sc):
     h = 0.5 * dist
     slope = np.abs(sc.k(us + h, 1.0) - sc.k(us - h, 1.0)) / (2.0 * h)
     cond = 16.0 * np.finfo(float).eps * slope / tab["kmax"]
-    away = np.array([not _near_grazing(sc, u, 1e-4) and 1e-6 < abs(u) < 1 - 1e-6 for u in us])
-    assert np.max(err[away]) <= 5e-13, (us[away][np.argmax(err[away])], np.max(err[away]))
     worst = int(np.argmax(err - cond))
-    assert np.all(err <= 2.5e-12 + cond), (us[worst], err[worst], cond[worst])
-    assert tab["accuracy"] <= 5e-12, tab["accuracy"]
+    assert np.all(err <= 1e-13 + cond), (us[worst], err[worst], cond[worst])
+    assert tab["accuracy"] <= 1e-12, tab["accuracy"]
 
 
 @pytest.mark.parametrize("sc", [SPINNER, GAIA], ids=["spinner", "gaia"])

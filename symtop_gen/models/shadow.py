@@ -5,7 +5,7 @@ q = sqrt(1 - u^2).  A point of band i, X(s, g) = (r cos g, r sin g, z) with r = 
 z = z0 + s dz, on face sigma (unit normal N = sigma (-dz cos g, -dz sin g, dr)/L), is lit if
 cos chi = -p . N > 0 and *unshadowed* if its ray toward the Sun, X - t p for t > 0, meets no band
 (another one, or band i itself elsewhere: the inside of a cylinder or cone, a concave profile;
-from its outer face or an annulus band i cannot shade itself and is not tested, _self_test).
+from its outer face or an annulus band i cannot shade itself and is not tested, _own_outer).
 The ray against band j:
 
 * a cone or cylinder r = a + b z (b = dr_j/dz_j) on z in [z_lo, z_hi]: (r cos g - t q)^2 +
@@ -23,7 +23,8 @@ cos chi = 0.  All are closed forms in cos g: they are sorted on [0, pi] (the mir
 the same K_y), each sub-arc's midpoint is ray-tested, and the torque's y component is integrated
 over the lit unshadowed sub-arcs exactly: along a ring it is a cosine polynomial of degree 4 in g
 (cos chi, N and X are of degree 1), whose coefficients come from 16 samples, and
-int cos(k g) dg = sin(k g)/k.
+int cos(k g) dg = sin(k g)/k; its part that does not vanish with q, a multiple of cos g, is
+integrated apart (next to the axis K_y is O(q) while the integrand is O(1)).
 
 Across the rings.  The ring integral G(s) is smooth in s except where the arc structure
 changes: where two events coincide in cos g, an event reaches g = 0 or pi, or an event begins
@@ -59,6 +60,10 @@ import numpy as np
 
 #: absolute tolerance of each face's s-quadrature, in units of scale^3
 QUAD_TOL = 2e-15
+#: a ray's hit at t <= EPS_T scale is the point's own: 1e-11 lit a strip that wide next to
+#: every joint of two bands (the inside of the spinner's closed body got 3.4e-12 of k next
+#: to grazing, and the Gaia-like shield's k was noisy by 1e-12 next to u = 0)
+EPS_T = 1e-13
 #: most bisections of one face's s-quadrature (shared by all its pieces)
 MAX_INTERVALS = 600
 
@@ -79,24 +84,25 @@ _WG = np.array([0.129484966168869693270611432679082, 0.2797053914892766679014677
 
 
 @numba.njit(cache=True, error_model='numpy', inline='always')
-def _self_test(i, sigma, dz):
-    """The band a lit point of face sigma of band i (dz = z1 - z0) need not ray-test: band i
-    itself on its outer face (sigma dz < 0: N is the outward normal of the convex solid
-    r <= a + b z whose boundary holds the band, so a ray leaving a lit point lies beyond the
-    tangent plane there and never returns) and on either face of an annulus (a plane); -1 on
-    the inner face of a cone or cylinder, which can shade itself.  Left to the ray test, a lit
-    point next to grazing (its ray nearly along the band's generator) met the band itself at
-    t ~ eps through round-off, and k(u) was wrong by up to 5e-10 of max|k| there."""
-    return i if sigma * dz <= 0.0 else -1
+def _own_outer(sigma, dz):
+    """Is face sigma of a band with dz = z1 - z0 one that cannot shade itself?  Its outer face
+    (sigma dz < 0: N is the outward normal of the convex solid r <= a + b z whose boundary
+    holds the band, so a ray leaving a lit point lies beyond the tangent plane there and never
+    returns) and either face of an annulus (a plane).  The inner face of a cone or cylinder can
+    (the inside of a can)."""
+    return sigma * dz <= 0.0
 
 
 @numba.njit(cache=True, error_model='numpy')
-def _hits(x, y, z, u, q, bands, scale, skip):
-    """Does the ray (x, y, z) - t (q, 0, u), t > 0, meet a band (band ``skip`` left out; -1:
-    none)?"""
-    eps = 1e-11 * scale
+def _hits(x, y, z, u, q, bands, scale, own, outer):
+    """Does the ray (x, y, z) - t (q, 0, u), t > 0, from a point of band ``own`` meet a band?
+    Band ``own`` itself is not tested when ``outer`` (:func:`_own_outer`); else its roots are
+    t = 0 (the point) and t = 2 B / A exactly (C = 0 on the band), not C computed: next to
+    grazing, where the ray runs nearly along the band's generator, the round-off of a computed
+    C put a root at t ~ eps and shaded lit points (k was wrong by up to 5e-10 of max|k|)."""
+    eps = EPS_T * scale
     for j in range(bands.shape[0]):
-        if j == skip:
+        if j == own and outer:
             continue
         r0, z0, r1, z1 = bands[j, 0], bands[j, 1], bands[j, 2], bands[j, 3]
         dzj = z1 - z0
@@ -117,7 +123,7 @@ def _hits(x, y, z, u, q, bands, scale, skip):
         c0 = a + b * z
         A = q * q - b * b * u * u
         B = q * x - c0 * b * u
-        C = x * x + y * y - c0 * c0
+        C = 0.0 if j == own else x * x + y * y - c0 * c0
         zlo, zhi = min(z0, z1), max(z0, z1)
         if abs(A) < 1e-15:
             if B == 0.0:
@@ -202,14 +208,21 @@ def _ring(s, i, sigma, optics, u, q, bands, scale, cand):
     gs[m] = math.pi
     m += 1
     g = np.sort(gs[:m])
-    # cosine coefficients of the ring integrand f(g) = r L (z F_x - r cos g F_z)
+    # the ring integrand f(g) = r L (z F_x - r cos g F_z) = c1 cos g + f_q(g): with
+    # h(c) = c (2 A c + w), c1 = r L (h(be) (r mu - z nu) - r (1 - A) u be) is its part at
+    # al = 0 and f_q = r L (z (1 - A) q cc + al cos^2 g ((2 A (cc + be) + w) (r mu - z nu)
+    # - r (1 - A) u)) the rest, O(q).  Next to the axis f is O(1) but K_y is O(q): kept
+    # apart, with sin(0) and sin(pi) exactly 0, c1's rounding does not enter K_y (summed
+    # whole, it left eps/q of noise in k, 3e-12 of max|k| at q = 5e-5)
+    hb = be * (2.0 * A_s * be + w)
+    rz = r * mu - z * nu
+    c1 = r * L * (hb * rz - r * (1.0 - A_s) * u * be)
     coef = np.zeros(5)
     for k in range(_M):
         cg = math.cos(2.0 * math.pi * k / _M)
         cc = al * cg + be
-        fx = cc * ((1.0 - A_s) * q - (2.0 * A_s * cc + w) * nu * cg)
-        fz = cc * ((1.0 - A_s) * u - (2.0 * A_s * cc + w) * mu)
-        f = r * L * (z * fx - r * cg * fz)
+        f = r * L * (z * (1.0 - A_s) * q * cc
+                     + al * cg * cg * ((2.0 * A_s * (cc + be) + w) * rz - r * (1.0 - A_s) * u))
         for n in range(5):
             coef[n] += f * math.cos(2.0 * math.pi * k * n / _M)
     coef[0] /= _M
@@ -225,12 +238,14 @@ def _ring(s, i, sigma, optics, u, q, bands, scale, cand):
         if al * cg + be <= 0.0:
             continue
         sg = math.sin(gm)
-        if _hits(r * cg, r * sg, z, u, q, bands, scale, _self_test(i, sigma, dz)):
+        if _hits(r * cg, r * sg, z, u, q, bands, scale, i, _own_outer(sigma, dz)):
             continue
         part = coef[0] * (gb - ga)
         for n in range(1, 5):
             part += coef[n] * (math.sin(n * gb) - math.sin(n * ga)) / n
-        tot += part
+        sb = 0.0 if gb >= math.pi else math.sin(gb)
+        sa = 0.0 if ga <= 0.0 else math.sin(ga)
+        tot += part + c1 * (sb - sa)
     return 2.0 * tot
 
 
@@ -346,7 +361,7 @@ def ring_signature(s, i, sigma, u, bands, vids, scale):
         gm = 0.5 * (ga + gb)
         cg = math.cos(gm)
         lit = al * cg + be > 0.0 and not _hits(r * cg, r * math.sin(gm), z, u, q, bands, scale,
-                                                _self_test(i, sigma, dz))
+                                                i, _own_outer(sigma, dz))
         if lit and not lit_prev:
             start = cid[order[k]]
         if lit_prev and not lit:
