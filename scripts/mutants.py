@@ -299,14 +299,26 @@ _r("shadow-s-breakpoints-skipped", "symtop_gen/models/shadow.py",
    "    bp = np.array([0.0, 1.0])\n    cap = ",
    "dropped: the s-breakpoints of the direct integral (one adaptive quadrature over each band)",
    ["tests/test_shadowing.py"], "_face_integral")
-_r("shadow-self-test-on-outer-faces", "symtop_gen/models/shadow.py",
-   "    return i if sigma * dz <= 0.0 else -1\n", "    return -1\n",
+_r("shadow-own-outer-face-tested", "symtop_gen/models/shadow.py",
+   "    return sigma * dz <= 0.0\n", "    return False\n",
    "dropped: a band's outer face left out of its own ray test (round-off self-hits at grazing)",
-   ["tests/test_shadow_table.py"], "_self_test")
-_r("shadow-self-test-skipped-on-inner-faces", "symtop_gen/models/shadow.py",
-   "    return i if sigma * dz <= 0.0 else -1\n", "    return i\n",
+   ["tests/test_shadow_table.py"], "_own_outer")
+_r("shadow-own-inner-face-skipped", "symtop_gen/models/shadow.py",
+   "    return sigma * dz <= 0.0\n", "    return True\n",
    "dropped: the inner face's ray test against its own band (the inside of a can shades itself)",
-   ["tests/test_shadowing.py"], "_self_test")
+   ["tests/test_shadowing.py"], "_own_outer")
+_r("shadow-own-band-root-computed", "symtop_gen/models/shadow.py",
+   "        C = 0.0 if j == own else x * x + y * y - c0 * c0\n",
+   "        C = x * x + y * y - c0 * c0\n",
+   "dropped: C = 0 exactly for the ray's own band (its computed round-off as a root at t ~ eps)",
+   ["tests/test_shadow_table.py"], "_hits")
+_r("shadow-hit-threshold", "symtop_gen/models/shadow.py", "EPS_T = 1e-13\n", "EPS_T = 1e-11\n",
+   "constant: the ray test's own-point threshold 1e-13 scale -> 1e-11 (a lit strip at joints)",
+   ["tests/test_shadow_table.py"])
+_r("shadow-ring-end-sine", "symtop_gen/models/shadow.py",
+   "        sb = 0.0 if gb >= math.pi else math.sin(gb)\n", "        sb = math.sin(gb)\n",
+   "dropped: sin(pi) = 0 exactly for the ring's cos g part (its rounding as eps/q noise in k)",
+   ["tests/test_shadow_table.py"], "_ring")
 _r("shadow-tangent-point-heights-dropped", "symtop_gen/models/shadow.py",
    "        for k in (2, 3, 4, 7, 8, 9, 10):\n", "        for k in (2, 3, 4):\n",
    "dropped: the tangent points' heights among the direct integral's s-breakpoints",
