@@ -299,14 +299,11 @@ _r("shadow-s-breakpoints-skipped", "symtop_gen/models/shadow.py",
    "    bp = np.array([0.0, 1.0])\n    cap = ",
    "dropped: the s-breakpoints of the direct integral (one adaptive quadrature over each band)",
    ["tests/test_shadowing.py"], "_face_integral")
-_r("shadow-own-outer-face-tested", "symtop_gen/models/shadow.py",
-   "    return sigma * dz <= 0.0\n", "    return False\n",
-   "dropped: a band's outer face left out of its own ray test (round-off self-hits at grazing)",
-   ["tests/test_shadow_table.py"], "_own_outer")
-_r("shadow-own-inner-face-skipped", "symtop_gen/models/shadow.py",
-   "    return sigma * dz <= 0.0\n", "    return True\n",
-   "dropped: the inner face's ray test against its own band (the inside of a can shades itself)",
-   ["tests/test_shadowing.py"], "_own_outer")
+_r("shadow-own-band-skipped", "symtop_gen/models/shadow.py",
+   "    for j in range(bands.shape[0]):\n        r0, z0, r1, z1 = bands[j, 0], bands[j, 1], bands[j, 2], bands[j, 3]\n        dzj = z1 - z0\n        if dzj == 0.0:\n            if u == 0.0:",
+   "    for j in range(bands.shape[0]):\n        if j == own:\n            continue\n        r0, z0, r1, z1 = bands[j, 0], bands[j, 1], bands[j, 2], bands[j, 3]\n        dzj = z1 - z0\n        if dzj == 0.0:\n            if u == 0.0:",
+   "dropped: the ray test against the point's own band (the inside of a can shades itself)",
+   ["tests/test_shadowing.py"], "_hits")
 _r("shadow-own-band-root-computed", "symtop_gen/models/shadow.py",
    "        C = 0.0 if j == own else x * x + y * y - c0 * c0\n",
    "        C = x * x + y * y - c0 * c0\n",

@@ -4,8 +4,7 @@ The direct integral (:func:`k_direct`).  Rotate p_hat_body about z to p = (q, 0,
 q = sqrt(1 - u^2).  A point of band i, X(s, g) = (r cos g, r sin g, z) with r = r0 + s dr,
 z = z0 + s dz, on face sigma (unit normal N = sigma (-dz cos g, -dz sin g, dr)/L), is lit if
 cos chi = -p . N > 0 and *unshadowed* if its ray toward the Sun, X - t p for t > 0, meets no band
-(another one, or band i itself elsewhere: the inside of a cylinder or cone, a concave profile;
-from its outer face or an annulus band i cannot shade itself and is not tested, _own_outer).
+(another one, or band i itself elsewhere: the inside of a cylinder or cone, a concave profile).
 The ray against band j:
 
 * a cone or cylinder r = a + b z (b = dr_j/dz_j) on z in [z_lo, z_hi]: (r cos g - t q)^2 +
@@ -83,27 +82,15 @@ _WG = np.array([0.129484966168869693270611432679082, 0.2797053914892766679014677
                 0.381830050505118944950369775488975, 0.417959183673469387755102040816327])
 
 
-@numba.njit(cache=True, error_model='numpy', inline='always')
-def _own_outer(sigma, dz):
-    """Is face sigma of a band with dz = z1 - z0 one that cannot shade itself?  Its outer face
-    (sigma dz < 0: N is the outward normal of the convex solid r <= a + b z whose boundary
-    holds the band, so a ray leaving a lit point lies beyond the tangent plane there and never
-    returns) and either face of an annulus (a plane).  The inner face of a cone or cylinder can
-    (the inside of a can)."""
-    return sigma * dz <= 0.0
-
-
 @numba.njit(cache=True, error_model='numpy')
-def _hits(x, y, z, u, q, bands, scale, own, outer):
+def _hits(x, y, z, u, q, bands, scale, own):
     """Does the ray (x, y, z) - t (q, 0, u), t > 0, from a point of band ``own`` meet a band?
-    Band ``own`` itself is not tested when ``outer`` (:func:`_own_outer`); else its roots are
-    t = 0 (the point) and t = 2 B / A exactly (C = 0 on the band), not C computed: next to
-    grazing, where the ray runs nearly along the band's generator, the round-off of a computed
-    C put a root at t ~ eps and shaded lit points (k was wrong by up to 5e-10 of max|k|)."""
+    Against band ``own`` itself the roots are t = 0 (the point) and t = 2 B / A exactly (C = 0
+    on the band), not C computed: next to grazing, where the ray runs nearly along the band's
+    generator, the round-off of a computed C put a root at t ~ eps and shaded lit points (k was
+    wrong by up to 5e-10 of max|k|)."""
     eps = EPS_T * scale
     for j in range(bands.shape[0]):
-        if j == own and outer:
-            continue
         r0, z0, r1, z1 = bands[j, 0], bands[j, 1], bands[j, 2], bands[j, 3]
         dzj = z1 - z0
         if dzj == 0.0:
@@ -238,7 +225,7 @@ def _ring(s, i, sigma, optics, u, q, bands, scale, cand):
         if al * cg + be <= 0.0:
             continue
         sg = math.sin(gm)
-        if _hits(r * cg, r * sg, z, u, q, bands, scale, i, _own_outer(sigma, dz)):
+        if _hits(r * cg, r * sg, z, u, q, bands, scale, i):
             continue
         part = coef[0] * (gb - ga)
         for n in range(1, 5):
@@ -361,7 +348,7 @@ def ring_signature(s, i, sigma, u, bands, vids, scale):
         gm = 0.5 * (ga + gb)
         cg = math.cos(gm)
         lit = al * cg + be > 0.0 and not _hits(r * cg, r * math.sin(gm), z, u, q, bands, scale,
-                                                i, _own_outer(sigma, dz))
+                                                i)
         if lit and not lit_prev:
             start = cid[order[k]]
         if lit_prev and not lit:
