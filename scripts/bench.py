@@ -57,6 +57,12 @@ top under sunlight and the solar wind at once (two tabulated fields on a 600 s g
 heyoka.py on its own model (the cells' Catmull-Rom polynomials as parameters, cell by cell),
 the same two grades against heyoka in long double.  Skipped without heyoka.
 
+Shadowed shape (scripts/bench_shadowed.py; alone: --shadowed): the exact solution and DOP853
+on the fixed-Sun spinner preset at a 60 deg Sun angle, where it shades itself (k(u) from the
+shadow table), against heyoka.py on its own model (k a Chebyshev fit to the direct integral over
+the nutation's range, written there), the same two grades against heyoka in long double.
+Skipped without heyoka.
+
 Cold start: what a new process costs before its first result, each in fresh subprocesses
 (median of 5 wall times, the specialised cores already in the disk cache, plus one run with an
 empty SYMTOP_GEN_CACHE_DIR and NUMBA_CACHE_DIR): `import symtop_gen` + a first 30-day
@@ -65,7 +71,7 @@ st.simulate, the same with st.simulate_taylor, and `symtop simulate --config run
 
 Usage: scripts/bench.py [--quick] [--out build/bench.md] [--no-heyoka] [--ensemble N] [--astrometry]
                         [--exact] [--cold-start] [--sunline] [--partly-lit] [--fields]
-                        [--partly-lit-taylor]
+                        [--partly-lit-taylor] [--shadowed]
 --quick: tiny spans, one run each, a small ensemble, no heyoka (a smoke run).
 --astrometry: only the astrometry comparison (and its reference), about a minute.
 --exact: only the exact-solution section, about a minute.
@@ -962,6 +968,14 @@ def partly_lit_section(hy, quick=False):
     return bench_partly_lit.section(hy, quick)
 
 
+def shadowed_section(hy, quick=False):
+    """Report lines of scripts/bench_shadowed.py (the exact solution and DOP853 vs heyoka.py on
+    a shape that shades itself)."""
+    sys.path.insert(0, str(ROOT / "scripts"))
+    import bench_shadowed
+    return bench_shadowed.section(hy, quick)
+
+
 def fields_section(hy, quick=False):
     """Report lines of scripts/bench_fields.py (st.Taylor vs heyoka.py under pressure fields)."""
     sys.path.insert(0, str(ROOT / "scripts"))
@@ -997,10 +1011,14 @@ def main(argv=None):
     ap.add_argument("--fields", action="store_true",
                     help="only the pressure-fields comparison (st.Taylor and DOP853 vs "
                     "heyoka.py, sunlight and solar wind, two grades), ~10 min")
+    ap.add_argument("--shadowed", action="store_true",
+                    help="only the shadowed-shape comparison (the exact solution and DOP853 vs "
+                    "heyoka.py, fixed Sun, k(u) from the shadow table, two grades), ~10 min")
     a = ap.parse_args(argv)
     for flag, name, section in ((a.sunline, "sunline", sunline_section),
                                 (a.partly_lit, "partly-lit", partly_lit_section),
-                                (a.fields, "fields", fields_section)):
+                                (a.fields, "fields", fields_section),
+                                (a.shadowed, "shadowed", shadowed_section)):
         if not flag:
             continue
         hy = None
@@ -1316,6 +1334,7 @@ def main(argv=None):
     L += sunline_section(hy, quick)
     L += partly_lit_section(hy, quick)
     L += fields_section(hy, quick)
+    L += shadowed_section(hy, quick)
     L += partly_lit_taylor_section(quick)
     if not quick:
         L += cold_start()

@@ -470,9 +470,12 @@ class Taylor(Propagator):
         self.check(model, formulation)
         system = model.system(y0, formulation, Options(self.partly_lit))
         if not (system.needs("taylor") or self._through(system)):
+            why = system.unavailable.get(
+                "taylor", "the shield is not fully lit at y0, and with partly_lit='stop' only "
+                "the fully lit recurrences run")
             _refuse(self, model, formulation, "its System brings no Taylor-coefficient kernels "
-                    "from this state (the shield is not fully lit at y0, and with "
-                    "partly_lit='stop' only the fully lit recurrences run)", "DOP853() or SciPy()")
+                    f"from this state ({why})", "DOP853(), Exact() or SciPy()"
+                    if system.needs("exact") else "DOP853() or SciPy()")
         return self.run(system, t_end, t_eval)
 
     def _through(self, system):

@@ -67,8 +67,21 @@ def test_taylor_stops_at_a_breakpoint_where_dop853_crosses_it():
 
 def test_taylor_refuses_a_shape_off_a_linear_piece():
     y0 = [0.0, math.radians(85.0), 0.0, 0.0, 0.0, SPIN]      # the shield partly lit
-    with pytest.raises(ValueError, match="Taylor-coefficient kernels"):
+    with pytest.raises(ValueError, match="Taylor-coefficient kernels") as e:
         st.simulate(BANDS, y0, 3600.0, Z, P, propagator=st.Taylor())
+    # the refusal says why, and what else runs the model
+    assert "a face is partly lit there" in str(e.value) and "Exact()" in str(e.value)
+
+
+@pytest.mark.parametrize("env", ["fixed", "sunline"])
+def test_taylor_refuses_a_shadowed_piece_naming_the_table(env):
+    sc = SP.spinner_with_flared_shield()
+    y0 = [0.0, math.radians(60.0), 0.0, 0.0, 0.0, SPIN]      # k(u) from the shadow table
+    args = (Z, P) if env == "fixed" else (st.SunLine(Z, P),)
+    with pytest.raises(ValueError, match="the shadow table") as e:
+        st.simulate(sc, y0, 3600.0, *args, propagator=st.Taylor())
+    # Exact() is offered only where the model has an exact solution (the fixed Sun)
+    assert ("Exact()" in str(e.value)) == (env == "fixed")
 
 
 @pytest.mark.parametrize("orbit", ["circular", "kepler"])

@@ -225,15 +225,19 @@ def _piecewise_euler_system(sc, env, ye0, yq0, head, drift):
     from symtop_gen.models import shape_taylor as ST
     extras = {"exact": exact,
               "mean_rates": lambda: ST.fixed_sun_mean_rates(sc, ye0, env.p_hat, env.P)}
+    unavailable = {}
     if blocks[start][2]:              # k linear in u on the start piece: the memo's Taylor kernel
         extras["taylor"] = lambda order, w: ST.fixed_sun_taylor_form(
             sc, ye0, env.p_hat, env.P, blocks[start][3], ST.event_names(blocks, start), order, w)
+    else:
+        unavailable["taylor"] = ST.no_kernel_reason(blocks, start, u0)
     return System(f"{sc!r} in {env!r}", forms, f"piece_{start}", ye0,
                   drift=system_drift, extras=extras,
                   record_segments=True, initial_carry={"last": (ye0[0], ye0[2]),
                                                        "norm_dev": norm_dev},
                   start_report=(ye0, yq0),
-                  crossing_message="crossed a breakpoint of k(u) {n} times")
+                  crossing_message="crossed a breakpoint of k(u) {n} times",
+                  unavailable=unavailable)
 
 
 @numba.njit(cache=True)
@@ -377,14 +381,16 @@ def sunline_system(sc, env, y0, formulation, options):
         from symtop_gen.models import shape_taylor as ST
         blocks = sc.piece_blocks()
         j = ST.start_piece(blocks, float(pb[2]))
-        extras = {}
+        extras, unavailable = {}, {}
         if blocks[j][2]:          # k linear in u on the start piece: the memo's Taylor kernel
             extras["taylor"] = lambda order, w: ST.sunline_taylor_form(
                 sc, y0, env.p_hat, env.P, orb, blocks[j][3], ST.event_names(blocks, j), w,
                 order)
+        else:
+            unavailable["taylor"] = ST.no_kernel_reason(blocks, j, float(pb[2]))
         return System(f"{sc!r} in {env!r}", {"shape": form}, "shape", y0,
                       time=TimeDependence("analytic"), drift=axial_rate_drift(orb, sc.inertia),
-                      extras=extras, label=f"-sunline-{env.orbit}")
+                      extras=extras, label=f"-sunline-{env.orbit}", unavailable=unavailable)
     frame = SunLineFrame(orb)
     ye0, yq0 = GBM.start_state(y0, formulation, frame)
     s_lo, s_hi = GBM.pole_limits(formulation, options.switch_angle)

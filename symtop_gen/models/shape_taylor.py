@@ -62,6 +62,18 @@ def event_names(blocks, j):
             "sun_angle_above_range" if j == last else "breakpoint_above", "theta_singular")
 
 
+def no_kernel_reason(blocks, j, u0):
+    """Why the shape has no Taylor form from u0 on piece j of ``blocks`` (piece_blocks): in
+    words, for the propagator's refusal."""
+    lo, hi, _, block = blocks[j]
+    what = ("k(u) there is the shadow table (part of the shape shades another)"
+            if block[5] < 0.0 else "a face is partly lit there" if block[5] > 0.0
+            else "a lit cylinder adds a sqrt(1 - u^2) term to k")
+    return (f"u = z_hat . p_hat_body = {u0:.6g} at y0 is on the piece [{lo:.6g}, {hi:.6g}] of "
+            f"the shape's k(u), where {what}; the Taylor kernels run only the pieces where k is "
+            "linear in u (every exposed face fully lit or dark)")
+
+
 def start_piece(blocks, u0):
     j = 0
     while j < len(blocks) - 1 and u0 > blocks[j][1]:

@@ -24,6 +24,8 @@ drift          the invariants that feed the drift report: ``drift(start, end, st
 extras         what some propagators need beyond that, by name: ``"taylor"`` (Taylor-
                coefficient kernels), ``"exact"`` (the integrable form), ``"mean_rates"`` (the
                default mean rates of the secular angles, for a detrended state)
+unavailable    extra name -> why this System does not bring it from its start (said in a
+               propagator's refusal)
 label          the suffix of the result's ``method`` ("-sunline-circular", "-fields", ...)
 =============  ==============================================================================
 
@@ -177,6 +179,7 @@ class System:
     crossing_message: str = "{n} crossings"
     initial_carry: dict = field(default_factory=dict)
     start_report: Optional[tuple] = None
+    unavailable: dict = field(default_factory=dict)
 
     def __post_init__(self):
         if self.start not in self.forms:
