@@ -28,6 +28,7 @@ GENERATED = {
     "taylor_sunline": "symtop_gen.derive.taylor_sunline:module_taylor_sunline",  # Sun-line Taylor
     "taylor_partly_lit": "symtop_gen.derive.taylor_partly_lit:module_taylor_partly_lit",  # partly lit Taylor
     "taylor_fields": "symtop_gen.derive.taylor_fields:module_taylor_fields",  # fields' Taylor
+    "taylor_table": "symtop_gen.derive.taylor_table:module_taylor_table",  # a shape's table cells
     "exact": "symtop_gen.derive.exact:module_exact",                # exact solution: f(c), E, L.p
     "dop853_kernels": "symtop_gen.derive.dop853_kernels:module_dop853_kernels",  # DOP853 step kernels
     "linear_response": "symtop_gen.derive.linear_response:module_linear_response",  # variational equations
@@ -43,6 +44,7 @@ CHECK_ROWS = [
     "symtop_gen.derive.taylor_sunline:check_rows",
     "symtop_gen.derive.taylor_partly_lit:check_rows",
     "symtop_gen.derive.taylor_fields:check_rows",
+    "symtop_gen.derive.taylor_table:check_rows",
     "symtop_gen.derive.partly_lit:check_rows",
     "symtop_gen.derive.instrument:check_rows",
     "symtop_gen.derive.diffuse:check_rows",

@@ -22,10 +22,15 @@ points of the interval and printed, as is the project's table's there.
 
 The project runs the exact solution (st.Exact: st.exact_motion's shape regime, the potential
 V(u) from the table by quadrature, then the quadratures of the symmetric top; built anew in
-every timed run) and DOP853 on the plain and the scaled state; st.Taylor does not run the
-table's pieces (the refusal is printed).  heyoka runs its model on the plain state and with the
+every timed run), DOP853 on the plain and the scaled state, and st.Taylor (the table-cell
+kernels of generated/taylor_table.py).  heyoka runs its model on the plain state and with the
 mean rates of phi and psi taken out, over a sweep of tolerances.  Reference: the same heyoka
 model in long double (tol its epsilon) on the plain state.
+
+``sunline_section``: the same shape and start in the Sun-line frame (circular and Kepler
+orbits), where p_hat turns and there is no exact solution: st.Taylor against heyoka.py through
+scripts/bench_sunline.py's section, heyoka's k a Chebyshev fit to the direct integral over the
+year's u range (the lowest degree meeting it to 1e-14 of |k|).
 
 Grades as the Sun-line and partly lit benches (the final state after the span; each side's
 fastest setting meeting it): astrometry, 365 d, |d phi|, |d theta| <= 1e-9 rad, |d psi| <=
@@ -150,6 +155,67 @@ def check_agreement(hy, sc, fit, hours=6.0):
     return np.abs(np.asarray(ta.state[:3]) - r.y_final[:3])
 
 
+def fit_k_range(sc, a, b, rel=1e-14, degrees=range(8, 41, 2)):
+    """(monomial coefficients in x = (2u - a - b)/(b - a), highest first; degree; the miss
+    against the direct integral at FIT_CHECKS points, of |k|): the lowest degree of
+    ``degrees`` whose Chebyshev fit to the direct integral on [a, b] misses it by <= rel."""
+    xc = np.random.default_rng(5).uniform(-1.0, 1.0, FIT_CHECKS)
+    kd = k_direct(sc.shape, 0.5 * (a + b) + 0.5 * (b - a) * xc)
+    scale = float(np.max(np.abs(kd)))
+    for deg in degrees:
+        n = deg + 1
+        x = np.cos(np.pi * (np.arange(n) + 0.5) / n)
+        coef = np.polynomial.chebyshev.chebfit(
+            x, k_direct(sc.shape, 0.5 * (a + b) + 0.5 * (b - a) * x), deg)
+        mono = np.polynomial.chebyshev.cheb2poly(coef)[::-1]
+        miss = float(np.max(np.abs(np.polyval(mono, xc) - kd))) / scale
+        if miss <= rel:
+            break
+    return mono, deg, miss
+
+
+def sunline_section(hy, quick=False):
+    """Report lines: the same shape in the Sun-line frame (circular and Kepler orbits), where
+    p_hat turns and no exact solution exists: st.Taylor (the table-cell kernels) against
+    heyoka.py, through scripts/bench_sunline.py's section with this spacecraft, start and k."""
+    import bench_sunline
+    title = ("### Shadowed shape in the Sun-line frame (the spinner preset at a 60 deg Sun angle, "
+             "k(u) from the shadow table): st.Taylor vs heyoka.py")
+    if quick or hy is None:
+        return bench_sunline.section(hy, quick, title=title)
+    sc = spacecraft()
+    lo, hi = np.inf, -np.inf
+    for orbit in ("circular", "kepler"):
+        r = st.simulate(sc, Y0, 365 * DAY, bench_sunline.environment(orbit),
+                        t_eval=np.linspace(0.0, 365 * DAY, 3651), propagator=st.Taylor())
+        assert r.status == 0, r.message
+        u = -np.cos(r.y[1])
+        lo, hi = min(lo, float(u.min())), max(hi, float(u.max()))
+    pad = 0.25 * (hi - lo)                        # the samples miss the nutation's extremes
+    a, b = lo - pad, hi + pad
+    mono, deg, miss = fit_k_range(sc, a, b)
+    blocks = sc.piece_blocks()
+    j = next(i for i, bl in enumerate(blocks) if bl[0] <= a and b <= bl[1])
+    intro = [f"The spacecraft: the spinner preset from `[0, 60 deg, 0, 0, 0, 2 pi/1200]`.  Over "
+             f"the year u = z_hat . p_hat_body runs over [{lo:.4f}, {hi:.4f}] (sampled daily "
+             f"/ 10), inside the table piece [{blocks[j][0]:.4f}, {blocks[j][1]:.4f}].  "
+             f"heyoka's k: the lowest-degree Chebyshev fit to the direct integral "
+             f"(models.shadow.k_direct) on [{a:.4f}, {b:.4f}] that meets it to 1e-14 of |k| "
+             f"at {FIT_CHECKS} other points: degree {deg}, miss {miss:.1e}.  st.Taylor runs the "
+             "table-cell kernels of generated/taylor_table.py (each step limited by the radius "
+             "of the cell polynomial's square root too).", ""]
+
+    def k_of_u(hy_, u):
+        x = (2.0 * u - (a + b)) / (b - a)
+        k = hy_.expression(float(mono[0]))
+        for c in mono[1:]:
+            k = k * x + float(c)
+        return k
+
+    return bench_sunline.section(hy, quick, sc=sc, y0=Y0, k_of_u=k_of_u, title=title,
+                                 intro=intro, label="shadowed shape, ")
+
+
 def taylor_refusal(sc):
     try:
         st.simulate(sc, Y0, DAY, P_HAT, P, propagator=st.Taylor())
@@ -191,6 +257,9 @@ def section(hy, quick=False):
           "its own column.", ""]
     if refusal:
         L += [f"st.Taylor on this piece: refused (`{refusal}`).", ""]
+    else:
+        L += ["st.Taylor runs the piece with the table-cell kernels (generated/taylor_table.py).",
+              ""]
     w = mean_rates(sc)                                  # the same detrending on both sides
     t0 = time.perf_counter()
     ta_ref = hy.taylor_adaptive(heyoka_system(hy, sc, fit),
@@ -224,6 +293,15 @@ def section(hy, quick=False):
             assert r.status == 0, r.message
             e = [abs(float(np.longdouble(r.y_final[i]) - ref[i])) for i in range(3)]
             rows.append((f"st.DOP853 ({kind})", rtol, "-", n, tm, r.n_steps, e, None))
+            log("shadowed", grade, rows[-1])
+        for tol in (1e-12, 1e-13, 1e-14, 2.0 ** -52):
+            prop = st.Taylor(tol=tol)
+            st.simulate(sc, Y0, 10.0, P_HAT, P, propagator=prop)            # compiled
+            tm, r = timed(lambda: st.simulate(sc, Y0, T, P_HAT, P, propagator=prop), n)
+            assert r.status == 0, r.message
+            e = [abs(float(np.longdouble(r.y_final[i]) - ref[i])) for i in range(3)]
+            rows.append(("st.Taylor (table cells, mean rates out)", tol, r.order, n, tm,
+                         r.n_steps, e, None))
             log("shadowed", grade, rows[-1])
         # the exact solution, built anew in every timed run (the table is the spacecraft's)
         tm, r = timed(lambda: st.simulate(sc, Y0, T, P_HAT, P, propagator=st.Exact()), n)
@@ -288,4 +366,5 @@ def section(hy, quick=False):
 
 if __name__ == "__main__":
     import heyoka
-    print("\n".join(section(heyoka, "--quick" in sys.argv)))
+    print("\n".join(section(heyoka, "--quick" in sys.argv)
+                    + sunline_section(heyoka, "--quick" in sys.argv)))

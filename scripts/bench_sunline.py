@@ -81,17 +81,22 @@ def _mat(a, b):
     return [[sum(a[i][k] * b[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
 
 
-def heyoka_system(hy, orbit, w=None):
+def fame_k(hy, u):
+    """st.FAME's fully lit k(u) = k1 u + k0 as a heyoka expression of u = p_bz."""
+    k = np.empty(2)
+    GS.torque_coefficients(SC.geom, k)
+    return float(k[0]) * u + float(k[1])
+
+
+def heyoka_system(hy, orbit, w=None, sc=SC, k_of_u=fame_k):
     """[(var, rhs)] of the model in the module docstring; w = (W_phi, W_psi) for the state with
-    the mean rates taken out (then the first and third variables are v, u), else plain."""
+    the mean rates taken out (then the first and third variables are v, u), else plain; sc the
+    spacecraft (I_xy, I_z), k_of_u(hy, u) its k as an expression of u = p_bz."""
     names = ("v", "theta", "u") if w is not None else ("phi", "theta", "psi")
     a1, th, a3, Ox, Oy, Oz = hy.make_vars(*names, "Omega_x", "Omega_y", "Omega_z")
     ph = a1 + w[0] * hy.time if w is not None else a1
     ps = a3 + w[1] * hy.time if w is not None else a3
-    k = np.empty(2)
-    GS.torque_coefficients(SC.geom, k)
-    k1, k0 = float(k[0]), float(k[1])
-    I_xy, I_z = float(SC.I_xy), float(SC.I_z)
+    I_xy, I_z = float(sc.I_xy), float(sc.I_z)
     sf, cf, st_, ct, sp_, cp = (hy.sin(ph), hy.cos(ph), hy.sin(th), hy.cos(th), hy.sin(ps),
                                 hy.cos(ps))
     Rz_phi = [[cf, sf, 0.0], [-sf, cf, 0.0], [0.0, 0.0, 1.0]]
@@ -109,7 +114,7 @@ def heyoka_system(hy, orbit, w=None):
     else:
         dlam, scale = N_ORB, 1.0
     pb = [sum(R[i][j] * float(P_HAT[j]) for j in range(3)) for i in range(3)]
-    f = P * scale * (k1 * pb[2] + k0)
+    f = P * scale * k_of_u(hy, pb[2])
     Kx, Ky = -f * pb[1], f * pb[0]
     # the Euler part of the body rate: Omega - lambda' R e_Y
     wx, wy, wz = Ox - dlam * R[0][1], Oy - dlam * R[1][1], Oz - dlam * R[2][1]
@@ -121,9 +126,9 @@ def heyoka_system(hy, orbit, w=None):
     return list(zip((a1, th, a3, Ox, Oy, Oz), rhs)) + extra
 
 
-def heyoka_start(orbit, w=None):
-    """The initial state of heyoka_system from Y0 (Euler rates -> inertial body rate)."""
-    ph, th, ps, dph, dth, dps = Y0
+def heyoka_start(orbit, w=None, y0=Y0):
+    """The initial state of heyoka_system from y0 (Euler rates -> inertial body rate)."""
+    ph, th, ps, dph, dth, dps = y0
     dlam = N_ORB
     nu0 = None
     if orbit == "kepler":
@@ -149,9 +154,11 @@ def heyoka_angles(ta, T, w=None):
 
 
 # ------------------------------------------------------------------ the section
-def section(hy, quick=False):
-    """Report lines of the Sun-line bench."""
-    L = ["### Sun-line model (symmetric top, Sun-line frame): st.Taylor vs heyoka.py", ""]
+def section(hy, quick=False, sc=SC, y0=Y0, k_of_u=fame_k, title=None, intro=(), label=""):
+    """Report lines of the Sun-line bench: st.FAME, or the spacecraft sc from y0 with heyoka's
+    k_of_u (scripts/bench_shadowed.py: a shadowed shape); label prefixes the summary lines."""
+    L = [title or "### Sun-line model (symmetric top, Sun-line frame): st.Taylor vs heyoka.py",
+         ""]
     if quick:
         # the smoke run's time budget has no room for compiling the Sun-line kernels
         L += ["--quick: not run (scripts/bench.py --sunline, or make bench, runs it).", ""]
@@ -168,33 +175,34 @@ def section(hy, quick=False):
           f"{ALTERNATE_ROUNDS} runs each); "
           "heyoka's JIT (taylor_adaptive construction) in its own column.  Engineering grade: "
           "30 d, |d phi|, |d theta| <= 1e-10 rad, |d psi| <= 1e-10 |psi|; astrometry: 365 d, "
-          "axis <= 1e-9 rad, spin phase <= 1e-8 rad.", ""]
+          "axis <= 1e-9 rad, spin phase <= 1e-8 rad.", ""] + list(intro)
     summary = []
     for orbit in ("circular", "kepler"):
         m = environment(orbit)
         # our run's own mean rates: heyoka's detrended state uses the same
-        r0 = st.simulate(SC, Y0, 10.0, m, propagator=st.Taylor())
+        r0 = st.simulate(sc, y0, 10.0, m, propagator=st.Taylor())
         w = r0.mean_rates
         t0 = time.perf_counter()
-        ta_ref = hy.taylor_adaptive(heyoka_system(hy, orbit),
-                                    [np.longdouble(v) for v in heyoka_start(orbit)],
+        ta_ref = hy.taylor_adaptive(heyoka_system(hy, orbit, sc=sc, k_of_u=k_of_u),
+                                    [np.longdouble(v) for v in heyoka_start(orbit, y0=y0)],
                                     fp_type=np.longdouble)
         jit_ref = time.perf_counter() - t0
         jits = {}
         tas = {}
         for kind, ww in (("plain", None), ("mean rates out", w)):
-            sys_h = heyoka_system(hy, orbit, ww)
+            sys_h = heyoka_system(hy, orbit, ww, sc=sc, k_of_u=k_of_u)
             for tol in HY_SWEEP:
                 t0 = time.perf_counter()
-                tas[(kind, tol)] = hy.taylor_adaptive(sys_h, heyoka_start(orbit, ww), tol=tol)
+                tas[(kind, tol)] = hy.taylor_adaptive(sys_h, heyoka_start(orbit, ww, y0=y0),
+                                                      tol=tol)
                 jits[(kind, tol)] = time.perf_counter() - t0
         for tol in OUR_SWEEP:                                     # our JIT / disk cache
-            st.simulate(SC, Y0, 10.0, m, propagator=st.Taylor(tol=tol))
+            st.simulate(sc, y0, 10.0, m, propagator=st.Taylor(tol=tol))
         for grade, (days, target) in GRADES.items():
             T = days * DAY
             t0 = time.perf_counter()
             ta_ref.time = np.longdouble(0)
-            ta_ref.state[:] = np.array(heyoka_start(orbit), dtype=np.longdouble)
+            ta_ref.state[:] = np.array(heyoka_start(orbit, y0=y0), dtype=np.longdouble)
             ta_ref.propagate_until(np.longdouble(T))
             t_ref = time.perf_counter() - t0
             ref = heyoka_angles(ta_ref, T)
@@ -203,7 +211,7 @@ def section(hy, quick=False):
             rows = []
             n = 3 if days > 100 else 5
             for tol in OUR_SWEEP:
-                ours = (lambda tol=tol, T=T: st.simulate(SC, Y0, T, m,
+                ours = (lambda tol=tol, T=T: st.simulate(sc, y0, T, m,
                                                          propagator=st.Taylor(tol=tol)))
                 tm, r = timed(ours, n)
                 assert r.status == 0, r.message
@@ -212,7 +220,7 @@ def section(hy, quick=False):
                              tm, r.n_steps, e, None, ours))
                 log(orbit, grade, rows[-1])
             for (kind, tol), ta in tas.items():
-                x0 = heyoka_start(orbit, None if kind == "plain" else w)
+                x0 = heyoka_start(orbit, None if kind == "plain" else w, y0=y0)
 
                 def run(ta=ta, x0=x0, T=T):
                     ta.time = 0.0
@@ -243,7 +251,7 @@ def section(hy, quick=False):
                          + (f"{jit:.2f}" if jit is not None else "-")
                          + f" | {e[0]:.1e} | {e[1]:.1e} | {e[2]:.1e} | {'yes' if ok else 'no'} |")
             L.append("")
-            line = f"{orbit}, {grade}: "
+            line = f"{label}{orbit}, {grade}: "
             if len(best) == 2:        # the two fastest settings re-timed in turns
                 alt = alternate([best["project"][4], best["heyoka"][4]], ALTERNATE_ROUNDS)
                 best = {k: (t,) + best[k][1:] for k, t in zip(("project", "heyoka"), alt)}

@@ -126,6 +126,10 @@ _d("taylor-unrolled-cos-sign", "derive/taylor.py",
    'L.append(f"    x{c_}_{k} = -(" + " + ".join(', 'L.append(f"    x{c_}_{k} = (" + " + ".join(',
    "sign: Taylor recurrence of cos (unrolled kernels; they hold no square, so the square's "
    "factor would change nothing)", [T_TAY])
+_d("taylor-table-cell-offset-sign", "derive/taylor_table.py",
+   "X = ALPHA * sp.sqrt(LAM1 * u + LAM0) + GAMMA", "X = ALPHA * sp.sqrt(LAM1 * u + LAM0) - GAMMA",
+   "sign: the cell offset gamma in the table kernels' x = alpha sqrt(lambda_1 u + lambda_0) + "
+   "gamma", ["tests/test_shape_table_taylor.py"])
 _d("taylor-sqrt-recurrence-sign", "derive/taylor.py",
    'ind + f"    a{r} -= R{r}[j]*R{r}[k - j]",', 'ind + f"    a{r} += R{r}[j]*R{r}[k - j]",',
    "sign: Taylor recurrence of sqrt (the partly lit kernel's)",
@@ -291,6 +295,21 @@ _r("shape-exact-piece-map-rate", RX, "L * math.pi * math.sin(math.pi * s) / 4.0"
 _r("shape-taylor-coefficients-swap", "symtop_gen/models/shape_taylor.py", "[P, a1, a0], w, [lo, hi]",
    "[P, a0, a1], w, [lo, hi]", "swap: the piece's (a1, a0) into the Taylor kernel's (k1, k0)",
    ["tests/test_shape_taylor.py"], "fixed_sun_taylor_form")
+TT = "tests/test_shape_table_taylor.py"
+_r("table-taylor-cross-direction", "symtop_gen/models/shape_taylor.py",
+   "p[o] += -1.0 if k == 0 else 1.0", "p[o] += 1.0 if k == 0 else -1.0",
+   "swap: the cell a Taylor run moves to at a cell edge of the shadow table", [TT],
+   "table_cross")
+_r("table-taylor-upper-half-offset", "symtop_gen/models/shape_taylor.py",
+   "p[s], p[s + 1] = -inv, 1.0 + p[ob] * inv", "p[s], p[s + 1] = -inv, 1.0 - p[ob] * inv",
+   "sign: lambda_0 of the table's upper half (1 - w = lambda_1 u + lambda_0)", [TT], "load_cell")
+_r("table-taylor-cell-offset", "symtop_gen/models/shape_taylor.py",
+   "p[s + 3] = -(2.0 * j + 1.0)", "p[s + 3] = -(2.0 * j + 0.9)",
+   "offset: gamma of the cell's x = alpha s + gamma", [TT], "load_cell")
+_r("table-taylor-end-margin-sign", "symtop_gen/models/shape_taylor.py",
+   "out[3] = (1.0 - w) - TABLE_W_EPS", "out[3] = (1.0 - w) + TABLE_W_EPS",
+   "sign: the stop short of a table piece's upper end moved past the end", [TT],
+   "table_events_z")
 _r("shadow-direct-torque-to-k", "symtop_gen/models/shadow.py", "    return K / q\n",
    "    return K / (q * (1.0 + 1e-6))\n", "factor: k = K_y / q of the ray-tested direct integral",
    ["tests/test_shadowing.py"], "k_direct_arrays")
@@ -557,6 +576,11 @@ FIRST = {
     "shadow-table-euler-form-factor": ["tests/test_shadow_table.py::test_a_shadowed_run_holds_its_integrals"],
     "shadow-s-breakpoints-skipped": ["tests/test_shadowing.py::test_the_direct_integral_is_continuous_where_light_first_enters_under_the_shield"],
     "shadow-direct-torque-to-k": ["tests/test_shadowing.py::test_direct_integral_equals_the_closed_forms_where_no_light_enters_the_hull"],
+    "table-taylor-cross-direction": [TT + "::test_a_nutation_across_cell_edges_in_taylor_against_its_exact_motion"],
+    "table-taylor-upper-half-offset": [TT + "::test_the_table_kernel_is_the_fully_lit_kernel_with_the_tables_k"],
+    "table-taylor-cell-offset": [TT + "::test_the_table_kernel_is_the_fully_lit_kernel_with_the_tables_k"],
+    "table-taylor-end-margin-sign": [TT + "::test_taylor_stops_just_before_the_end_of_a_table_piece"],
+    "taylor-table-cell-offset-sign": [TT + "::test_the_table_kernel_is_the_fully_lit_kernel_with_the_tables_k"],
     "shape-taylor-coefficients-swap": ["tests/test_shape_taylor.py::test_a_sunshield_disk_in_taylor_against_its_exact_motion"],
     "shape-exact-piece-map-rate": ["tests/test_shape_exact.py::test_a_nutation_across_a_breakpoint_is_fames_crossing_solution"],
     "shape-parameter-sense": ["tests/test_shape_design.py::test_band_parameter_for_a_period_inverts_the_memo_geometry"],

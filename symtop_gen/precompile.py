@@ -14,7 +14,8 @@ Taylor method, the exact solution, a parallel ensemble), in the Sun-line frame (
 Kepler orbits; Euler angles, quaternions and the Taylor method), under pressure fields (DOP853
 and the Taylor method), the Taylor method also at the tolerances of its unrolled kernels, a body
 with three different moments, FAME built from bands (fixed Sun and Sun line), and a shadowed
-shape (the spinner preset at 60 deg, whose shadow table it also builds into the cache).  Anything
+shape (the spinner preset at 60 deg, whose shadow table it also builds into the cache; DOP853
+under a fixed Sun, the Taylor method under a fixed Sun and on both orbits of the Sun line).  Anything
 else compiles at its first run, as before.
 """
 import math
@@ -128,14 +129,19 @@ def _bands(env):
     return lambda: st.simulate(sc, _y0(), _SHORT, *where)
 
 
-def _shadowed():
+def _shadowed(env="fixed", **kw):
     """The spinner preset at a 60 deg Sun angle, where its shield shades its body: builds (or
-    loads) its shadow table into the cache and compiles the table's kernel."""
+    loads) its shadow table into the cache and compiles the table's kernel (under a fixed Sun,
+    or in the Sun-line frame on the orbit ``env``)."""
     st = _api()
-    from symtop_gen.models.shape_presets import spinner_with_flared_shield
-    sc = spinner_with_flared_shield()
-    y0 = [0.0, math.radians(60.0), 0.0, 0.0, 0.0, 2 * math.pi / 1200]
-    return st.simulate(sc, y0, _SHORT, _Z, _P)
+
+    def run():
+        from symtop_gen.models.shape_presets import spinner_with_flared_shield
+        sc = spinner_with_flared_shield()
+        y0 = [0.0, math.radians(60.0), 0.0, 0.0, 0.0, 2 * math.pi / 1200]
+        where = (_Z, _P) if env == "fixed" else (st.SunLine(_Z, _P, orbit=env),)
+        return st.simulate(sc, y0, _SHORT, *where, **kw)
+    return run
 
 
 def _catalogue():
@@ -165,7 +171,12 @@ def _catalogue():
         ("a body with three moments, fixed Sun", _general),
         ("FAME from bands, fixed Sun", _bands("fixed")),
         ("FAME from bands, Sun line", _bands("sunline")),
-        ("a shadowed shape (the spinner preset), fixed Sun", _shadowed),
+        ("a shadowed shape (the spinner preset), fixed Sun", _shadowed()),
+        ("a shadowed shape, fixed Sun, Taylor", _shadowed(propagator=st.Taylor())),
+        ("a shadowed shape, Sun line, circular orbit, Taylor",
+         _shadowed("circular", propagator=st.Taylor())),
+        ("a shadowed shape, Sun line, Kepler orbit, Taylor",
+         _shadowed("kepler", propagator=st.Taylor())),
     ]
 
 
@@ -182,7 +193,10 @@ CATALOGUE = ("FAME, fixed Sun", "FAME, fixed Sun, across the partly lit boundary
              "FAME, pressure fields, Taylor",
              "FAME, pressure fields, Taylor at the unrolled orders",
              "a body with three moments, fixed Sun", "FAME from bands, fixed Sun",
-             "FAME from bands, Sun line", "a shadowed shape (the spinner preset), fixed Sun")
+             "FAME from bands, Sun line", "a shadowed shape (the spinner preset), fixed Sun",
+             "a shadowed shape, fixed Sun, Taylor",
+             "a shadowed shape, Sun line, circular orbit, Taylor",
+             "a shadowed shape, Sun line, Kepler orbit, Taylor")
 
 
 def precompile(only=None, echo=print):

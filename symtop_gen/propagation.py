@@ -428,7 +428,9 @@ class Taylor(Propagator):
     frame on the circular and the Kepler orbit, and under one or two tabulated pressure fields
     (PressureFields; each step starts on a grid node's cell and stops at the next node, so the
     fields' interpolants are exact polynomials within it) (fully lit: the run stops where it is
-    not).
+    not), and a shape of bands (st.AxisymmetricSpacecraft) on a piece of its k(u) that is linear
+    in u or, p_hat along Z, of its shadow table (cell to cell; the run stops at the piece's
+    ends).
     Under a fixed Sun along the reference Z axis (p_X = p_Y = 0, P > 0) with partly_lit
     "continue", the run goes through the lit / partly-lit boundary (Sun angle = alpha) as
     DOP853's does: the crossing is located on the step polynomial to 1e-12 max(1, |t|) s and
@@ -510,12 +512,15 @@ class Taylor(Propagator):
             weights[list(tf.rate_rows)] = self.time_unit
             core = make_taylor_solver(tf.kernel, tf.n_rows, tf.events, len(tf.event_names),
                                       tf.branch_rows, tf.event_samples, tf.stops,
-                                      tf.event_reach)
+                                      tf.event_reach, tf.n_pass, tf.cross)
             seg_te = te[te >= t_seg] if first else te[te > t_seg]
             y_eval = np.full((n, seg_te.size), np.nan)
             y_fin = np.empty(n)
+            # a form with pass-through events moves its parameters on in place (the cell of
+            # a table): each segment runs on its own copy
+            params = tf.params.copy() if tf.n_pass else tf.params
             status, t_final, n_filled, n_steps, ev, h_min, h_max = core(
-                x, t_seg, t_end, tf.params, np.int64(order), weights, seg_te,
+                x, t_seg, t_end, params, np.int64(order), weights, seg_te,
                 np.int64(max(self.max_steps - n_steps_all, 1)), y_eval, y_fin)
             status, t_final = int(status), float(t_final)
             n_steps_all += int(n_steps)

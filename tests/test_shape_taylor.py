@@ -77,7 +77,7 @@ def test_taylor_refuses_a_shape_off_a_linear_piece():
 def test_taylor_refuses_a_shadowed_piece_naming_the_table(env):
     sc = SP.spinner_with_flared_shield()
     y0 = [0.0, math.radians(60.0), 0.0, 0.0, 0.0, SPIN]      # k(u) from the shadow table
-    args = (Z, P) if env == "fixed" else (st.SunLine(Z, P),)
+    args = (TILT, P) if env == "fixed" else (st.SunLine(TILT, P),)     # off Z: no table kernel
     with pytest.raises(ValueError, match="the shadow table") as e:
         st.simulate(sc, y0, 3600.0, *args, propagator=st.Taylor())
     # Exact() is offered only where the model has an exact solution (the fixed Sun)

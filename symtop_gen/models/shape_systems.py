@@ -229,8 +229,12 @@ def _piecewise_euler_system(sc, env, ye0, yq0, head, drift):
     if blocks[start][2]:              # k linear in u on the start piece: the memo's Taylor kernel
         extras["taylor"] = lambda order, w: ST.fixed_sun_taylor_form(
             sc, ye0, env.p_hat, env.P, blocks[start][3], ST.event_names(blocks, start), order, w)
+    elif blocks[start][3][5] < 0.0 and ST.table_start_ok(sc, blocks, start, env.p_hat, u0) is None:
+        # a piece of the shadow table: the table-cell kernels, cell to cell
+        extras["taylor"] = lambda order, w: ST.fixed_sun_table_form(
+            sc, ye0, env.p_hat, env.P, blocks, start, order, w)
     else:
-        unavailable["taylor"] = ST.no_kernel_reason(blocks, start, u0)
+        unavailable["taylor"] = ST.no_kernel_reason(sc, blocks, start, env.p_hat, u0)
     return System(f"{sc!r} in {env!r}", forms, f"piece_{start}", ye0,
                   drift=system_drift, extras=extras,
                   record_segments=True, initial_carry={"last": (ye0[0], ye0[2]),
@@ -386,8 +390,12 @@ def sunline_system(sc, env, y0, formulation, options):
             extras["taylor"] = lambda order, w: ST.sunline_taylor_form(
                 sc, y0, env.p_hat, env.P, orb, blocks[j][3], ST.event_names(blocks, j), w,
                 order)
+        elif blocks[j][3][5] < 0.0 and ST.table_start_ok(sc, blocks, j, env.p_hat,
+                                                          float(pb[2])) is None:
+            extras["taylor"] = lambda order, w: ST.sunline_table_form(
+                sc, y0, env.p_hat, env.P, orb, blocks, j, w)
         else:
-            unavailable["taylor"] = ST.no_kernel_reason(blocks, j, float(pb[2]))
+            unavailable["taylor"] = ST.no_kernel_reason(sc, blocks, j, env.p_hat, float(pb[2]))
         return System(f"{sc!r} in {env!r}", {"shape": form}, "shape", y0,
                       time=TimeDependence("analytic"), drift=axial_rate_drift(orb, sc.inertia),
                       extras=extras, label=f"-sunline-{env.orbit}", unavailable=unavailable)

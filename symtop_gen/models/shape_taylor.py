@@ -1,4 +1,5 @@
-"""The Taylor method for an axisymmetric shape on a piece of u_range where its k(u) is linear.
+"""The Taylor method for an axisymmetric shape on a piece of u_range where its k(u) is linear,
+or on a piece of its shadow table.
 
 No physics here.  Between two breakpoints where every exposed face is fully lit or dark and
 none is a cylinder, the shape's k(u) is a0 + a1 u (the sum of the faces' generated fully lit
@@ -13,6 +14,19 @@ on the detrended state.  So a shape's run on such a piece is that kernel with th
 
 Parameters: the kernel's own (p[:n]), then (u_lo, u_hi) of the piece (an end at -1 or 1 is
 never an event).
+
+On a piece of the shadow table (p_hat along Z) the kernels are generated/taylor_table.py's
+(derive/taylor_table.py: the same equations with the coefficient P k(u), k one cell's
+polynomial of the table's runtime form); the run goes from cell to cell inside the compiled
+core (the cell edges are pass-through events, ``table_cross`` loads the next cell) and stops
+TABLE_W_EPS of the piece's width before the piece's ends (see the comment above
+``TABLE_EVENT_PASS``).  The events are taken at TABLE_EVENT_SAMPLES points of each step: an
+excursion past a cell's edge and back between two of them (near a turning point of the
+nutation) runs on the cell's polynomial a little beyond its cell.  There it still meets k: the
+cells interpolate an analytic function, and one cell's polynomial a tenth of a cell beyond its
+edge meets its neighbour's to 1.5e-13 of max|k| (8e-15 at a hundredth; the spinner's table,
+measured), the table's own accuracy against the direct integral.  Nothing runs beyond a piece:
+its ends are events of every cell.
 """
 import math
 
@@ -22,6 +36,8 @@ import numpy as np
 from symtop_gen.generated import band_torque as GBT
 from symtop_gen.generated import scaled_state as GX
 from symtop_gen.generated import taylor_scaled as GT
+from symtop_gen.models.shadow_table import CELL_TERMS as ST_CELL_TERMS
+from symtop_gen.models.shadow_table import RUNTIME_HEAD as ST_RUNTIME_HEAD
 from symtop_gen.models.shield import EVENT_REACH_Z
 from symtop_gen.models.spacecraft import THETA_MIN
 from symtop_gen.models.system import TaylorForm
@@ -62,16 +78,18 @@ def event_names(blocks, j):
             "sun_angle_above_range" if j == last else "breakpoint_above", "theta_singular")
 
 
-def no_kernel_reason(blocks, j, u0):
+def no_kernel_reason(sc, blocks, j, p_hat, u0):
     """Why the shape has no Taylor form from u0 on piece j of ``blocks`` (piece_blocks): in
     words, for the propagator's refusal."""
     lo, hi, _, block = blocks[j]
-    what = ("k(u) there is the shadow table (part of the shape shades another)"
-            if block[5] < 0.0 else "a face is partly lit there" if block[5] > 0.0
+    where = (f"u = z_hat . p_hat_body = {u0:.6g} at y0 is on the piece [{lo:.6g}, {hi:.6g}] of "
+             "the shape's k(u), where ")
+    if block[5] < 0.0:
+        return where + table_start_ok(sc, blocks, j, p_hat, u0)
+    what = ("a face is partly lit there" if block[5] > 0.0
             else "a lit cylinder adds a sqrt(1 - u^2) term to k")
-    return (f"u = z_hat . p_hat_body = {u0:.6g} at y0 is on the piece [{lo:.6g}, {hi:.6g}] of "
-            f"the shape's k(u), where {what}; the Taylor kernels run only the pieces where k is "
-            "linear in u (every exposed face fully lit or dark)")
+    return (where + f"{what}; the Taylor kernels run the pieces where k is linear in u (every "
+            "exposed face fully lit or dark) and those of the shadow table")
 
 
 def start_piece(blocks, u0):
@@ -137,3 +155,161 @@ def sunline_taylor_form(sc, y0, p_hat, P, orb, block, names, w, order=None):
                       piece_events_z if z else piece_events,
                       names, p, ys0, w, to_plain, rate_rows=(3, 4),
                       event_reach=EVENT_REACH_Z if z else ())
+
+
+# ---------------------------------------------------------------- a piece of the shadow table
+# The runtime form of a table piece (models.shadow_table.runtime_block) is cut into 2 m cells,
+# numbered c = 0 .. 2 m - 1 in increasing u: zeta = sqrt(w) sqrt(2) m on the lower half and
+# 2 m - sqrt(1 - w) sqrt(2) m on the upper (w = (u - a)/(b - a)), cell c = [c, c + 1] in zeta.
+# On a cell, generated/taylor_table.py's kernels take k as the cell's polynomial (its TABLE_SLOTS:
+# lambda_1, lambda_0, alpha, gamma, c_0 .. c_7).  Parameters: the kernel's own (the slots
+# last), then (c, lower end is an event, upper end is an event), the runtime block, and at the
+# very end the offset o of c.  The cell edges are pass-through events (the Taylor core moves to
+# the next cell, table_cross, and goes on); the piece's ends stop the run TABLE_W_EPS of the
+# piece's width short of the end, where the square root's branch point is (k has its
+# (u - a)^(1/2) and (u - a)^(3/2) terms there): the kernels' sqrt row limits the steps by its
+# radius of convergence, so the end itself would only be approached.
+TABLE_EVENT_PASS = ("cell_below", "cell_above")
+#: the events are evaluated at this many points of each step (its end included): an excursion
+#: past a cell's edge and back that escapes them is a quarter as deep as one between step ends
+TABLE_EVENT_SAMPLES = 2
+#: the run stops this far (in w, of the piece's width) before a piece's end
+TABLE_W_EPS = 1e-12
+_SQRT2 = math.sqrt(2.0)
+
+
+@numba.njit(cache=True, inline='always')
+def _table_w_zeta(u, p, ob):
+    """(w, zeta) of u on the runtime block at p[ob]."""
+    m = p[ob + 3]
+    w = (u - p[ob]) * p[ob + 2]
+    wc = min(max(w, 0.0), 1.0)
+    if wc <= 0.5:
+        return w, math.sqrt(wc) * (_SQRT2 * m)
+    return w, 2.0 * m - math.sqrt(1.0 - wc) * (_SQRT2 * m)
+
+
+@numba.njit(cache=True)
+def load_cell(p, o):
+    """Write cell p[o]'s (lambda_1, lambda_0, alpha, gamma, c_0 .. c_7) into the kernel's
+    TABLE_SLOTS, the 12 floats before p[o] (module comment above)."""
+    ob = o + 3
+    c = int(p[o])
+    m = int(p[ob + 3])
+    s = o - 12
+    inv = p[ob + 2]
+    if c < m:                            # lower half: s = sqrt(w), cell j = c
+        half, j = 0, c
+        p[s], p[s + 1] = inv, -p[ob] * inv
+    else:                                # upper half: s = sqrt(1 - w), cell j from s = 0 up
+        half, j = 1, 2 * m - 1 - c
+        p[s], p[s + 1] = -inv, 1.0 + p[ob] * inv
+    p[s + 2] = 2.0 * _SQRT2 * m
+    p[s + 3] = -(2.0 * j + 1.0)
+    b = ob + ST_RUNTIME_HEAD + (half * m + j) * ST_CELL_TERMS
+    for i in range(ST_CELL_TERMS):
+        p[s + 4 + i] = p[b + i]
+
+
+@numba.njit(cache=True)
+def table_events_z(t, y, p, out):
+    """Events of a table piece, p_hat along Z (u = p_Z cos theta, theta = y[1] in every
+    kernel's state): the current cell's edges (pass-through), the piece's ends TABLE_W_EPS
+    short of them, |sin theta| - THETA_MIN."""
+    o = int(p[p.size - 1])
+    c = p[o]
+    ob = o + 3
+    w, z = _table_w_zeta(p[4] * math.cos(y[1]), p, ob)
+    last = 2.0 * p[ob + 3] - 1.0
+    out[0] = z - c if c > 0.0 else 1.0
+    out[1] = c + 1.0 - z if c < last else 1.0
+    out[2] = w - TABLE_W_EPS if p[o + 1] > 0.0 else 1.0
+    out[3] = (1.0 - w) - TABLE_W_EPS if p[o + 2] > 0.0 else 1.0
+    out[4] = abs(math.sin(y[1])) - THETA_MIN
+
+
+@numba.njit(cache=True)
+def table_cross(k, t, y, p):
+    """At a cell edge (event k = 0: the lower, 1: the upper) move to the next cell."""
+    o = int(p[p.size - 1])
+    p[o] += -1.0 if k == 0 else 1.0
+    load_cell(p, o)
+
+
+def _table_params(head, block, u0):
+    """The parameter vector of a table form: head (the kernel's own, TABLE_SLOTS not yet
+    included), the slots, (c, lower event, upper event), the runtime block, o; None when u0
+    is within TABLE_W_EPS of the piece's end (no Taylor start there)."""
+    from symtop_gen.models.shape import PIECE_BLOCK_HEAD
+    rb = np.asarray(block[PIECE_BLOCK_HEAD:], dtype=np.float64)
+    a, inv, m = float(rb[0]), float(rb[2]), int(rb[3])
+    w = (u0 - a) * inv
+    if not TABLE_W_EPS < w < 1.0 - TABLE_W_EPS:
+        return None
+    z = math.sqrt(w) * _SQRT2 * m if w <= 0.5 else 2 * m - math.sqrt(1.0 - w) * _SQRT2 * m
+    c = min(max(int(z), 0), 2 * m - 1)
+    o = len(head) + 12
+    p = np.concatenate([head, np.zeros(12), [float(c), float(block[0] > -1.0),
+                                             float(block[1] < 1.0)], rb, [float(o)]])
+    load_cell(p, o)
+    return p
+
+
+def table_event_names(blocks, j):
+    return TABLE_EVENT_PASS + event_names(blocks, j)[:2] + ("theta_singular",)
+
+
+def fixed_sun_table_form(sc, y0, p_hat, P, blocks, j, order, w):
+    """The Taylor form of the shape's table piece j (piece_blocks) under a fixed Sun along Z:
+    generated taylor_table_z with the cell's polynomial, cell to cell inside the run."""
+    from symtop_gen.generated import taylor_table as GTT
+    from symtop_gen.models.scaled import _to_plain_columns
+    w = np.asarray(w, dtype=np.float64)
+    y0 = np.asarray(y0, dtype=np.float64)
+    head = np.concatenate([sc.inertia, p_hat, [P, 0.0, 0.0], w])
+    p = _table_params(head, blocks[j][3], float(p_hat[2] * math.cos(y0[1])))
+    ys0 = np.empty(6)
+    GX.from_plain(0.0, y0, w, ys0)
+    return TaylorForm(GTT.taylor_table_z, GTT.N_ROWS, table_events_z,
+                      table_event_names(blocks, j), p, ys0, w, _to_plain_columns(w),
+                      branch_rows=GTT.BRANCH_ROWS["taylor_table_z"], n_pass=2,
+                      cross=table_cross, event_samples=TABLE_EVENT_SAMPLES)
+
+
+def sunline_table_form(sc, y0, p_hat, P, orb, blocks, j, w):
+    """The Taylor form of the shape's table piece j in the Sun-line frame, p_hat along its Z
+    axis: generated taylor_table_sunline_circular_z / _kepler_z on the state of
+    models.sunline.taylor_form, cell to cell inside the run."""
+    from symtop_gen.generated import sunline as GL
+    from symtop_gen.generated import taylor_sunline as GTS
+    from symtop_gen.generated import taylor_table as GTT
+    from symtop_gen.models.sunline import N_TP, _plain_columns, kernel_start
+    w = np.asarray(w, dtype=np.float64)
+    y0 = np.asarray(y0, dtype=np.float64)
+    s0, inv = np.empty(5), np.empty(6)
+    GL.orbit_state(0.0, orb, s0)
+    GL.invariants_sunline(y0, sc.inertia, s0[2], inv)
+    head = np.concatenate([sc.inertia, p_hat, [P, 0.0, 0.0], w, orb[:2], [inv[0]]])
+    p = _table_params(head, blocks[j][3], float(p_hat[2] * math.cos(y0[1])))
+    kepler = orb[1] != 0.0
+    ys0 = kernel_start(y0, w, p, orb)
+    name = "taylor_table_sunline_" + ("kepler_z" if kepler else "circular_z")
+    to_plain = _plain_columns(GTS.to_plain_kepler if kepler else GTS.to_plain_circular, p[:N_TP])
+    return TaylorForm(getattr(GTT, name), GTT.N_ROWS, table_events_z,
+                      table_event_names(blocks, j), p, ys0, w, to_plain, rate_rows=(3, 4),
+                      branch_rows=GTT.BRANCH_ROWS[name], n_pass=2, cross=table_cross,
+                      event_samples=TABLE_EVENT_SAMPLES)
+
+
+def table_start_ok(sc, blocks, j, p_hat, u0):
+    """None when a table form can start at u0 on piece j, else why not (in words)."""
+    if not p_hat[0] == p_hat[1] == 0.0:
+        return ("k(u) there is the shadow table, whose Taylor kernels take p_hat along the Z "
+                "axis only")
+    from symtop_gen.models.shape import PIECE_BLOCK_HEAD
+    rb = blocks[j][3][PIECE_BLOCK_HEAD:]
+    w = (u0 - rb[0]) * rb[2]
+    if not TABLE_W_EPS < w < 1.0 - TABLE_W_EPS:
+        return (f"u = {u0:.17g} at y0 is within {TABLE_W_EPS:g} of the piece's width of its "
+                "end, a singular point of the shadow table")
+    return None

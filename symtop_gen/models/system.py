@@ -235,7 +235,10 @@ class TaylorForm:
     (where the kernel's series stop being valid, e.g. a tabulated field's grid node);
     ``event_reach``: () or (rows, lipschitz) when every event is a function of those state rows
     with |d event| <= lipschitz * max |d row|: a step whose polynomial cannot bring any event to
-    zero is then checked at its end only, not at its event_samples interior points."""
+    zero is then checked at its end only, not at its event_samples interior points; ``n_pass``,
+    ``cross``: the first n_pass events pass through inside the compiled run: at such a crossing
+    ``cross(k, t, y, params)`` moves the parameters on in place (the next cell of a table) and
+    the run goes on (propagators.taylor.make_taylor_solver)."""
     kernel: Any
     n_rows: int
     events: Any
@@ -250,6 +253,8 @@ class TaylorForm:
     event_samples: int = 1
     stops: Any = None
     event_reach: tuple = ()
+    n_pass: int = 0
+    cross: Any = None
 
 
 PARTLY_LIT_MODES = ("continue", "stop")

@@ -49,6 +49,10 @@ _EVENT_MAXITER = 200
 #: step / REACH_SPLIT; an excursion across an event and back inside a piece that short is the
 #: only kind that can go unseen (the plain sampling misses those shorter than step / n_sub)
 REACH_SPLIT = 256
+#: the value a pass-through event is given right after it fired (the smallest positive float)
+_TINY = 5e-324
+#: pass-through crossings in a row with no progress in t after which the run stops
+_MAX_STALLED = 64
 
 
 #: numba before 0.68 compiles the generated unrolled (straight-line) Taylor kernels about ten
@@ -137,11 +141,13 @@ def _branch_step(C, r, order, rhofac):
 # kernel's series stop being valid (e.g. a tabulated field's next grid node), and n_reach,
 # reach_rows, reach_lip: the events are functions of those rows with Lipschitz constant
 # reach_lip (n_reach = 0: unknown), which lets a step far from every event skip its interior
-# event samples.
+# event samples; n_pass, cross: events 0 .. n_pass - 1 pass through (the run goes on from the
+# crossing after cross(k, t, x, p) has moved the kernel's parameters on), the others stop it.
 _CORE_PROLOGUE = """\
 from symtop_gen.propagators.taylor import (
     EVENT, MAX_STEPS, NON_FINITE, REACH_SPLIT, STEP_TOO_SMALL, SUCCESS, _EVENT_MAXITER,
-    _EVENT_XTOL, _branch_step, _horner_delta, _state_at, _step_size, _two_sum)
+    _EVENT_XTOL, _MAX_STALLED, _TINY, _branch_step, _horner_delta, _state_at, _step_size,
+    _two_sum)
 """
 
 _CORE_TEMPLATE = '''\
@@ -234,6 +240,7 @@ def core(y0, t0, t_end, p, order, w, t_eval, max_steps, y_eval, y_final):
     status = SUCCESS
     event_index = -1
     n_steps = 0
+    stalled = 0
     h_min, h_max = math.inf, 0.0
     if has_events:
         events(t0, x_hi, p, g_old)
@@ -354,6 +361,21 @@ def core(y0, t0, t_end, p, order, w, t_eval, max_steps, y_eval, y_final):
             x_hi[:] = ybuf
             x_lo[:] = 0.0
             t_hi, t_lo = _two_sum(t_hi, tau_stop + t_lo)
+            if fired < n_pass:
+                # a pass-through event: the kernel's parameters move on (cross), and the run
+                # goes on from the crossing.  The state is on the boundary to round-off, so the
+                # pass-through events are taken as just inside it (> 0): none fires again
+                # until its value has come back above zero and falls through it anew.
+                cross(fired, t_hi + t_lo, x_hi, p)
+                events(t_hi + t_lo, x_hi, p, g_old)
+                for k in range(n_pass):
+                    if not g_old[k] > 0.0:
+                        g_old[k] = _TINY
+                stalled = stalled + 1 if tau_stop == 0.0 else 0
+                if stalled > _MAX_STALLED:
+                    status = STEP_TOO_SMALL
+                    break
+                continue
             event_index = fired
             status = EVENT
             break
@@ -381,16 +403,23 @@ def _no_stops(t_hi, t_lo, p):  # pragma: no cover - placeholder, never called wi
     return math.inf
 
 
+@njit(cache=True)
+def _no_cross(k, t, x, p):  # pragma: no cover - placeholder, never called without n_pass
+    pass
+
+
 def _build_core(coeffs, events, n_events, n_rows, branch_rows=(), event_samples=1, stops=None,
-                event_reach=()):
+                event_reach=(), n_pass=0, cross=None):
     from symtop_gen.propagators.specialise import specialise
     rows, lip = event_reach if event_reach else ((), 0.0)
     consts = {"has_events": n_events > 0, "n_events": n_events, "n_ev": max(n_events, 1),
+              "n_pass": int(n_pass),
               "n_rows": n_rows, "n_sub": int(event_samples), "n_branch": len(branch_rows),
               "branch_rows": tuple(int(r) for r in branch_rows) or (-1,),
               "has_stops": stops is not None, "n_reach": len(rows),
               "reach_rows": tuple(int(r) for r in rows) or (-1,), "reach_lip": float(lip)}
-    fns = {"coeffs": coeffs, "events": events, "stops": _no_stops if stops is None else stops}
+    fns = {"coeffs": coeffs, "events": events, "stops": _no_stops if stops is None else stops,
+           "cross": _no_cross if cross is None else cross}
     ns = specialise("taylor", _CORE_PROLOGUE, fns, consts, _CORE_TEMPLATE)
     if hasattr(ns, "__file__"):
         # as symtop_gen.propagators.dop853._load_kernels: a core loaded from numba's cache then
@@ -401,6 +430,8 @@ def _build_core(coeffs, events, n_events, n_rows, branch_rows=(), event_samples=
         events.compile((float64, a1, a1, a1))
         if stops is not None:
             stops.compile((float64, float64, a1))
+        if cross is not None:
+            cross.compile((int64, float64, a1, a1))
     return ns.core
 
 
@@ -408,7 +439,7 @@ _CACHE = {}
 
 
 def make_taylor_solver(coeffs, n_rows, events=None, n_events=0, branch_rows=(),
-                       event_samples=1, stops=None, event_reach=()):
+                       event_samples=1, stops=None, event_reach=(), n_pass=0, cross=None):
     """The compiled core for a coefficient kernel (cached per (kernel, events, n_events,
     n_rows, branch_rows) in the process, and on disk when the kernel and events can be imported
     by module and name: symtop_gen.propagators.specialise).  branch_rows: rows of C whose own
@@ -420,15 +451,21 @@ def make_taylor_solver(coeffs, n_rows, events=None, n_events=0, branch_rows=(),
     event_reach: () or (rows, lipschitz), where every event is a function of those state rows
     with |d event| <= lipschitz max |d row|: a step whose polynomial moves those rows by at most
     reach = max_r sum_k |C[r, k]| h^k, with every event at the step's start above
-    2 lipschitz reach, cannot cross zero inside it, and is checked at its end only."""
+    2 lipschitz reach, cannot cross zero inside it, and is checked at its end only; n_pass,
+    cross: the first n_pass events pass through: at such a crossing (located as any other)
+    ``cross(k, t, x, p)`` updates the parameters in place (e.g. the cell of a table the kernel
+    reads) and the run goes on from there; the other events stop it."""
     event_reach = (tuple(int(r) for r in event_reach[0]), float(event_reach[1])) \
         if event_reach else ()
+    if n_pass and cross is None or not 0 <= n_pass <= n_events:
+        raise ValueError(f"n_pass must be in [0, n_events = {n_events}] with a cross function "
+                         f"when > 0, got {n_pass!r} (cross {cross!r})")
     key = (coeffs, events, n_events, n_rows, tuple(branch_rows), int(event_samples), stops,
-           event_reach)
+           event_reach, int(n_pass), cross)
     if key not in _CACHE:
         _CACHE[key] = _build_core(coeffs, _no_events if events is None else events, n_events,
                                   n_rows, tuple(branch_rows), int(event_samples), stops,
-                                  event_reach)
+                                  event_reach, int(n_pass), cross)
     return _CACHE[key]
 
 

@@ -1,0 +1,126 @@
+"""The Taylor method on a piece of a shape's shadow table (generated/taylor_table.py, run by
+models.shape_taylor cell to cell inside the compiled core): the kernel's first coefficients
+against the fully lit kernel fed the table's value, runs against the exact motion (fixed Sun)
+and DOP853 at tight tolerance (Sun-line frame), a nutation across cell edges, the stop a hair
+before a piece's end, and the refusals."""
+import math
+
+import numpy as np
+import pytest
+
+import symtop_gen as st
+from symtop_gen.generated import scaled_state as GX
+from symtop_gen.generated import taylor_scaled as GT
+from symtop_gen.generated import taylor_table as GTT
+from symtop_gen.models import shape_presets as SP
+from symtop_gen.models import shape_taylor as STY
+from symtop_gen.models.shadow_table import table_value
+from symtop_gen.models.shape import PIECE_BLOCK_HEAD
+
+P = 4.514e-6
+SPIN = 2 * math.pi / st.FAME_SPIN_PERIOD
+Z = np.array([0.0, 0.0, -1.0])
+DAY = 86400.0
+SC = SP.spinner_with_flared_shield()
+Y60 = [0.0, math.radians(60.0), 0.0, 0.0, 0.0, SPIN]      # k(u) from the shadow table
+
+
+def _table_piece(u):
+    blocks = SC.piece_blocks()
+    j = STY.start_piece(blocks, u)
+    assert blocks[j][3][5] < 0.0
+    return blocks, j
+
+
+def _zeta(block, u):
+    rb = block[PIECE_BLOCK_HEAD:]
+    m = rb[3]
+    w = (u - rb[0]) * rb[2]
+    return math.sqrt(w) * math.sqrt(2) * m if w <= 0.5 else 2 * m - math.sqrt(1 - w) * math.sqrt(2) * m
+
+
+def test_the_table_kernel_is_the_fully_lit_kernel_with_the_tables_k():
+    """Orders 0 and 1 (the state and its rate) of taylor_table_z, the cell loaded by
+    load_cell, against taylor_scaled_z with k1 = 0, k0 = table_value(u): both halves of the
+    piece, cells at random."""
+    blocks, j = _table_piece(-0.5)
+    lo, hi, _, block = blocks[j]
+    rng = np.random.default_rng(11)
+    w = np.array([1e-3, 5e-3])
+    for u in np.concatenate([rng.uniform(lo + 1e-6, hi - 1e-6, 40), [lo + 1e-7, hi - 1e-7]]):
+        th = math.acos(-u)                                      # u = p_Z cos(theta), p_Z = -1
+        y = np.array([0.3, th, 0.1, 2e-6, 3e-5, SPIN])
+        ys = np.empty(6)
+        GX.from_plain(0.0, y, w, ys)
+        form = STY.fixed_sun_table_form(SC, y, Z, P, blocks, j, 20, w)
+        C1 = np.zeros((GTT.N_ROWS, 3))
+        GTT.taylor_table_z(0.0, ys, form.params, 2, C1)
+        k = table_value(u, block, PIECE_BLOCK_HEAD)
+        p = np.concatenate([SC.inertia, Z, [P, 0.0, k], w])
+        C2 = np.zeros((GT.N_ROWS, 3))
+        GT.taylor_scaled_z(0.0, ys, p, 2, C2)
+        scale = np.max(np.abs(C2[:6, 1]))
+        # measured 2.2e-16 of the largest first coefficient
+        # (order 2 differs: it holds dk/du, which the constant k0 has not)
+        assert np.max(np.abs(C1[:6, :2] - C2[:6, :2])) <= 1e-14 * scale, u
+
+
+def test_a_shadowed_shape_in_taylor_against_its_exact_motion():
+    te = np.linspace(0.0, 30 * DAY, 31)
+    r = st.simulate(SC, Y60, 30 * DAY, Z, P, t_eval=te, propagator=st.Taylor(tol=1e-15))
+    assert r.status == 0 and r.method.startswith("taylor")
+    ye = st.exact_motion(SC, Y60, Z, P).state(te)
+    e = np.max(np.abs(r.y[:3] - ye[:3]), axis=1)
+    # measured 2.1e-14, 6.7e-15, 5.5e-12 rad (DOP853 at rtol 1e-13: 2.9e-10, 2.6e-10, 8e-10)
+    assert e[0] < 1e-12 and e[1] < 1e-12 and e[2] < 5e-11, e
+
+
+def test_a_nutation_across_cell_edges_in_taylor_against_its_exact_motion():
+    """theta' = 3e-4 rad/s at the start: the nutation spans several cells of the table, so the
+    run moves cell to cell (pass-through events) twice a nutation."""
+    y0 = [0.0, math.radians(60.0), 0.0, 0.0, 3e-4, SPIN]
+    ex = st.exact_motion(SC, y0, Z, P)
+    blocks, j = _table_piece(-0.5)
+    zs = [_zeta(blocks[j][3], -math.cos(th)) for th in ex.turning_points]
+    assert math.floor(max(zs)) - math.floor(min(zs)) >= 2, zs      # at least two cell edges
+    te = np.linspace(0.0, 5 * DAY, 51)
+    r = st.simulate(SC, y0, 5 * DAY, Z, P, t_eval=te, propagator=st.Taylor(tol=1e-15))
+    assert r.status == 0, r.message
+    e = np.max(np.abs(r.y[:3] - ex.state(te)[:3]), axis=1)
+    assert np.max(e) < 1e-10, e
+
+
+@pytest.mark.parametrize("orbit", ["circular", "kepler"])
+def test_a_shadowed_shape_in_taylor_in_the_sun_line_frame_against_dop853(orbit):
+    env = st.SunLine(Z, P, orbit=orbit)
+    te = np.linspace(0.0, 30 * DAY, 31)
+    r = st.simulate(SC, Y60, 30 * DAY, env, t_eval=te, propagator=st.Taylor(tol=1e-15))
+    d = st.simulate(SC, Y60, 30 * DAY, env, t_eval=te, propagator=st.DOP853(1e-14, 1e-16))
+    assert r.status == 0 and r.method.startswith("taylor") and f"sunline-{orbit}" in r.method
+    # the frame turns: u sweeps from -0.502 to -0.462, across cells of the table
+    blocks, j = _table_piece(-0.5)
+    us = -np.cos(d.y[1])
+    assert _zeta(blocks[j][3], us.max()) - _zeta(blocks[j][3], us.min()) > 2.0
+    # measured 3e-11 (phi, theta) and 1.4e-10 / 2.5e-10 (psi): DOP853's own error
+    e = np.max(np.abs(r.y[:3] - d.y[:3]), axis=1)
+    assert e[0] < 1e-9 and e[1] < 1e-9 and e[2] < 5e-9, e
+
+
+def test_taylor_stops_just_before_the_end_of_a_table_piece():
+    """Nutating across the piece's upper end u = 5/13: the run stops TABLE_W_EPS of the piece's
+    width before it, where DOP853 crosses it."""
+    lo, hi = _table_piece(-0.5)[0][_table_piece(-0.5)[1]][:2]
+    y0 = [0.0, math.acos(-(hi - 2e-4)), 0.0, 0.0, -2e-4, SPIN]
+    r = st.simulate(SC, y0, 3600.0, Z, P, propagator=st.Taylor())
+    d = st.simulate(SC, y0, 3600.0, Z, P, propagator=st.DOP853(1e-13, 1e-15))
+    assert r.status == 1 and r.stop_reason == "breakpoint_above", r.message
+    assert d.crossings and d.crossings[0][1] == "breakpoint"
+    u = -math.cos(r.y_final[1])
+    assert 0.0 < hi - u <= 2 * STY.TABLE_W_EPS * (hi - lo)
+    assert abs(r.t_final - d.crossings[0][0]) < 1e-4
+
+
+def test_taylor_refuses_a_table_piece_with_p_hat_off_z():
+    tilt = np.array([math.sin(0.3), 0.0, -math.cos(0.3)])
+    with pytest.raises(ValueError, match="p_hat along the Z axis only"):
+        st.simulate(SC, Y60, 3600.0, tilt, P, propagator=st.Taylor())
