@@ -199,11 +199,31 @@ def check_continuity_at_breakpoints(n=40, seed=29):
     return jump, slope
 
 
+def check_table_taylor(days=30.0):
+    """The Taylor method on a piece of a shadow table (generated/taylor_table.py, cell to cell)
+    against the exact motion: the spinner preset at a 60 deg Sun angle under a fixed Sun along
+    -Z (FAME's spin, 1 AU), tol 1e-15, 31 samples over ``days``: max |d phi|, |d theta| and
+    |d psi|, rad."""
+    import symtop_gen as st
+    from symtop_gen.generated.constants import RADIATION_PRESSURE_1AU as P
+    from symtop_gen.models.shape_presets import spinner_with_flared_shield
+    sc = spinner_with_flared_shield()
+    y0 = [0.0, math.radians(60.0), 0.0, 0.0, 0.0, 2 * math.pi / st.FAME_SPIN_PERIOD]
+    p_hat = np.array([0.0, 0.0, -1.0])
+    te = np.linspace(0.0, days * 86400.0, 31)
+    r = st.simulate(sc, y0, te[-1], p_hat, P, t_eval=te, propagator=st.Taylor(tol=1e-15))
+    if r.status != 0:
+        return (math.inf,) * 3
+    e = np.max(np.abs(r.y[:3] - st.exact_motion(sc, y0, p_hat, P).state(te)[:3]), axis=1)
+    return tuple(float(x) for x in e)
+
+
 def numeric_checks():
     qd = check_band_vs_quadrature()
     pk = check_packed_vs_direct()
     fl, pl = check_fame_from_bands()
     jump, slope = check_continuity_at_breakpoints()
+    tt = check_table_taylor()
     return [
         ("band k (generated band_face_k) vs direct quadrature over the lit arc, 60 random "
          "faces/optics/u, max rel", qd, 1e-12, qd <= 1e-12),
@@ -217,6 +237,9 @@ def numeric_checks():
          "max jump / max |k|", jump, 1e-10, jump <= 1e-10),
         ("  and C^1 there: one-sided slopes over 1e-7: max |s+ - s-| / max |k'| (a kink would "
          "give O(1))", slope, 1e-2, slope <= 1e-2),
+        ("Taylor on the shadow table (spinner at 60 deg, 30 d, tol 1e-15) vs its exact motion: "
+         "max |d theta|, rad", tt[1], 1e-12, tt[1] <= 1e-12),
+        ("  and max |d psi|, rad", tt[2], 5e-11, tt[2] <= 5e-11),
     ]
 
 
