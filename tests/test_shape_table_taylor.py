@@ -2,7 +2,9 @@
 models.shape_taylor cell to cell inside the compiled core): the kernel's first coefficients
 against the fully lit kernel fed the table's value, runs against the exact motion (fixed Sun)
 and DOP853 at tight tolerance (Sun-line frame), a nutation across cell edges, the stop a hair
-before a piece's end, and the refusals."""
+before a piece's end, and the refusals.  The same kernels on a closed-form piece that is not
+linear in u (a partly lit face), fitted as a table: FAME from bands against st.FAME's exact
+partly lit motion."""
 import math
 
 import numpy as np
@@ -124,3 +126,47 @@ def test_taylor_refuses_a_table_piece_with_p_hat_off_z():
     tilt = np.array([math.sin(0.3), 0.0, -math.cos(0.3)])
     with pytest.raises(ValueError, match="p_hat along the Z axis only"):
         st.simulate(SC, Y60, 3600.0, tilt, P, propagator=st.Taylor())
+
+
+def test_a_closed_form_piece_fitted_as_a_table_meets_its_closed_form():
+    """FAME from bands at 85 deg, the shield partly lit: the piece's runtime form against the
+    closed form k_piece, then the run against st.FAME's exact partly lit motion."""
+    from symtop_gen.models.shape import from_spacecraft, k_piece
+    bands = from_spacecraft(st.FAME)
+    u0 = -math.cos(math.radians(85.0))
+    blocks = bands.piece_blocks()
+    j = STY.start_piece(blocks, u0)
+    lo, hi, poly, block = blocks[j]
+    assert not poly and block[5] > 0.0                   # a partly lit face there
+    fitted, acc = STY.closed_form_table_block(bands, blocks, j)
+    assert acc < 1e-13                                   # measured 1.8e-14 of max|k|
+    us = np.linspace(lo, hi, 201)[1:-1]
+    kc = np.array([k_piece(u, block, 0) for u in us])
+    kt = np.array([table_value(u, fitted, PIECE_BLOCK_HEAD) for u in us])
+    assert np.max(np.abs(kt - kc)) <= 1e-13 * np.max(np.abs(kc))
+    y0 = [0.0, math.radians(85.0), 0.0, 0.0, 0.0, SPIN]
+    te = np.linspace(0.0, 30 * DAY, 31)
+    r = st.simulate(bands, y0, 30 * DAY, Z, P, t_eval=te, propagator=st.Taylor(tol=1e-15))
+    assert r.status == 0 and r.method.startswith("taylor"), r.message
+    e = np.max(np.abs(r.y[:3] - st.exact_motion(st.FAME, y0, Z, P).state(te)[:3]), axis=1)
+    # measured 1.9e-14, 1.6e-15, 3.6e-12 rad
+    assert e[0] < 1e-12 and e[1] < 1e-12 and e[2] < 5e-11, e
+
+
+def test_a_partly_lit_shape_in_the_sun_line_frame_runs_to_its_breakpoint():
+    """FAME from bands at 85 deg on the circular Sun line: the Sun angle drifts to the shield's
+    80 deg breakpoint after ~11 days; the Taylor run stops there and agrees with DOP853 (which
+    runs through) until then."""
+    from symtop_gen.models.shape import from_spacecraft
+    bands = from_spacecraft(st.FAME)
+    y0 = [0.0, math.radians(85.0), 0.0, 0.0, 0.0, SPIN]
+    env = st.SunLine(Z, P)
+    te = np.linspace(0.0, 30 * DAY, 31)
+    r = st.simulate(bands, y0, 30 * DAY, env, t_eval=te, propagator=st.Taylor(tol=1e-15))
+    assert r.status == 1 and r.stop_reason == "breakpoint_below", r.message
+    assert abs(math.cos(r.y_final[1]) - math.cos(st.FAME.alpha)) < 1e-11
+    d = st.simulate(bands, y0, 30 * DAY, env, t_eval=te, propagator=st.DOP853(1e-14, 1e-16))
+    n = r.y.shape[1]
+    assert n >= 10
+    # measured 5e-12 rad (phi, theta), 2.7e-11 (psi)
+    assert np.max(np.abs(r.y[:3] - d.y[:3, :n])) < 1e-9

@@ -1,7 +1,8 @@
 """The Taylor method for a shape on a piece where k(u) = a0 + a1 u (models.shape_taylor: the
 memo's generated Taylor kernels with k1 = a1, k0 = a0): FAME from bands against st.FAME's own
 Taylor run, a sunshield disk against its exact motion (quadrature of V(u), an independent
-route), the stop at a breakpoint against DOP853's crossing, and the refusal off such a piece."""
+route), the stop at a breakpoint against DOP853's crossing, and the refusal off such a piece
+with p_hat off Z (along Z, tests/test_shape_table_taylor.py runs the other pieces)."""
 import math
 
 import numpy as np
@@ -65,12 +66,13 @@ def test_taylor_stops_at_a_breakpoint_where_dop853_crosses_it():
     assert abs(math.cos(r.y_final[1]) - math.cos(st.FAME.alpha)) < 1e-12
 
 
-def test_taylor_refuses_a_shape_off_a_linear_piece():
+def test_taylor_refuses_a_partly_lit_piece_with_p_hat_off_z():
     y0 = [0.0, math.radians(85.0), 0.0, 0.0, 0.0, SPIN]      # the shield partly lit
     with pytest.raises(ValueError, match="Taylor-coefficient kernels") as e:
-        st.simulate(BANDS, y0, 3600.0, Z, P, propagator=st.Taylor())
+        st.simulate(BANDS, y0, 3600.0, TILT, P, propagator=st.Taylor())
     # the refusal says why, and what else runs the model
     assert "a face is partly lit there" in str(e.value) and "Exact()" in str(e.value)
+    assert "p_hat along the Z axis only" in str(e.value)
 
 
 @pytest.mark.parametrize("env", ["fixed", "sunline"])

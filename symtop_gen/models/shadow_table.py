@@ -250,11 +250,17 @@ def _k_at(shape_arrays, us):
     return SH._k_direct_many(np.ascontiguousarray(us), bands, optics, scale)
 
 
-def fit_pieces(shape, points):
+def fit_pieces(shape, points, k_at=None):
     """The table's pieces on the intervals between consecutive ``points``: a list of
     (a, b, coefficients) (module docstring, step 2), the largest |k| seen, and per piece
-    (a, b, its largest miss at its check points against the direct integral, of max|k|)."""
-    arrays = SH.shape_arrays(shape)
+    (a, b, its largest miss at its check points against the direct integral, of max|k|).
+    ``k_at``: k at an array of u in place of the shape's direct integral (models.shape_taylor
+    fits a closed-form piece this way; ``shape`` is then not read)."""
+    if k_at is None:
+        arrays = SH.shape_arrays(shape)
+
+        def k_at(us):
+            return _k_at(arrays, us)
     work = [(float(a), float(b), 0) for a, b in zip(points[:-1], points[1:]) if b > a]
     vals = {}
     level = {}
@@ -286,7 +292,7 @@ def fit_pieces(shape, points):
             x, out, idx = values(a, b, n)
             batch.append((a, b, splits, n, out, idx))
             us.append(_u_of_x(a, b, x[idx]))
-        ks = _k_at(arrays, np.concatenate(us)) if us else np.empty(0)
+        ks = k_at(np.concatenate(us)) if us else np.empty(0)
         at = 0
         for a, b, splits, n, out, idx in batch:
             out[idx] = ks[at:at + idx.shape[0]]
@@ -316,8 +322,8 @@ def fit_pieces(shape, points):
         # <= 2.4e-13 of max|k| for the presets), not acted on
         if passed:
             xs = [_check_points(n) for _, _, _, n, _ in passed]
-            kc = _k_at(arrays, np.concatenate([_u_of_x(a, b, x)
-                                               for (a, b, _, _, _), x in zip(passed, xs)]))
+            kc = k_at(np.concatenate([_u_of_x(a, b, x)
+                                      for (a, b, _, _, _), x in zip(passed, xs)]))
             at = 0
             for (a, b, splits, n, c), x in zip(passed, xs):
                 ref = kc[at:at + x.shape[0]]

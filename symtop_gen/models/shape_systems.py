@@ -226,15 +226,15 @@ def _piecewise_euler_system(sc, env, ye0, yq0, head, drift):
     extras = {"exact": exact,
               "mean_rates": lambda: ST.fixed_sun_mean_rates(sc, ye0, env.p_hat, env.P)}
     unavailable = {}
-    if blocks[start][2]:              # k linear in u on the start piece: the memo's Taylor kernel
+    kind, tb = ST.taylor_piece(sc, blocks, start, env.p_hat, u0)
+    if kind == "linear":              # k linear in u on the start piece: the memo's Taylor kernel
         extras["taylor"] = lambda order, w: ST.fixed_sun_taylor_form(
             sc, ye0, env.p_hat, env.P, blocks[start][3], ST.event_names(blocks, start), order, w)
-    elif blocks[start][3][5] < 0.0 and ST.table_start_ok(sc, blocks, start, env.p_hat, u0) is None:
-        # a piece of the shadow table: the table-cell kernels, cell to cell
+    elif kind == "table":             # the table-cell kernels, cell to cell
         extras["taylor"] = lambda order, w: ST.fixed_sun_table_form(
-            sc, ye0, env.p_hat, env.P, blocks, start, order, w)
+            sc, ye0, env.p_hat, env.P, tb, start, order, w)
     else:
-        unavailable["taylor"] = ST.no_kernel_reason(sc, blocks, start, env.p_hat, u0)
+        unavailable["taylor"] = tb
     return System(f"{sc!r} in {env!r}", forms, f"piece_{start}", ye0,
                   drift=system_drift, extras=extras,
                   record_segments=True, initial_carry={"last": (ye0[0], ye0[2]),
@@ -386,16 +386,16 @@ def sunline_system(sc, env, y0, formulation, options):
         blocks = sc.piece_blocks()
         j = ST.start_piece(blocks, float(pb[2]))
         extras, unavailable = {}, {}
-        if blocks[j][2]:          # k linear in u on the start piece: the memo's Taylor kernel
+        kind, tb = ST.taylor_piece(sc, blocks, j, env.p_hat, float(pb[2]))
+        if kind == "linear":      # k linear in u on the start piece: the memo's Taylor kernel
             extras["taylor"] = lambda order, w: ST.sunline_taylor_form(
                 sc, y0, env.p_hat, env.P, orb, blocks[j][3], ST.event_names(blocks, j), w,
                 order)
-        elif blocks[j][3][5] < 0.0 and ST.table_start_ok(sc, blocks, j, env.p_hat,
-                                                          float(pb[2])) is None:
+        elif kind == "table":     # the table-cell kernels, cell to cell
             extras["taylor"] = lambda order, w: ST.sunline_table_form(
-                sc, y0, env.p_hat, env.P, orb, blocks, j, w)
+                sc, y0, env.p_hat, env.P, orb, tb, j, w)
         else:
-            unavailable["taylor"] = ST.no_kernel_reason(sc, blocks, j, env.p_hat, float(pb[2]))
+            unavailable["taylor"] = tb
         return System(f"{sc!r} in {env!r}", {"shape": form}, "shape", y0,
                       time=TimeDependence("analytic"), drift=axial_rate_drift(orb, sc.inertia),
                       extras=extras, label=f"-sunline-{env.orbit}", unavailable=unavailable)

@@ -36,6 +36,7 @@ import numpy as np
 from symtop_gen.generated import band_torque as GBT
 from symtop_gen.generated import scaled_state as GX
 from symtop_gen.generated import taylor_scaled as GT
+from symtop_gen.models.shape import k_piece
 from symtop_gen.models.shadow_table import CELL_TERMS as ST_CELL_TERMS
 from symtop_gen.models.shadow_table import RUNTIME_HEAD as ST_RUNTIME_HEAD
 from symtop_gen.models.shield import EVENT_REACH_Z
@@ -88,8 +89,11 @@ def no_kernel_reason(sc, blocks, j, p_hat, u0):
         return where + table_start_ok(sc, blocks, j, p_hat, u0)
     what = ("a face is partly lit there" if block[5] > 0.0
             else "a lit cylinder adds a sqrt(1 - u^2) term to k")
-    return (where + f"{what}; the Taylor kernels run the pieces where k is linear in u (every "
-            "exposed face fully lit or dark) and those of the shadow table")
+    if not p_hat[0] == p_hat[1] == 0.0:
+        return (where + f"{what}; the Taylor kernels for such a piece (its closed form fitted "
+                "as a table) take p_hat along the Z axis only")
+    return (where + f"{what}, and its closed form did not fit as a table in one piece (the "
+            "Taylor kernels run a piece where k is linear in u, or a table's)")
 
 
 def start_piece(blocks, u0):
@@ -313,3 +317,69 @@ def table_start_ok(sc, blocks, j, p_hat, u0):
         return (f"u = {u0:.17g} at y0 is within {TABLE_W_EPS:g} of the piece's width of its "
                 "end, a singular point of the shadow table")
     return None
+
+
+# -------------------------------------------- a closed-form piece that is not linear in u
+# A piece with a partly lit face (or a lit cylinder) has k(u) in closed form (generated
+# face_k_partial, derive/band_torque.py) but not a polynomial: its Taylor form runs the same
+# table-cell kernels on a runtime form of that closed form, fitted when the run is made as the
+# shadow table is (models.shadow_table.fit_pieces with the closed form for the direct
+# integral: a Chebyshev series in t, u = a + (b - a) sin^2(pi t / 2), to TOL max|k|, then the
+# cells of runtime_block to RUNTIME_TOL); its largest miss at the check points is kept.
+
+
+@numba.njit(cache=True)
+def _k_piece_many(us, block):
+    """k_piece at each u of us on the piece's block (the closed forms, P = 1)."""
+    out = np.empty(us.shape[0])
+    for i in range(us.shape[0]):
+        out[i] = k_piece(us[i], block, 0)
+    return out
+
+
+def closed_form_table_block(sc, blocks, j):
+    """(block, accuracy) of piece j (piece_blocks; a closed-form piece not linear in u): a
+    block of the shadow table's layout (u_lo, u_hi, 0, 0, 0, -1, runtime block) holding the
+    piece's closed-form k as a runtime form, and its largest miss against the closed form, of
+    max|k| on the piece; None when the piece's series needs splitting (then it has no Taylor
+    form).  Kept on the spacecraft: each piece is fitted once."""
+    from symtop_gen.models import shadow_table as ST
+    memo = sc.__dict__.setdefault("_closed_form_taylor_blocks", {})
+    if j in memo:
+        return memo[j]
+    lo, hi, _, block = blocks[j]
+    block = np.ascontiguousarray(block, dtype=np.float64)
+    pieces, kmax, checks = ST.fit_pieces(None, np.array([lo, hi]),
+                                         k_at=lambda us: _k_piece_many(us, block))
+    out = None
+    if len(pieces) == 1 and kmax > 0.0:
+        a, b, c = pieces[0]
+        rb, err = ST.runtime_block(a, b, c, kmax)
+        out = (np.concatenate([[lo, hi, 0.0, 0.0, 0.0, -1.0], rb]),
+               max(m for _, _, m in checks) + err)
+    memo[j] = out
+    return out
+
+
+def taylor_piece(sc, blocks, j, p_hat, u0):
+    """How a Taylor run of the shape starts on piece j at u0: ("linear", blocks) on a piece
+    where k is linear in u (fixed_sun_taylor_form / sunline_taylor_form), ("table", blocks')
+    on a piece of the shadow table or a closed-form piece fitted as one (blocks' with that
+    piece's block replaced by its runtime form: fixed_sun_table_form / sunline_table_form),
+    or (None, why) in words."""
+    lo, hi, poly, block = blocks[j]
+    if poly:
+        return "linear", blocks
+    if block[5] < 0.0:
+        why = table_start_ok(sc, blocks, j, p_hat, u0)
+        return ("table", blocks) if why is None else (None, no_kernel_reason(sc, blocks, j,
+                                                                              p_hat, u0))
+    if not p_hat[0] == p_hat[1] == 0.0:
+        return None, no_kernel_reason(sc, blocks, j, p_hat, u0)
+    fitted = closed_form_table_block(sc, blocks, j)
+    if fitted is None:
+        return None, no_kernel_reason(sc, blocks, j, p_hat, u0)
+    b2 = list(blocks)
+    b2[j] = (lo, hi, False, fitted[0])
+    why = table_start_ok(sc, b2, j, p_hat, u0)
+    return ("table", b2) if why is None else (None, no_kernel_reason(sc, b2, j, p_hat, u0))
