@@ -73,7 +73,7 @@ def test_a_shadowed_shape_in_taylor_against_its_exact_motion():
     assert r.status == 0 and r.method.startswith("taylor")
     ye = st.exact_motion(SC, Y60, Z, P).state(te)
     e = np.max(np.abs(r.y[:3] - ye[:3]), axis=1)
-    # measured 2.1e-14, 6.7e-15, 5.5e-12 rad (DOP853 at rtol 1e-13: 2.9e-10, 2.6e-10, 8e-10)
+    # measured 3.6e-14, 3.5e-14, 1.1e-11 rad (DOP853 at rtol 1e-13: 2.9e-10, 2.6e-10, 8e-10)
     assert e[0] < 1e-12 and e[1] < 1e-12 and e[2] < 5e-11, e
 
 
@@ -103,7 +103,7 @@ def test_a_shadowed_shape_in_taylor_in_the_sun_line_frame_against_dop853(orbit):
     blocks, j = _table_piece(-0.5)
     us = -np.cos(d.y[1])
     assert _zeta(blocks[j][3], us.max()) - _zeta(blocks[j][3], us.min()) > 2.0
-    # measured 3e-11 (phi, theta) and 1.4e-10 / 2.5e-10 (psi): DOP853's own error
+    # measured 3e-11 (phi, theta) and 0.8e-10 / 2.2e-10 (psi): DOP853's own error
     e = np.max(np.abs(r.y[:3] - d.y[:3]), axis=1)
     assert e[0] < 1e-9 and e[1] < 1e-9 and e[2] < 5e-9, e
 
@@ -149,7 +149,7 @@ def test_a_closed_form_piece_fitted_as_a_table_meets_its_closed_form():
     r = st.simulate(bands, y0, 30 * DAY, Z, P, t_eval=te, propagator=st.Taylor(tol=1e-15))
     assert r.status == 0 and r.method.startswith("taylor"), r.message
     e = np.max(np.abs(r.y[:3] - st.exact_motion(st.FAME, y0, Z, P).state(te)[:3]), axis=1)
-    # measured 1.9e-14, 1.6e-15, 3.6e-12 rad
+    # measured 2.0e-14, 6.7e-16, 1.8e-12 rad
     assert e[0] < 1e-12 and e[1] < 1e-12 and e[2] < 5e-11, e
 
 

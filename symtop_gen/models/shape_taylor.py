@@ -277,7 +277,7 @@ def fixed_sun_table_form(sc, y0, p_hat, P, blocks, j, order, w):
     return TaylorForm(GTT.taylor_table_z, GTT.N_ROWS, table_events_z,
                       table_event_names(blocks, j), p, ys0, w, _to_plain_columns(w),
                       branch_rows=GTT.BRANCH_ROWS["taylor_table_z"], n_pass=2,
-                      cross=table_cross, event_samples=TABLE_EVENT_SAMPLES)
+                      cross=table_cross, event_samples=TABLE_EVENT_SAMPLES, branch_near=True)
 
 
 def sunline_table_form(sc, y0, p_hat, P, orb, blocks, j, w):
@@ -302,7 +302,7 @@ def sunline_table_form(sc, y0, p_hat, P, orb, blocks, j, w):
     return TaylorForm(getattr(GTT, name), GTT.N_ROWS, table_events_z,
                       table_event_names(blocks, j), p, ys0, w, to_plain, rate_rows=(3, 4),
                       branch_rows=GTT.BRANCH_ROWS[name], n_pass=2, cross=table_cross,
-                      event_samples=TABLE_EVENT_SAMPLES)
+                      event_samples=TABLE_EVENT_SAMPLES, branch_near=True)
 
 
 def table_start_ok(sc, blocks, j, p_hat, u0):

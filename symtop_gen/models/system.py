@@ -238,7 +238,8 @@ class TaylorForm:
     zero is then checked at its end only, not at its event_samples interior points; ``n_pass``,
     ``cross``: the first n_pass events pass through inside the compiled run: at such a crossing
     ``cross(k, t, y, params)`` moves the parameters on in place (the next cell of a table) and
-    the run goes on (propagators.taylor.make_taylor_solver)."""
+    the run goes on; ``branch_near``: the branch rows limit a step only where it may bring
+    them near their zero (propagators.taylor.make_taylor_solver)."""
     kernel: Any
     n_rows: int
     events: Any
@@ -255,6 +256,7 @@ class TaylorForm:
     event_reach: tuple = ()
     n_pass: int = 0
     cross: Any = None
+    branch_near: bool = False
 
 
 PARTLY_LIT_MODES = ("continue", "stop")

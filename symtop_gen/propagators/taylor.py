@@ -136,7 +136,8 @@ def _branch_step(C, r, order, rhofac):
 # n_ev = max(n_events, 1) (the size of the event buffers), n_rows (rows of C), n_sub (points of
 # each step at which the events are evaluated, its end included), and n_branch,
 # branch_rows: rows of C (series of sqrt) whose own radius of convergence also limits the step
-# (``_branch_step``; branch_rows = (-1,) when n_branch = 0), and has_stops, stops: with
+# (``_branch_step``; branch_rows = (-1,) when n_branch = 0; with branch_near, only when the
+# row's majorant over the step reaches half its value), and has_stops, stops: with
 # has_stops, no step goes past stops(t_hi, t_lo, p), the first time after t_hi + t_lo where the
 # kernel's series stop being valid (e.g. a tabulated field's next grid node), and n_reach,
 # reach_rows, reach_lip: the events are functions of those rows with Lipschitz constant
@@ -259,6 +260,14 @@ def core(y0, t0, t_end, p, order, w, t_eval, max_steps, y_eval, y_final):
                 h = hs
         if n_branch > 0:
             for r in branch_rows:
+                if branch_near:
+                    # only a step whose polynomial may bring the row near its zero: the row's
+                    # majorant over [0, h] (coefficients 1 .. p - 1) reaching half its value
+                    sb = abs(C[r, order - 1])
+                    for k in range(order - 2, 0, -1):
+                        sb = sb * h + abs(C[r, k])
+                    if sb * h < 0.5 * abs(C[r, 0]):
+                        continue
                 hb = _branch_step(C, r, order, rhofac)
                 if hb < h:
                     h = hb
@@ -409,11 +418,11 @@ def _no_cross(k, t, x, p):  # pragma: no cover - placeholder, never called witho
 
 
 def _build_core(coeffs, events, n_events, n_rows, branch_rows=(), event_samples=1, stops=None,
-                event_reach=(), n_pass=0, cross=None):
+                event_reach=(), n_pass=0, cross=None, branch_near=False):
     from symtop_gen.propagators.specialise import specialise
     rows, lip = event_reach if event_reach else ((), 0.0)
     consts = {"has_events": n_events > 0, "n_events": n_events, "n_ev": max(n_events, 1),
-              "n_pass": int(n_pass),
+              "n_pass": int(n_pass), "branch_near": bool(branch_near),
               "n_rows": n_rows, "n_sub": int(event_samples), "n_branch": len(branch_rows),
               "branch_rows": tuple(int(r) for r in branch_rows) or (-1,),
               "has_stops": stops is not None, "n_reach": len(rows),
@@ -439,7 +448,8 @@ _CACHE = {}
 
 
 def make_taylor_solver(coeffs, n_rows, events=None, n_events=0, branch_rows=(),
-                       event_samples=1, stops=None, event_reach=(), n_pass=0, cross=None):
+                       event_samples=1, stops=None, event_reach=(), n_pass=0, cross=None,
+                       branch_near=False):
     """The compiled core for a coefficient kernel (cached per (kernel, events, n_events,
     n_rows, branch_rows) in the process, and on disk when the kernel and events can be imported
     by module and name: symtop_gen.propagators.specialise).  branch_rows: rows of C whose own
@@ -454,18 +464,22 @@ def make_taylor_solver(coeffs, n_rows, events=None, n_events=0, branch_rows=(),
     2 lipschitz reach, cannot cross zero inside it, and is checked at its end only; n_pass,
     cross: the first n_pass events pass through: at such a crossing (located as any other)
     ``cross(k, t, x, p)`` updates the parameters in place (e.g. the cell of a table the kernel
-    reads) and the run goes on from there; the other events stop it."""
+    reads) and the run goes on from there; the other events stop it; branch_near: a branch
+    row limits a step only when the row's majorant over the step, sum_k>=1 |C[r, k]| h^k,
+    reaches half its value |C[r, 0]| (its zero within reach), instead of always: far from its
+    branch point the state's own coefficients carry the row's complex singularities, as they
+    do for any other singularity of the solution."""
     event_reach = (tuple(int(r) for r in event_reach[0]), float(event_reach[1])) \
         if event_reach else ()
     if n_pass and cross is None or not 0 <= n_pass <= n_events:
         raise ValueError(f"n_pass must be in [0, n_events = {n_events}] with a cross function "
                          f"when > 0, got {n_pass!r} (cross {cross!r})")
     key = (coeffs, events, n_events, n_rows, tuple(branch_rows), int(event_samples), stops,
-           event_reach, int(n_pass), cross)
+           event_reach, int(n_pass), cross, bool(branch_near))
     if key not in _CACHE:
         _CACHE[key] = _build_core(coeffs, _no_events if events is None else events, n_events,
                                   n_rows, tuple(branch_rows), int(event_samples), stops,
-                                  event_reach, int(n_pass), cross)
+                                  event_reach, int(n_pass), cross, bool(branch_near))
     return _CACHE[key]
 
 
