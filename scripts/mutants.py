@@ -310,6 +310,10 @@ _r("table-taylor-end-margin-sign", "symtop_gen/models/shape_taylor.py",
    "out[3] = (1.0 - w) - TABLE_W_EPS", "out[3] = (1.0 - w) + TABLE_W_EPS",
    "sign: the stop short of a table piece's upper end moved past the end", [TT],
    "table_events_z")
+_r("taylor-branch-near-threshold", "symtop_gen/propagators/taylor.py",
+   "if sb * h < 0.5 * abs(C[r, 0]):", "if sb * h < 1e30 * abs(C[r, 0]):",
+   "threshold: a branch row with branch_near never limits the step (not even at its zero)",
+   [TT])
 _r("shadow-direct-torque-to-k", "symtop_gen/models/shadow.py", "    return K / q\n",
    "    return K / (q * (1.0 + 1e-6))\n", "factor: k = K_y / q of the ray-tested direct integral",
    ["tests/test_shadowing.py"], "k_direct_arrays")
@@ -576,6 +580,7 @@ FIRST = {
     "shadow-table-euler-form-factor": ["tests/test_shadow_table.py::test_a_shadowed_run_holds_its_integrals"],
     "shadow-s-breakpoints-skipped": ["tests/test_shadowing.py::test_the_direct_integral_is_continuous_where_light_first_enters_under_the_shield"],
     "shadow-direct-torque-to-k": ["tests/test_shadowing.py::test_direct_integral_equals_the_closed_forms_where_no_light_enters_the_hull"],
+    "taylor-branch-near-threshold": [TT + "::test_taylor_stops_just_before_the_end_of_a_table_piece"],
     "table-taylor-cross-direction": [TT + "::test_a_nutation_across_cell_edges_in_taylor_against_its_exact_motion"],
     "table-taylor-upper-half-offset": [TT + "::test_the_table_kernel_is_the_fully_lit_kernel_with_the_tables_k"],
     "table-taylor-cell-offset": [TT + "::test_the_table_kernel_is_the_fully_lit_kernel_with_the_tables_k"],

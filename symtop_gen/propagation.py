@@ -429,8 +429,8 @@ class Taylor(Propagator):
     (PressureFields; each step starts on a grid node's cell and stops at the next node, so the
     fields' interpolants are exact polynomials within it) (fully lit: the run stops where it is
     not), and a shape of bands (st.AxisymmetricSpacecraft) on a piece of its k(u) that is linear
-    in u or, p_hat along Z, of its shadow table (cell to cell; the run stops at the piece's
-    ends).
+    in u or, p_hat along Z, on any other piece (its shadow table, or its closed form fitted as
+    one; cell to cell): the run stops at the piece's ends.
     Under a fixed Sun along the reference Z axis (p_X = p_Y = 0, P > 0) with partly_lit
     "continue", the run goes through the lit / partly-lit boundary (Sun angle = alpha) as
     DOP853's does: the crossing is located on the step polynomial to 1e-12 max(1, |t|) s and

@@ -1,5 +1,5 @@
 """The Taylor method for an axisymmetric shape on a piece of u_range where its k(u) is linear,
-or on a piece of its shadow table.
+on a piece of its shadow table, or on a closed-form piece fitted as one.
 
 No physics here.  Between two breakpoints where every exposed face is fully lit or dark and
 none is a cylinder, the shape's k(u) is a0 + a1 u (the sum of the faces' generated fully lit
@@ -26,7 +26,11 @@ nutation) runs on the cell's polynomial a little beyond its cell.  There it stil
 cells interpolate an analytic function, and one cell's polynomial a tenth of a cell beyond its
 edge meets its neighbour's to 1.5e-13 of max|k| (8e-15 at a hundredth; the spinner's table,
 measured), the table's own accuracy against the direct integral.  Nothing runs beyond a piece:
-its ends are events of every cell.
+its ends are events of every cell.  The sqrt row of the kernels limits a step only near its
+zero (the core's branch_near), i.e. near the piece's ends.
+
+A closed-form piece that is not linear in u (a partly lit face, a lit cylinder) runs the same
+kernels on its closed form fitted as the shadow table is (``closed_form_table_block``).
 """
 import math
 
@@ -36,7 +40,7 @@ import numpy as np
 from symtop_gen.generated import band_torque as GBT
 from symtop_gen.generated import scaled_state as GX
 from symtop_gen.generated import taylor_scaled as GT
-from symtop_gen.models.shape import k_piece
+from symtop_gen.models.shape import PIECE_BLOCK_HEAD, k_piece
 from symtop_gen.models.shadow_table import CELL_TERMS as ST_CELL_TERMS
 from symtop_gen.models.shadow_table import RUNTIME_HEAD as ST_RUNTIME_HEAD
 from symtop_gen.models.shield import EVENT_REACH_Z
@@ -244,7 +248,6 @@ def _table_params(head, block, u0):
     """The parameter vector of a table form: head (the kernel's own, TABLE_SLOTS not yet
     included), the slots, (c, lower event, upper event), the runtime block, o; None when u0
     is within TABLE_W_EPS of the piece's end (no Taylor start there)."""
-    from symtop_gen.models.shape import PIECE_BLOCK_HEAD
     rb = np.asarray(block[PIECE_BLOCK_HEAD:], dtype=np.float64)
     a, inv, m = float(rb[0]), float(rb[2]), int(rb[3])
     w = (u0 - a) * inv
@@ -310,7 +313,6 @@ def table_start_ok(sc, blocks, j, p_hat, u0):
     if not p_hat[0] == p_hat[1] == 0.0:
         return ("k(u) there is the shadow table, whose Taylor kernels take p_hat along the Z "
                 "axis only")
-    from symtop_gen.models.shape import PIECE_BLOCK_HEAD
     rb = blocks[j][3][PIECE_BLOCK_HEAD:]
     w = (u0 - rb[0]) * rb[2]
     if not TABLE_W_EPS < w < 1.0 - TABLE_W_EPS:
