@@ -580,7 +580,7 @@ FIRST = {
     "shadow-table-euler-form-factor": ["tests/test_shadow_table.py::test_a_shadowed_run_holds_its_integrals"],
     "shadow-s-breakpoints-skipped": ["tests/test_shadowing.py::test_the_direct_integral_is_continuous_where_light_first_enters_under_the_shield"],
     "shadow-direct-torque-to-k": ["tests/test_shadowing.py::test_direct_integral_equals_the_closed_forms_where_no_light_enters_the_hull"],
-    "taylor-branch-near-threshold": [TT + "::test_taylor_stops_just_before_the_end_of_a_table_piece"],
+    "taylor-branch-near-threshold": [TT + "::test_a_nutation_turning_a_hair_short_of_a_piece_end_keeps_its_accuracy"],
     "table-taylor-cross-direction": [TT + "::test_a_nutation_across_cell_edges_in_taylor_against_its_exact_motion"],
     "table-taylor-upper-half-offset": [TT + "::test_the_table_kernel_is_the_fully_lit_kernel_with_the_tables_k"],
     "table-taylor-cell-offset": [TT + "::test_the_table_kernel_is_the_fully_lit_kernel_with_the_tables_k"],

@@ -2,7 +2,7 @@
 models.shape_taylor cell to cell inside the compiled core): the kernel's first coefficients
 against the fully lit kernel fed the table's value, runs against the exact motion (fixed Sun)
 and DOP853 at tight tolerance (Sun-line frame), a nutation across cell edges, the stop a hair
-before a piece's end, and the refusals.  The same kernels on a closed-form piece that is not
+before a piece's end, a turn a hair short of one, and the refusals.  The same kernels on a closed-form piece that is not
 linear in u (a partly lit face), fitted as a table: FAME from bands against st.FAME's exact
 partly lit motion."""
 import math
@@ -120,6 +120,22 @@ def test_taylor_stops_just_before_the_end_of_a_table_piece():
     u = -math.cos(r.y_final[1])
     assert 0.0 < hi - u <= 2 * STY.TABLE_W_EPS * (hi - lo)
     assert abs(r.t_final - d.crossings[0][0]) < 1e-4
+
+
+def test_a_nutation_turning_a_hair_short_of_a_piece_end_keeps_its_accuracy():
+    """Starting at rest 1e-8 of the piece's width below its upper end (P a hundred times the
+    Sun's at 1 AU), the axis turns back there: the cell's sqrt is near its branch point, and its
+    own radius limits the steps (the core's branch_near).  Three hours against DOP853 at rtol
+    1e-14: 1.1e-13 rad measured; 1e-11 when only the state's coefficients limit the steps."""
+    blocks, j = _table_piece(-0.5)
+    lo, hi = blocks[j][:2]
+    u0 = hi - 1e-8 * (hi - lo)
+    y0 = [0.0, math.acos(-u0), 0.0, 0.0, 0.0, SPIN]
+    te = np.linspace(0.0, 3 * 3600.0, 41)
+    r = st.simulate(SC, y0, te[-1], Z, 100 * P, t_eval=te, propagator=st.Taylor(tol=1e-15))
+    assert r.status == 0 and r.method.startswith("taylor"), r.message
+    d = st.simulate(SC, y0, te[-1], Z, 100 * P, t_eval=te, propagator=st.DOP853(1e-14, 1e-17))
+    assert np.max(np.abs(r.y[:3] - d.y[:3])) < 1e-12
 
 
 def test_taylor_refuses_a_table_piece_with_p_hat_off_z():
