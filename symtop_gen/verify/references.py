@@ -161,6 +161,19 @@ REFERENCES = {
         ("the exact solution (st.exact_motion, regime crossing) through three boundary crossings",
          "tests/test_taylor_partly_lit.py::test_agrees_with_exact_solution"),
     ],
+    "taylor_table": [
+        ("the exact solution of the shadowed top (st.exact_motion of the shape: V(u) from the "
+         "table by quadrature), fixed Sun, within one cell and across cell edges",
+         "tests/test_shape_table_taylor.py::test_a_shadowed_shape_in_taylor_against_its_exact_motion"),
+        ("the exact solution across cell edges (a nutation through several cells)",
+         "tests/test_shape_table_taylor.py::test_a_nutation_across_cell_edges_in_taylor_against_its_exact_motion"),
+        ("the compiled DOP853 on the shape's Sun-line right-hand side (k from the table by its "
+         "runtime form), circular and Kepler orbits",
+         "tests/test_shape_table_taylor.py::test_a_shadowed_shape_in_taylor_in_the_sun_line_frame_against_dop853"),
+        ("st.FAME's exact partly lit motion (the memo's shield in closed form), for FAME "
+         "built from bands with its partly lit piece fitted as a table",
+         "tests/test_shape_table_taylor.py::test_a_closed_form_piece_fitted_as_a_table_meets_its_closed_form"),
+    ],
     "taylor_fields": [
         ("mpmath's Picard iteration on the derivation's SymPy expressions, the fields' pressure "
          "and normalized direction expanded in the test from the grid values",
