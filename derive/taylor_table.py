@@ -25,7 +25,7 @@ replaced by kappa = P k(u):
   torque kappa (1 AU / r)^2 (z_hat x p_body) exactly (``check_rows`` proves it again on the
   substituted expressions).
 
-kappa is one auxiliary series (Horner's scheme on series, one sqrt), and u = p_Z cos(theta) for
+kappa is one auxiliary series (Estrin's scheme on series, one sqrt), and u = p_Z cos(theta) for
 p_hat = (0, 0, p_Z) along the (reference or Sun-line) Z axis, the only p_hat these kernels take.
 The sqrt row is a BRANCH_ROW: the propagator limits each step by its radius of convergence, so
 no step passes the piece's end.  The cell's coefficients are parameters: the runtime
@@ -63,12 +63,16 @@ VARIANTS = {
 
 
 def cell_polynomial(u):
-    """k(u) on one cell of the table's runtime form (module docstring): Horner's scheme in X."""
+    """k(u) on one cell of the table's runtime form (module docstring), by Estrin's scheme in X
+    as the runtime's table_value sums it: (c_0 + c_1 X) + X^2 (c_2 + c_3 X) + X^4 ((c_4 + c_5 X)
+    + X^2 (c_6 + c_7 X)).  On series that is 2 squares (X^2, X^4) and 3 products, where Horner's
+    scheme takes 7 products: the linear factors c + c' X cost no product."""
     X = ALPHA * sp.sqrt(LAM1 * u + LAM0) + GAMMA
-    k = CELL[7]
-    for c in reversed(CELL[:7]):
-        k = c + X * k
-    return k
+    c = CELL
+    X2 = X ** 2
+    X4 = X ** 4
+    return ((c[0] + c[1] * X) + X2 * (c[2] + c[3] * X)
+            + X4 * ((c[4] + c[5] * X) + X2 * (c[6] + c[7] * X)))
 
 
 def kappa():
