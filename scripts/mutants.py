@@ -307,9 +307,28 @@ _r("table-taylor-cell-offset", "symtop_gen/models/shape_taylor.py",
    "p[s + 3] = -(2.0 * j + 1.0)", "p[s + 3] = -(2.0 * j + 0.9)",
    "offset: gamma of the cell's x = alpha s + gamma", [TT], "load_cell")
 _r("table-taylor-end-margin-sign", "symtop_gen/models/shape_taylor.py",
-   "out[3] = (1.0 - w) - TABLE_W_EPS", "out[3] = (1.0 - w) + TABLE_W_EPS",
+   "out[3] = (b - u) - d", "out[3] = (b - u) + d",
    "sign: the stop short of a table piece's upper end moved past the end", [TT],
    "table_events_z")
+_r("table-taylor-edge-upper-half", "symtop_gen/models/shape_taylor.py",
+   "s = (2.0 * m - c) / (_SQRT2 * m)", "s = (2.0 * m - c) / m",
+   "factor: the u of a cell edge on the table's upper half (the events' margins in u)", [TT],
+   "table_edge_u")
+TPE = "tests/test_taylor_pass_events.py"
+_r("taylor-reach-sample-never-samples", "symtop_gen/propagators/taylor.py",
+   "if not g_lo[k] > 2.0 * reach_lip * bound:\n                        m_sub = n_sub",
+   "if not g_lo[k] > 2.0 * reach_lip * bound:\n                        m_sub = 1",
+   "dropped: with reach_sample, a step the bound does not certify is checked at its end only",
+   [TPE])
+_r("taylor-reach-sample-always-samples", "symtop_gen/propagators/taylor.py",
+   "                m_sub = 1\n                for k in range(n_events):",
+   "                m_sub = n_sub\n                for k in range(n_events):",
+   "dropped: with reach_sample, a certified step is still sampled (the certification unused)",
+   [TPE])
+_d("taylor-table-estrin-swap", "derive/taylor_table.py",
+   "X4 * ((c[4] + c[5] * X) + X2 * (c[6] + c[7] * X))",
+   "X4 * ((c[4] + c[6] * X) + X2 * (c[5] + c[7] * X))",
+   "swap: c_5 and c_6 in the table kernels' Estrin scheme of the cell polynomial", [TT])
 _r("taylor-branch-near-threshold", "symtop_gen/propagators/taylor.py",
    "if sb * h < 0.5 * abs(C[r, 0]):", "if sb * h < 1e30 * abs(C[r, 0]):",
    "threshold: a branch row with branch_near never limits the step (not even at its zero)",

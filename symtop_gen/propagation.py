@@ -512,7 +512,8 @@ class Taylor(Propagator):
             weights[list(tf.rate_rows)] = self.time_unit
             core = make_taylor_solver(tf.kernel, tf.n_rows, tf.events, len(tf.event_names),
                                       tf.branch_rows, tf.event_samples, tf.stops,
-                                      tf.event_reach, tf.n_pass, tf.cross, tf.branch_near)
+                                      tf.event_reach, tf.n_pass, tf.cross, tf.branch_near,
+                                      tf.reach_sample)
             seg_te = te[te >= t_seg] if first else te[te > t_seg]
             y_eval = np.full((n, seg_te.size), np.nan)
             y_fin = np.empty(n)

@@ -71,3 +71,66 @@ def test_an_event_that_does_not_pass_through_still_stops_the_run():
     assert abs(t_final - math.asin(0.45)) < 1e-12 and abs(y_fin[0] - 0.45) < 1e-13
     # one edge (x = H) passed on the way
     assert p[0] == 1 and p[1] == 1
+
+
+# ----------------------------------------------------- certified steps, sampled otherwise
+# reach_sample: the events are margins in x (Lipschitz 1 in row 0, event_reach = ((0,), 1)); a
+# step the reach bound certifies is checked at its end only, any other at event_samples
+# points.  The cells' edges sit at OFFSET + c H_WIDE, one just under the turning point x = 1,
+# so that each excursion past it lasts 2 acos(0.998) = 0.13, about one step at order 3: an end
+# check alone misses some, two samples per step see them all.  Every call of the events counts
+# itself in p[3].
+H_WIDE = 0.6
+OFFSET = 0.998 - H_WIDE
+ORDER_SHORT = 3
+
+
+@numba.njit
+def _wide_cell_events(t, x, p, out):
+    c = p[0]
+    out[0] = x[0] - (OFFSET + c * H_WIDE)
+    out[1] = (OFFSET + (c + 1.0) * H_WIDE) - x[0]
+    out[2] = 2.0 - x[0]
+    p[3] += 1.0
+
+
+def _wide_edge_crossings(t_end):
+    t = np.linspace(0.0, t_end, 4_000_001)
+    cell = np.floor((np.sin(t) - OFFSET) / H_WIDE)
+    return int(np.count_nonzero(np.diff(cell)))
+
+
+def _run_wide(t_end, samples, reach):
+    core = make_taylor_solver(_sine_coeffs, 1, _wide_cell_events, 3, n_pass=2, cross=_cross,
+                              event_samples=samples, event_reach=((0,), 1.0) if reach else (),
+                              reach_sample=reach)
+    p = np.array([math.floor(-OFFSET / H_WIDE), 0.0, 0.0, 0.0])
+    y_fin = np.empty(1)
+    te = np.empty(0)
+    out = core(np.array([0.0]), 0.0, t_end, p, np.int64(ORDER_SHORT), np.ones(1), te,
+               np.int64(10 ** 6), np.empty((1, 0)), y_fin)
+    return out, p, y_fin
+
+
+def test_a_certified_step_is_checked_at_its_end_only_and_any_other_at_every_sample():
+    t_end = 400.0
+    truth = _wide_edge_crossings(t_end)
+    (st2, *_), p2, y2 = _run_wide(t_end, 2, reach=False)
+    (str_, *_), pr, yr = _run_wide(t_end, 2, reach=True)
+    (st1, *_), p1, y1 = _run_wide(t_end, 1, reach=False)
+    assert st2 == str_ == st1 == SUCCESS
+    # two samples per uncertified step see every excursion, as two samples per step do
+    assert p2[1] == pr[1] == truth
+    assert pr[0] == p2[0] and yr[0] == y2[0]
+    # ... which one sample per step would not (so the comparison above can fail)
+    assert p1[1] < truth
+    # the certified steps (about 500 of the 3000 here: the cells are only 4 steps' reach
+    # wide) skipped their interior sample: fewer evaluations of the events, the same run
+    assert p2[3] - pr[3] > 200
+
+
+def test_reach_sample_without_event_reach_is_refused():
+    import pytest
+    with pytest.raises(ValueError, match="reach_sample needs event_reach"):
+        make_taylor_solver(_sine_coeffs, 1, _wide_cell_events, 3, n_pass=2, cross=_cross,
+                           event_samples=2, reach_sample=True)

@@ -20,8 +20,9 @@ On a piece of the shadow table (p_hat along Z) the kernels are generated/taylor_
 polynomial of the table's runtime form); the run goes from cell to cell inside the compiled
 core (the cell edges are pass-through events, ``table_cross`` loads the next cell) and stops
 TABLE_W_EPS of the piece's width before the piece's ends (see the comment above
-``TABLE_EVENT_PASS``).  The events are taken at TABLE_EVENT_SAMPLES points of each step: an
-excursion past a cell's edge and back between two of them (near a turning point of the
+``TABLE_EVENT_PASS``).  The events are margins in u, so a step whose theta polynomial cannot
+bring any of them to zero is checked at its end only (the core's event_reach); any other step
+is checked at TABLE_EVENT_SAMPLES points (the core's reach_sample): an excursion past a cell's edge and back between two of them (near a turning point of the
 nutation) runs on the cell's polynomial a little beyond its cell.  There it still meets k: the
 cells interpolate an analytic function, and one cell's polynomial a tenth of a cell beyond its
 edge meets its neighbour's to 1.5e-13 of max|k| (8e-15 at a hundredth; the spinner's table,
@@ -178,23 +179,29 @@ def sunline_taylor_form(sc, y0, p_hat, P, orb, block, names, w, order=None):
 # (u - a)^(1/2) and (u - a)^(3/2) terms there): the kernels' sqrt row limits the steps by its
 # radius of convergence, so the end itself would only be approached.
 TABLE_EVENT_PASS = ("cell_below", "cell_above")
-#: the events are evaluated at this many points of each step (its end included): an excursion
-#: past a cell's edge and back that escapes them is a quarter as deep as one between step ends
+#: the events are evaluated at this many points (its end included) of each step that their
+#: reach bound does not certify (EVENT_REACH_Z: every event is a margin in u; a step that cannot
+#: bring any to zero is checked at its end only): an excursion past a cell's edge and back that
+#: escapes them is a quarter as deep as one between step ends
 TABLE_EVENT_SAMPLES = 2
 #: the run stops this far (in w, of the piece's width) before a piece's end
 TABLE_W_EPS = 1e-12
 _SQRT2 = math.sqrt(2.0)
 
 
-@numba.njit(cache=True, inline='always')
-def _table_w_zeta(u, p, ob):
-    """(w, zeta) of u on the runtime block at p[ob]."""
+@numba.njit(cache=True)
+def table_edge_u(c, p, ob):
+    """u at zeta = c (0 <= c <= 2 m, an edge of the cells) on the runtime block at p[ob]:
+    w = (c / (sqrt 2 m))^2 on the lower half, 1 - ((2 m - c) / (sqrt 2 m))^2 on the upper (both
+    1/2 at c = m), u = a + (b - a) w.  No square root: the events compare u itself with it."""
     m = p[ob + 3]
-    w = (u - p[ob]) * p[ob + 2]
-    wc = min(max(w, 0.0), 1.0)
-    if wc <= 0.5:
-        return w, math.sqrt(wc) * (_SQRT2 * m)
-    return w, 2.0 * m - math.sqrt(1.0 - wc) * (_SQRT2 * m)
+    if c <= m:
+        s = c / (_SQRT2 * m)
+        w = s * s
+    else:
+        s = (2.0 * m - c) / (_SQRT2 * m)
+        w = 1.0 - s * s
+    return p[ob] + (p[ob + 1] - p[ob]) * w
 
 
 @numba.njit(cache=True)
@@ -222,17 +229,20 @@ def load_cell(p, o):
 @numba.njit(cache=True)
 def table_events_z(t, y, p, out):
     """Events of a table piece, p_hat along Z (u = p_Z cos theta, theta = y[1] in every
-    kernel's state): the current cell's edges (pass-through), the piece's ends TABLE_W_EPS
-    short of them, |sin theta| - THETA_MIN."""
+    kernel's state), each a margin in u (|d/dtheta| <= 1, so the core certifies a step that
+    cannot reach one: EVENT_REACH_Z): the current cell's edges (pass-through), the piece's ends
+    TABLE_W_EPS of its width short of them, |sin theta| - THETA_MIN."""
     o = int(p[p.size - 1])
     c = p[o]
     ob = o + 3
-    w, z = _table_w_zeta(p[4] * math.cos(y[1]), p, ob)
+    u = p[4] * math.cos(y[1])
+    a, b = p[ob], p[ob + 1]
     last = 2.0 * p[ob + 3] - 1.0
-    out[0] = z - c if c > 0.0 else 1.0
-    out[1] = c + 1.0 - z if c < last else 1.0
-    out[2] = w - TABLE_W_EPS if p[o + 1] > 0.0 else 1.0
-    out[3] = (1.0 - w) - TABLE_W_EPS if p[o + 2] > 0.0 else 1.0
+    out[0] = u - table_edge_u(c, p, ob) if c > 0.0 else 1.0
+    out[1] = table_edge_u(c + 1.0, p, ob) - u if c < last else 1.0
+    d = TABLE_W_EPS * (b - a)
+    out[2] = (u - a) - d if p[o + 1] > 0.0 else 1.0
+    out[3] = (b - u) - d if p[o + 2] > 0.0 else 1.0
     out[4] = abs(math.sin(y[1])) - THETA_MIN
 
 
@@ -255,6 +265,13 @@ def _table_params(head, block, u0):
         return None
     z = math.sqrt(w) * _SQRT2 * m if w <= 0.5 else 2 * m - math.sqrt(1.0 - w) * _SQRT2 * m
     c = min(max(int(z), 0), 2 * m - 1)
+    # the cell whose edges (table_edge_u, as the events compute them) hold u0: z's round-off
+    # could otherwise start the run just outside its cell, where the edge event would never
+    # fall through zero
+    while c > 0 and u0 < table_edge_u(float(c), rb, 0):
+        c -= 1
+    while c < 2 * m - 1 and u0 > table_edge_u(float(c + 1), rb, 0):
+        c += 1
     o = len(head) + 12
     p = np.concatenate([head, np.zeros(12), [float(c), float(block[0] > -1.0),
                                              float(block[1] < 1.0)], rb, [float(o)]])
@@ -280,7 +297,8 @@ def fixed_sun_table_form(sc, y0, p_hat, P, blocks, j, order, w):
     return TaylorForm(GTT.taylor_table_z, GTT.N_ROWS, table_events_z,
                       table_event_names(blocks, j), p, ys0, w, _to_plain_columns(w),
                       branch_rows=GTT.BRANCH_ROWS["taylor_table_z"], n_pass=2,
-                      cross=table_cross, event_samples=TABLE_EVENT_SAMPLES, branch_near=True)
+                      cross=table_cross, event_samples=TABLE_EVENT_SAMPLES, branch_near=True,
+                      event_reach=EVENT_REACH_Z, reach_sample=True)
 
 
 def sunline_table_form(sc, y0, p_hat, P, orb, blocks, j, w):
@@ -305,7 +323,8 @@ def sunline_table_form(sc, y0, p_hat, P, orb, blocks, j, w):
     return TaylorForm(getattr(GTT, name), GTT.N_ROWS, table_events_z,
                       table_event_names(blocks, j), p, ys0, w, to_plain, rate_rows=(3, 4),
                       branch_rows=GTT.BRANCH_ROWS[name], n_pass=2, cross=table_cross,
-                      event_samples=TABLE_EVENT_SAMPLES, branch_near=True)
+                      event_samples=TABLE_EVENT_SAMPLES, branch_near=True,
+                      event_reach=EVENT_REACH_Z, reach_sample=True)
 
 
 def table_start_ok(sc, blocks, j, p_hat, u0):

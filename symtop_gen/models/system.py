@@ -239,7 +239,9 @@ class TaylorForm:
     ``cross``: the first n_pass events pass through inside the compiled run: at such a crossing
     ``cross(k, t, y, params)`` moves the parameters on in place (the next cell of a table) and
     the run goes on; ``branch_near``: the branch rows limit a step only where it may bring
-    them near their zero (propagators.taylor.make_taylor_solver)."""
+    them near their zero; ``reach_sample``: with event_reach, a step the bound does not
+    certify is checked at its event_samples points instead of being subdivided
+    (propagators.taylor.make_taylor_solver)."""
     kernel: Any
     n_rows: int
     events: Any
@@ -257,6 +259,7 @@ class TaylorForm:
     n_pass: int = 0
     cross: Any = None
     branch_near: bool = False
+    reach_sample: bool = False
 
 
 PARTLY_LIT_MODES = ("continue", "stop")

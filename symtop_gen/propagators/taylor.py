@@ -142,7 +142,8 @@ def _branch_step(C, r, order, rhofac):
 # kernel's series stop being valid (e.g. a tabulated field's next grid node), and n_reach,
 # reach_rows, reach_lip: the events are functions of those rows with Lipschitz constant
 # reach_lip (n_reach = 0: unknown), which lets a step far from every event skip its interior
-# event samples; n_pass, cross: events 0 .. n_pass - 1 pass through (the run goes on from the
+# event samples (with reach_sample, a step the bound cannot certify is sampled at n_sub points
+# instead of halved); n_pass, cross: events 0 .. n_pass - 1 pass through (the run goes on from the
 # crossing after cross(k, t, x, p) has moved the kernel's parameters on), the others stop it.
 _CORE_PROLOGUE = """\
 from symtop_gen.propagators.taylor import (
@@ -298,7 +299,23 @@ def core(y0, t0, t_end, p, order, w, t_eval, max_steps, y_eval, y_final):
             events(t_new, x_new, p, g_new)
             lo = 0.0
             g_lo[:] = g_old
-            if n_reach > 0:
+            m_sub = n_sub
+            if n_reach > 0 and reach_sample:
+                # one bound over the whole step (as below): a step it certifies is checked at
+                # its end only, any other at n_sub points as without event_reach
+                bound = 0.0
+                for i in range(n_reach):
+                    r = reach_rows[i]
+                    sb = abs(C[r, order])
+                    for k in range(order - 1, 0, -1):
+                        sb = sb * h + abs(C[r, k])
+                    if sb * h > bound:
+                        bound = sb * h
+                m_sub = 1
+                for k in range(n_events):
+                    if not g_lo[k] > 2.0 * reach_lip * bound:
+                        m_sub = n_sub
+            if n_reach > 0 and not reach_sample:
                 # certified subdivision: over [lo, b] the rows the events depend on move by at
                 # most S(b) - S(lo), S(x) = sum_k |C[r, k]| x^k (monotone), so an event that
                 # is above 2 reach_lip (S(b) - S(lo)) at lo cannot reach zero there; a piece
@@ -340,11 +357,11 @@ def core(y0, t0, t_end, p, order, w, t_eval, max_steps, y_eval, y_final):
                         s_lo[i] = s_b[i]
                     b = h
             else:
-                # the step polynomial sampled at n_sub - 1 interior points too: the first
+                # the step polynomial sampled at m_sub - 1 interior points too: the first
                 # sub-interval where an event goes from > 0 to <= 0 holds the crossing
-                for m in range(1, n_sub + 1):
-                    if m < n_sub:
-                        hi = h * m / n_sub
+                for m in range(1, m_sub + 1):
+                    if m < m_sub:
+                        hi = h * m / m_sub
                         _state_at(C, n, order, hi, x_hi, x_lo, ybuf)
                         tt, _ = _two_sum(t_hi, hi + t_lo)
                         events(tt, ybuf, p, g_hi)
@@ -418,7 +435,7 @@ def _no_cross(k, t, x, p):  # pragma: no cover - placeholder, never called witho
 
 
 def _build_core(coeffs, events, n_events, n_rows, branch_rows=(), event_samples=1, stops=None,
-                event_reach=(), n_pass=0, cross=None, branch_near=False):
+                event_reach=(), n_pass=0, cross=None, branch_near=False, reach_sample=False):
     from symtop_gen.propagators.specialise import specialise
     rows, lip = event_reach if event_reach else ((), 0.0)
     consts = {"has_events": n_events > 0, "n_events": n_events, "n_ev": max(n_events, 1),
@@ -426,7 +443,8 @@ def _build_core(coeffs, events, n_events, n_rows, branch_rows=(), event_samples=
               "n_rows": n_rows, "n_sub": int(event_samples), "n_branch": len(branch_rows),
               "branch_rows": tuple(int(r) for r in branch_rows) or (-1,),
               "has_stops": stops is not None, "n_reach": len(rows),
-              "reach_rows": tuple(int(r) for r in rows) or (-1,), "reach_lip": float(lip)}
+              "reach_rows": tuple(int(r) for r in rows) or (-1,), "reach_lip": float(lip),
+              "reach_sample": bool(reach_sample)}
     fns = {"coeffs": coeffs, "events": events, "stops": _no_stops if stops is None else stops,
            "cross": _no_cross if cross is None else cross}
     ns = specialise("taylor", _CORE_PROLOGUE, fns, consts, _CORE_TEMPLATE)
@@ -449,7 +467,7 @@ _CACHE = {}
 
 def make_taylor_solver(coeffs, n_rows, events=None, n_events=0, branch_rows=(),
                        event_samples=1, stops=None, event_reach=(), n_pass=0, cross=None,
-                       branch_near=False):
+                       branch_near=False, reach_sample=False):
     """The compiled core for a coefficient kernel (cached per (kernel, events, n_events,
     n_rows, branch_rows) in the process, and on disk when the kernel and events can be imported
     by module and name: symtop_gen.propagators.specialise).  branch_rows: rows of C whose own
@@ -468,18 +486,25 @@ def make_taylor_solver(coeffs, n_rows, events=None, n_events=0, branch_rows=(),
     row limits a step only when the row's majorant over the step, sum_k>=1 |C[r, k]| h^k,
     reaches half its value |C[r, 0]| (its zero within reach), instead of always: far from its
     branch point the state's own coefficients carry the row's complex singularities, as they
-    do for any other singularity of the solution."""
+    do for any other singularity of the solution; reach_sample: with event_reach, a step the
+    bound does not certify is checked at its event_samples points, as without event_reach,
+    instead of being halved down to step / REACH_SPLIT (cheaper where the events' crossings
+    are frequent: each halving costs a bound, and each certified piece an event evaluation)."""
     event_reach = (tuple(int(r) for r in event_reach[0]), float(event_reach[1])) \
         if event_reach else ()
     if n_pass and cross is None or not 0 <= n_pass <= n_events:
         raise ValueError(f"n_pass must be in [0, n_events = {n_events}] with a cross function "
                          f"when > 0, got {n_pass!r} (cross {cross!r})")
+    if reach_sample and not event_reach:
+        raise ValueError("reach_sample needs event_reach (the rows and Lipschitz constant of "
+                         "the events), got event_reach = ()")
     key = (coeffs, events, n_events, n_rows, tuple(branch_rows), int(event_samples), stops,
-           event_reach, int(n_pass), cross, bool(branch_near))
+           event_reach, int(n_pass), cross, bool(branch_near), bool(reach_sample))
     if key not in _CACHE:
         _CACHE[key] = _build_core(coeffs, _no_events if events is None else events, n_events,
                                   n_rows, tuple(branch_rows), int(event_samples), stops,
-                                  event_reach, int(n_pass), cross, bool(branch_near))
+                                  event_reach, int(n_pass), cross, bool(branch_near),
+                                  bool(reach_sample))
     return _CACHE[key]
 
 
