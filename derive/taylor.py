@@ -706,8 +706,11 @@ class UnrolledTaylorKernel:
     sum written out), every coefficient a local variable, only the state's written to C."""
 
     def __init__(self, variant, order, decomposed=None, state=SCALED_STATE, params=SCALED_PARAMS,
-                 what=None):
+                 what=None, extra_rows=()):
         self.variant = variant
+        #: work-space rows also written to C (coefficients 0 .. order - 1), e.g. a kernel's
+        #: branch rows, which the propagator reads to limit the step
+        self.extra_rows = tuple(extra_rows)
         self.order = order
         self.name = f"{variant}_{order}"
         self.op_count = 0
@@ -745,7 +748,9 @@ class UnrolledTaylorKernel:
              "error_model='numpy')",
              f"def {self.name}(t, y, p, order, C):",
              f'    """{self.variant} for order {N} unrolled ({self.what}): the same recurrences '
-             f"as straight-line code; writes C[0:{N_STATE}, 0..{N}] only.  order must be {N}.\n\n"
+             f"as straight-line code; writes C[0:{N_STATE}, 0..{N}] only"
+             + (f" and the rows {', '.join(str(r) for r in self.extra_rows)} (0..{N - 1})"
+                if self.extra_rows else "") + f".  order must be {N}.\n\n"
              f"    Operation count (as {self.variant}): {self.op_count}.\n    \"\"\""]
         L += [f"    {s_} = {pr.doprint(e)}" for s_, e in crepl]
         L += [f"    _c{j} = {pr.doprint(e)}" for j, e in enumerate(cred)]
@@ -807,6 +812,7 @@ class UnrolledTaylorKernel:
                                                    if h[0] == "row" else
                                                    (v(h, 0) if k == 0 else "0.0")))
         L += [f"    C[{i}, {k}] = x{i}_{k}" for i in range(N_STATE) for k in range(N + 1)]
+        L += [f"    C[{r}, {k}] = x{r}_{k}" for r in self.extra_rows for k in range(N)]
         return "\n".join(L) + "\n"
 
 

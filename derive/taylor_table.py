@@ -61,6 +61,14 @@ VARIANTS = {
                                       "its Z axis, state (v, theta, u, Omega_x, Omega_y, nu)"),
 }
 
+#: kernel -> the orders it is also emitted unrolled for (straight-line code,
+#: derive.taylor.UnrolledTaylorKernel, the sqrt row written to C too for the propagator's branch
+#: limit): the Kepler orbit at the orders of the tolerances 1e-12 and 1e-13 (the bench's two
+#: grades) and machine eps (the default).  A Sun-line year at tol 1e-13 takes 0.72 of the
+#: looped kernel's time, after 21 s of compile at first use; the circular kernel gains 0.92 and
+#: is not unrolled
+UNROLLED = {"taylor_table_sunline_kepler_z": (15, 16, 20)}
+
 
 def cell_polynomial(u):
     """k(u) on one cell of the table's runtime form (module docstring), by Estrin's scheme in X
@@ -163,6 +171,21 @@ def kernel(variant):
                         params(variant)[0], doc)
 
 
+def unrolled_kernels():
+    """The kernels of UNROLLED as straight-line code, their sqrt row written to C too."""
+    from symtop_gen.derive.taylor import UnrolledTaylorKernel
+    out = []
+    for v, orders in UNROLLED.items():
+        d, _ = decomposition(v)
+        rows = tuple(r[0] for kind, _, r in d.nodes if kind == "sqrt")
+        out += [UnrolledTaylorKernel(v, n, lambda v=v: decomposition(v), state(v), params(v)[0],
+                                     "memo eq. (18) with the torque P k(u) (z_hat x p_hat_body), "
+                                     f"k a cell of a shape's table, {VARIANTS[v][1]}; beyond the "
+                                     "memo", extra_rows=rows)
+                for n in orders]
+    return out
+
+
 def module_taylor_table():
     """generated/taylor_table.py: the table-cell Taylor recurrences."""
     ks = [kernel(v) for v in VARIANTS]
@@ -181,11 +204,12 @@ def module_taylor_table():
               "SLOTS_AT": {v: len(params(v)[0]) - len(TABLE_SLOTS) for v in VARIANTS},
               "N_ROWS": max(k.n_rows for k in ks),
               "BRANCH_ROWS": branch,
+              "UNROLLED": UNROLLED,
               "OPERATIONS": {k.name: tuple(sorted(k.counts.items())) for k in ks}}
     return ("Taylor-method recurrences of a body of revolution with k(u) a cell of its table "
             "(k a degree-7 polynomial in alpha sqrt(lambda_1 u + lambda_0) + gamma), p_hat "
             "along Z, under a fixed Sun and in the Sun-line frame (beyond the memo); see "
-            "derive/taylor_table.py.", ks,
+            "derive/taylor_table.py.", ks + unrolled_kernels(),
             _src("rotations", "kinematics", "rigid_body", "cone_geometry", "surface_force",
                  "cone_torque", "flattop_torque", "codegen", "verify", "scaled_state",
                  "emit_scaled_state", "partly_lit", "equations_of_motion", "sunline_frame",

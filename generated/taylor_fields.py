@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m symtop_gen.derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/emit_scaled_state.py, derive/flattop_torque.py, derive/kinematics.py, derive/rigid_body.py, derive/rotations.py, derive/scaled_state.py, derive/surface_force.py, derive/taylor.py, derive/taylor_fields.py, derive/verify.py, symtop_gen/codegen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 522
-# Derivation source hash: 4cd95ec79aa403cc
+# Derivation source hash: 6b01b6be322097a7
 """Taylor-method recurrences of the symmetric top under m tabulated pressure fields (memo eq. 18 with the summed torques of eqs. 47 + 49, beyond the memo) on the scaled angles and the body rate; see derive/taylor_fields.py.  N_ROWS rows of work space serve every kernel."""
 import math
 

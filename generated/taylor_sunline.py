@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m symtop_gen.derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/earth_orbit.py, derive/emit_sunline.py, derive/equations_of_motion.py, derive/flattop_torque.py, derive/kinematics.py, derive/rigid_body.py, derive/rotations.py, derive/scaled_state.py, derive/sunline_frame.py, derive/surface_force.py, derive/taylor.py, derive/taylor_sunline.py, derive/verify.py, symtop_gen/codegen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 709
-# Derivation source hash: 30d4609fc73de501
+# Derivation source hash: 4f8df5e7e2d57327
 """Taylor-method recurrences of the symmetric top in the Sun-line frame on the scaled state, circular and Kepler orbits (beyond the memo); see derive/taylor_sunline.py.  N_ROWS rows of work space serve every kernel (and the unrolled ones of UNROLLED)."""
 import math
 

@@ -325,6 +325,11 @@ _r("taylor-reach-sample-always-samples", "symtop_gen/propagators/taylor.py",
    "                m_sub = n_sub\n                for k in range(n_events):",
    "dropped: with reach_sample, a certified step is still sampled (the certification unused)",
    [TPE])
+_d("taylor-unrolled-extra-rows-dropped", "derive/taylor.py",
+   'L += [f"    C[{r}, {k}] = x{r}_{k}" for r in self.extra_rows for k in range(N)]',
+   "L += []",
+   "dropped: the unrolled table kernel's sqrt row in C (the propagator's branch limit reads it)",
+   ["tests/test_shape_table_taylor.py"])
 _d("taylor-table-estrin-swap", "derive/taylor_table.py",
    "X4 * ((c[4] + c[5] * X) + X2 * (c[6] + c[7] * X))",
    "X4 * ((c[4] + c[6] * X) + X2 * (c[5] + c[7] * X))",

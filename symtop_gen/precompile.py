@@ -88,7 +88,8 @@ def _fields(**kw):
 def _unrolled_tables():
     from symtop_gen.generated.taylor_fields import UNROLLED as fields
     from symtop_gen.generated.taylor_sunline import UNROLLED as sunline
-    return fields, sunline
+    from symtop_gen.generated.taylor_table import UNROLLED as table
+    return fields, sunline, table
 
 
 def _tolerances(unrolled):
@@ -177,6 +178,8 @@ def _catalogue():
          _shadowed("circular", propagator=st.Taylor())),
         ("a shadowed shape, Sun line, Kepler orbit, Taylor",
          _shadowed("kepler", propagator=st.Taylor())),
+        ("a shadowed shape, Sun line, Kepler orbit, Taylor at the unrolled orders",
+         _unrolled(lambda prop: _shadowed("kepler", propagator=prop), _unrolled_tables()[2])),
     ]
 
 
@@ -196,7 +199,8 @@ CATALOGUE = ("FAME, fixed Sun", "FAME, fixed Sun, across the partly lit boundary
              "FAME from bands, Sun line", "a shadowed shape (the spinner preset), fixed Sun",
              "a shadowed shape, fixed Sun, Taylor",
              "a shadowed shape, Sun line, circular orbit, Taylor",
-             "a shadowed shape, Sun line, Kepler orbit, Taylor")
+             "a shadowed shape, Sun line, Kepler orbit, Taylor",
+             "a shadowed shape, Sun line, Kepler orbit, Taylor at the unrolled orders")
 
 
 def precompile(only=None, echo=print):

@@ -186,3 +186,44 @@ def test_a_partly_lit_shape_in_the_sun_line_frame_runs_to_its_breakpoint():
     assert n >= 10
     # measured 5e-12 rad (phi, theta), 2.7e-11 (psi)
     assert np.max(np.abs(r.y[:3] - d.y[:3, :n])) < 1e-9
+
+
+# the lowest unrolled order only: every order is written by the same generator, and each
+# compiles for about 20 s (numba 0.68; the runtime does not use them before it)
+@pytest.mark.skipif(not __import__("symtop_gen.propagators.taylor", fromlist=["x"]).USE_UNROLLED,
+                    reason="numba before 0.68: the unrolled kernels are not used (they compile "
+                    "about ten times slower)")
+def test_the_unrolled_kepler_table_kernel_is_the_looped_one_and_a_run_picks_it():
+    name = "taylor_table_sunline_kepler_z"
+    order = min(GTT.UNROLLED[name])
+    env = st.SunLine(Z, P, orbit="kepler")
+    blocks, j = _table_piece(-0.5)
+    from symtop_gen.models.sunline import orbit_vector
+    orb = orbit_vector(env.orbit, env.eccentricity, env.mean_anomaly0, env.year)
+    w = np.array([1e-7, SPIN])
+    tf = STY.sunline_table_form(SC, Y60, env.p_hat, env.P, orb, blocks, j, w, order)
+    assert tf.kernel is getattr(GTT, f"{name}_{order}")
+    assert STY.sunline_table_form(SC, Y60, env.p_hat, env.P, orb, blocks, j, w,
+                                  order + 100).kernel is getattr(GTT, name)
+    rng = np.random.default_rng(3)
+    for _ in range(3):
+        y = np.asarray(tf.y0, dtype=np.float64) + np.array(
+            [rng.normal(), 1e-3 * rng.normal(), rng.normal(), 1e-5 * rng.normal(),
+             1e-5 * rng.normal(), rng.normal()])
+        t = rng.uniform(0.0, 30 * DAY)
+        a = np.full((GTT.N_ROWS, order + 1), np.nan)
+        b = np.full((GTT.N_ROWS, order + 1), np.nan)
+        getattr(GTT, name)(t, y, tf.params, order, a)
+        getattr(GTT, f"{name}_{order}")(t, y, tf.params, order, b)
+        # the state's coefficients 0..order, and the sqrt row's 0..order - 1 (the branch limit
+        # reads them)
+        np.testing.assert_allclose(b[:6], a[:6], rtol=1e-12, atol=1e-300)
+        for r in GTT.BRANCH_ROWS[name]:
+            np.testing.assert_allclose(b[r, :order], a[r, :order], rtol=1e-12, atol=1e-300)
+    # and a run at that order (tol 1e-12) against DOP853 at tight tolerance
+    te = np.linspace(0.0, 30 * DAY, 31)
+    r = st.simulate(SC, Y60, 30 * DAY, env, t_eval=te, propagator=st.Taylor(tol=1e-12))
+    d = st.simulate(SC, Y60, 30 * DAY, env, t_eval=te, propagator=st.DOP853(1e-14, 1e-16))
+    assert r.status == 0, r.message
+    e = np.max(np.abs(r.y[:3] - d.y[:3]), axis=1)
+    assert e[0] < 1e-9 and e[1] < 1e-9 and e[2] < 1e-8, e

@@ -393,7 +393,7 @@ def sunline_system(sc, env, y0, formulation, options):
                 order)
         elif kind == "table":     # the table-cell kernels, cell to cell
             extras["taylor"] = lambda order, w: ST.sunline_table_form(
-                sc, y0, env.p_hat, env.P, orb, tb, j, w)
+                sc, y0, env.p_hat, env.P, orb, tb, j, w, order)
         else:
             unavailable["taylor"] = tb
         return System(f"{sc!r} in {env!r}", {"shape": form}, "shape", y0,

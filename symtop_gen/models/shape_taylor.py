@@ -301,10 +301,22 @@ def fixed_sun_table_form(sc, y0, p_hat, P, blocks, j, order, w):
                       event_reach=EVENT_REACH_Z, reach_sample=True)
 
 
-def sunline_table_form(sc, y0, p_hat, P, orb, blocks, j, w):
+def table_kernel(name, order=None):
+    """Generated taylor_table's kernel ``name``, or its unrolled form at ``order`` where one is
+    generated (UNROLLED) and numba compiles it in good time (propagators.taylor's
+    USE_UNROLLED)."""
+    from symtop_gen.generated import taylor_table as GTT
+    from symtop_gen.propagators.taylor import USE_UNROLLED
+    if USE_UNROLLED and order in GTT.UNROLLED.get(name, ()):
+        return getattr(GTT, f"{name}_{order}")
+    return getattr(GTT, name)
+
+
+def sunline_table_form(sc, y0, p_hat, P, orb, blocks, j, w, order=None):
     """The Taylor form of the shape's table piece j in the Sun-line frame, p_hat along its Z
-    axis: generated taylor_table_sunline_circular_z / _kepler_z on the state of
-    models.sunline.taylor_form, cell to cell inside the run."""
+    axis: generated taylor_table_sunline_circular_z / _kepler_z (unrolled at ``order`` where
+    generated: table_kernel) on the state of models.sunline.taylor_form, cell to cell inside
+    the run."""
     from symtop_gen.generated import sunline as GL
     from symtop_gen.generated import taylor_sunline as GTS
     from symtop_gen.generated import taylor_table as GTT
@@ -320,7 +332,7 @@ def sunline_table_form(sc, y0, p_hat, P, orb, blocks, j, w):
     ys0 = kernel_start(y0, w, p, orb)
     name = "taylor_table_sunline_" + ("kepler_z" if kepler else "circular_z")
     to_plain = _plain_columns(GTS.to_plain_kepler if kepler else GTS.to_plain_circular, p[:N_TP])
-    return TaylorForm(getattr(GTT, name), GTT.N_ROWS, table_events_z,
+    return TaylorForm(table_kernel(name, order), GTT.N_ROWS, table_events_z,
                       table_event_names(blocks, j), p, ys0, w, to_plain, rate_rows=(3, 4),
                       branch_rows=GTT.BRANCH_ROWS[name], n_pass=2, cross=table_cross,
                       event_samples=TABLE_EVENT_SAMPLES, branch_near=True,
