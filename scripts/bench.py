@@ -973,7 +973,8 @@ def shadowed_section(hy, quick=False):
     a shape that shades itself)."""
     sys.path.insert(0, str(ROOT / "scripts"))
     import bench_shadowed
-    return bench_shadowed.section(hy, quick) + bench_shadowed.sunline_section(hy, quick)
+    return (bench_shadowed.section(hy, quick) + bench_shadowed.crossing_section(quick)
+            + bench_shadowed.sunline_section(hy, quick))
 
 
 def fields_section(hy, quick=False):

@@ -364,6 +364,42 @@ def section(hy, quick=False):
     return L
 
 
+def crossing_section(quick=False):
+    """Report lines: the spinner nutating across u = -5/13, a singular point of its shadow table
+    (both pieces tables), 10 days under a fixed Sun: st.Taylor through the breakpoints
+    (models.shape_taylor.ThroughForms), DOP853 restarting at each crossing, the exact motion.
+    heyoka.py is not run: its k is one Chebyshev fit over the run's u range, which cannot hold
+    the table's (u - a)^(3/2) term at the crossing."""
+    L = ["### Shadowed shape across a singular point of its table (fixed Sun, the spinner "
+         "preset nutating across u = -5/13, 10 d)", ""]
+    if quick:
+        L += ["--quick: not run (scripts/bench.py --shadowed runs it).", ""]
+        return L
+    sc = spacecraft()
+    y0 = np.array([0.0, math.acos(5.0 / 13.0) + 5e-4, 0.0, 0.0, 0.0, W])
+    T = 10 * DAY
+    te = np.linspace(0.0, T, 10001)
+    ref = st.exact_motion(sc, y0, P_HAT, P).state(te)
+    runs = [("st.Exact()", st.Exact()), ("st.Taylor()", st.Taylor()),
+            ("st.Taylor(tol=1e-12)", st.Taylor(tol=1e-12)),
+            ("st.DOP853(rtol=1e-13, atol=1e-15)", st.DOP853(rtol=1e-13, atol=1e-15))]
+    L += ["| run | runs | median wall (s) | steps | crossings | err phi | err theta | err psi |",
+          "|---|---:|---:|---:|---:|---:|---:|---:|"]
+    for name, prop in runs:
+        def run(prop=prop):
+            return st.simulate(sc, y0, T, P_HAT, P, t_eval=te, propagator=prop)
+        run()                                      # compile / cache
+        tm, r = timed(run, 5)
+        e = np.max(np.abs(r.y[:3] - ref[:3]), axis=1)
+        steps = "-" if name.startswith("st.Exact") else f"{r.n_steps}"
+        L.append(f"| {name} | 5 | {tm:.4g} | {steps} | {len(r.crossings)} | {e[0]:.1e} | "
+                 f"{e[1]:.1e} | {e[2]:.1e} |")
+        log("crossing", name, tm, steps, len(r.crossings), e)
+    L += ["", "Errors: largest over 10 001 output times against the exact motion; the exact "
+          "solution's own row is 0 by definition (it is the reference).", ""]
+    return L
+
+
 if __name__ == "__main__":
     import heyoka
     print("\n".join(section(heyoka, "--quick" in sys.argv)

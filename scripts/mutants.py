@@ -307,7 +307,7 @@ _r("table-taylor-cell-offset", "symtop_gen/models/shape_taylor.py",
    "p[s + 3] = -(2.0 * j + 1.0)", "p[s + 3] = -(2.0 * j + 0.9)",
    "offset: gamma of the cell's x = alpha s + gamma", [TT], "load_cell")
 _r("table-taylor-end-margin-sign", "symtop_gen/models/shape_taylor.py",
-   "out[3] = (b - u) - d", "out[3] = (b - u) + d",
+   "out[3] = (b - u) - p[o + 2] * (b - a)", "out[3] = (b - u) + p[o + 2] * (b - a)",
    "sign: the stop short of a table piece's upper end moved past the end", [TT],
    "table_events_z")
 _r("table-taylor-edge-upper-half", "symtop_gen/models/shape_taylor.py",
@@ -325,6 +325,28 @@ _r("taylor-reach-sample-always-samples", "symtop_gen/propagators/taylor.py",
    "                m_sub = n_sub\n                for k in range(n_events):",
    "dropped: with reach_sample, a certified step is still sampled (the certification unused)",
    [TPE])
+TTB = "tests/test_shape_taylor_through_breakpoints.py"
+_r("through-breakpoint-crossing-unrecorded", "symtop_gen/models/shape_taylor.py",
+   '"breakpoint_above": (self.entry_above(j), "breakpoint")}',
+   '"breakpoint_above": (self.entry_above(j), None)}',
+   "dropped: the crossing a bridge makes upwards at u = a is not recorded", [TTB])
+_r("through-bridge-enters-the-wrong-end", "symtop_gen/models/shape_taylor.py",
+   'on = {"bridge_end_below": (f"piece_{j}_from_above", None),',
+   'on = {"bridge_end_below": (f"piece_{j}_from_below", None),',
+   "swap: a run leaving a bridge downwards restarts on the table piece's first cell, not its "
+   "last", [TTB])
+_r("through-bridge-inside-the-table-stop", "symtop_gen/models/shape_taylor.py",
+   "0.5 * self.bridge_width(k, 0) if self.passable(k)",
+   "1.5 * self.bridge_width(k, 0) if self.passable(k)",
+   "factor: a table piece stops short of its bridge's band (the stop then lies outside it)",
+   [TTB])
+_r("through-bridge-width-test-inverted", "symtop_gen/models/shape_taylor.py",
+   "<= BRIDGE_MISS * scale:", ">= BRIDGE_MISS * scale:",
+   "inverted: a bridge takes the widest band whose chord misses k", [TTB])
+_r("through-linear-piece-restarts-on-its-own-side", "symtop_gen/models/shape_taylor.py",
+   "else (self.entry_above(j), \"breakpoint\"))",
+   "else (self.entry_below(j), \"breakpoint\"))",
+   "swap: a linear piece reaching its upper end restarts below the breakpoint", [TTB])
 _d("taylor-unrolled-extra-rows-dropped", "derive/taylor.py",
    'L += [f"    C[{r}, {k}] = x{r}_{k}" for r in self.extra_rows for k in range(N)]',
    "L += []",
@@ -608,7 +630,7 @@ FIRST = {
     "table-taylor-cross-direction": [TT + "::test_a_nutation_across_cell_edges_in_taylor_against_its_exact_motion"],
     "table-taylor-upper-half-offset": [TT + "::test_the_table_kernel_is_the_fully_lit_kernel_with_the_tables_k"],
     "table-taylor-cell-offset": [TT + "::test_the_table_kernel_is_the_fully_lit_kernel_with_the_tables_k"],
-    "table-taylor-end-margin-sign": [TT + "::test_taylor_stops_just_before_the_end_of_a_table_piece"],
+    "table-taylor-end-margin-sign": [TT + "::test_taylor_with_partly_lit_stop_stops_just_before_the_end_of_a_table_piece"],
     "taylor-table-cell-offset-sign": [TT + "::test_the_table_kernel_is_the_fully_lit_kernel_with_the_tables_k"],
     "shape-taylor-coefficients-swap": ["tests/test_shape_taylor.py::test_a_sunshield_disk_in_taylor_against_its_exact_motion"],
     "shape-exact-piece-map-rate": ["tests/test_shape_exact.py::test_a_nutation_across_a_breakpoint_is_fames_crossing_solution"],

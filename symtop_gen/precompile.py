@@ -15,7 +15,8 @@ Kepler orbits; Euler angles, quaternions and the Taylor method), under pressure 
 and the Taylor method), the Taylor method also at the tolerances of its unrolled kernels, a body
 with three different moments, FAME built from bands (fixed Sun and Sun line), and a shadowed
 shape (the spinner preset at 60 deg, whose shadow table it also builds into the cache; DOP853
-under a fixed Sun, the Taylor method under a fixed Sun and on both orbits of the Sun line).  Anything
+under a fixed Sun, the Taylor method under a fixed Sun, also across the table's breakpoints, and
+on both orbits of the Sun line).  Anything
 else compiles at its first run, as before.
 """
 import math
@@ -130,16 +131,17 @@ def _bands(env):
     return lambda: st.simulate(sc, _y0(), _SHORT, *where)
 
 
-def _shadowed(env="fixed", **kw):
+def _shadowed(env="fixed", sun_angle=math.radians(60.0), **kw):
     """The spinner preset at a 60 deg Sun angle, where its shield shades its body: builds (or
     loads) its shadow table into the cache and compiles the table's kernel (under a fixed Sun,
-    or in the Sun-line frame on the orbit ``env``)."""
+    or in the Sun-line frame on the orbit ``env``); at ``sun_angle`` acos(5/13) + 5e-4 rad it
+    nutates across a singular point of the table (a Taylor run bridges it)."""
     st = _api()
 
     def run():
         from symtop_gen.models.shape_presets import spinner_with_flared_shield
         sc = spinner_with_flared_shield()
-        y0 = [0.0, math.radians(60.0), 0.0, 0.0, 0.0, 2 * math.pi / 1200]
+        y0 = [0.0, sun_angle, 0.0, 0.0, 0.0, 2 * math.pi / 1200]
         where = (_Z, _P) if env == "fixed" else (st.SunLine(_Z, _P, orbit=env),)
         return st.simulate(sc, y0, _SHORT, *where, **kw)
     return run
@@ -174,6 +176,8 @@ def _catalogue():
         ("FAME from bands, Sun line", _bands("sunline")),
         ("a shadowed shape (the spinner preset), fixed Sun", _shadowed()),
         ("a shadowed shape, fixed Sun, Taylor", _shadowed(propagator=st.Taylor())),
+        ("a shadowed shape, fixed Sun, Taylor across its breakpoints",
+         _shadowed(sun_angle=math.acos(5.0 / 13.0) + 5e-4, propagator=st.Taylor())),
         ("a shadowed shape, Sun line, circular orbit, Taylor",
          _shadowed("circular", propagator=st.Taylor())),
         ("a shadowed shape, Sun line, Kepler orbit, Taylor",
@@ -198,6 +202,7 @@ CATALOGUE = ("FAME, fixed Sun", "FAME, fixed Sun, across the partly lit boundary
              "a body with three moments, fixed Sun", "FAME from bands, fixed Sun",
              "FAME from bands, Sun line", "a shadowed shape (the spinner preset), fixed Sun",
              "a shadowed shape, fixed Sun, Taylor",
+             "a shadowed shape, fixed Sun, Taylor across its breakpoints",
              "a shadowed shape, Sun line, circular orbit, Taylor",
              "a shadowed shape, Sun line, Kepler orbit, Taylor",
              "a shadowed shape, Sun line, Kepler orbit, Taylor at the unrolled orders")

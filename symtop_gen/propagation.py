@@ -430,7 +430,10 @@ class Taylor(Propagator):
     fields' interpolants are exact polynomials within it) (fully lit: the run stops where it is
     not), and a shape of bands (st.AxisymmetricSpacecraft) on a piece of its k(u) that is linear
     in u or, p_hat along Z, on any other piece (its shadow table, or its closed form fitted as
-    one; cell to cell): the run stops at the piece's ends.
+    one; cell to cell): with partly_lit "continue" the run goes on across each breakpoint
+    between two pieces that have kernels (located where u is the breakpoint and reported in
+    ``crossings`` as (t, "breakpoint"); a table's side bridged, models.shape_taylor
+    ThroughForms), and stops at any other piece end (with partly_lit "stop", at every one).
     Under a fixed Sun along the reference Z axis (p_X = p_Y = 0, P > 0) with partly_lit
     "continue", the run goes through the lit / partly-lit boundary (Sun angle = alpha) as
     DOP853's does: the crossing is located on the step polynomial to 1e-12 max(1, |t|) s and
@@ -514,8 +517,11 @@ class Taylor(Propagator):
                                       tf.branch_rows, tf.event_samples, tf.stops,
                                       tf.event_reach, tf.n_pass, tf.cross, tf.branch_near,
                                       tf.reach_sample)
-            seg_te = te[te >= t_seg] if first else te[te > t_seg]
-            y_eval = np.full((n, seg_te.size), np.nan)
+            # the output times of this segment (a view: a run through many breakpoints has
+            # thousands of segments), and room for them: only the n_filled columns the core
+            # writes are read
+            seg_te = te[np.searchsorted(te, t_seg, side="left" if first else "right"):]
+            y_eval = np.empty((n, seg_te.size))
             y_fin = np.empty(n)
             # a form with pass-through events moves its parameters on in place (the cell of
             # a table): each segment runs on its own copy

@@ -108,12 +108,12 @@ def test_a_shadowed_shape_in_taylor_in_the_sun_line_frame_against_dop853(orbit):
     assert e[0] < 1e-9 and e[1] < 1e-9 and e[2] < 5e-9, e
 
 
-def test_taylor_stops_just_before_the_end_of_a_table_piece():
-    """Nutating across the piece's upper end u = 5/13: the run stops TABLE_W_EPS of the piece's
-    width before it, where DOP853 crosses it."""
+def test_taylor_with_partly_lit_stop_stops_just_before_the_end_of_a_table_piece():
+    """Nutating across the piece's upper end u = 5/13 with partly_lit="stop": the run stops
+    TABLE_W_EPS of the piece's width before it, where DOP853 crosses it."""
     lo, hi = _table_piece(-0.5)[0][_table_piece(-0.5)[1]][:2]
     y0 = [0.0, math.acos(-(hi - 2e-4)), 0.0, 0.0, -2e-4, SPIN]
-    r = st.simulate(SC, y0, 3600.0, Z, P, propagator=st.Taylor())
+    r = st.simulate(SC, y0, 3600.0, Z, P, propagator=st.Taylor(partly_lit="stop"))
     d = st.simulate(SC, y0, 3600.0, Z, P, propagator=st.DOP853(1e-13, 1e-15))
     assert r.status == 1 and r.stop_reason == "breakpoint_above", r.message
     assert d.crossings and d.crossings[0][1] == "breakpoint"
@@ -169,16 +169,17 @@ def test_a_closed_form_piece_fitted_as_a_table_meets_its_closed_form():
     assert e[0] < 1e-12 and e[1] < 1e-12 and e[2] < 5e-11, e
 
 
-def test_a_partly_lit_shape_in_the_sun_line_frame_runs_to_its_breakpoint():
+def test_a_partly_lit_shape_in_the_sun_line_frame_with_partly_lit_stop_runs_to_its_breakpoint():
     """FAME from bands at 85 deg on the circular Sun line: the Sun angle drifts to the shield's
-    80 deg breakpoint after ~11 days; the Taylor run stops there and agrees with DOP853 (which
-    runs through) until then."""
+    80 deg breakpoint after ~11 days; with partly_lit="stop" the Taylor run stops there and
+    agrees with DOP853 (which runs through) until then."""
     from symtop_gen.models.shape import from_spacecraft
     bands = from_spacecraft(st.FAME)
     y0 = [0.0, math.radians(85.0), 0.0, 0.0, 0.0, SPIN]
     env = st.SunLine(Z, P)
     te = np.linspace(0.0, 30 * DAY, 31)
-    r = st.simulate(bands, y0, 30 * DAY, env, t_eval=te, propagator=st.Taylor(tol=1e-15))
+    r = st.simulate(bands, y0, 30 * DAY, env, t_eval=te,
+                    propagator=st.Taylor(tol=1e-15, partly_lit="stop"))
     assert r.status == 1 and r.stop_reason == "breakpoint_below", r.message
     assert abs(math.cos(r.y_final[1]) - math.cos(st.FAME.alpha)) < 1e-11
     d = st.simulate(bands, y0, 30 * DAY, env, t_eval=te, propagator=st.DOP853(1e-14, 1e-16))

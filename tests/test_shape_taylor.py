@@ -53,10 +53,10 @@ def test_a_sunshield_disk_in_taylor_against_its_exact_motion():
     assert np.max(np.abs(r.y[3:] - ex.state(te)[3:])) < 1e-13
 
 
-def test_taylor_stops_at_a_breakpoint_where_dop853_crosses_it():
+def test_taylor_with_partly_lit_stop_stops_at_a_breakpoint_where_dop853_crosses_it():
     # nutating across the shield's lit / partly lit breakpoint u = -cos(alpha)
     y0 = [0.0, st.FAME.alpha - 0.002, 0.0, 0.0, 2e-5, SPIN]
-    r = st.simulate(BANDS, y0, 3600.0, Z, P, propagator=st.Taylor())
+    r = st.simulate(BANDS, y0, 3600.0, Z, P, propagator=st.Taylor(partly_lit="stop"))
     d = st.simulate(BANDS, y0, 3600.0, Z, P, propagator=st.DOP853(1e-13, 1e-15))
     assert r.status == 1 and r.stop_reason == "breakpoint_above"
     assert d.crossings[0][1] == "breakpoint"

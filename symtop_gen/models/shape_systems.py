@@ -235,6 +235,15 @@ def _piecewise_euler_system(sc, env, ye0, yq0, head, drift):
             sc, ye0, env.p_hat, env.P, tb, start, order, w)
     else:
         unavailable["taylor"] = tb
+    if kind is not None:              # through the breakpoints (partly_lit "continue")
+        through = ST.through_forms(
+            sc, blocks, env.p_hat, u0,
+            lambda order, w: lambda block, names: ST.fixed_sun_taylor_form(
+                sc, ye0, env.p_hat, env.P, block, names, order, w),
+            lambda order, w: lambda tb_, j, u, stops: ST.fixed_sun_table_form(
+                sc, ye0, env.p_hat, env.P, tb_, j, order, w, u_start=u, stops=stops))
+        if through is not None:
+            extras["taylor_forms"] = through
     return System(f"{sc!r} in {env!r}", forms, f"piece_{start}", ye0,
                   drift=system_drift, extras=extras,
                   record_segments=True, initial_carry={"last": (ye0[0], ye0[2]),
@@ -396,9 +405,19 @@ def sunline_system(sc, env, y0, formulation, options):
                 sc, y0, env.p_hat, env.P, orb, tb, j, w, order)
         else:
             unavailable["taylor"] = tb
+        if kind is not None:      # through the breakpoints (partly_lit "continue")
+            through = ST.through_forms(
+                sc, blocks, env.p_hat, float(pb[2]),
+                lambda order, w: lambda block, names: ST.sunline_taylor_form(
+                    sc, y0, env.p_hat, env.P, orb, block, names, w, order),
+                lambda order, w: lambda tb_, jj, u, stops: ST.sunline_table_form(
+                    sc, y0, env.p_hat, env.P, orb, tb_, jj, w, order, u_start=u, stops=stops))
+            if through is not None:
+                extras["taylor_forms"] = through
         return System(f"{sc!r} in {env!r}", {"shape": form}, "shape", y0,
                       time=TimeDependence("analytic"), drift=axial_rate_drift(orb, sc.inertia),
-                      extras=extras, label=f"-sunline-{env.orbit}", unavailable=unavailable)
+                      extras=extras, label=f"-sunline-{env.orbit}", unavailable=unavailable,
+                      crossing_message="crossed a breakpoint of k(u) {n} times")
     frame = SunLineFrame(orb)
     ye0, yq0 = GBM.start_state(y0, formulation, frame)
     s_lo, s_hi = GBM.pole_limits(formulation, options.switch_angle)

@@ -231,7 +231,8 @@ def table_events_z(t, y, p, out):
     """Events of a table piece, p_hat along Z (u = p_Z cos theta, theta = y[1] in every
     kernel's state), each a margin in u (|d/dtheta| <= 1, so the core certifies a step that
     cannot reach one: EVENT_REACH_Z): the current cell's edges (pass-through), the piece's ends
-    TABLE_W_EPS of its width short of them, |sin theta| - THETA_MIN."""
+    p[o + 1] / p[o + 2] of its width short of them (TABLE_W_EPS, or half a bridge's width where
+    the run goes on across the end; 0: the end is no event), |sin theta| - THETA_MIN."""
     o = int(p[p.size - 1])
     c = p[o]
     ob = o + 3
@@ -240,9 +241,8 @@ def table_events_z(t, y, p, out):
     last = 2.0 * p[ob + 3] - 1.0
     out[0] = u - table_edge_u(c, p, ob) if c > 0.0 else 1.0
     out[1] = table_edge_u(c + 1.0, p, ob) - u if c < last else 1.0
-    d = TABLE_W_EPS * (b - a)
-    out[2] = (u - a) - d if p[o + 1] > 0.0 else 1.0
-    out[3] = (b - u) - d if p[o + 2] > 0.0 else 1.0
+    out[2] = (u - a) - p[o + 1] * (b - a) if p[o + 1] > 0.0 else 1.0
+    out[3] = (b - u) - p[o + 2] * (b - a) if p[o + 2] > 0.0 else 1.0
     out[4] = abs(math.sin(y[1])) - THETA_MIN
 
 
@@ -254,10 +254,12 @@ def table_cross(k, t, y, p):
     load_cell(p, o)
 
 
-def _table_params(head, block, u0):
+def _table_params(head, block, u0, stops=(TABLE_W_EPS, TABLE_W_EPS)):
     """The parameter vector of a table form: head (the kernel's own, TABLE_SLOTS not yet
-    included), the slots, (c, lower event, upper event), the runtime block, o; None when u0
-    is within TABLE_W_EPS of the piece's end (no Taylor start there)."""
+    included), the slots, (c, lower stop, upper stop), the runtime block, o; the stops are how
+    far (in w) short of the piece's ends the run stops (``stops``; 0 at an end -1 or 1: no
+    event there); None when u0 is within TABLE_W_EPS of the piece's end (no Taylor start
+    there)."""
     rb = np.asarray(block[PIECE_BLOCK_HEAD:], dtype=np.float64)
     a, inv, m = float(rb[0]), float(rb[2]), int(rb[3])
     w = (u0 - a) * inv
@@ -273,8 +275,8 @@ def _table_params(head, block, u0):
     while c < 2 * m - 1 and u0 > table_edge_u(float(c + 1), rb, 0):
         c += 1
     o = len(head) + 12
-    p = np.concatenate([head, np.zeros(12), [float(c), float(block[0] > -1.0),
-                                             float(block[1] < 1.0)], rb, [float(o)]])
+    p = np.concatenate([head, np.zeros(12), [float(c), stops[0] * float(block[0] > -1.0),
+                                             stops[1] * float(block[1] < 1.0)], rb, [float(o)]])
     load_cell(p, o)
     return p
 
@@ -283,15 +285,18 @@ def table_event_names(blocks, j):
     return TABLE_EVENT_PASS + event_names(blocks, j)[:2] + ("theta_singular",)
 
 
-def fixed_sun_table_form(sc, y0, p_hat, P, blocks, j, order, w):
+def fixed_sun_table_form(sc, y0, p_hat, P, blocks, j, order, w, u_start=None,
+                         stops=(TABLE_W_EPS, TABLE_W_EPS)):
     """The Taylor form of the shape's table piece j (piece_blocks) under a fixed Sun along Z:
-    generated taylor_table_z with the cell's polynomial, cell to cell inside the run."""
+    generated taylor_table_z with the cell's polynomial, cell to cell inside the run, starting
+    on the cell of u_start (default: u at y0), stopping ``stops`` (in w) short of the ends."""
     from symtop_gen.generated import taylor_table as GTT
     from symtop_gen.models.scaled import _to_plain_columns
     w = np.asarray(w, dtype=np.float64)
     y0 = np.asarray(y0, dtype=np.float64)
     head = np.concatenate([sc.inertia, p_hat, [P, 0.0, 0.0], w])
-    p = _table_params(head, blocks[j][3], float(p_hat[2] * math.cos(y0[1])))
+    p = _table_params(head, blocks[j][3], float(p_hat[2] * math.cos(y0[1])) if u_start is None
+                      else u_start, stops)
     ys0 = np.empty(6)
     GX.from_plain(0.0, y0, w, ys0)
     return TaylorForm(GTT.taylor_table_z, GTT.N_ROWS, table_events_z,
@@ -312,11 +317,13 @@ def table_kernel(name, order=None):
     return getattr(GTT, name)
 
 
-def sunline_table_form(sc, y0, p_hat, P, orb, blocks, j, w, order=None):
+def sunline_table_form(sc, y0, p_hat, P, orb, blocks, j, w, order=None, u_start=None,
+                       stops=(TABLE_W_EPS, TABLE_W_EPS)):
     """The Taylor form of the shape's table piece j in the Sun-line frame, p_hat along its Z
     axis: generated taylor_table_sunline_circular_z / _kepler_z (unrolled at ``order`` where
     generated: table_kernel) on the state of models.sunline.taylor_form, cell to cell inside
-    the run."""
+    the run, starting on the cell of u_start (default: u at y0), stopping ``stops`` (in w)
+    short of the ends."""
     from symtop_gen.generated import sunline as GL
     from symtop_gen.generated import taylor_sunline as GTS
     from symtop_gen.generated import taylor_table as GTT
@@ -327,7 +334,8 @@ def sunline_table_form(sc, y0, p_hat, P, orb, blocks, j, w, order=None):
     GL.orbit_state(0.0, orb, s0)
     GL.invariants_sunline(y0, sc.inertia, s0[2], inv)
     head = np.concatenate([sc.inertia, p_hat, [P, 0.0, 0.0], w, orb[:2], [inv[0]]])
-    p = _table_params(head, blocks[j][3], float(p_hat[2] * math.cos(y0[1])))
+    p = _table_params(head, blocks[j][3], float(p_hat[2] * math.cos(y0[1])) if u_start is None
+                      else u_start, stops)
     kepler = orb[1] != 0.0
     ys0 = kernel_start(y0, w, p, orb)
     name = "taylor_table_sunline_" + ("kepler_z" if kepler else "circular_z")
@@ -416,3 +424,224 @@ def taylor_piece(sc, blocks, j, p_hat, u0):
     b2[j] = (lo, hi, False, fitted[0])
     why = table_start_ok(sc, b2, j, p_hat, u0)
     return ("table", b2) if why is None else (None, no_kernel_reason(sc, b2, j, p_hat, u0))
+
+
+# ------------------------------------------------------------- through the breakpoints of k(u)
+# With partly_lit "continue" a Taylor run goes on across a breakpoint of k(u) (a piece's end)
+# as DOP853's piecewise forms do.  A piece where k is linear in u stops exactly at its ends
+# (piece_events) and restarts on the other side at the crossing.  A table piece (or a closed
+# form fitted as one) cannot: k has its (u - a)^(1/2), (u - a)^(3/2) terms at the end, where
+# the kernels' series stop converging (their steps shrink geometrically towards it) and cannot
+# start.  So on a table side the breakpoint a is bridged: over a band from a to a -/+ d (d a
+# fraction BRIDGE_WIDTHS of that piece's width) the fully lit kernels run with k the chord of
+# the piece's k over the band, and the table form stops d/2 short of a.  d is the widest of
+# BRIDGE_WIDTHS whose chord meets k to BRIDGE_MISS of k's scale at BRIDGE_CHECKS points of the
+# band, else BRIDGE_W: the chord then holds k to the table's own accuracy (the spinner's and a
+# Gaia-like sunshield's tables have (u - a)^(3/2) leading, so the miss falls as d^(3/2): at
+# d = 1e-8 it is 1e-16 .. 2e-13 of max|k|, at 1e-6 up to 2e-10).  The wider the band, the fewer
+# steps the table's series take to approach and leave the end.  The crossing is located where
+# u = a (the bridge's two halves meet there), as DOP853's restart is, and recorded as
+# (t, "breakpoint").
+#: the narrowest bridge, in w of the piece's width: beyond the table forms' stop at TABLE_W_EPS
+BRIDGE_W = 2.0 * TABLE_W_EPS
+#: the bridge widths tried, widest first (in w of the piece's width)
+BRIDGE_WIDTHS = (1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11)
+#: the chord's largest miss of k over its band, of max|k| over the two pieces
+BRIDGE_MISS = 1e-15
+BRIDGE_CHECKS = 41
+BRIDGE_BELOW_EVENT_NAMES = ("bridge_end_below", "breakpoint_above", "theta_singular")
+BRIDGE_ABOVE_EVENT_NAMES = ("breakpoint_below", "bridge_end_above", "theta_singular")
+
+
+def taylor_pieces(sc, blocks, p_hat):
+    """[(kind, blocks')] per piece j of ``blocks`` (piece_blocks): ("linear", blocks),
+    ("table", blocks' with piece j's block its runtime form: a piece of the shadow table, or a
+    closed form fitted as one), or (None, None) where no Taylor kernel takes that piece (as
+    taylor_piece, without a start point)."""
+    z = p_hat[0] == p_hat[1] == 0.0
+    out = []
+    for j, (lo, hi, poly, block) in enumerate(blocks):
+        if poly:
+            out.append(("linear", blocks))
+        elif not z:
+            out.append((None, None))
+        elif block[5] < 0.0:
+            out.append(("table", blocks))
+        else:
+            fitted = closed_form_table_block(sc, blocks, j)
+            if fitted is None:
+                out.append((None, None))
+            else:
+                b2 = list(blocks)
+                b2[j] = (lo, hi, False, fitted[0])
+                out.append(("table", b2))
+    return out
+
+
+def _piece_k(kind, tb, j, u):
+    """k(u) on piece j's own form, P = 1 (a table's runtime form holds w in [0, 1], so its
+    ends are its one-sided limits)."""
+    from symtop_gen.models.shadow_table import table_value
+    block = tb[j][3]
+    if kind == "linear":
+        return float(block[2] + block[3] * u)
+    return float(table_value(u, np.ascontiguousarray(block[PIECE_BLOCK_HEAD:]), 0))
+
+
+def _chord_block(kind, tb, j, u_a, u_b):
+    """A linear block (u_a, u_b, k0, k1) of the chord of piece j's k over [u_a, u_b]."""
+    ka, kb = _piece_k(kind, tb, j, u_a), _piece_k(kind, tb, j, u_b)
+    k1 = (kb - ka) / (u_b - u_a)
+    return np.array([u_a, u_b, ka - k1 * u_a, k1])
+
+
+def chord_miss(kind, tb, j, u_a, u_b):
+    """The chord's largest miss of piece j's k at BRIDGE_CHECKS points of [u_a, u_b]."""
+    block = _chord_block(kind, tb, j, u_a, u_b)
+    return max(abs(block[2] + block[3] * u - _piece_k(kind, tb, j, u))
+               for u in np.linspace(u_a, u_b, BRIDGE_CHECKS))
+
+
+class ThroughForms(dict):
+    """The Taylor forms of a shape's run through the breakpoints of k(u), built when the run
+    first enters them (a dict: name -> TaylorForm; the propagator's on_event names them):
+
+    * "piece_j": piece j where k is linear in u, or the start piece (a table's from u0);
+    * "piece_j_from_below" / "piece_j_from_above": table piece j entered from its bridge at its
+      lower / upper end;
+    * "bridge_j_below" / "bridge_j_above": the bridge of breakpoint j (between pieces j and
+      j + 1, at u = blocks[j][1]) on the side of piece j / j + 1, where that piece is a table.
+
+    A breakpoint between two pieces that both have Taylor kernels is crossed; at any other the
+    run stops (the event names the breakpoint).  ``linear(block, names)`` and
+    ``table(blocks', j, u_start, stops)`` build one piece's TaylorForm (the frame's kernels)."""
+
+    def __init__(self, blocks, pieces, linear, table, start, u0):
+        super().__init__()
+        self.blocks, self.pieces = blocks, pieces
+        self.linear, self.table = linear, table
+        self.start, self.u0 = start, u0
+        self._widths = {}
+
+    def passable(self, j):
+        """Breakpoint j (between pieces j and j + 1) is crossed."""
+        return (0 <= j < len(self.blocks) - 1 and self.pieces[j][0] is not None
+                and self.pieces[j + 1][0] is not None)
+
+    def _runtime(self, k):
+        return self.pieces[k][1][k][3][PIECE_BLOCK_HEAD:]
+
+    def bridge_width(self, j, side):
+        """d (in w of the piece's width) of breakpoint j's bridge on piece j (side 0) or j + 1
+        (side 1), a table piece: the widest of BRIDGE_WIDTHS whose chord meets k to BRIDGE_MISS
+        of the two pieces' max|k|, else BRIDGE_W."""
+        key = (j, side)
+        if key not in self._widths:
+            k = j + side
+            kind, tb = self.pieces[k]
+            rb = self._runtime(k)
+            width = float(rb[1]) - float(rb[0])
+            a = self.blocks[j][1]
+            scale = max(abs(_piece_k(*self.pieces[i], i, u)) for i in (j, j + 1)
+                        for u in np.linspace(self.blocks[i][0], self.blocks[i][1], 17))
+            d = BRIDGE_W
+            for f in BRIDGE_WIDTHS:
+                far = a - f * width if side == 0 else a + f * width
+                if chord_miss(kind, tb, k, min(far, a), max(far, a)) <= BRIDGE_MISS * scale:
+                    d = f
+                    break
+            self._widths[key] = d
+        return self._widths[key]
+
+    def band_end(self, j, side):
+        """u at the far end of breakpoint j's bridge on piece j (side 0) or j + 1 (side 1)."""
+        rb = self._runtime(j + side)
+        d = self.bridge_width(j, side) * (float(rb[1]) - float(rb[0]))
+        a = self.blocks[j][1]
+        return a - d if side == 0 else a + d
+
+    def table_stops(self, k):
+        """(lower, upper) stops in w of table piece k: half its bridge's width at an end the
+        run crosses, else TABLE_W_EPS."""
+        return (0.5 * self.bridge_width(k - 1, 1) if self.passable(k - 1) else TABLE_W_EPS,
+                0.5 * self.bridge_width(k, 0) if self.passable(k) else TABLE_W_EPS)
+
+    def entry_above(self, j):
+        """The form that takes a run crossing breakpoint j upwards at u = a."""
+        return f"bridge_{j}_above" if self.pieces[j + 1][0] == "table" else f"piece_{j + 1}"
+
+    def entry_below(self, j):
+        """The form that takes a run crossing breakpoint j downwards at u = a."""
+        return f"bridge_{j}_below" if self.pieces[j][0] == "table" else f"piece_{j}"
+
+    def start_form(self):
+        """The name of the form the run starts on: piece_j of the start piece, or one of its
+        bridges when u0 lies in one (a table's series cannot start there)."""
+        j = self.start
+        if self.pieces[j][0] == "table":
+            if self.passable(j - 1) and self.u0 <= self.band_end(j - 1, 1):
+                return f"bridge_{j - 1}_above"
+            if self.passable(j) and self.u0 >= self.band_end(j, 0):
+                return f"bridge_{j}_below"
+        return f"piece_{j}"
+
+    def _piece_on_event(self, j):
+        on = {}
+        table = self.pieces[j][0] == "table"
+        if self.passable(j - 1):
+            on["breakpoint_below"] = ((f"bridge_{j - 1}_above", None) if table
+                                      else (self.entry_below(j - 1), "breakpoint"))
+        if self.passable(j):
+            on["breakpoint_above"] = ((f"bridge_{j}_below", None) if table
+                                      else (self.entry_above(j), "breakpoint"))
+        return on
+
+    def __missing__(self, name):
+        import dataclasses
+        parts = name.split("_")
+        j = int(parts[1])
+        if parts[0] == "piece":
+            kind, tb = self.pieces[j]
+            if kind == "linear":
+                f = self.linear(tb[j][3], event_names(self.blocks, j))
+            else:
+                u = (self.u0 if len(parts) == 2 else self.band_end(j - 1, 1)
+                     if parts[3] == "below" else self.band_end(j, 0))
+                f = self.table(tb, j, u, self.table_stops(j))
+            f = dataclasses.replace(f, on_event=self._piece_on_event(j))
+        else:                                         # bridge_j_below / bridge_j_above
+            side = 0 if parts[2] == "below" else 1
+            a = self.blocks[j][1]
+            far = self.band_end(j, side)
+            kind, tb = self.pieces[j + side]
+            lo, hi = (far, a) if side == 0 else (a, far)
+            block = _chord_block(kind, tb, j + side, lo, hi)
+            if side == 0:
+                f = self.linear(block, BRIDGE_BELOW_EVENT_NAMES)
+                on = {"bridge_end_below": (f"piece_{j}_from_above", None),
+                      "breakpoint_above": (self.entry_above(j), "breakpoint")}
+            else:
+                f = self.linear(block, BRIDGE_ABOVE_EVENT_NAMES)
+                on = {"breakpoint_below": (self.entry_below(j), "breakpoint"),
+                      "bridge_end_above": (f"piece_{j + 1}_from_below", None)}
+            f = dataclasses.replace(f, on_event=on)
+        self[name] = f
+        return f
+
+
+def through_forms(sc, blocks, p_hat, u0, linear, table):
+    """The extra "taylor_forms" of a shape's run from u0 (``taylor_piece`` must have found a
+    start there): ``(order, w) -> (ThroughForms, start form name)``, with ``linear(order, w)``
+    and ``table(order, w)`` giving ThroughForms' builders; None when no breakpoint of the shape
+    can be crossed (the single form, which stops at its piece's ends, is then the run)."""
+    pieces = taylor_pieces(sc, blocks, p_hat)
+    j0 = start_piece(blocks, u0)
+    probe = ThroughForms(blocks, pieces, None, None, j0, u0)
+    if not any(probe.passable(j) for j in range(len(blocks) - 1)):
+        return None
+
+    def forms(order, w):
+        f = ThroughForms(blocks, pieces, linear(order, w), table(order, w), j0, u0)
+        f._widths = probe._widths                # the same bands for every run from here
+        return f, f.start_form()
+    return forms
