@@ -19,11 +19,18 @@ replaced by kappa = P k(u):
 
 * under a fixed Sun: derive/taylor_partly_lit.py's rewrite of memo eq. (18), (51)-(54) with the
   coefficient a symbol kappa (``taylor_partly_lit.taylor_form``, proved exact there);
-* in the Sun-line frame: derive/taylor_sunline.py's kernels (circular orbit: the Euler rates,
-  Kepler orbit: the body rate and the true anomaly), whose rewrites are exact for every value
-  of the parameters P, k1, k0 (proved there), so P -> 1, k1 -> 0, k0 -> kappa in them is the
-  torque kappa (1 AU / r)^2 (z_hat x p_body) exactly (``check_rows`` proves it again on the
-  substituted expressions).
+* in the Sun-line frame: derive/taylor_sunline.py's body-rate form (the Kepler kernels' state
+  v, theta, u, Omega_x, Omega_y and the true anomaly nu), whose equality with the Euler-rate
+  form holds for every value of the parameters P, k1, k0 and every lambda'(t) (proved there,
+  ``body_rate_residuals``), so P -> 1, k1 -> 0, k0 -> kappa in it is the torque
+  kappa (1 AU / r)^2 (z_hat x p_body) exactly.  On the circular orbit the orbit's series
+  lambda', lambda'', (1 AU/r)^2 are their e = 0 values n, 0, 1 (taylor_sunline.orbit_rates),
+  constants, and nu' = n.  The body rate, not the Euler rates that the fully lit circular
+  kernels integrate: for the spinner's shadowed Sun-line year its truncation errors are 10-20
+  times smaller at the same tolerance and steps (tol 1e-13: 8.6e-10 / 5.3e-10 / 9.0e-9 rad in
+  phi / theta / psi against 1.0e-8 / 5.8e-9 / 5.1e-7), so the grades are met one tolerance
+  step looser (heyoka.py's body-rate model meets them at the same tolerances), for 19 series
+  products and 3 sin/cos pairs per order against 13 and 2.
 
 kappa is one auxiliary series (Estrin's scheme on series, one sqrt), and u = p_Z cos(theta) for
 p_hat = (0, 0, p_Z) along the (reference or Sun-line) Z axis, the only p_hat these kernels take.
@@ -53,9 +60,11 @@ TABLE_SLOT_NAMES = ("lambda_1", "lambda_0", "alpha_x", "gamma_x") + tuple(f"c_{j
 VARIANTS = {
     "taylor_table_z": ("fixed", "under a fixed Sun, p_hat = (0, 0, p_Z) along the reference Z "
                                 "axis, on the scaled state (v, theta, u, v', theta', u')"),
-    "taylor_table_sunline_circular_z": ("taylor_sunline_circular_z",
+    "taylor_table_sunline_circular_z": ("taylor_sunline_kepler_z",
                                         "in the Sun-line frame on the circular orbit, p_hat "
-                                        "along its Z axis, state (v, theta, u, v', theta')"),
+                                        "along its Z axis, state (v, theta, u, Omega_x, "
+                                        "Omega_y, nu), the body rate (nu' = n_orb; e_orb not "
+                                        "read)"),
     "taylor_table_sunline_kepler_z": ("taylor_sunline_kepler_z",
                                       "in the Sun-line frame on the Kepler orbit, p_hat along "
                                       "its Z axis, state (v, theta, u, Omega_x, Omega_y, nu)"),
@@ -63,11 +72,16 @@ VARIANTS = {
 
 #: kernel -> the orders it is also emitted unrolled for (straight-line code,
 #: derive.taylor.UnrolledTaylorKernel, the sqrt row written to C too for the propagator's branch
-#: limit): the Kepler orbit at the orders of the tolerances 1e-12 and 1e-13 (the bench's two
-#: grades) and machine eps (the default).  A Sun-line year at tol 1e-13 takes 0.72 of the
-#: looped kernel's time, after 21 s of compile at first use; the circular kernel gains 0.92 and
-#: is not unrolled
-UNROLLED = {"taylor_table_sunline_kepler_z": (15, 16, 20)}
+#: limit): at the orders of the tolerances the bench's two grades need (Kepler orbit 1e-12 and
+#: 1e-13, circular 1e-11 and 1e-13) and machine eps (the default).  A Kepler Sun-line year at
+#: tol 1e-13 takes 0.72 of the looped kernel's time, after 21 s of compile at first use
+UNROLLED = {"taylor_table_sunline_kepler_z": (15, 16, 20),
+            "taylor_table_sunline_circular_z": (14, 16, 20)}
+
+
+def circular(variant):
+    """The Sun-line variant runs on the circular orbit (its orbit series constants)."""
+    return variant == "taylor_table_sunline_circular_z"
 
 
 def cell_polynomial(u):
@@ -123,27 +137,28 @@ def taylor_form(variant):
     TS, base = _sunline(variant)
     phi_dd, outs = TS.taylor_form(base)
     rep = _to_kappa(TPL.KAPPA)
+    if circular(variant):             # lambda', lambda'', (1 AU/r)^2 at e = 0: n, 0, 1
+        rep.update(zip(TS.ORBIT_SYMBOLS, TS.orbit_rates("circular")))
     return phi_dd, [sp.sympify(e).xreplace(rep) for e in outs], TPL.KAPPA
 
 
 def check_rewrite(variant):
     """(ok, residuals): the kappa form equals the RHS it comes from with P (k1 u + k0) -> kappa:
-    under a fixed Sun taylor_partly_lit's proof; in the Sun-line frame the circular kernels'
-    rewrite checked again on the substituted expressions, the Kepler kernels' body-rate form
-    checked against the Euler-rate one there (taylor_sunline.body_rate_residuals, which hold for
-    every P, k1, k0)."""
+    under a fixed Sun taylor_partly_lit's proof; in the Sun-line frame the body-rate form
+    checked against the Euler-rate one (taylor_sunline.body_rate_residuals, which hold for every
+    P, k1, k0 and every lambda'(t)), and on the circular orbit its orbit series the e = 0 values
+    of the Kepler orbit's (lambda' = n, lambda'' = 0, (1 AU/r)^2 = 1, free of nu)."""
     from symtop_gen.derive import taylor_partly_lit as TPL
     if VARIANTS[variant][0] == "fixed":
         return TPL.check_rewrite()
     TS, base = _sunline(variant)
-    if TS.VARIANTS[base][0] == "kepler":
-        return TS.check_rewrite(base)
-    from symtop_gen.derive.taylor import rewrite_residuals
-    phi_dd, new, KAPPA = taylor_form(variant)
-    rep = _to_kappa(KAPPA)
-    old = [sp.sympify(e).xreplace(rep) for e in TS.outputs(base)]
-    res = rewrite_residuals(phi_dd, new, old)
-    return res == [True] * len(old), res
+    ok, res = TS.check_rewrite(base)
+    if circular(variant):
+        from symtop_gen.derive.earth_orbit import e_orb, n_orb
+        kepler = [sp.simplify(e.subs(e_orb, 0)) for e in TS.orbit_rates_nu()]
+        res = list(res) + [kepler == [n_orb, 0, 1]]
+        ok = ok and res[-1]
+    return ok, res
 
 
 @lru_cache(maxsize=None)
@@ -153,7 +168,7 @@ def decomposition(variant):
     from symtop_gen.derive.taylor import decompose
     phi_dd, outs, KAPPA = taylor_form(variant)
     aux = [(KAPPA, kappa())]
-    if VARIANTS[variant][0] != "fixed":
+    if VARIANTS[variant][0] != "fixed" and not circular(variant):
         TS, base = _sunline(variant)
         aux = list(TS._aux(base)) + aux
     return decompose(phi_dd, outs, state(variant), params(variant)[0], aux=aux)

@@ -347,6 +347,10 @@ _r("through-linear-piece-restarts-on-its-own-side", "symtop_gen/models/shape_tay
    "else (self.entry_above(j), \"breakpoint\"))",
    "else (self.entry_below(j), \"breakpoint\"))",
    "swap: a linear piece reaching its upper end restarts below the breakpoint", [TTB])
+_r("through-sunline-circular-linear-euler", "symtop_gen/models/shape_taylor.py",
+   "kepler = orb[1] != 0.0 or body", "kepler = orb[1] != 0.0",
+   "dropped: on the circular Sun line a run through the breakpoints runs its linear pieces on "
+   "the Euler-rate state, its table pieces on the body rate", [TTB])
 _d("taylor-unrolled-extra-rows-dropped", "derive/taylor.py",
    'L += [f"    C[{r}, {k}] = x{r}_{k}" for r in self.extra_rows for k in range(N)]',
    "L += []",

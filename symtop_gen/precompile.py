@@ -87,10 +87,13 @@ def _fields(**kw):
 
 
 def _unrolled_tables():
+    """The generated UNROLLED tables: pressure fields, Sun line, and the shadow table's kernels
+    on the Kepler and on the circular orbit."""
     from symtop_gen.generated.taylor_fields import UNROLLED as fields
     from symtop_gen.generated.taylor_sunline import UNROLLED as sunline
     from symtop_gen.generated.taylor_table import UNROLLED as table
-    return fields, sunline, table
+    return fields, sunline, *({k: v for k, v in table.items() if orbit in k}
+                              for orbit in ("kepler", "circular"))
 
 
 def _tolerances(unrolled):
@@ -184,6 +187,8 @@ def _catalogue():
          _shadowed("kepler", propagator=st.Taylor())),
         ("a shadowed shape, Sun line, Kepler orbit, Taylor at the unrolled orders",
          _unrolled(lambda prop: _shadowed("kepler", propagator=prop), _unrolled_tables()[2])),
+        ("a shadowed shape, Sun line, circular orbit, Taylor at the unrolled orders",
+         _unrolled(lambda prop: _shadowed("circular", propagator=prop), _unrolled_tables()[3])),
     ]
 
 
@@ -205,7 +210,8 @@ CATALOGUE = ("FAME, fixed Sun", "FAME, fixed Sun, across the partly lit boundary
              "a shadowed shape, fixed Sun, Taylor across its breakpoints",
              "a shadowed shape, Sun line, circular orbit, Taylor",
              "a shadowed shape, Sun line, Kepler orbit, Taylor",
-             "a shadowed shape, Sun line, Kepler orbit, Taylor at the unrolled orders")
+             "a shadowed shape, Sun line, Kepler orbit, Taylor at the unrolled orders",
+             "a shadowed shape, Sun line, circular orbit, Taylor at the unrolled orders")
 
 
 def precompile(only=None, echo=print):

@@ -194,10 +194,15 @@ def test_a_partly_lit_shape_in_the_sun_line_frame_with_partly_lit_stop_runs_to_i
 @pytest.mark.skipif(not __import__("symtop_gen.propagators.taylor", fromlist=["x"]).USE_UNROLLED,
                     reason="numba before 0.68: the unrolled kernels are not used (they compile "
                     "about ten times slower)")
-def test_the_unrolled_kepler_table_kernel_is_the_looped_one_and_a_run_picks_it():
-    name = "taylor_table_sunline_kepler_z"
+@pytest.mark.parametrize("orbit", ["kepler", "circular"])
+def test_the_unrolled_sunline_table_kernel_is_the_looped_one_and_a_run_picks_it(orbit):
+    """Both orbits' table kernels integrate the body rate (state v, theta, u, Omega_x,
+    Omega_y, nu; on the circular orbit nu' = n and the orbit's series constants)."""
+    from symtop_gen.propagators.taylor import taylor_order
+    name = f"taylor_table_sunline_{orbit}_z"
     order = min(GTT.UNROLLED[name])
-    env = st.SunLine(Z, P, orbit="kepler")
+    tol = next(10.0 ** -k for k in range(8, 20) if taylor_order(10.0 ** -k) == order)
+    env = st.SunLine(Z, P, orbit=orbit)
     blocks, j = _table_piece(-0.5)
     from symtop_gen.models.sunline import orbit_vector
     orb = orbit_vector(env.orbit, env.eccentricity, env.mean_anomaly0, env.year)
@@ -221,9 +226,10 @@ def test_the_unrolled_kepler_table_kernel_is_the_looped_one_and_a_run_picks_it()
         np.testing.assert_allclose(b[:6], a[:6], rtol=1e-12, atol=1e-300)
         for r in GTT.BRANCH_ROWS[name]:
             np.testing.assert_allclose(b[r, :order], a[r, :order], rtol=1e-12, atol=1e-300)
-    # and a run at that order (tol 1e-12) against DOP853 at tight tolerance
+    # and a run at that order (tol 1e-12 Kepler, 1e-11 circular) against DOP853 at tight
+    # tolerance (measured on the circular orbit 6.4e-11 / 2.5e-11 / 1.4e-10 rad: DOP853's own)
     te = np.linspace(0.0, 30 * DAY, 31)
-    r = st.simulate(SC, Y60, 30 * DAY, env, t_eval=te, propagator=st.Taylor(tol=1e-12))
+    r = st.simulate(SC, Y60, 30 * DAY, env, t_eval=te, propagator=st.Taylor(tol=tol))
     d = st.simulate(SC, Y60, 30 * DAY, env, t_eval=te, propagator=st.DOP853(1e-14, 1e-16))
     assert r.status == 0, r.message
     e = np.max(np.abs(r.y[:3] - d.y[:3]), axis=1)

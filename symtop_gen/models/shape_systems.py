@@ -409,7 +409,7 @@ def sunline_system(sc, env, y0, formulation, options):
             through = ST.through_forms(
                 sc, blocks, env.p_hat, float(pb[2]),
                 lambda order, w: lambda block, names: ST.sunline_taylor_form(
-                    sc, y0, env.p_hat, env.P, orb, block, names, w, order),
+                    sc, y0, env.p_hat, env.P, orb, block, names, w, order, body=True),
                 lambda order, w: lambda tb_, jj, u, stops: ST.sunline_table_form(
                     sc, y0, env.p_hat, env.P, orb, tb_, jj, w, order, u_start=u, stops=stops))
             if through is not None:

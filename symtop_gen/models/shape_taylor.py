@@ -140,11 +140,13 @@ def fixed_sun_taylor_form(sc, y0, p_hat, P, block, names, order, w):
                       w, _to_plain_columns(w), event_reach=EVENT_REACH_Z if z else ())
 
 
-def sunline_taylor_form(sc, y0, p_hat, P, orb, block, names, w, order=None):
+def sunline_taylor_form(sc, y0, p_hat, P, orb, block, names, w, order=None, body=False):
     """The Taylor form of the shape's piece ``block`` (piece_blocks, polynomial) in the
     Sun-line frame: generated taylor_sunline (circular or Kepler orbit, _z for p_hat along Z)
     with k1 = a1, k0 = a0, on the state of models.sunline.taylor_form (psi' from the constant
-    axial body rate, the true anomaly a state on the Kepler orbit)."""
+    axial body rate, the true anomaly a state on the Kepler orbit).  ``body``: on the circular
+    orbit too the Kepler kernels (at e_orb = 0) on the body-rate state of the table kernels
+    (body_rate_start), so that a run through the breakpoints keeps one state."""
     from symtop_gen.generated import sunline as GL
     from symtop_gen.generated import taylor_sunline as GTS
     from symtop_gen.models.sunline import N_TP, _plain_columns, kernel_start, taylor_kernel
@@ -155,8 +157,8 @@ def sunline_taylor_form(sc, y0, p_hat, P, orb, block, names, w, order=None):
     GL.orbit_state(0.0, orb, s0)
     GL.invariants_sunline(y0, sc.inertia, s0[2], inv)
     p = np.concatenate([sc.inertia, p_hat, [P, a1, a0], w, orb[:2], [inv[0]], [lo, hi]])
-    kepler = orb[1] != 0.0
-    ys0 = kernel_start(y0, w, p, orb)
+    kepler = orb[1] != 0.0 or body
+    ys0 = body_rate_start(y0, w, p, orb) if kepler else kernel_start(y0, w, p, orb)
     z = p_hat[0] == p_hat[1] == 0.0
     name = "taylor_sunline_" + ("kepler" if kepler else "circular") + ("_z" if z else "")
     to_plain = _plain_columns(GTS.to_plain_kepler if kepler else GTS.to_plain_circular, p[:N_TP])
@@ -317,17 +319,31 @@ def table_kernel(name, order=None):
     return getattr(GTT, name)
 
 
+def body_rate_start(y0, w, p, orb):
+    """The body-rate state (v, theta, u, Omega_x, Omega_y, nu) of the plain y0 at t = 0 on
+    either orbit (models.sunline.kernel_start's Kepler state; nu = 0 on the circular orbit)."""
+    from symtop_gen.generated import taylor_sunline as GTS
+    from symtop_gen.models.sunline import N_TP, kernel_start
+    if orb[1] != 0.0:
+        return kernel_start(y0, w, p, orb)
+    ys0 = np.empty(6)
+    GTS.from_plain_kepler(0.0, y0, p[:N_TP], 0.0, ys0)
+    return ys0
+
+
 def sunline_table_form(sc, y0, p_hat, P, orb, blocks, j, w, order=None, u_start=None,
                        stops=(TABLE_W_EPS, TABLE_W_EPS)):
     """The Taylor form of the shape's table piece j in the Sun-line frame, p_hat along its Z
     axis: generated taylor_table_sunline_circular_z / _kepler_z (unrolled at ``order`` where
-    generated: table_kernel) on the state of models.sunline.taylor_form, cell to cell inside
-    the run, starting on the cell of u_start (default: u at y0), stopping ``stops`` (in w)
-    short of the ends."""
+    generated: table_kernel), cell to cell inside the run, starting on the cell of u_start
+    (default: u at y0), stopping ``stops`` (in w) short of the ends.  On both orbits the state
+    is the Kepler kernels' of models.sunline.taylor_form, (v, theta, u, Omega_x, Omega_y, nu)
+    with the inertial body rate (derive/taylor_table.py says why); on the circular orbit nu
+    starts at 0 (only the orbit's rates read it, and they are constant there)."""
     from symtop_gen.generated import sunline as GL
     from symtop_gen.generated import taylor_sunline as GTS
     from symtop_gen.generated import taylor_table as GTT
-    from symtop_gen.models.sunline import N_TP, _plain_columns, kernel_start
+    from symtop_gen.models.sunline import N_TP, _plain_columns
     w = np.asarray(w, dtype=np.float64)
     y0 = np.asarray(y0, dtype=np.float64)
     s0, inv = np.empty(5), np.empty(6)
@@ -337,9 +353,9 @@ def sunline_table_form(sc, y0, p_hat, P, orb, blocks, j, w, order=None, u_start=
     p = _table_params(head, blocks[j][3], float(p_hat[2] * math.cos(y0[1])) if u_start is None
                       else u_start, stops)
     kepler = orb[1] != 0.0
-    ys0 = kernel_start(y0, w, p, orb)
+    ys0 = body_rate_start(y0, w, p, orb)
     name = "taylor_table_sunline_" + ("kepler_z" if kepler else "circular_z")
-    to_plain = _plain_columns(GTS.to_plain_kepler if kepler else GTS.to_plain_circular, p[:N_TP])
+    to_plain = _plain_columns(GTS.to_plain_kepler, p[:N_TP])
     return TaylorForm(table_kernel(name, order), GTT.N_ROWS, table_events_z,
                       table_event_names(blocks, j), p, ys0, w, to_plain, rate_rows=(3, 4),
                       branch_rows=GTT.BRANCH_ROWS[name], n_pass=2, cross=table_cross,
