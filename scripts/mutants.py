@@ -307,17 +307,17 @@ _r("table-taylor-cell-offset", "symtop_gen/models/shape_taylor.py",
    "p[s + 3] = -(2.0 * j + 1.0)", "p[s + 3] = -(2.0 * j + 0.9)",
    "offset: gamma of the cell's x = alpha s + gamma", [TT], "load_cell")
 _r("table-taylor-end-margin-sign", "symtop_gen/models/shape_taylor.py",
-   "out[3] = (b - u) - p[o + 2] * (b - a)", "out[3] = (b - u) + p[o + 2] * (b - a)",
+   "p[n - 2] = hi - p[o + 2] * (hi - lo)", "p[n - 2] = hi + p[o + 2] * (hi - lo)",
    "sign: the stop short of a table piece's upper end moved past the end", [TT],
-   "table_events_z")
+   "load_cell")
 _r("table-taylor-edge-upper-half", "symtop_gen/models/shape_taylor.py",
    "s = (2.0 * m - c) / (_SQRT2 * m)", "s = (2.0 * m - c) / m",
    "factor: the u of a cell edge on the table's upper half (the events' margins in u)", [TT],
    "table_edge_u")
 TPE = "tests/test_taylor_pass_events.py"
 _r("taylor-reach-sample-never-samples", "symtop_gen/propagators/taylor.py",
-   "if not g_lo[k] > 2.0 * reach_lip * bound:\n                        m_sub = n_sub",
-   "if not g_lo[k] > 2.0 * reach_lip * bound:\n                        m_sub = 1",
+   "2.0 * reach_lip * chord):\n                        m_sub = n_sub",
+   "2.0 * reach_lip * chord):\n                        m_sub = 1",
    "dropped: with reach_sample, a step the bound does not certify is checked at its end only",
    [TPE])
 _r("taylor-reach-sample-always-samples", "symtop_gen/propagators/taylor.py",
@@ -325,6 +325,19 @@ _r("taylor-reach-sample-always-samples", "symtop_gen/propagators/taylor.py",
    "                m_sub = n_sub\n                for k in range(n_events):",
    "dropped: with reach_sample, a certified step is still sampled (the certification unused)",
    [TPE])
+_r("taylor-reach-chord-factor", "symtop_gen/propagators/taylor.py",
+   "                chord *= 0.125", "                chord *= 0.0125",
+   "factor: the chord bound's h^2/8 a tenth of itself (steps certified that hold an excursion)",
+   [TPE])
+_r("table-taylor-threshold-upper-edge", "symtop_gen/models/shape_taylor.py",
+   "table_edge_u(float(c + 1), p, ob) if c < 2 * m - 1",
+   "table_edge_u(float(c + 2), p, ob) if c < 2 * m - 1",
+   "offset: the upper cell edge load_cell writes for the events is the next cell's", [TT],
+   "load_cell")
+_r("shape-pole-frame-p-hat-sign", "symtop_gen/models/shape_taylor.py",
+   "P_HAT = np.array([0.0, 0.0, 1.0])", "P_HAT = np.array([0.0, 0.0, -1.0])",
+   "sign: p_hat of a shape's pole-frame Taylor run (-Z instead of +Z, where M p_hat = e_z)",
+   ["tests/test_shape_taylor_pole_frame.py"])
 TTB = "tests/test_shape_taylor_through_breakpoints.py"
 _r("through-breakpoint-crossing-unrecorded", "symtop_gen/models/shape_taylor.py",
    '"breakpoint_above": (self.entry_above(j), "breakpoint")}',

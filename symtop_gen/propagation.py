@@ -429,8 +429,8 @@ class Taylor(Propagator):
     (PressureFields; each step starts on a grid node's cell and stops at the next node, so the
     fields' interpolants are exact polynomials within it) (fully lit: the run stops where it is
     not), and a shape of bands (st.AxisymmetricSpacecraft) on a piece of its k(u) that is linear
-    in u or, p_hat along Z, on any other piece (its shadow table, or its closed form fitted as
-    one; cell to cell): with partly_lit "continue" the run goes on across each breakpoint
+    in u or, p_hat along Z (under a fixed Sun any p_hat: in its pole frame, mapped back), on any
+    other piece (its shadow table, or its closed form fitted as one; cell to cell): with partly_lit "continue" the run goes on across each breakpoint
     between two pieces that have kernels (located where u is the breakpoint and reported in
     ``crossings`` as (t, "breakpoint"); a table's side bridged, models.shape_taylor
     ThroughForms), and stops at any other piece end (with partly_lit "stop", at every one).
@@ -496,7 +496,8 @@ class Taylor(Propagator):
         t_end, t_eval = _check_times(system, t_end, t_eval)
         order = taylor_order(self.tol)
         w = _mean_rates(system, self.mean_rates,
-                        "taylor_forms_mean_rates" if self._through(system) else None)
+                        "taylor_forms_mean_rates" if self._through(system)
+                        else "taylor_mean_rates")
         if self._through(system):
             forms, name = system.extras["taylor_forms"](order, w)
         else:
@@ -516,7 +517,7 @@ class Taylor(Propagator):
             core = make_taylor_solver(tf.kernel, tf.n_rows, tf.events, len(tf.event_names),
                                       tf.branch_rows, tf.event_samples, tf.stops,
                                       tf.event_reach, tf.n_pass, tf.cross, tf.branch_near,
-                                      tf.reach_sample)
+                                      tf.reach_sample, tf.reach_chord)
             # the output times of this segment (a view: a run through many breakpoints has
             # thousands of segments), and room for them: only the n_filled columns the core
             # writes are read

@@ -138,10 +138,16 @@ def test_a_nutation_turning_a_hair_short_of_a_piece_end_keeps_its_accuracy():
     assert np.max(np.abs(r.y[:3] - d.y[:3])) < 1e-12
 
 
-def test_taylor_refuses_a_table_piece_with_p_hat_off_z():
+def test_a_table_piece_with_p_hat_off_z_runs_in_the_pole_frame_as_dop853_does():
+    """p_hat tilted off Z: the table kernels run in p_hat's pole frame (shape_taylor.PoleFrame)
+    and the states map back; against DOP853 in the reference frame (the shape's rhs there)."""
     tilt = np.array([math.sin(0.3), 0.0, -math.cos(0.3)])
-    with pytest.raises(ValueError, match="p_hat along the Z axis only"):
-        st.simulate(SC, Y60, 3600.0, tilt, P, propagator=st.Taylor())
+    te = np.linspace(0.0, 3600.0, 13)
+    r = st.simulate(SC, Y60, te[-1], tilt, P, t_eval=te, propagator=st.Taylor())
+    d = st.simulate(SC, Y60, te[-1], tilt, P, t_eval=te, propagator=st.DOP853(1e-13, 1e-15))
+    assert r.status == d.status == 0 and r.method.startswith("taylor"), r.message
+    assert np.max(np.abs(r.y[:3] - d.y[:3])) < 1e-10
+    assert np.max(np.abs(r.y[3:] - d.y[3:])) < 1e-13
 
 
 def test_a_closed_form_piece_fitted_as_a_table_meets_its_closed_form():

@@ -1,8 +1,9 @@
 """The Taylor method for a shape on a piece where k(u) = a0 + a1 u (models.shape_taylor: the
 memo's generated Taylor kernels with k1 = a1, k0 = a0): FAME from bands against st.FAME's own
 Taylor run, a sunshield disk against its exact motion (quadrature of V(u), an independent
-route), the stop at a breakpoint against DOP853's crossing, and the refusal off such a piece
-with p_hat off Z (along Z, tests/test_shape_table_taylor.py runs the other pieces)."""
+route), the stop at a breakpoint against DOP853's crossing, a partly lit piece with p_hat off
+Z (in its pole frame), and the refusal of a table piece off the Sun-line Z axis (along Z,
+tests/test_shape_table_taylor.py runs the other pieces)."""
 import math
 
 import numpy as np
@@ -66,24 +67,29 @@ def test_taylor_with_partly_lit_stop_stops_at_a_breakpoint_where_dop853_crosses_
     assert abs(math.cos(r.y_final[1]) - math.cos(st.FAME.alpha)) < 1e-12
 
 
-def test_taylor_refuses_a_partly_lit_piece_with_p_hat_off_z():
+def test_a_partly_lit_piece_with_p_hat_off_z_runs_in_the_pole_frame():
+    """FAME from bands at 85 deg (the shield partly lit: a closed form fitted as a table, whose
+    kernels take p_hat along Z), p_hat tilted: the run goes to p_hat's pole frame
+    (shape_taylor.PoleFrame) and meets st.FAME's exact partly lit motion."""
     y0 = [0.0, math.radians(85.0), 0.0, 0.0, 0.0, SPIN]      # the shield partly lit
-    with pytest.raises(ValueError, match="Taylor-coefficient kernels") as e:
-        st.simulate(BANDS, y0, 3600.0, TILT, P, propagator=st.Taylor())
-    # the refusal says why, and what else runs the model
-    assert "a face is partly lit there" in str(e.value) and "Exact()" in str(e.value)
-    assert "p_hat along the Z axis only" in str(e.value)
+    te = np.linspace(0.0, 3600.0, 13)
+    r = st.simulate(BANDS, y0, te[-1], TILT, P, t_eval=te, propagator=st.Taylor())
+    assert r.status == 0 and r.method.startswith("taylor"), r.message
+    ex = st.exact_motion(st.FAME, y0, TILT, P)
+    e = np.max(np.abs(r.y - ex.state(te)), axis=1)
+    assert e[0] < 1e-11 and e[1] < 1e-11 and e[2] < 1e-10, e
 
 
-@pytest.mark.parametrize("env", ["fixed", "sunline"])
-def test_taylor_refuses_a_shadowed_piece_naming_the_table(env):
+def test_taylor_refuses_a_shadowed_piece_off_the_sun_line_z_axis_naming_the_table():
     sc = SP.spinner_with_flared_shield()
     y0 = [0.0, math.radians(60.0), 0.0, 0.0, 0.0, SPIN]      # k(u) from the shadow table
-    args = (TILT, P) if env == "fixed" else (st.SunLine(TILT, P),)     # off Z: no table kernel
+    # the Sun-line frame turns about its own axis: no pole frame holds p_hat there, and the
+    # table kernels take p_hat along its Z axis (under a fixed Sun the run goes to p_hat's
+    # pole frame: tests/test_shape_taylor_pole_frame.py)
     with pytest.raises(ValueError, match="the shadow table") as e:
-        st.simulate(sc, y0, 3600.0, *args, propagator=st.Taylor())
+        st.simulate(sc, y0, 3600.0, st.SunLine(TILT, P), propagator=st.Taylor())
     # Exact() is offered only where the model has an exact solution (the fixed Sun)
-    assert ("Exact()" in str(e.value)) == (env == "fixed")
+    assert "Exact()" not in str(e.value)
 
 
 @pytest.mark.parametrize("orbit", ["circular", "kepler"])

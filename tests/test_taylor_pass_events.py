@@ -5,6 +5,7 @@ import math
 
 import numba
 import numpy as np
+import pytest
 
 from symtop_gen.propagators.taylor import EVENT, SUCCESS, make_taylor_solver
 
@@ -88,23 +89,25 @@ ORDER_SHORT = 3
 @numba.njit
 def _wide_cell_events(t, x, p, out):
     c = p[0]
-    out[0] = x[0] - (OFFSET + c * H_WIDE)
-    out[1] = (OFFSET + (c + 1.0) * H_WIDE) - x[0]
+    out[0] = x[0] - (p[4] + c * H_WIDE)
+    out[1] = (p[4] + (c + 1.0) * H_WIDE) - x[0]
     out[2] = 2.0 - x[0]
     p[3] += 1.0
 
 
-def _wide_edge_crossings(t_end):
+def _wide_edge_crossings(t_end, offset=OFFSET):
     t = np.linspace(0.0, t_end, 4_000_001)
-    cell = np.floor((np.sin(t) - OFFSET) / H_WIDE)
+    cell = np.floor((np.sin(t) - offset) / H_WIDE)
     return int(np.count_nonzero(np.diff(cell)))
 
 
-def _run_wide(t_end, samples, reach):
+def _run_wide(t_end, samples, reach, chord=False, offset=OFFSET):
+    """The run through the wide cells with their edges at offset + c H_WIDE; p[1] counts the
+    crossings, p[3] the events' evaluations."""
     core = make_taylor_solver(_sine_coeffs, 1, _wide_cell_events, 3, n_pass=2, cross=_cross,
                               event_samples=samples, event_reach=((0,), 1.0) if reach else (),
-                              reach_sample=reach)
-    p = np.array([math.floor(-OFFSET / H_WIDE), 0.0, 0.0, 0.0])
+                              reach_sample=reach, reach_chord=chord)
+    p = np.array([math.floor(-offset / H_WIDE), 0.0, 0.0, 0.0, offset])
     y_fin = np.empty(1)
     te = np.empty(0)
     out = core(np.array([0.0]), 0.0, t_end, p, np.int64(ORDER_SHORT), np.ones(1), te,
@@ -127,6 +130,36 @@ def test_a_certified_step_is_checked_at_its_end_only_and_any_other_at_every_samp
     # the certified steps (about 500 of the 3000 here: the cells are only 4 steps' reach
     # wide) skipped their interior sample: fewer evaluations of the events, the same run
     assert p2[3] - pr[3] > 200
+
+
+@pytest.mark.parametrize("offset", [OFFSET, 0.9984 - H_WIDE])
+def test_the_chord_bound_certifies_more_steps_and_the_run_still_sees_every_crossing(offset):
+    # the margins are monotone in x, so a step is also certified when x's polynomial cannot
+    # depart from its chord between the step's ends by the smaller of their margins.  With the
+    # edge at 0.9984 each excursion past it is 0.11 long, 0.8 of a step: a step can hold one
+    # with both its ends a few 1e-4 inside the cell, where x departs from its chord by
+    # h^2 / 8 = 2.4e-3, and only the two samples see it
+    t_end = 400.0
+    truth = _wide_edge_crossings(t_end, offset)
+    (str_, *_), pr, yr = _run_wide(t_end, 2, reach=True, offset=offset)
+    (stc, *_), pc, yc = _run_wide(t_end, 2, reach=True, chord=True, offset=offset)
+    (st1, *_), p1, _ = _run_wide(t_end, 1, reach=False, offset=offset)
+    assert str_ == stc == st1 == SUCCESS
+    # every excursion past an edge seen, the same run to the last bit
+    assert pc[1] == pr[1] == truth
+    assert pc[0] == pr[0] and yc[0] == yr[0]
+    # ... which an end check alone would not (so the comparison can fail)
+    assert p1[1] < truth
+    # fewer steps sampled inside: the linear part of a step's motion does not count against
+    # it (the majorant bound counts it whole)
+    assert pr[3] - pc[3] > 200
+
+
+def test_reach_chord_without_reach_sample_is_refused():
+    import pytest
+    with pytest.raises(ValueError, match="reach_chord needs reach_sample"):
+        make_taylor_solver(_sine_coeffs, 1, _wide_cell_events, 3, n_pass=2, cross=_cross,
+                           event_samples=2, event_reach=((0,), 1.0), reach_chord=True)
 
 
 def test_reach_sample_without_event_reach_is_refused():

@@ -250,6 +250,20 @@ def to_reference_columns(ys, Mflat, branch):
     return out
 
 
+def to_plain_in_reference(to_plain, M, branch):
+    """A form's to_plain(t, ys) (pole-frame Euler states: one (6,) or columns (6, k)) made to
+    return reference-frame ones (to_reference_columns with the rotation M and the branch
+    table)."""
+    Mf = np.ascontiguousarray(np.asarray(M, dtype=np.float64).ravel())
+
+    def convert(t, ys):
+        yp = np.asarray(to_plain(t, ys), dtype=np.float64)
+        if yp.ndim == 1:
+            return to_reference_columns(np.ascontiguousarray(yp.reshape(6, 1)), Mf, branch)[:, 0]
+        return to_reference_columns(np.ascontiguousarray(yp), Mf, branch)
+    return convert
+
+
 __all__ = ["N_BRANCH", "BAND_MARGIN", "branch_table", "reference_branch", "rotation_to_pole",
            "euler_from_matrix", "state_to_pole", "euler_matrix", "to_reference",
-           "to_reference_columns"]
+           "to_reference_columns", "to_plain_in_reference"]

@@ -266,17 +266,8 @@ def pole_frame_taylor_forms(sc, y0, p_hat, P, order, w):
     Z axis)."""
     import dataclasses
 
-    from symtop_gen.models.pole_frame import to_reference_columns
+    from symtop_gen.models.pole_frame import to_plain_in_reference
     M, yp0, br = _pole_start(sc, y0, p_hat, P)
-    Mf = np.ascontiguousarray(M.ravel())
     forms, start = partly_lit_taylor_forms(sc, yp0, np.array([0.0, 0.0, 1.0]), P, order, w)
-
-    def back(to_plain):
-        def convert(t, ys):
-            yp = np.asarray(to_plain(t, ys), dtype=np.float64)
-            if yp.ndim == 1:
-                return to_reference_columns(np.ascontiguousarray(yp.reshape(6, 1)), Mf, br)[:, 0]
-            return to_reference_columns(np.ascontiguousarray(yp), Mf, br)
-        return convert
-
-    return {k: dataclasses.replace(f, to_plain=back(f.to_plain)) for k, f in forms.items()}, start
+    return {k: dataclasses.replace(f, to_plain=to_plain_in_reference(f.to_plain, M, br))
+            for k, f in forms.items()}, start

@@ -226,24 +226,39 @@ def _piecewise_euler_system(sc, env, ye0, yq0, head, drift):
     extras = {"exact": exact,
               "mean_rates": lambda: ST.fixed_sun_mean_rates(sc, ye0, env.p_hat, env.P)}
     unavailable = {}
+    # the Taylor forms run from the reference frame's (ye0, p_hat), or from p_hat's pole
+    # frame's (p_hat = +Z) where a piece they need has kernels for p_hat along Z only
+    # (ST.PoleFrame; its wrap maps a form's to_plain back): the single form when its piece is
+    # not linear in u, the forms through the breakpoints when any piece is not
+    pole = ST.PoleFrame(sc, ye0, env.p_hat, env.P) \
+        if ST.needs_pole_frame(blocks, env.p_hat) else None
+    ref = (ye0, env.p_hat, lambda f: f)
     kind, tb = ST.taylor_piece(sc, blocks, start, env.p_hat, u0)
+    y1, p1, wrap1 = ref
+    if kind != "linear" and pole is not None:
+        kind, tb = ST.taylor_piece(sc, blocks, start, pole.P_HAT, u0)
+        y1, p1, wrap1 = pole.y0, pole.P_HAT, pole.wrap
+        extras["taylor_mean_rates"] = pole.mean_rates
     if kind == "linear":              # k linear in u on the start piece: the memo's Taylor kernel
-        extras["taylor"] = lambda order, w: ST.fixed_sun_taylor_form(
-            sc, ye0, env.p_hat, env.P, blocks[start][3], ST.event_names(blocks, start), order, w)
+        extras["taylor"] = lambda order, w: wrap1(ST.fixed_sun_taylor_form(
+            sc, y1, p1, env.P, blocks[start][3], ST.event_names(blocks, start), order, w))
     elif kind == "table":             # the table-cell kernels, cell to cell
-        extras["taylor"] = lambda order, w: ST.fixed_sun_table_form(
-            sc, ye0, env.p_hat, env.P, tb, start, order, w)
+        extras["taylor"] = lambda order, w: wrap1(ST.fixed_sun_table_form(
+            sc, y1, p1, env.P, tb, start, order, w))
     else:
         unavailable["taylor"] = tb
     if kind is not None:              # through the breakpoints (partly_lit "continue")
+        yt, pt, wrapt = ref if pole is None else (pole.y0, pole.P_HAT, pole.wrap)
         through = ST.through_forms(
-            sc, blocks, env.p_hat, u0,
-            lambda order, w: lambda block, names: ST.fixed_sun_taylor_form(
-                sc, ye0, env.p_hat, env.P, block, names, order, w),
-            lambda order, w: lambda tb_, j, u, stops: ST.fixed_sun_table_form(
-                sc, ye0, env.p_hat, env.P, tb_, j, order, w, u_start=u, stops=stops))
+            sc, blocks, pt, u0,
+            lambda order, w: lambda block, names: wrapt(ST.fixed_sun_taylor_form(
+                sc, yt, pt, env.P, block, names, order, w)),
+            lambda order, w: lambda tb_, j, u, stops: wrapt(ST.fixed_sun_table_form(
+                sc, yt, pt, env.P, tb_, j, order, w, u_start=u, stops=stops)))
         if through is not None:
             extras["taylor_forms"] = through
+            if pole is not None:
+                extras["taylor_forms_mean_rates"] = pole.mean_rates
     return System(f"{sc!r} in {env!r}", forms, f"piece_{start}", ye0,
                   drift=system_drift, extras=extras,
                   record_segments=True, initial_carry={"last": (ye0[0], ye0[2]),

@@ -21,9 +21,13 @@ polynomial of the table's runtime form); the run goes from cell to cell inside t
 core (the cell edges are pass-through events, ``table_cross`` loads the next cell) and stops
 TABLE_W_EPS of the piece's width before the piece's ends (see the comment above
 ``TABLE_EVENT_PASS``).  The events are margins in u, so a step whose theta polynomial cannot
-bring any of them to zero is checked at its end only (the core's event_reach); any other step
-is checked at TABLE_EVENT_SAMPLES points (the core's reach_sample): an excursion past a cell's edge and back between two of them (near a turning point of the
-nutation) runs on the cell's polynomial a little beyond its cell.  There it still meets k: the
+bring any of them to zero is checked at its end only (the core's event_reach), and so is a
+step whose theta polynomial departs from its chord between the step's ends by too little to
+bring the smaller of their margins to zero (the core's reach_chord: every margin is monotone
+in theta on (0, pi), |sin theta| concave there, so on the chord none is lower than at the
+nearer end); any other step is checked at TABLE_EVENT_SAMPLES points (the core's
+reach_sample): an excursion past a cell's edge and back between two of them (near a turning
+point of the nutation) runs on the cell's polynomial a little beyond its cell.  There it still meets k: the
 cells interpolate an analytic function, and one cell's polynomial a tenth of a cell beyond its
 edge meets its neighbour's to 1.5e-13 of max|k| (8e-15 at a hundredth; the spinner's table,
 measured), the table's own accuracy against the direct integral.  Nothing runs beyond a piece:
@@ -34,6 +38,7 @@ A closed-form piece that is not linear in u (a partly lit face, a lit cylinder) 
 kernels on its closed form fitted as the shadow table is (``closed_form_table_block``).
 """
 import math
+import weakref
 
 import numba
 import numpy as np
@@ -99,6 +104,61 @@ def no_kernel_reason(sc, blocks, j, p_hat, u0):
                 "as a table) take p_hat along the Z axis only")
     return (where + f"{what}, and its closed form did not fit as a table in one piece (the "
             "Taylor kernels run a piece where k is linear in u, or a table's)")
+
+
+class PoleFrame:
+    """A fixed-Sun shape's Taylor run in p_hat's pole frame (beyond the memo), for p_hat off the
+    reference Z axis: the table kernels take p_hat along Z, and the torque depends on p_hat in
+    body components only, so the motion in the frame whose Z axis is p_hat (R_pole = R_ref M^T,
+    M p_hat = e_z: pole_frame.rotation_to_pole) is the same motion with p_hat = +Z.  The forms
+    run there from ``y0`` (the pole-frame start, pole_frame.state_to_pole), their mean rates
+    ``mean_rates()`` those of that state, and ``wrap(form)`` makes a form's to_plain map back to
+    the reference frame (pole_frame.to_reference_columns: phi and psi on the continuous branch
+    of the reference start).  The branch needs the nutation band, from the exact motion's
+    turning points (the motion is integrable with p_hat fixed); built on first use, ValueError
+    (naming y0 / p_hat) where it does not exist: the band reaches the reference Z axis, or the
+    exact motion cannot be built."""
+
+    P_HAT = np.array([0.0, 0.0, 1.0])
+
+    def __init__(self, sc, y0, p_hat, P):
+        from symtop_gen.models.pole_frame import rotation_to_pole, state_to_pole
+        self.sc, self.y_ref, self.p_hat, self.P = sc, np.asarray(y0, dtype=np.float64), p_hat, P
+        self.M, _ = rotation_to_pole(p_hat)
+        self.y0 = state_to_pole(self.y_ref, self.M)
+        self._branch = None
+
+    def branch(self):
+        if self._branch is None:
+            from symtop_gen.models.exact import exact_motion
+            from symtop_gen.models.pole_frame import branch_table
+            try:
+                band = exact_motion(self.sc, self.y_ref, self.p_hat, self.P).turning_points
+                self._branch = branch_table(self.M, band, self.y0[:3],
+                                            (self.y_ref[0], self.y_ref[2]))
+            except ValueError as e:
+                raise ValueError(
+                    "st.Taylor() on a shape with p_hat off the Z axis runs in p_hat's pole "
+                    "frame, and reports phi and psi on the branch that the nutation band "
+                    f"allows (from the exact motion's turning points); here: {e}") from e
+        return self._branch
+
+    def mean_rates(self):
+        return fixed_sun_mean_rates(self.sc, self.y0, self.P_HAT, self.P)
+
+    def wrap(self, form):
+        import dataclasses
+
+        from symtop_gen.models.pole_frame import to_plain_in_reference
+        return dataclasses.replace(
+            form, to_plain=to_plain_in_reference(form.to_plain, self.M, self.branch()))
+
+
+def needs_pole_frame(blocks, p_hat):
+    """True when a fixed-Sun Taylor run of the shape goes to p_hat's pole frame (PoleFrame):
+    p_hat off the Z axis and a piece of k(u) that is not linear in u (its kernels, the table's,
+    take p_hat along Z; the linear pieces' take any p_hat)."""
+    return not p_hat[0] == p_hat[1] == 0.0 and not all(poly for _, _, poly, _ in blocks)
 
 
 def start_piece(blocks, u0):
@@ -175,12 +235,16 @@ def sunline_taylor_form(sc, y0, p_hat, P, orb, block, names, w, order=None, body
 # On a cell, generated/taylor_table.py's kernels take k as the cell's polynomial (its TABLE_SLOTS:
 # lambda_1, lambda_0, alpha, gamma, c_0 .. c_7).  Parameters: the kernel's own (the slots
 # last), then (c, lower end is an event, upper end is an event), the runtime block, and at the
-# very end the offset o of c.  The cell edges are pass-through events (the Taylor core moves to
+# very end the TABLE_THRESHOLDS thresholds in u of the events' margins (load_cell) and the
+# offset o of c.  The cell edges are pass-through events (the Taylor core moves to
 # the next cell, table_cross, and goes on); the piece's ends stop the run TABLE_W_EPS of the
 # piece's width short of the end, where the square root's branch point is (k has its
 # (u - a)^(1/2) and (u - a)^(3/2) terms there): the kernels' sqrt row limits the steps by its
 # radius of convergence, so the end itself would only be approached.
 TABLE_EVENT_PASS = ("cell_below", "cell_above")
+#: floats before the last parameter: the current cell's edges in u and the piece's stops in u
+#: (load_cell), so that the events compare u with them and compute nothing else
+TABLE_THRESHOLDS = 4
 #: the events are evaluated at this many points (its end included) of each step that their
 #: reach bound does not certify (EVENT_REACH_Z: every event is a margin in u; a step that cannot
 #: bring any to zero is checked at its end only): an excursion past a cell's edge and back that
@@ -209,7 +273,11 @@ def table_edge_u(c, p, ob):
 @numba.njit(cache=True)
 def load_cell(p, o):
     """Write cell p[o]'s (lambda_1, lambda_0, alpha, gamma, c_0 .. c_7) into the kernel's
-    TABLE_SLOTS, the 12 floats before p[o] (module comment above)."""
+    TABLE_SLOTS, the 12 floats before p[o], and the thresholds in u of table_events_z's four
+    margins into the TABLE_THRESHOLDS floats before the last (module comment above): the
+    cell's edges (table_edge_u; -2 / 2, below / above any u, where the cell is the piece's
+    first / last) and the stops p[o + 1] / p[o + 2] of the piece's width inside its ends (-2 /
+    2 where the stop is 0: that end is no event)."""
     ob = o + 3
     c = int(p[o])
     m = int(p[ob + 3])
@@ -226,25 +294,28 @@ def load_cell(p, o):
     b = ob + ST_RUNTIME_HEAD + (half * m + j) * ST_CELL_TERMS
     for i in range(ST_CELL_TERMS):
         p[s + 4 + i] = p[b + i]
+    n = p.size
+    lo, hi = p[ob], p[ob + 1]
+    p[n - 5] = table_edge_u(float(c), p, ob) if c > 0 else -2.0
+    p[n - 4] = table_edge_u(float(c + 1), p, ob) if c < 2 * m - 1 else 2.0
+    p[n - 3] = lo + p[o + 1] * (hi - lo) if p[o + 1] > 0.0 else -2.0
+    p[n - 2] = hi - p[o + 2] * (hi - lo) if p[o + 2] > 0.0 else 2.0
 
 
 @numba.njit(cache=True)
 def table_events_z(t, y, p, out):
     """Events of a table piece, p_hat along Z (u = p_Z cos theta, theta = y[1] in every
     kernel's state), each a margin in u (|d/dtheta| <= 1, so the core certifies a step that
-    cannot reach one: EVENT_REACH_Z): the current cell's edges (pass-through), the piece's ends
-    p[o + 1] / p[o + 2] of its width short of them (TABLE_W_EPS, or half a bridge's width where
-    the run goes on across the end; 0: the end is no event), |sin theta| - THETA_MIN."""
-    o = int(p[p.size - 1])
-    c = p[o]
-    ob = o + 3
+    cannot reach one: EVENT_REACH_Z) against its threshold, which load_cell writes when the run
+    enters the cell: the current cell's edges (pass-through), the piece's ends p[o + 1] /
+    p[o + 2] of its width short of them (TABLE_W_EPS, or half a bridge's width where the run
+    goes on across the end; 0: the end is no event), |sin theta| - THETA_MIN."""
+    n = p.size
     u = p[4] * math.cos(y[1])
-    a, b = p[ob], p[ob + 1]
-    last = 2.0 * p[ob + 3] - 1.0
-    out[0] = u - table_edge_u(c, p, ob) if c > 0.0 else 1.0
-    out[1] = table_edge_u(c + 1.0, p, ob) - u if c < last else 1.0
-    out[2] = (u - a) - p[o + 1] * (b - a) if p[o + 1] > 0.0 else 1.0
-    out[3] = (b - u) - p[o + 2] * (b - a) if p[o + 2] > 0.0 else 1.0
+    out[0] = u - p[n - 5]
+    out[1] = p[n - 4] - u
+    out[2] = u - p[n - 3]
+    out[3] = p[n - 2] - u
     out[4] = abs(math.sin(y[1])) - THETA_MIN
 
 
@@ -278,7 +349,8 @@ def _table_params(head, block, u0, stops=(TABLE_W_EPS, TABLE_W_EPS)):
         c += 1
     o = len(head) + 12
     p = np.concatenate([head, np.zeros(12), [float(c), stops[0] * float(block[0] > -1.0),
-                                             stops[1] * float(block[1] < 1.0)], rb, [float(o)]])
+                                             stops[1] * float(block[1] < 1.0)], rb,
+                        np.zeros(TABLE_THRESHOLDS), [float(o)]])
     load_cell(p, o)
     return p
 
@@ -305,7 +377,7 @@ def fixed_sun_table_form(sc, y0, p_hat, P, blocks, j, order, w, u_start=None,
                       table_event_names(blocks, j), p, ys0, w, _to_plain_columns(w),
                       branch_rows=GTT.BRANCH_ROWS["taylor_table_z"], n_pass=2,
                       cross=table_cross, event_samples=TABLE_EVENT_SAMPLES, branch_near=True,
-                      event_reach=EVENT_REACH_Z, reach_sample=True)
+                      event_reach=EVENT_REACH_Z, reach_sample=True, reach_chord=True)
 
 
 def table_kernel(name, order=None):
@@ -360,7 +432,7 @@ def sunline_table_form(sc, y0, p_hat, P, orb, blocks, j, w, order=None, u_start=
                       table_event_names(blocks, j), p, ys0, w, to_plain, rate_rows=(3, 4),
                       branch_rows=GTT.BRANCH_ROWS[name], n_pass=2, cross=table_cross,
                       event_samples=TABLE_EVENT_SAMPLES, branch_near=True,
-                      event_reach=EVENT_REACH_Z, reach_sample=True)
+                      event_reach=EVENT_REACH_Z, reach_sample=True, reach_chord=True)
 
 
 def table_start_ok(sc, blocks, j, p_hat, u0):
@@ -645,6 +717,11 @@ class ThroughForms(dict):
         return f
 
 
+#: spacecraft -> {p_hat along Z: ThroughForms' bridge widths}, for as long as the spacecraft
+#: lives (its k(u) does not change)
+_BRIDGE_WIDTHS = weakref.WeakKeyDictionary()
+
+
 def through_forms(sc, blocks, p_hat, u0, linear, table):
     """The extra "taylor_forms" of a shape's run from u0 (``taylor_piece`` must have found a
     start there): ``(order, w) -> (ThroughForms, start form name)``, with ``linear(order, w)``
@@ -653,6 +730,11 @@ def through_forms(sc, blocks, p_hat, u0, linear, table):
     pieces = taylor_pieces(sc, blocks, p_hat)
     j0 = start_piece(blocks, u0)
     probe = ThroughForms(blocks, pieces, None, None, j0, u0)
+    # the bands depend on the shape's k(u) and on which pieces have kernels (p_hat along Z or
+    # not) only: kept with the spacecraft, so that a run does not search them anew (283
+    # evaluations of k, about 1 ms, on the spinner)
+    probe._widths = _BRIDGE_WIDTHS.setdefault(sc, {}).setdefault(
+        p_hat[0] == p_hat[1] == 0.0, {})
     if not any(probe.passable(j) for j in range(len(blocks) - 1)):
         return None
 

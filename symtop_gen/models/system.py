@@ -23,7 +23,9 @@ drift          the invariants that feed the drift report: ``drift(start, end, st
                reported states at the start and the end (``Report``)
 extras         what some propagators need beyond that, by name: ``"taylor"`` (Taylor-
                coefficient kernels), ``"exact"`` (the integrable form), ``"mean_rates"`` (the
-               default mean rates of the secular angles, for a detrended state)
+               default mean rates of the secular angles, for a detrended state);
+               ``"taylor_mean_rates"`` / ``"taylor_forms_mean_rates"``: the mean rates of the
+               Taylor form(s) where their state is another frame's (a pole frame)
 unavailable    extra name -> why this System does not bring it from its start (said in a
                propagator's refusal)
 label          the suffix of the result's ``method`` ("-sunline-circular", "-fields", ...)
@@ -240,8 +242,10 @@ class TaylorForm:
     ``cross(k, t, y, params)`` moves the parameters on in place (the next cell of a table) and
     the run goes on; ``branch_near``: the branch rows limit a step only where it may bring
     them near their zero; ``reach_sample``: with event_reach, a step the bound does not
-    certify is checked at its event_samples points instead of being subdivided
-    (propagators.taylor.make_taylor_solver)."""
+    certify is checked at its event_samples points instead of being subdivided;
+    ``reach_chord``: with reach_sample, the events are monotone or concave along the reach
+    rows, so a step is certified also by how far the rows can depart from their chord between
+    its ends (propagators.taylor.make_taylor_solver)."""
     kernel: Any
     n_rows: int
     events: Any
@@ -260,6 +264,7 @@ class TaylorForm:
     cross: Any = None
     branch_near: bool = False
     reach_sample: bool = False
+    reach_chord: bool = False
 
 
 PARTLY_LIT_MODES = ("continue", "stop")

@@ -143,7 +143,9 @@ def _branch_step(C, r, order, rhofac):
 # reach_rows, reach_lip: the events are functions of those rows with Lipschitz constant
 # reach_lip (n_reach = 0: unknown), which lets a step far from every event skip its interior
 # event samples (with reach_sample, a step the bound cannot certify is sampled at n_sub points
-# instead of halved); n_pass, cross: events 0 .. n_pass - 1 pass through (the run goes on from the
+# instead of halved; with reach_chord, also by the chord bound between the step's two ends, for
+# events monotone or concave along the reach rows); n_pass, cross: events 0 .. n_pass - 1 pass
+# through (the run goes on from the
 # crossing after cross(k, t, x, p) has moved the kernel's parameters on), the others stop it.
 _CORE_PROLOGUE = """\
 from symtop_gen.propagators.taylor import (
@@ -302,18 +304,33 @@ def core(y0, t0, t_end, p, order, w, t_eval, max_steps, y_eval, y_final):
             m_sub = n_sub
             if n_reach > 0 and reach_sample:
                 # one bound over the whole step (as below): a step it certifies is checked at
-                # its end only, any other at n_sub points as without event_reach
+                # its end only, any other at n_sub points as without event_reach.  With
+                # reach_chord also the chord bound: a row departs from its chord between the
+                # step's ends by at most h^2/8 max|row''| <= sum_k k (k - 1) |C[r, k]| h^k / 8,
+                # and an event that is monotone or concave along the rows is, on the chord,
+                # no lower than at the nearer end: the smaller end value above 2 reach_lip
+                # times that departure certifies the step too (the linear term, most of a
+                # row's motion over a step, does not enter)
                 bound = 0.0
+                chord = 0.0
                 for i in range(n_reach):
                     r = reach_rows[i]
                     sb = abs(C[r, order])
+                    sc = (order * (order - 1)) * sb
                     for k in range(order - 1, 0, -1):
-                        sb = sb * h + abs(C[r, k])
+                        a = abs(C[r, k])
+                        sb = sb * h + a
+                        if reach_chord:
+                            sc = sc * h + (k * (k - 1)) * a
                     if sb * h > bound:
                         bound = sb * h
+                    if reach_chord and sc * h > chord:
+                        chord = sc * h
+                chord *= 0.125
                 m_sub = 1
                 for k in range(n_events):
-                    if not g_lo[k] > 2.0 * reach_lip * bound:
+                    if not (g_lo[k] > 2.0 * reach_lip * bound
+                            or reach_chord and min(g_lo[k], g_new[k]) > 2.0 * reach_lip * chord):
                         m_sub = n_sub
             if n_reach > 0 and not reach_sample:
                 # certified subdivision: over [lo, b] the rows the events depend on move by at
@@ -435,7 +452,8 @@ def _no_cross(k, t, x, p):  # pragma: no cover - placeholder, never called witho
 
 
 def _build_core(coeffs, events, n_events, n_rows, branch_rows=(), event_samples=1, stops=None,
-                event_reach=(), n_pass=0, cross=None, branch_near=False, reach_sample=False):
+                event_reach=(), n_pass=0, cross=None, branch_near=False, reach_sample=False,
+                reach_chord=False):
     from symtop_gen.propagators.specialise import specialise
     rows, lip = event_reach if event_reach else ((), 0.0)
     consts = {"has_events": n_events > 0, "n_events": n_events, "n_ev": max(n_events, 1),
@@ -444,7 +462,7 @@ def _build_core(coeffs, events, n_events, n_rows, branch_rows=(), event_samples=
               "branch_rows": tuple(int(r) for r in branch_rows) or (-1,),
               "has_stops": stops is not None, "n_reach": len(rows),
               "reach_rows": tuple(int(r) for r in rows) or (-1,), "reach_lip": float(lip),
-              "reach_sample": bool(reach_sample)}
+              "reach_sample": bool(reach_sample), "reach_chord": bool(reach_chord)}
     fns = {"coeffs": coeffs, "events": events, "stops": _no_stops if stops is None else stops,
            "cross": _no_cross if cross is None else cross}
     ns = specialise("taylor", _CORE_PROLOGUE, fns, consts, _CORE_TEMPLATE)
@@ -467,7 +485,7 @@ _CACHE = {}
 
 def make_taylor_solver(coeffs, n_rows, events=None, n_events=0, branch_rows=(),
                        event_samples=1, stops=None, event_reach=(), n_pass=0, cross=None,
-                       branch_near=False, reach_sample=False):
+                       branch_near=False, reach_sample=False, reach_chord=False):
     """The compiled core for a coefficient kernel (cached per (kernel, events, n_events,
     n_rows, branch_rows) in the process, and on disk when the kernel and events can be imported
     by module and name: symtop_gen.propagators.specialise).  branch_rows: rows of C whose own
@@ -489,7 +507,12 @@ def make_taylor_solver(coeffs, n_rows, events=None, n_events=0, branch_rows=(),
     do for any other singularity of the solution; reach_sample: with event_reach, a step the
     bound does not certify is checked at its event_samples points, as without event_reach,
     instead of being halved down to step / REACH_SPLIT (cheaper where the events' crossings
-    are frequent: each halving costs a bound, and each certified piece an event evaluation)."""
+    are frequent: each halving costs a bound, and each certified piece an event evaluation);
+    reach_chord: with reach_sample, a step is also certified when every event at both its ends
+    is above 2 lipschitz chord, chord = max_r sum_k k (k - 1) |C[r, k]| h^k / 8 (how far the
+    rows' polynomial can depart from its chord between the ends); that needs events monotone
+    or concave along the reach rows (on the chord no lower than the smaller end value), as
+    margins in u = p_z cos(theta) and |sin theta| are in theta on (0, pi)."""
     event_reach = (tuple(int(r) for r in event_reach[0]), float(event_reach[1])) \
         if event_reach else ()
     if n_pass and cross is None or not 0 <= n_pass <= n_events:
@@ -498,13 +521,17 @@ def make_taylor_solver(coeffs, n_rows, events=None, n_events=0, branch_rows=(),
     if reach_sample and not event_reach:
         raise ValueError("reach_sample needs event_reach (the rows and Lipschitz constant of "
                          "the events), got event_reach = ()")
+    if reach_chord and not reach_sample:
+        raise ValueError("reach_chord needs reach_sample (the end values it compares are "
+                         "those of a step checked at its end only), got reach_sample = False")
     key = (coeffs, events, n_events, n_rows, tuple(branch_rows), int(event_samples), stops,
-           event_reach, int(n_pass), cross, bool(branch_near), bool(reach_sample))
+           event_reach, int(n_pass), cross, bool(branch_near), bool(reach_sample),
+           bool(reach_chord))
     if key not in _CACHE:
         _CACHE[key] = _build_core(coeffs, _no_events if events is None else events, n_events,
                                   n_rows, tuple(branch_rows), int(event_samples), stops,
                                   event_reach, int(n_pass), cross, bool(branch_near),
-                                  bool(reach_sample))
+                                  bool(reach_sample), bool(reach_chord))
     return _CACHE[key]
 
 
