@@ -134,18 +134,19 @@ def _bands(env):
     return lambda: st.simulate(sc, _y0(), _SHORT, *where)
 
 
-def _shadowed(env="fixed", sun_angle=math.radians(60.0), **kw):
+def _shadowed(env="fixed", sun_angle=math.radians(60.0), p_hat=_Z, **kw):
     """The spinner preset at a 60 deg Sun angle, where its shield shades its body: builds (or
     loads) its shadow table into the cache and compiles the table's kernel (under a fixed Sun,
     or in the Sun-line frame on the orbit ``env``); at ``sun_angle`` acos(5/13) + 5e-4 rad it
-    nutates across a singular point of the table (a Taylor run bridges it)."""
+    nutates across a singular point of the table (a Taylor run bridges it); a fixed Sun at
+    ``p_hat`` off the Z axis: a Taylor run goes to its pole frame and maps back."""
     st = _api()
 
     def run():
         from symtop_gen.models.shape_presets import spinner_with_flared_shield
         sc = spinner_with_flared_shield()
         y0 = [0.0, sun_angle, 0.0, 0.0, 0.0, 2 * math.pi / 1200]
-        where = (_Z, _P) if env == "fixed" else (st.SunLine(_Z, _P, orbit=env),)
+        where = (p_hat, _P) if env == "fixed" else (st.SunLine(_Z, _P, orbit=env),)
         return st.simulate(sc, y0, _SHORT, *where, **kw)
     return run
 
@@ -181,6 +182,8 @@ def _catalogue():
         ("a shadowed shape, fixed Sun, Taylor", _shadowed(propagator=st.Taylor())),
         ("a shadowed shape, fixed Sun, Taylor across its breakpoints",
          _shadowed(sun_angle=math.acos(5.0 / 13.0) + 5e-4, propagator=st.Taylor())),
+        ("a shadowed shape, fixed Sun off the Z axis, Taylor in its pole frame",
+         _shadowed(p_hat=[math.sin(0.3), 0.0, -math.cos(0.3)], propagator=st.Taylor())),
         ("a shadowed shape, Sun line, circular orbit, Taylor",
          _shadowed("circular", propagator=st.Taylor())),
         ("a shadowed shape, Sun line, Kepler orbit, Taylor",
@@ -208,6 +211,7 @@ CATALOGUE = ("FAME, fixed Sun", "FAME, fixed Sun, across the partly lit boundary
              "FAME from bands, Sun line", "a shadowed shape (the spinner preset), fixed Sun",
              "a shadowed shape, fixed Sun, Taylor",
              "a shadowed shape, fixed Sun, Taylor across its breakpoints",
+             "a shadowed shape, fixed Sun off the Z axis, Taylor in its pole frame",
              "a shadowed shape, Sun line, circular orbit, Taylor",
              "a shadowed shape, Sun line, Kepler orbit, Taylor",
              "a shadowed shape, Sun line, Kepler orbit, Taylor at the unrolled orders",
