@@ -74,7 +74,7 @@ def _two_sum(a, b):
     return s, (a - (s - bb)) + (b - bb)
 
 
-@njit(cache=True)
+@njit(cache=True, fastmath={'contract'})
 def _horner_delta(C, n, order, tau, out):
     """out[i] = sum_{k=1..order} C[i, k] tau^k (the change of x_i over tau); the components'
     Horner chains interleaved (k outer)."""
@@ -87,7 +87,7 @@ def _horner_delta(C, n, order, tau, out):
         out[i] *= tau
 
 
-@njit(cache=True)
+@njit(cache=True, fastmath={'contract'})
 def _state_at(C, n, order, tau, x_hi, x_lo, out):
     _horner_delta(C, n, order, tau, out)
     for i in range(n):
@@ -215,7 +215,7 @@ def first_crossing(g_lo, g_hi, lo, hi, t_hi, t_lo, C, n, order, x_hi, x_lo, p, y
     return fired, tau_stop
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, fastmath={'contract'})
 def core(y0, t0, t_end, p, order, w, t_eval, max_steps, y_eval, y_final):
     """Integrate from t0 to t_end (> t0).  Returns (status, t_final, n_filled, n_steps,
     event_index, h_min, h_max)."""
