@@ -701,6 +701,19 @@ def check_rows():
 UNROLLED = {"taylor_scaled_z": (15, 16, 17, 18, 19, 20)}
 
 
+def pairwise_sum(parts):
+    """The sum of the written-out terms ``parts`` as a balanced tree, ((a + b) + (c + d)) ...:
+    its dependency chain is about log2(n) additions deep instead of n, so the unrolled
+    recurrences are limited by the processor's throughput, not by one long chain per
+    coefficient (as heyoka sums its Taylor recurrences pairwise).  "0.0" for no terms."""
+    if not parts:
+        return "0.0"
+    if len(parts) == 1:
+        return parts[0]
+    m = len(parts) // 2
+    return f"({pairwise_sum(parts[:m])} + {pairwise_sum(parts[m:])})"
+
+
 class UnrolledTaylorKernel:
     """taylor_scaled_z's recurrences for one fixed order N, unrolled: straight-line code (every
     sum written out), every coefficient a local variable, only the state's written to C."""
@@ -742,8 +755,9 @@ class UnrolledTaylorKernel:
                 return f"x{deriv[a][1]}_{j - 1}"
             return f"{j}.0*x{a[1]}_{j}"
 
-        # reassociation lets LLVM sum the written-out sums as trees; no nnan/ninf, so a
-        # non-finite coefficient still propagates to the core's checks
+        # the written-out sums are balanced trees (pairwise_sum): LLVM's reassociation keeps a
+        # chain written left to right a chain; no nnan/ninf, so a non-finite coefficient still
+        # propagates to the core's checks
         L = ["@numba.njit(cache=True, fastmath={'reassoc', 'contract', 'nsz', 'arcp'}, "
              "error_model='numpy')",
              f"def {self.name}(t, y, p, order, C):",
@@ -766,15 +780,15 @@ class UnrolledTaylorKernel:
                              for c, h in terms if h[0] == "row" or k == 0]
                     if k == 0 and c0 != ("zero",):
                         parts.append(v(c0, 0))
-                    L.append(f"    x{r}_{k} = " + (" + ".join(parts) or "0.0"))
+                    L.append(f"    x{r}_{k} = " + pairwise_sum(parts))
                 elif kind == "mul":
                     a, b = args
-                    L.append(f"    x{r}_{k} = " + " + ".join(f"{v(a, j)}*{v(b, k - j)}"
-                                                          for j in range(k + 1)))
+                    L.append(f"    x{r}_{k} = " + pairwise_sum([f"{v(a, j)}*{v(b, k - j)}"
+                                                                for j in range(k + 1)]))
                 elif kind == "sq":
                     (a,) = args
                     terms = [f"{v(a, j)}*{v(a, k - j)}" for j in range((k + 1) // 2)]
-                    e = f"2.0*({' + '.join(terms)})" if terms else ""
+                    e = f"2.0*{pairwise_sum(terms)}" if terms else ""
                     if k % 2 == 0:
                         e = (e + " + " if e else "") + f"{v(a, k // 2)}*{v(a, k // 2)}"
                     L.append(f"    x{r}_{k} = {e}")
@@ -783,15 +797,15 @@ class UnrolledTaylorKernel:
                     if k == 0:
                         L += [f"    _i{r} = 1.0/{v(b, 0)}", f"    x{r}_0 = {v(a, 0)}*_i{r}"]
                     else:
-                        s_ = " + ".join(f"{v(b, j)}*x{r}_{k - j}" for j in range(1, k + 1))
-                        L.append(f"    x{r}_{k} = ({v(a, k)} - ({s_}))*_i{r}")
+                        s_ = pairwise_sum([f"{v(b, j)}*x{r}_{k - j}" for j in range(1, k + 1)])
+                        L.append(f"    x{r}_{k} = ({v(a, k)} - {s_})*_i{r}")
                 elif kind == "sqrt":
                     (a,) = args
                     if k == 0:
                         L += [f"    x{r}_0 = math.sqrt({v(a, 0)})", f"    _i{r} = 0.5/x{r}_0"]
                     else:
                         terms = [f"x{r}_{j}*x{r}_{k - j}" for j in range(1, k)]
-                        e = f" - ({' + '.join(terms)})" if terms else ""
+                        e = f" - {pairwise_sum(terms)}" if terms else ""
                         L.append(f"    x{r}_{k} = ({v(a, k)}{e})*_i{r}")
                 elif kind == "sincos":
                     (a,) = args
@@ -801,10 +815,10 @@ class UnrolledTaylorKernel:
                               f"    x{c_}_0 = math.cos({v(a, 0)})"]
                     else:
                         rk = repr(1.0 / k)
-                        L.append(f"    x{s_}_{k} = (" + " + ".join(
-                            f"{jt(a, j)}*x{c_}_{k - j}" for j in range(1, k + 1)) + f")*{rk}")
-                        L.append(f"    x{c_}_{k} = -(" + " + ".join(
-                            f"{jt(a, j)}*x{s_}_{k - j}" for j in range(1, k + 1)) + f")*{rk}")
+                        L.append(f"    x{s_}_{k} = " + pairwise_sum(
+                            [f"{jt(a, j)}*x{c_}_{k - j}" for j in range(1, k + 1)]) + f"*{rk}")
+                        L.append(f"    x{c_}_{k} = -" + pairwise_sum(
+                            [f"{jt(a, j)}*x{s_}_{k - j}" for j in range(1, k + 1)]) + f"*{rk}")
                 else:
                     raise AssertionError(kind)
             for i, h in enumerate(outs):

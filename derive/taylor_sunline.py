@@ -35,7 +35,10 @@ the same steps, but the body rate's truncation errors are smaller (measured on t
 fields, derive/taylor_fields.py: 50 times in theta over 30 days at tol 1e-12, the errors
 heyoka.py has on its body-rate model), so a grade is met one tolerance step looser, at the same
 cost per step on the Kepler orbit (22 series products plus one square against 20 plus three;
-measured 1.00-1.04 times the Euler-rate kernel per call).  The circular kernels keep the Euler
+measured 1.00-1.04 times the Euler-rate kernel per call).  The frame's turn enters the Euler
+rates as lambda' times the Euler rates of a unit turn about e_Y (``frame_turn_rates``, in phi and
+theta only) instead of through Omega - lambda' R e_Y: 16 series products, not 22, in the Kepler
+kernel for p_hat along Z.  The circular kernels keep the Euler
 rates: there the equations do not depend on psi at all, and the body rate (psi in every
 rotation) costs 15-18 % more per call.
 
@@ -212,6 +215,26 @@ def _rotated(v):
 
 
 @lru_cache(maxsize=None)
+def frame_turn_rates():
+    """The Euler rates (phi', theta', psi') of a body turning with the Sun-line frame at unit
+    rate about its e_Y axis: memo eq. (14) solved (derive/taylor_fields.euler_rates) at the body
+    rate R e_Y (memo eq. 10), simplified (sin^2 + cos^2 = 1) to functions of phi and theta alone.
+    Checked here: equal to the unsimplified rates (``verify.trig_poly_zero``), and free of psi."""
+    from symtop_gen.derive.taylor_fields import euler_rates
+    from symtop_gen.derive.verify import trig_poly_zero
+    eY = _rotated([0, 1, 0])
+    at = {S.Om_x: eY[0], S.Om_y: eY[1], S.Om_z: eY[2]}
+    full = [e.xreplace(at) for e in euler_rates()]
+    out = []
+    for e in full:
+        f = sp.trigsimp(sp.together(e)).replace(sp.tan, lambda x: sp.sin(x) / sp.cos(x))
+        if trig_poly_zero(sp.together(f - e)) is not True or f.has(S.psi):
+            raise AssertionError(f"the frame's turn rates: {e} -> {f}")
+        out.append(f)
+    return tuple(out)
+
+
+@lru_cache(maxsize=None)
 def body_rate_form(p_sub=()):
     """d/dt (phi, theta, psi, Omega_x, Omega_y) in the plain angles, Omega the inertial body
     rate (body components; Omega_z a parameter), lambda' = S.dlam and the pressure scale the
@@ -219,17 +242,18 @@ def body_rate_form(p_sub=()):
 
     * the Euler rates from the body rate relative to the Sun-line frame,
       Omega - lambda' R e_Y (derive/sunline_frame.omega_sunline: memo eq. 14 plus the frame's
-      turn), by memo eq. (14) solved (derive/taylor_fields.euler_rates);
+      turn), by memo eq. (14) solved (derive/taylor_fields.euler_rates).  They are linear in
+      the rate, so they are those of Omega less lambda' times the Euler rates of the frame's
+      unit turn about e_Y (``frame_turn_rates``, which depend on phi and theta only): the
+      recurrences then rotate Omega by psi once, not R e_Y's nine terms;
     * Euler's equations (memo eq. 4) of the symmetric top solved for (Omega_x', Omega_y'), with
       K = P scale (k1 p_bz + k0)(z_hat x p_body), p_body = R p_hat (memo eqs. 37, 51-54);
     p_sub: the p_hat substitution of a _z variant."""
     from symtop_gen.derive.rigid_body import euler_equations
     from symtop_gen.derive.taylor_fields import euler_rates
     scale = plain_accelerations()[0]
-    eY = _rotated([0, 1, 0])
     pb = _rotated([S.p_X, S.p_Y, S.p_Z]).xreplace(dict(p_sub))
-    rel = {o: o - S.dlam * e for o, e in zip((S.Om_x, S.Om_y, S.Om_z), eY)}
-    rates = [e.xreplace(rel) for e in euler_rates()]
+    rates = [e - S.dlam * f for e, f in zip(euler_rates(), frame_turn_rates())]
     res = euler_equations((S.I_xy, S.I_xy, S.I_z))
     sol = sp.solve(list(res), [S.dOm_x, S.dOm_y, S.dOm_z], dict=True)
     if len(sol) != 1:

@@ -29,8 +29,9 @@ replaced by kappa = P k(u):
   kernels integrate: for the spinner's shadowed Sun-line year its truncation errors are 10-20
   times smaller at the same tolerance and steps (tol 1e-13: 8.6e-10 / 5.3e-10 / 9.0e-9 rad in
   phi / theta / psi against 1.0e-8 / 5.8e-9 / 5.1e-7), so the grades are met one tolerance
-  step looser (heyoka.py's body-rate model meets them at the same tolerances), for 19 series
-  products and 3 sin/cos pairs per order against 13 and 2.
+  step looser (heyoka.py's body-rate model meets them at the same tolerances), for 14 series
+  products and 3 sin/cos pairs per order against 13 and 2 (19 products before the Euler rates
+  took the frame's turn in the nodal frame, taylor_sunline.frame_turn_rates).
 
 kappa is one auxiliary series (Estrin's scheme on series, one sqrt), and u = p_Z cos(theta) for
 p_hat = (0, 0, p_Z) along the (reference or Sun-line) Z axis, the only p_hat these kernels take.

@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m symtop_gen.derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/emit_scaled_state.py, derive/flattop_torque.py, derive/kinematics.py, derive/partly_lit.py, derive/rigid_body.py, derive/rotations.py, derive/scaled_state.py, derive/surface_force.py, derive/taylor.py, derive/taylor_partly_lit.py, derive/verify.py, symtop_gen/codegen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 299
-# Derivation source hash: d5c2747b65e15652
+# Derivation source hash: 27680215cd3d8071
 """Taylor-method recurrences of the symmetric top under the partly lit shield, p_hat along Z, in the scaled state: memo eq. (18) with the torque of derive/partly_lit.py (beyond the memo); see derive/taylor_partly_lit.py."""
 import math
 

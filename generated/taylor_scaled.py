@@ -1,7 +1,7 @@
 # GENERATED FILE -- DO NOT EDIT.
 # Produced by `make derive` (python -m symtop_gen.derive) from: derive/codegen.py, derive/cone_geometry.py, derive/cone_torque.py, derive/emit_scaled_state.py, derive/flattop_torque.py, derive/kinematics.py, derive/rigid_body.py, derive/rotations.py, derive/scaled_state.py, derive/surface_force.py, derive/taylor.py, derive/verify.py, symtop_gen/codegen/emitter.py
 # SymPy 1.14.0; total operation count after CSE: 78
-# Derivation source hash: 283742dd424a8ea3
+# Derivation source hash: 2bb2d8e8609df68c
 """Taylor-method recurrences of the scaled right-hand side: memo eqs. (18), (51)-(54) (beyond the memo); see derive/taylor.py.  N_ROWS rows of work space serve every kernel."""
 import math
 

@@ -123,9 +123,19 @@ _d("taylor-cos-recurrence-sign", "derive/taylor.py",
    'ind + f"    a{c_} -= ja{s_}*R{s_}[k - j]"]', 'ind + f"    a{c_} += ja{s_}*R{s_}[k - j]"]',
    "sign: Taylor recurrence of cos (looped kernels)", [T_TAY])
 _d("taylor-unrolled-cos-sign", "derive/taylor.py",
-   'L.append(f"    x{c_}_{k} = -(" + " + ".join(', 'L.append(f"    x{c_}_{k} = (" + " + ".join(',
+   'L.append(f"    x{c_}_{k} = -" + pairwise_sum(', 'L.append(f"    x{c_}_{k} = " + pairwise_sum(',
    "sign: Taylor recurrence of cos (unrolled kernels; they hold no square, so the square's "
    "factor would change nothing)", [T_TAY])
+_d("taylor-unrolled-pairwise-sum-drops-a-term", "derive/taylor.py",
+   'return f"({pairwise_sum(parts[:m])} + {pairwise_sum(parts[m:])})"',
+   'return f"({pairwise_sum(parts[:m])} + {pairwise_sum(parts[m + 1:])})"',
+   "dropped: one term of each written-out sum of two or more in the unrolled kernels' "
+   "pairwise sums", [T_TAY])
+_d("taylor-sunline-frame-turn-sign", "derive/taylor_sunline.py",
+   "rates = [e - S.dlam * f for e, f in zip(euler_rates(), frame_turn_rates())]",
+   "rates = [e + S.dlam * f for e, f in zip(euler_rates(), frame_turn_rates())]",
+   "sign: the frame's turn lambda' in the body-rate kernels' Euler rates (Omega - lambda' R e_Y)",
+   ["tests/test_taylor_sunline.py"])
 _d("taylor-table-cell-offset-sign", "derive/taylor_table.py",
    "X = ALPHA * sp.sqrt(LAM1 * u + LAM0) + GAMMA", "X = ALPHA * sp.sqrt(LAM1 * u + LAM0) - GAMMA",
    "sign: the cell offset gamma in the table kernels' x = alpha sqrt(lambda_1 u + lambda_0) + "
