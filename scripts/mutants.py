@@ -131,11 +131,6 @@ _d("taylor-unrolled-pairwise-sum-drops-a-term", "derive/taylor.py",
    'return f"({pairwise_sum(parts[:m])} + {pairwise_sum(parts[m + 1:])})"',
    "dropped: one term of each written-out sum of two or more in the unrolled kernels' "
    "pairwise sums", [T_TAY])
-_d("taylor-sunline-frame-turn-sign", "derive/taylor_sunline.py",
-   "rates = [e - S.dlam * f for e, f in zip(euler_rates(), frame_turn_rates())]",
-   "rates = [e + S.dlam * f for e, f in zip(euler_rates(), frame_turn_rates())]",
-   "sign: the frame's turn lambda' in the body-rate kernels' Euler rates (Omega - lambda' R e_Y)",
-   ["tests/test_taylor_sunline.py"])
 _d("taylor-table-cell-offset-sign", "derive/taylor_table.py",
    "X = ALPHA * sp.sqrt(LAM1 * u + LAM0) + GAMMA", "X = ALPHA * sp.sqrt(LAM1 * u + LAM0) - GAMMA",
    "sign: the cell offset gamma in the table kernels' x = alpha sqrt(lambda_1 u + lambda_0) + "
@@ -571,6 +566,13 @@ _d("taylor-sunline-scale-exponent", "derive/taylor_sunline.py", "scale = sp.fact
 _g("gen-taylor-sunline-ddlam-factor", "generated/taylor_sunline.py", "orbit_rates_nu",
    "out[1] = 2.0*_x2*_x2*_x2", "out[1] = 3.0*_x2*_x2*_x2",
    "factor: lambda'' of the true anomaly (the Sun-line Taylor method's orbit)",
+   ["tests/test_taylor_sunline.py"])
+# the frame's turn in the body-rate form's Euler rates cannot be mutated in derive/: the
+# derivation's own proof (taylor_sunline.body_rate_residuals) refuses any change to it
+_g("gen-taylor-sunline-kepler-frame-turn-sign", "generated/taylor_sunline.py",
+   "taylor_sunline_kepler_z", "R44[0] = R41[0] + _c11*R42[0] + _c11*R43[0]",
+   "R44[0] = R41[0] + _c11*R42[0] - _c11*R43[0]",
+   "sign: the frame's turn -lambda' sin(phi) in theta' of the Kepler kernel (looped)",
    ["tests/test_taylor_sunline.py"])
 _g("gen-taylor-sunline-kepler-frame-rate-sign", "generated/taylor_sunline.py",
    "from_plain_kepler", "out[3] = y[4]*_x0 + _x0*_x4 + _x1*_x2 + _x1*_x5",
