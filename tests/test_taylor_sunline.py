@@ -59,7 +59,9 @@ def test_agrees_with_dop853_on_the_plain_equations(fame, orbit, p_hat, days, bou
     b = st.simulate(sc, y0, T, m, t_eval=te, propagator=st.Taylor())
     assert a.status == 0 and b.status == 0 and b.stop_reason is None
     assert b.method == f"taylor-scaled-sunline-{orbit}" and b.order == 20
-    np.testing.assert_array_equal(b.y[:, 0], y0)
+    # the first sample is the start converted to the kernels' state and back: y0 to round-off
+    # (the body-rate Euler rates and from_plain_kepler's body rate round differently)
+    np.testing.assert_allclose(b.y[:, 0], y0, rtol=4.5e-16, atol=1e-300)
     np.testing.assert_allclose(b.y[:3], a.y[:3], rtol=0, atol=bound)
     np.testing.assert_allclose(b.y[3:], a.y[3:], rtol=0, atol=bound * 1e-2)
     np.testing.assert_allclose(b.y_final, a.y_final, rtol=0, atol=bound)
