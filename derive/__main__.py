@@ -30,6 +30,29 @@ def write(out_dir):
     return files
 
 
+def purge_numba_cache():
+    """Remove numba's cached machine code (``__pycache__/*.nbi``, ``*.nbc``) of the package, its
+    generated/ and derive/: numba keys a cached function by its own source file only, so a
+    function of symtop_gen compiled with ``cache=True`` that calls a generated function would
+    go on running the old generated code after generated/ changed (the specialised cores are
+    keyed by the whole tree's hash, symtop_gen.propagators.specialise.package_hash, and need
+    no purge).  With $NUMBA_CACHE_DIR set numba keeps that code there instead: say so.
+    Returns the number of files removed."""
+    import os
+
+    import symtop_gen
+    n = 0
+    for root in {Path(symtop_gen.__path__[0]), Path(GENERATED_DIR), Path(DERIVE_DIR)}:
+        for pattern in ("*.nbi", "*.nbc"):
+            for f in root.rglob(f"__pycache__/{pattern}"):
+                f.unlink(missing_ok=True)
+                n += 1
+    if os.environ.get("NUMBA_CACHE_DIR"):
+        print(f"note: NUMBA_CACHE_DIR={os.environ['NUMBA_CACHE_DIR']} may hold compiled callers "
+              "of the old generated code; clear it", file=sys.stderr)
+    return n
+
+
 def stale_diff(committed=GENERATED_DIR):
     """Unified diff between generated/ and a fresh regeneration ('' when current)."""
     with tempfile.TemporaryDirectory() as tmp:
@@ -170,8 +193,14 @@ def main(argv=None):
         print(f"note: SymPy {sympy.__version__} is writing over what SymPy {' and '.join(before)} "
               "wrote; its printing may differ byte for byte (the headers record the version)",
               file=sys.stderr)
+    old = {p.name: p.read_bytes() for p in Path(args.out).glob("*.py")}
     files = write(args.out)
     print("wrote %d files to %s" % (len(files), args.out))
+    changed = sorted(n for n, text in files.items() if old.get(n) != text.encode())
+    if changed and Path(args.out).resolve() == Path(GENERATED_DIR).resolve():
+        n = purge_numba_cache()
+        print(f"{len(changed)} changed: removed {n} files of numba's cached machine code from "
+              "the source tree (compiled callers of generated functions keep the old code)")
     return 0
 
 
